@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.18)
+
+# The version lives in cpp/include/modalcpp/version.hpp only.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modalcpp/version.hpp" _modalcpp_version_line
+     REGEX "^#define MODALCPP_VERSION \"")
+string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" _modalcpp_version "${_modalcpp_version_line}")
+
+project(modalcpp VERSION ${_modalcpp_version} LANGUAGES CXX)
+
+include(GNUInstallDirs)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MODALCPP_BUILD_TESTS "Build the C++ unit tests (GoogleTest)" ON)
+option(MODALCPP_BUILD_PYTHON "Build the pybind11 extension modalcpp._core" OFF)
+option(MODALCPP_INSTALL "Install the C++ library and its CMake package" ON)
+if(SKBUILD)
+  set(MODALCPP_BUILD_PYTHON ON)
+  set(MODALCPP_BUILD_TESTS OFF)
+  set(MODALCPP_INSTALL OFF)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+
+# ---------------------------------------------------------------- the library
+file(GLOB MODALCPP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp")
+# Static inside the Python extension; shared or static (BUILD_SHARED_LIBS) for C++ users.
+if(MODALCPP_BUILD_PYTHON)
+  add_library(modalcpp STATIC ${MODALCPP_SOURCES})
+else()
+  add_library(modalcpp ${MODALCPP_SOURCES})
+endif()
+add_library(modalcpp::modalcpp ALIAS modalcpp)
+target_include_directories(modalcpp PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(modalcpp PUBLIC Eigen3::Eigen
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+target_compile_features(modalcpp PUBLIC cxx_std_17)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(modalcpp PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+set_target_properties(modalcpp PROPERTIES VERSION ${PROJECT_VERSION}
+                                          SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+# ---------------------------------------------------------------- Python extension
+if(MODALCPP_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB MODALCPP_BINDINGS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp")
+  pybind11_add_module(_core ${MODALCPP_BINDINGS})
+  target_link_libraries(_core PRIVATE modalcpp::modalcpp)
+  install(TARGETS _core LIBRARY DESTINATION modalcpp)
+endif()
+
+# ---------------------------------------------------------------- C++ tests
+if(MODALCPP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB MODALCPP_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/tests/test_*.cpp")
+  add_executable(modalcpp_tests ${MODALCPP_TEST_SOURCES})
+  target_link_libraries(modalcpp_tests PRIVATE modalcpp::modalcpp GTest::gtest GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(modalcpp_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# ---------------------------------------------------------------- install + package
+if(MODALCPP_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(MODALCPP_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/modalcpp")
+  install(TARGETS modalcpp EXPORT modalcppTargets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/modalcpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT modalcppTargets NAMESPACE modalcpp:: DESTINATION ${MODALCPP_CMAKE_DIR})
+  configure_package_config_file(cmake/modalcppConfig.cmake.in
+    "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfig.cmake" INSTALL_DESTINATION ${MODALCPP_CMAKE_DIR})
+  write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/modalcppConfigVersion.cmake"
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfig.cmake"
+                "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfigVersion.cmake"
+          DESTINATION ${MODALCPP_CMAKE_DIR})
+endif()

@@ -1,0 +1,30 @@
+#pragma once
+// Exception types thrown by modalcpp. The Python bindings map InvalidArgument to
+// ValueError and SolverError to modalcpp.SolverError; messages are the same words.
+#include <stdexcept>
+#include <string>
+
+namespace modalcpp {
+
+// A caller passed something the library cannot use (shape, sign, NaN, ...).
+// The message names the argument, says what was wrong and what to do.
+class InvalidArgument : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// A numerical solver failed (CVODE flag, eigen-solver breakdown). The message names
+// the flag, the time reached and what to change.
+class SolverError : public std::runtime_error {
+ public:
+  SolverError(const std::string& message, std::string flag = {}, double time = 0.0)
+      : std::runtime_error(message), flag_(std::move(flag)), time_(time) {}
+  const std::string& flag() const noexcept { return flag_; }
+  double time() const noexcept { return time_; }
+
+ private:
+  std::string flag_;
+  double time_;
+};
+
+}  // namespace modalcpp
