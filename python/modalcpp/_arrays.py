@@ -1,0 +1,77 @@
+"""Argument conversion shared by the Python layer: array-likes in, float64 arrays out.
+
+Every error names the argument. Semantic checks (symmetry, definiteness, signs,
+finiteness) live in the C++ library so that C++ callers get the same words.
+"""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+
+def as_float_array(value, name: str, ndim: int | tuple[int, ...] | None = None) -> np.ndarray:
+    """Return ``value`` as a float64 numpy array, or raise TypeError/ValueError naming it."""
+    if value is None:
+        raise TypeError(f"{name}: expected a real numeric array-like, got None")
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{name}: expected a real numeric array-like, got {type(value).__name__}")
+    arr = np.asarray(value)
+    if arr.dtype == object:
+        try:
+            arr = arr.astype(np.float64)
+        except (TypeError, ValueError):
+            raise TypeError(
+                f"{name}: expected a real numeric array-like (a list of numbers or a numpy "
+                f"array), got {type(value).__name__} that numpy cannot convert to float"
+            ) from None
+    if np.iscomplexobj(arr):
+        raise TypeError(f"{name}: must be real, got a complex array")
+    if not (np.issubdtype(arr.dtype, np.number) or arr.dtype == np.bool_):
+        raise TypeError(f"{name}: expected a real numeric array-like, got dtype {arr.dtype}")
+    arr = np.asarray(arr, dtype=np.float64)
+    if ndim is not None:
+        allowed = (ndim,) if isinstance(ndim, int) else ndim
+        if arr.ndim not in allowed:
+            want = " or ".join(f"{d}-D" for d in allowed)
+            raise ValueError(f"{name}: must be {want}, got an array of shape {arr.shape}")
+    return arr
+
+
+def as_scalar(value, name: str) -> float:
+    """A real number (Python or numpy scalar), or TypeError naming the argument."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        if isinstance(value, np.ndarray) and value.ndim == 0 and np.isrealobj(value):
+            return float(value)
+        raise TypeError(f"{name}: expected a real number, got {type(value).__name__}")
+    return float(value)
+
+
+def as_count(value, name: str) -> int:
+    """A whole number, or TypeError naming the argument."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name}: expected an integer, got {type(value).__name__}")
+    return int(value)
+
+
+def per_mode(value, count: int, name: str = "damping") -> np.ndarray:
+    """A scalar broadcast to ``count`` entries, or a 1-D array of ``count`` entries."""
+    arr = as_float_array(value, name, ndim=(0, 1))
+    if arr.ndim == 0:
+        return np.full(count, float(arr))
+    if arr.shape[0] != count:
+        raise ValueError(
+            f"{name}: has length {arr.shape[0]} but must be a scalar or have length {count} "
+            "(one value per mode)"
+        )
+    return arr
+
+
+def times(value, name: str = "t") -> np.ndarray:
+    """A non-empty 1-D array of times (finiteness is checked in C++)."""
+    arr = as_float_array(value, name, ndim=(0, 1))
+    arr = np.atleast_1d(arr)
+    if arr.size == 0:
+        raise ValueError(f"{name}: must be a non-empty 1-D array of times")
+    return arr

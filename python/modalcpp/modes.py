@@ -1,0 +1,232 @@
+"""Normal modes, initial-condition transforms and closed-form responses."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_count, as_float_array, as_scalar, per_mode, times
+
+Method = Literal["mass", "least_squares", "stiffness"]
+Quantity = Literal["displacement", "velocity"]
+
+
+def _check_quantity(quantity: str) -> None:
+    if quantity not in ("displacement", "velocity"):
+        raise ValueError(f"quantity: must be 'displacement' or 'velocity', got {quantity!r}")
+
+
+class Modes:
+    """Mass-normalised modes of ``K phi = omega^2 M phi`` (from :func:`solve_modes`).
+
+    Attributes
+    ----------
+    omega : (m,) ndarray
+        Natural frequencies in rad/s, ascending; rigid-body modes have exactly 0.
+    shapes : (n, m) ndarray
+        The mode-shape matrix P with ``P.T @ M @ P = I``; each column's
+        largest-magnitude component is positive.
+    is_rigid : (m,) bool ndarray
+        True for rigid-body modes.
+    frequency_hz : (m,) ndarray
+        ``omega / (2 pi)`` in Hz.
+    mass, stiffness : (n, n) ndarray
+        The (symmetrised) matrices the modes were solved from.
+    """
+
+    __slots__ = ("_impl",)
+
+    def __init__(self, impl: _core.Modes) -> None:
+        self._impl = impl
+
+    # ------------------------------------------------------------------ data
+    @property
+    def omega(self) -> np.ndarray:
+        return np.array(self._impl.omega)
+
+    @property
+    def shapes(self) -> np.ndarray:
+        return np.array(self._impl.shapes)
+
+    @property
+    def is_rigid(self) -> np.ndarray:
+        return np.array(self._impl.is_rigid, dtype=bool)
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        return np.array(self._impl.frequency_hz)
+
+    @property
+    def mass(self) -> np.ndarray:
+        return np.array(self._impl.mass)
+
+    @property
+    def stiffness(self) -> np.ndarray:
+        return np.array(self._impl.stiffness)
+
+    @property
+    def count(self) -> int:
+        """Number of modes kept (m)."""
+        return self._impl.count
+
+    @property
+    def dof(self) -> int:
+        """Number of physical degrees of freedom (n)."""
+        return self._impl.dof
+
+    def __len__(self) -> int:
+        return self.count
+
+    def __repr__(self) -> str:
+        rigid = int(self.is_rigid.sum())
+        return (
+            f"Modes(dof={self.dof}, count={self.count}, rigid={rigid}, "
+            f"omega=[{', '.join(f'{w:.4g}' for w in self.omega[:6])}"
+            f"{', ...' if self.count > 6 else ''}] rad/s)"
+        )
+
+    # ------------------------------------------------------------ transforms
+    def to_modal(self, x, method: Method = "mass") -> np.ndarray:
+        """Physical displacements or velocities x, shape (n,) or (n, k), to modal (m,) or (m, k).
+
+        ``method="mass"`` (default) is the paper's ``P^T M x`` (Eq. 12 and 25): with a
+        truncated mode set it minimises the M-weighted velocity distance (Eq. 10) and the
+        K-weighted displacement distance (Eq. 19). ``"least_squares"`` is the unweighted
+        ``(P^T P)^-1 P^T x``; ``"stiffness"`` is ``[omega^2]^-1 P^T K x`` (Eq. 21) and
+        refuses rigid-body modes.
+        """
+        arr = as_float_array(x, "x", ndim=(1, 2))
+        out = _core.to_modal(self._impl, arr, method)
+        return out[:, 0] if arr.ndim == 1 else out
+
+    def to_physical(self, y) -> np.ndarray:
+        """Modal coordinates y, shape (m,) or (m, k), to physical ``P y``."""
+        arr = as_float_array(y, "y", ndim=(1, 2))
+        out = self._impl.to_physical(arr.reshape(arr.shape[0], -1))
+        return out[:, 0] if arr.ndim == 1 else out
+
+    def mass_distance(self, x, y) -> float:
+        """``(x - P y)^T M (x - P y)`` (Eq. 10)."""
+        return _core.mass_distance(self._impl, as_float_array(x, "x", 1), as_float_array(y, "y", 1))
+
+    def stiffness_distance(self, x, y) -> float:
+        """``(x - P y)^T K (x - P y)`` (Eq. 19)."""
+        return _core.stiffness_distance(
+            self._impl, as_float_array(x, "x", 1), as_float_array(y, "y", 1)
+        )
+
+    # ------------------------------------------------------------- responses
+    def _initial(self, x0, v0) -> tuple[np.ndarray, np.ndarray]:
+        zero = np.zeros(self.dof)
+        x0a = zero if x0 is None else as_float_array(x0, "x0", 1)
+        v0a = zero if v0 is None else as_float_array(v0, "v0", 1)
+        return x0a, v0a
+
+    def free_response(
+        self,
+        t,
+        x0=None,
+        v0=None,
+        damping=0.0,
+        method: Method = "mass",
+        quantity: Quantity = "displacement",
+    ) -> np.ndarray:
+        """Free vibration from physical initial conditions, by modal superposition.
+
+        Parameters
+        ----------
+        t : (nt,) array-like
+            Times in s (any finite values; t = 0 is the initial instant).
+        x0, v0 : (n,) array-like, optional
+            Initial displacements (m) and velocities (m/s); zero when omitted.
+        damping : float or (m,) array-like
+            Modal damping ratio(s) (-), one for all modes or one per kept mode.
+        method : {"mass", "least_squares", "stiffness"}
+            The initial-condition transform (see :meth:`to_modal`).
+        quantity : {"displacement", "velocity"}
+
+        Returns
+        -------
+        (n, nt) ndarray of displacements (m) or velocities (m/s).
+        """
+        _check_quantity(quantity)
+        x0a, v0a = self._initial(x0, v0)
+        zeta = per_mode(damping, self.count)
+        disp, vel = _core.free_response(self._impl, times(t), x0a, v0a, zeta, method)
+        return disp if quantity == "displacement" else vel
+
+    def forced_response(
+        self,
+        t,
+        force,
+        x0=None,
+        v0=None,
+        damping=0.0,
+        method: Method = "mass",
+        quantity: Quantity = "displacement",
+    ) -> np.ndarray:
+        """Response to a physical force history plus initial conditions.
+
+        ``force`` (n, nt) in N is sampled at the strictly increasing times ``t`` (s) and
+        taken as piecewise linear between samples; each mode is integrated exactly by
+        its state-transition recurrence. Returns (n, nt) displacements or velocities.
+        """
+        _check_quantity(quantity)
+        x0a, v0a = self._initial(x0, v0)
+        zeta = per_mode(damping, self.count)
+        f = as_float_array(force, "force", ndim=2)
+        disp, vel = _core.forced_response(self._impl, times(t), f, x0a, v0a, zeta, method)
+        return disp if quantity == "displacement" else vel
+
+
+def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
+                rigid_tolerance: float = 1e-10) -> Modes:
+    """Solve ``K phi = omega^2 M phi`` for dense symmetric M (positive definite) and K.
+
+    Parameters
+    ----------
+    M, K : (n, n) array-like
+        Mass (kg) and stiffness (N/m) matrices; symmetric to 1e-10 relative.
+    count : int, optional
+        Keep the lowest ``count`` modes (1..n).
+    max_omega : float, optional
+        Keep the modes with ``omega <= max_omega`` (rad/s).
+    rigid_tolerance : float
+        A mode is rigid when ``|omega^2| <= rigid_tolerance * max|omega^2|``.
+
+    Returns
+    -------
+    Modes
+    """
+    Ma = as_float_array(M, "M", ndim=2)
+    Ka = as_float_array(K, "K", ndim=2)
+    c = None if count is None else as_count(count, "count")
+    w = None if max_omega is None else as_scalar(max_omega, "max_omega")
+    return Modes(_core.solve_modes(Ma, Ka, c, w, as_scalar(rigid_tolerance, "rigid_tolerance")))
+
+
+def weighted_distance(W, a, b) -> float:
+    """``(a - b)^T W (a - b)``: the W-weighted squared distance (Eq. 10 with W = M, Eq. 19 with K)."""
+    return _core.weighted_distance(
+        as_float_array(W, "W", 2), as_float_array(a, "a", 1), as_float_array(b, "b", 1)
+    )
+
+
+def modal_free_response(omega, damping, y0, v0, t) -> tuple[np.ndarray, np.ndarray]:
+    """Closed-form free response of decoupled modes; returns (y, ydot), each (m, nt)."""
+    om = as_float_array(omega, "omega", 1)
+    return _core.modal_free_response(
+        om, per_mode(damping, om.size), as_float_array(y0, "y0", 1),
+        as_float_array(v0, "v0", 1), times(t),
+    )
+
+
+def modal_forced_response(omega, damping, y0, v0, t, modal_force) -> tuple[np.ndarray, np.ndarray]:
+    """Exact response of decoupled modes to a piecewise-linear modal force (m, nt)."""
+    om = as_float_array(omega, "omega", 1)
+    return _core.modal_forced_response(
+        om, per_mode(damping, om.size), as_float_array(y0, "y0", 1),
+        as_float_array(v0, "v0", 1), times(t), as_float_array(modal_force, "modal_force", 2),
+    )
