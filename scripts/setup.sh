@@ -1,0 +1,37 @@
+# Sourced by the other scripts: installs what a fresh Debian 12 machine lacks and
+# builds the Python package into a virtual environment at .venv (override: MODALCPP_VENV).
+# Usage: source scripts/setup.sh [extras]   e.g. "test" or "plot"
+set -euo pipefail
+MODALCPP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export MODALCPP_ROOT
+extras="${1:-plot}"
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+missing=()
+for pkg in libeigen3-dev libsundials-dev libgtest-dev cmake g++ python3-venv python3-dev; do
+  case "$pkg" in
+    cmake) command -v cmake >/dev/null 2>&1 && continue ;;
+    g++) command -v g++ >/dev/null 2>&1 && continue ;;
+    python3-venv) python3 -c "import venv, ensurepip" >/dev/null 2>&1 && continue ;;
+    python3-dev) python3 -c "import sysconfig, os, sys; sys.exit(0 if os.path.exists(os.path.join(sysconfig.get_paths()['include'], 'Python.h')) else 1)" && continue ;;
+  esac
+  dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== installing Debian packages: ${missing[*]}"
+  as_root apt-get update -qq
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+VENV="${MODALCPP_VENV:-$MODALCPP_ROOT/.venv}"
+if [ ! -x "$VENV/bin/python" ]; then
+  echo "== creating virtual environment $VENV"
+  python3 -m venv --system-site-packages "$VENV"
+fi
+PY="$VENV/bin/python"
+export PY
+echo "== building and installing modalcpp[$extras] (C++ extension via scikit-build-core)"
+(cd "$MODALCPP_ROOT" && "$PY" -m pip install -q --disable-pip-version-check ".[$extras]" 2>&1 \
+  | grep -v -E "Running pip as the 'root' user|^$" || true)
+"$PY" -c "import modalcpp; print('modalcpp', modalcpp.__version__, 'ready')"
