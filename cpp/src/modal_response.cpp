@@ -140,8 +140,11 @@ History modal_forced_response(const Eigen::Ref<const Eigen::VectorXd>& omega,
 
 namespace {
 
-History to_physical(const Modes& modes, const History& modal) {
-  return {modes.shapes() * modal.displacement, modes.shapes() * modal.velocity};
+History to_physical(const Modes& modes, const History& modal, Output output) {
+  History h;
+  if (output != Output::velocity) h.displacement.noalias() = modes.shapes() * modal.displacement;
+  if (output != Output::displacement) h.velocity.noalias() = modes.shapes() * modal.velocity;
+  return h;
 }
 
 }  // namespace
@@ -149,19 +152,21 @@ History to_physical(const Modes& modes, const History& modal) {
 History free_response(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd>& t,
                       const Eigen::Ref<const Eigen::VectorXd>& x0,
                       const Eigen::Ref<const Eigen::VectorXd>& v0,
-                      const Eigen::Ref<const Eigen::VectorXd>& zeta, TransformMethod method) {
+                      const Eigen::Ref<const Eigen::VectorXd>& zeta, TransformMethod method,
+                      Output output) {
   check::size("x0", x0.size(), modes.dof(), "one entry per physical DOF");
   check::size("v0", v0.size(), modes.dof(), "one entry per physical DOF");
   const Eigen::VectorXd y0 = to_modal(modes, x0, method);
   const Eigen::VectorXd yd0 = to_modal(modes, v0, method);
-  return to_physical(modes, modal_free_response(modes.omega(), zeta, y0, yd0, t));
+  return to_physical(modes, modal_free_response(modes.omega(), zeta, y0, yd0, t), output);
 }
 
 History forced_response(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd>& t,
                         const Eigen::Ref<const Eigen::MatrixXd>& force,
                         const Eigen::Ref<const Eigen::VectorXd>& x0,
                         const Eigen::Ref<const Eigen::VectorXd>& v0,
-                        const Eigen::Ref<const Eigen::VectorXd>& zeta, TransformMethod method) {
+                        const Eigen::Ref<const Eigen::VectorXd>& zeta, TransformMethod method,
+                      Output output) {
   check::size("x0", x0.size(), modes.dof(), "one entry per physical DOF");
   check::size("v0", v0.size(), modes.dof(), "one entry per physical DOF");
   check::size("force (rows)", force.rows(), modes.dof(), "one row per physical DOF");
@@ -169,7 +174,8 @@ History forced_response(const Modes& modes, const Eigen::Ref<const Eigen::Vector
   const Eigen::VectorXd y0 = to_modal(modes, x0, method);
   const Eigen::VectorXd yd0 = to_modal(modes, v0, method);
   const Eigen::MatrixXd modal_force = modes.shapes().transpose() * force;
-  return to_physical(modes, modal_forced_response(modes.omega(), zeta, y0, yd0, t, modal_force));
+  return to_physical(modes, modal_forced_response(modes.omega(), zeta, y0, yd0, t, modal_force),
+                     output);
 }
 
 }  // namespace modalcpp

@@ -154,7 +154,7 @@ class Modes:
         _check_quantity(quantity)
         x0a, v0a = self._initial(x0, v0)
         zeta = per_mode(damping, self.count)
-        disp, vel = _core.free_response(self._impl, times(t), x0a, v0a, zeta, method)
+        disp, vel = _core.free_response(self._impl, times(t), x0a, v0a, zeta, method, quantity)
         return disp if quantity == "displacement" else vel
 
     def forced_response(
@@ -177,7 +177,8 @@ class Modes:
         x0a, v0a = self._initial(x0, v0)
         zeta = per_mode(damping, self.count)
         f = as_float_array(force, "force", ndim=2)
-        disp, vel = _core.forced_response(self._impl, times(t), f, x0a, v0a, zeta, method)
+        disp, vel = _core.forced_response(self._impl, times(t), f, x0a, v0a, zeta, method,
+                                          quantity)
         return disp if quantity == "displacement" else vel
 
 

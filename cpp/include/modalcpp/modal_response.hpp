@@ -9,11 +9,15 @@
 
 namespace modalcpp {
 
-// Time histories, one row per coordinate and one column per time.
+// Time histories, one row per coordinate and one column per time. A quantity that was
+// not requested (see Output) is left empty (0 x 0).
 struct History {
   Eigen::MatrixXd displacement;
   Eigen::MatrixXd velocity;
 };
+
+// Which physical quantities to superpose (each costs an n x m x nt product).
+enum class Output { displacement, velocity, both };
 
 // Free response of each mode from y0, v0 at t = 0, at any finite times t (s).
 // omega (rad/s, >= 0), zeta (>= 0), y0, v0: one entry per mode. Returns (m, len(t)).
@@ -40,7 +44,8 @@ History free_response(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd
                       const Eigen::Ref<const Eigen::VectorXd>& x0,
                       const Eigen::Ref<const Eigen::VectorXd>& v0,
                       const Eigen::Ref<const Eigen::VectorXd>& zeta,
-                      TransformMethod method = TransformMethod::mass);
+                      TransformMethod method = TransformMethod::mass,
+                      Output output = Output::both);
 
 // Physical forced response to a physical force history F (n, len(t)) (modal force P^T F).
 History forced_response(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd>& t,
@@ -48,6 +53,7 @@ History forced_response(const Modes& modes, const Eigen::Ref<const Eigen::Vector
                         const Eigen::Ref<const Eigen::VectorXd>& x0,
                         const Eigen::Ref<const Eigen::VectorXd>& v0,
                         const Eigen::Ref<const Eigen::VectorXd>& zeta,
-                        TransformMethod method = TransformMethod::mass);
+                        TransformMethod method = TransformMethod::mass,
+                        Output output = Output::both);
 
 }  // namespace modalcpp

@@ -1,0 +1,74 @@
+"""Dense modes and free responses: modalcpp against scipy/numpy, as ratios.
+
+    python benchmarks/bench_modes.py [--quick]
+
+Ratio = modalcpp time / baseline time (below 1: modalcpp is faster).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+import scipy.linalg
+from _timing import best_time, machine
+
+import modalcpp as mc
+
+
+def random_pair(n: int, seed: int = 0):
+    rng = np.random.default_rng(seed)
+    a = rng.standard_normal((n, n))
+    b = rng.standard_normal((n, n))
+    return a @ a.T + n * np.eye(n), b @ b.T + 0.1 * np.eye(n)
+
+
+def numpy_free_response(P, M, omega, zeta, x0, v0, t):
+    """The same physics in plain numpy: Eq. 12/25 transform, closed form, superposition."""
+    y0, yd0 = P.T @ (M @ x0), P.T @ (M @ v0)
+    a = (zeta * omega)[:, None]
+    wd = (omega * np.sqrt(1 - zeta**2))[:, None]
+    e = np.exp(-a * t[None, :])
+    c, s = np.cos(wd * t[None, :]), np.sin(wd * t[None, :]) / wd
+    y = e * (y0[:, None] * c + (yd0[:, None] + a * y0[:, None]) * s)
+    return P @ y
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="small sizes only (smoke run)")
+    args = ap.parse_args(argv)
+    sizes = [100, 300] if args.quick else [100, 300, 1000, 2000]
+    print(f"machine: {machine()}")
+    print(f"numpy {np.__version__}, scipy {scipy.__version__}, modalcpp {mc.__version__}")
+    print("\nsolve_modes vs scipy.linalg.eigh(K, M) (all modes, eigenvectors)")
+    print(f"{'n':>6} {'modalcpp (s)':>13} {'scipy (s)':>11} {'ratio':>7}")
+    for n in sizes:
+        M, K = random_pair(n)
+        rep = 3 if n >= 1000 else 5
+        t_mc = best_time(lambda: mc.solve_modes(M, K), repeat=rep, min_time=0.0)
+        t_sp = best_time(lambda: scipy.linalg.eigh(K, M), repeat=rep, min_time=0.0)
+        print(f"{n:>6} {t_mc:>13.4f} {t_sp:>11.4f} {t_mc / t_sp:>7.2f}")
+
+    n, m, nt = (300, 20, 2000) if args.quick else (1000, 50, 10_000)
+    M, K = random_pair(n, 1)
+    modes = mc.solve_modes(M, K, count=m)
+    rng = np.random.default_rng(2)
+    x0, v0 = rng.standard_normal(n), rng.standard_normal(n)
+    t = np.linspace(0.0, 10.0, nt)
+    zeta = np.full(m, 0.05)
+    P, omega = modes.shapes, modes.omega
+    ref = numpy_free_response(P, M, omega, zeta, x0, v0, t)
+    got = modes.free_response(t, x0, v0, damping=zeta)
+    err = np.abs(got - ref).max() / np.abs(ref).max()
+    t_mc = best_time(lambda: modes.free_response(t, x0, v0, damping=zeta), repeat=5, min_time=0.0)
+    t_np = best_time(lambda: numpy_free_response(P, M, omega, zeta, x0, v0, t), repeat=5, min_time=0.0)
+    print(f"\nfree response, n = {n}, {m} modes, {nt} times (max rel. difference {err:.1e})")
+    print(f"{'':>6} {'modalcpp (s)':>13} {'numpy (s)':>11} {'ratio':>7}")
+    print(f"{'':>6} {t_mc:>13.4f} {t_np:>11.4f} {t_mc / t_np:>7.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
