@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.18...3.31)
 
 # The version lives in cpp/include/modalcpp/version.hpp only.
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modalcpp/version.hpp" _modalcpp_version_line

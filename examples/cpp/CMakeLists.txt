@@ -1,6 +1,6 @@
 # A consumer of the installed modalcpp package:
 #   cmake -S examples/cpp -B build-example -DCMAKE_PREFIX_PATH=/where/modalcpp/is/installed
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.18...3.31)
 project(modalcpp_consumer LANGUAGES CXX)
 
 find_package(modalcpp CONFIG REQUIRED)
