@@ -9,5 +9,6 @@ PYBIND11_MODULE(_core, m) {
   modalcpp_bindings::register_errors(m);
   modalcpp_bindings::register_modes(m);
   modalcpp_bindings::register_response(m);
+  modalcpp_bindings::register_excitation(m);
   modalcpp_bindings::register_impact(m);
 }

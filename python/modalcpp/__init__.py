@@ -7,6 +7,7 @@ adds figures, file formats and the command line ``python -m modalcpp``.
 
 from . import examples
 from ._core import SolverError, __version__
+from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
 from .modes import (
     Modes,
     modal_forced_response,
@@ -16,8 +17,13 @@ from .modes import (
 )
 
 __all__ = [
+    "DippedJoint",
+    "Excitation",
+    "GapJoint",
     "Modes",
     "SolverError",
+    "StepJoint",
+    "WheelFlat",
     "__version__",
     "examples",
     "modal_forced_response",

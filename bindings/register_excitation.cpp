@@ -1,0 +1,75 @@
+#include <pybind11/eigen.h>
+#include <pybind11/operators.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "modalcpp/errors.hpp"
+#include "modalcpp/excitation.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using modalcpp::Excitation;
+using RefV = Eigen::Ref<const Eigen::VectorXd>;
+
+namespace modalcpp_bindings {
+
+namespace {
+modalcpp::Interpolation interpolation_from_string(const std::string& s) {
+  if (s == "linear") return modalcpp::Interpolation::linear;
+  if (s == "cubic") return modalcpp::Interpolation::cubic;
+  throw modalcpp::InvalidArgument("interpolation: must be 'linear' or 'cubic', got '" + s + "'");
+}
+modalcpp::JointShape shape_from_string(const std::string& s) {
+  if (s == "parabolic") return modalcpp::JointShape::parabolic;
+  if (s == "straight") return modalcpp::JointShape::straight;
+  throw modalcpp::InvalidArgument("shape: must be 'parabolic' or 'straight', got '" + s + "'");
+}
+}  // namespace
+
+void register_excitation(py::module_& m) {
+  py::class_<Excitation>(m, "Excitation")
+      .def(py::init<>())
+      .def(py::init<const Excitation&>(), "other"_a)
+      .def_static(
+          "from_trajectory",
+          [](const Eigen::VectorXd& x, const Eigen::VectorXd& r, const std::string& interp,
+             double kink_tolerance) {
+            return Excitation::from_trajectory(x, r, interpolation_from_string(interp),
+                                               kink_tolerance);
+          },
+          "x"_a, "r"_a, "interpolation"_a = "linear", "kink_tolerance"_a = 1e-9,
+          py::call_guard<py::gil_scoped_release>())
+      .def_static("from_rail_profile", &Excitation::from_rail_profile, "x"_a, "z"_a,
+                  "wheel_radius"_a, py::call_guard<py::gil_scoped_release>())
+      .def_static("harmonic", &Excitation::harmonic, "amplitude"_a, "wavelength"_a,
+                  "phase"_a = 0.0)
+      .def_static(
+          "dipped_joint",
+          [](double total_angle, double half_length, double position, const std::string& shape,
+             double wheel_radius) {
+            return Excitation::dipped_joint(total_angle, half_length, position,
+                                            shape_from_string(shape), wheel_radius);
+          },
+          "total_angle"_a, "half_length"_a, "position"_a, "shape"_a = "parabolic",
+          "wheel_radius"_a = 0.46, py::call_guard<py::gil_scoped_release>())
+      .def_static("step_joint", &Excitation::step_joint, "height"_a, "position"_a,
+                  "wheel_radius"_a = 0.46)
+      .def_static("gap_joint", &Excitation::gap_joint, "width"_a, "position"_a,
+                  "wheel_radius"_a = 0.46)
+      .def_static("wheel_flat", &Excitation::wheel_flat, "length"_a, "position"_a,
+                  "rounded"_a = false, "wheel_radius"_a = 0.46, "repeat"_a = false,
+                  py::call_guard<py::gil_scoped_release>())
+      .def(py::self + py::self)
+      .def("r_array", py::overload_cast<const Eigen::VectorXd&>(&Excitation::r, py::const_), "x"_a,
+           py::call_guard<py::gil_scoped_release>())
+      .def("slope_array", py::overload_cast<const Eigen::VectorXd&>(&Excitation::slope, py::const_),
+           "x"_a, py::call_guard<py::gil_scoped_release>())
+      .def("breakpoints_all", py::overload_cast<>(&Excitation::breakpoints, py::const_))
+      .def("breakpoints_between",
+           py::overload_cast<double, double>(&Excitation::breakpoints, py::const_), "x_min"_a,
+           "x_max"_a)
+      .def_property_readonly("is_level", &Excitation::is_level);
+}
+
+}  // namespace modalcpp_bindings

@@ -1,0 +1,160 @@
+"""Relative-displacement excitations r(x): rail joints, wheel flats, roughness.
+
+Sign convention: r > 0 when the wheel centre must go DOWN to stay in contact (a dip, a
+flat); a rail profile z(x) is positive UP. x is the rolling distance along the rail (m).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, as_scalar
+
+
+class Excitation(_core.Excitation):
+    """The wheel-centre trajectory ``r(x)`` (m) with its slope and breakpoints.
+
+    ``Excitation()`` is a level rail. Build others with the class methods or the
+    conveniences :class:`DippedJoint`, :class:`StepJoint`, :class:`GapJoint`,
+    :class:`WheelFlat`; add them (``joint + roughness``).
+    """
+
+    def __init__(self, other: _core.Excitation | None = None) -> None:
+        if other is None:
+            super().__init__()
+        else:
+            super().__init__(other)
+
+    # ------------------------------------------------------------ factories
+    @classmethod
+    def from_rail_profile(cls, x, z, wheel_radius: float = 0.46) -> Excitation:
+        """Trajectory of a rigid wheel of radius ``wheel_radius`` (m) over the rail surface
+        ``z(x)`` (m, positive up; piecewise linear between samples, held at its end
+        values): the exact upper envelope of circles ``h = max z(xi) + sqrt(R^2 - (x-xi)^2)``,
+        ``r = R - h``. O(n); 10^5 samples take milliseconds."""
+        return cls(_core.Excitation.from_rail_profile(
+            as_float_array(x, "x", 1), as_float_array(z, "z", 1),
+            as_scalar(wheel_radius, "wheel_radius")))
+
+    @classmethod
+    def from_trajectory(cls, x, r, interpolation: str = "linear",
+                        kink_tolerance: float = 1e-9) -> Excitation:
+        """A trajectory r(x) (m) given by samples, held at its end values outside them.
+        ``interpolation="linear"`` (kinks where the slope changes by more than
+        ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline)."""
+        return cls(_core.Excitation.from_trajectory(
+            as_float_array(x, "x", 1), as_float_array(r, "r", 1), interpolation,
+            as_scalar(kink_tolerance, "kink_tolerance")))
+
+    @classmethod
+    def harmonic(cls, amplitude: float, wavelength: float, phase: float = 0.0) -> Excitation:
+        """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)`` (m, m, rad)."""
+        return cls(_core.Excitation.harmonic(as_scalar(amplitude, "amplitude"),
+                                             as_scalar(wavelength, "wavelength"),
+                                             as_scalar(phase, "phase")))
+
+    # ------------------------------------------------------------ evaluation
+    def r(self, x):
+        """r at rolling distance(s) x (m); scalar in, float out; array in, array out."""
+        arr = as_float_array(x, "x", (0, 1))
+        out = self.r_array(np.atleast_1d(arr))
+        return float(out[0]) if arr.ndim == 0 else out
+
+    def slope(self, x):
+        """dr/dx (-) at x (m); the value right of a breakpoint at a breakpoint."""
+        arr = as_float_array(x, "x", (0, 1))
+        out = self.slope_array(np.atleast_1d(arr))
+        return float(out[0]) if arr.ndim == 0 else out
+
+    @property
+    def breakpoints(self) -> np.ndarray:
+        """Sorted positions x (m) of kinks and jumps (for a repeating flat: the occurrence
+        nearest its position; see :meth:`breakpoints_between`)."""
+        return np.asarray(self.breakpoints_all(), dtype=float)
+
+    def breakpoints_between(self, x_min: float, x_max: float) -> np.ndarray:
+        """Breakpoints with every occurrence of periodic terms in [x_min, x_max]."""
+        return np.asarray(super().breakpoints_between(as_scalar(x_min, "x_min"),
+                                                      as_scalar(x_max, "x_max")), dtype=float)
+
+    def __add__(self, other: _core.Excitation) -> Excitation:
+        if not isinstance(other, _core.Excitation):
+            return NotImplemented
+        return Excitation(_core.Excitation.__add__(self, other))
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}(breakpoints={len(self.breakpoints)})"
+
+
+class DippedJoint(Excitation):
+    """A dipped rail joint: the rail ends bent down over ``half_length`` (m) each side of
+    ``position`` (m), total dip angle ``total_angle`` (rad, the change of rail slope).
+
+    parabolic: ``z = -d (1 - |x - x_j| / L)^2``, ``d = total_angle L / 4``;
+    straight: a V, ``z = -d (1 - |x - x_j| / L)``, ``d = total_angle L / 2``.
+    """
+
+    def __init__(self, total_angle: float, half_length: float, position: float,
+                 shape: str = "parabolic", wheel_radius: float = 0.46) -> None:
+        self.total_angle = as_scalar(total_angle, "total_angle")
+        self.half_length = as_scalar(half_length, "half_length")
+        self.position = as_scalar(position, "position")
+        self.shape = shape
+        self.wheel_radius = as_scalar(wheel_radius, "wheel_radius")
+        super().__init__(_core.Excitation.dipped_joint(
+            self.total_angle, self.half_length, self.position, shape, self.wheel_radius))
+
+    def __repr__(self) -> str:
+        return (f"DippedJoint(total_angle={self.total_angle}, half_length={self.half_length}, "
+                f"position={self.position}, shape={self.shape!r})")
+
+
+class StepJoint(Excitation):
+    """The rail surface steps by ``height`` (m; > 0 up, < 0 down) at ``position`` (m)."""
+
+    def __init__(self, height: float, position: float, wheel_radius: float = 0.46) -> None:
+        self.height = as_scalar(height, "height")
+        self.position = as_scalar(position, "position")
+        super().__init__(_core.Excitation.step_joint(self.height, self.position,
+                                                     as_scalar(wheel_radius, "wheel_radius")))
+
+    def __repr__(self) -> str:
+        return f"StepJoint(height={self.height}, position={self.position})"
+
+
+class GapJoint(Excitation):
+    """An open gap of ``width`` (m, < 2 R) centred at ``position`` (m), too deep to touch."""
+
+    def __init__(self, width: float, position: float, wheel_radius: float = 0.46) -> None:
+        self.width = as_scalar(width, "width")
+        self.position = as_scalar(position, "position")
+        super().__init__(_core.Excitation.gap_joint(self.width, self.position,
+                                                    as_scalar(wheel_radius, "wheel_radius")))
+
+    def __repr__(self) -> str:
+        return f"GapJoint(width={self.width}, position={self.position})"
+
+
+class WheelFlat(Excitation):
+    """A wheel flat of chord ``length`` (m) meeting the rail at rolling distance ``position``.
+
+    New flat (``rounded=False``): exact chord geometry, depth ``R - sqrt(R^2 - l^2/4)``
+    (0.68 mm for 50 mm on R = 0.46 m). Rounded: the worn cosine shape through the
+    envelope (the wheel bridges its middle, so r stays below the flat's depth).
+    ``repeat=True``: once per wheel revolution (2 pi R).
+    """
+
+    def __init__(self, length: float, position: float, rounded: bool = False,
+                 wheel_radius: float = 0.46, repeat: bool = False) -> None:
+        self.length = as_scalar(length, "length")
+        self.position = as_scalar(position, "position")
+        self.rounded = bool(rounded)
+        self.repeat = bool(repeat)
+        super().__init__(_core.Excitation.wheel_flat(
+            self.length, self.position, self.rounded, as_scalar(wheel_radius, "wheel_radius"),
+            self.repeat))
+
+    def __repr__(self) -> str:
+        return (f"WheelFlat(length={self.length}, position={self.position}, "
+                f"rounded={self.rounded}, repeat={self.repeat})")
