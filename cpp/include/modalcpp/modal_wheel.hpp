@@ -1,0 +1,57 @@
+#pragma once
+// A railway wheel represented by its modes at the contact point (paper Eq. 26-28):
+// y_n'' + 2 zeta_n omega_n y_n' + omega_n^2 y_n = phi_n (W - f_c),  x_w = sum phi_n y_n.
+// phi_n is the mass-normalised radial mode shape at the contact point (m / sqrt(kg)).
+#include <Eigen/Core>
+
+namespace modalcpp {
+
+class ModalWheel {
+ public:
+  // One rigid-body mode (omega = 0, phi = 1/sqrt(mass)) plus flexible radial modes of
+  // natural frequency frequencies_hz (Hz), modal mass modal_masses (kg; phi =
+  // 1/sqrt(modal_mass)) and damping ratio damping (-). The three vectors have equal
+  // length (zero flexible modes is allowed: a rigid wheel). mass, frequencies and modal
+  // masses must be > 0, damping >= 0, all finite (InvalidArgument otherwise).
+  ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
+             const Eigen::VectorXd& modal_masses, const Eigen::VectorXd& damping);
+
+  // Modes solved elsewhere (e.g. solve_modes on an FE model, read at the contact DOF):
+  // omega (rad/s, >= 0), contact_shapes (phi at the contact point), damping ratios.
+  // At least one mode must be rigid (omega == 0): it carries the static displacement, and
+  // the rigid modes must not all have phi == 0. The damping ratio of a rigid mode is
+  // ignored (its modal damping term 2 zeta omega is zero) but must still be >= 0.
+  static ModalWheel from_modes(const Eigen::VectorXd& omega,
+                               const Eigen::VectorXd& contact_shapes,
+                               const Eigen::VectorXd& damping);
+
+  // The built-in default: a REPRESENTATIVE wheel, not a measured one (the paper's FE
+  // mode table is not available). 600 kg, twelve radial modes:
+  //   f (Hz):          1150 1560 1980 2380 2700 3050 3390 3700 4010 4320 4640 4950
+  //   modal mass (kg):  320  250  180  140  220  120  160  110  200  130  170  150
+  //   damping ratio:   1e-2 1e-3, then 1e-4 for the remaining ten.
+  static ModalWheel representative();
+
+  Eigen::Index mode_count() const { return omega_.size(); }
+  const Eigen::VectorXd& omega() const { return omega_; }            // rad/s, mode 0 rigid
+  const Eigen::VectorXd& contact_shapes() const { return phi_; }    // m / sqrt(kg)
+  const Eigen::VectorXd& damping() const { return zeta_; }          // -
+  Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid() const { return omega_.array() == 0.0; }
+
+  // Complex point receptance at the contact point (m/N), Eq. 26, rigid modes included
+  // (-phi^2 / omega^2 for a free mass). f_hz must be > 0 where rigid modes exist.
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
+
+  // Modal displacements of the quiet start: the wheel displaced rigidly by x_w0 (m) at
+  // the contact point with the load W and the contact force W cancelling there (no
+  // elastic deformation). This is the paper's transform P^T M X0 of that rigid
+  // displacement: flexible modes are M-orthogonal to it and get zero; the rigid modes
+  // share it by minimum norm (y_r = phi_r x_w0 / sum phi_r^2).
+  Eigen::VectorXd rigid_displacement_modal(double x_w0) const;
+
+ private:
+  ModalWheel() = default;
+  Eigen::VectorXd omega_, phi_, zeta_;
+};
+
+}  // namespace modalcpp
