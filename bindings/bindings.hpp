@@ -9,6 +9,7 @@ void register_errors(pybind11::module_& m);
 void register_modes(pybind11::module_& m);
 void register_response(pybind11::module_& m);
 void register_excitation(pybind11::module_& m);
+void register_components(pybind11::module_& m);
 void register_impact(pybind11::module_& m);
 
 }  // namespace modalcpp_bindings

@@ -10,5 +10,6 @@ PYBIND11_MODULE(_core, m) {
   modalcpp_bindings::register_modes(m);
   modalcpp_bindings::register_response(m);
   modalcpp_bindings::register_excitation(m);
+  modalcpp_bindings::register_components(m);
   modalcpp_bindings::register_impact(m);
 }

@@ -1,10 +1,153 @@
+#include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "modalcpp/errors.hpp"
+#include "modalcpp/impact_model.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using Eigen::VectorXd;
 
 namespace modalcpp_bindings {
 
-// Filled in with the impact engine (wheel, tracks, contact, excitation, model).
-void register_impact(pybind11::module_&) {}
+namespace {
+modalcpp::CvodeVariant variant_from_string(const std::string& s) {
+  if (s == "bdf") return modalcpp::CvodeVariant::bdf;
+  if (s == "adams") return modalcpp::CvodeVariant::adams;
+  throw modalcpp::InvalidArgument("variant: must be 'bdf' or 'adams', got '" + s + "'");
+}
+modalcpp::InitialCondition initial_from_string(const std::string& s) {
+  if (s == "paper_transform") return modalcpp::InitialCondition::paper_transform;
+  if (s == "zero_modal") return modalcpp::InitialCondition::zero_modal;
+  throw modalcpp::InvalidArgument(
+      "initial_condition: must be 'paper_transform' or 'zero_modal', got '" + s + "'");
+}
+modalcpp::SpectrumWindow window_from_string(const std::string& s) {
+  if (s == "hann") return modalcpp::SpectrumWindow::hann;
+  if (s == "none") return modalcpp::SpectrumWindow::none;
+  throw modalcpp::InvalidArgument("window: must be 'hann' or 'none', got '" + s + "'");
+}
+}  // namespace
+
+void register_impact(py::module_& m) {
+  using modalcpp::SolverStats;
+  py::class_<SolverStats>(m, "SolverStats")
+      .def_readonly("method", &SolverStats::method)
+      .def_readonly("steps", &SolverStats::steps)
+      .def_readonly("rhs_evaluations", &SolverStats::rhs_evaluations)
+      .def_readonly("jacobian_evaluations", &SolverStats::jacobian_evaluations)
+      .def_readonly("nonlinear_iterations", &SolverStats::nonlinear_iterations)
+      .def_readonly("nonlinear_convergence_failures", &SolverStats::nonlinear_convergence_failures)
+      .def_readonly("error_test_failures", &SolverStats::error_test_failures)
+      .def_readonly("root_events", &SolverStats::root_events)
+      .def_readonly("breakpoint_stops", &SolverStats::breakpoint_stops)
+      .def_readonly("force_extrema", &SolverStats::force_extrema)
+      .def_readonly("last_order", &SolverStats::last_order)
+      .def_readonly("last_step", &SolverStats::last_step)
+      .def_readonly("wall_time", &SolverStats::wall_time);
+
+  using modalcpp::ImpactResult;
+  py::class_<ImpactResult>(m, "ImpactResult")
+      .def_readonly("time", &ImpactResult::time)
+      .def_readonly("contact_force", &ImpactResult::contact_force)
+      .def_readonly("wheel_displacement", &ImpactResult::wheel_displacement)
+      .def_readonly("rail_displacement", &ImpactResult::rail_displacement)
+      .def_readonly("excitation", &ImpactResult::excitation)
+      .def_readonly("in_contact", &ImpactResult::in_contact)
+      .def_readonly("peak_force", &ImpactResult::peak_force)
+      .def_readonly("peak_time", &ImpactResult::peak_time)
+      .def_readonly("contact_loss_intervals", &ImpactResult::contact_loss_intervals)
+      .def_readonly("stats", &ImpactResult::stats)
+      .def(
+          "spectrum_arrays",
+          [](const ImpactResult& r, const std::string& window) {
+            const auto w = window_from_string(window);
+            modalcpp::Spectrum s;
+            {
+              py::gil_scoped_release release;
+              s = r.spectrum(w);
+            }
+            return py::make_tuple(std::move(s.frequency), std::move(s.amplitude));
+          },
+          "window"_a = "hann");
+
+  using modalcpp::ImpactModel;
+  py::class_<ImpactModel>(m, "ImpactModel")
+      .def(py::init<modalcpp::ModalWheel, const modalcpp::Track&, modalcpp::HertzContact,
+                    modalcpp::Excitation, double, double, double>(),
+           "wheel"_a, "track"_a, "contact"_a, "excitation"_a, "load"_a = 1e5,
+           "speed"_a = 120.0 / 3.6, "start"_a = 0.0)
+      .def(
+          "simulate_rk4",
+          [](const ImpactModel& model, double t_end, double dt, std::optional<double> output_dt,
+             bool split_at_breakpoints, const std::string& initial_condition) {
+            modalcpp::Rk4Options o;
+            o.dt = dt;
+            o.output_dt = output_dt;
+            o.split_at_breakpoints = split_at_breakpoints;
+            o.initial_condition = initial_from_string(initial_condition);
+            py::gil_scoped_release release;
+            return model.simulate_rk4(t_end, o);
+          },
+          "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
+          "initial_condition"_a = "paper_transform")
+      .def(
+          "simulate_cvode",
+          [](const ImpactModel& model, double t_end, const std::string& variant, double rtol,
+             std::optional<VectorXd> atol, long max_num_steps, std::optional<double> output_dt,
+             int max_order, const std::string& initial_condition) {
+            modalcpp::CvodeOptions o;
+            o.variant = variant_from_string(variant);
+            o.rtol = rtol;
+            o.atol = std::move(atol);
+            o.max_num_steps = max_num_steps;
+            o.output_dt = output_dt;
+            o.max_order = max_order;
+            o.initial_condition = initial_from_string(initial_condition);
+            py::gil_scoped_release release;
+            return model.simulate_cvode(t_end, o);
+          },
+          "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
+          "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
+          "initial_condition"_a = "paper_transform")
+      .def_property_readonly("state_size", &ImpactModel::state_size)
+      .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count)
+      .def_property_readonly("track_state_count", &ImpactModel::track_state_count)
+      .def_property_readonly("static_compression", &ImpactModel::static_compression)
+      .def(
+          "initial_state",
+          [](const ImpactModel& model, const std::string& ic) {
+            return model.initial_state(initial_from_string(ic));
+          },
+          "initial_condition"_a = "paper_transform")
+      .def(
+          "rhs",
+          [](const ImpactModel& model, double t, const VectorXd& s) {
+            auto cursor = model.excitation().make_cursor();
+            VectorXd ds(model.state_size());
+            model.rhs(t, s, ds, cursor);
+            return ds;
+          },
+          "t"_a, "state"_a)
+      .def("jacobian",
+           py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(&ImpactModel::jacobian,
+                                                                        py::const_),
+           "t"_a, "state"_a)
+      .def("compression",
+           py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(&ImpactModel::compression,
+                                                                        py::const_),
+           "t"_a, "state"_a)
+      .def("breakpoint_times", &ImpactModel::breakpoint_times, "t_end"_a)
+      .def("default_atol", &ImpactModel::default_atol, "rtol"_a)
+      .def_property_readonly("wheel", &ImpactModel::wheel)
+      .def_property_readonly("track_state_space", &ImpactModel::track)
+      .def_property_readonly("contact", &ImpactModel::contact)
+      .def_property_readonly("excitation", &ImpactModel::excitation)
+      .def_property_readonly("load", &ImpactModel::load)
+      .def_property_readonly("speed", &ImpactModel::speed)
+      .def_property_readonly("start", &ImpactModel::start);
+}
 
 }  // namespace modalcpp_bindings

@@ -8,6 +8,16 @@ adds figures, file formats and the command line ``python -m modalcpp``.
 from . import examples
 from ._core import SolverError, __version__
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
+from .impact import ImpactModel, ImpactResult
+from .track import (
+    EquivalentTrack,
+    LumpedTrack,
+    RailProperties,
+    SupportProperties,
+    TwoLayerTrack,
+    infinite_rail_receptance,
+)
+from .wheel import HertzContact, ModalWheel
 from .modes import (
     Modes,
     modal_forced_response,
@@ -18,14 +28,24 @@ from .modes import (
 
 __all__ = [
     "DippedJoint",
+    "EquivalentTrack",
     "Excitation",
     "GapJoint",
+    "HertzContact",
+    "ImpactModel",
+    "ImpactResult",
+    "LumpedTrack",
+    "ModalWheel",
     "Modes",
+    "RailProperties",
     "SolverError",
     "StepJoint",
+    "SupportProperties",
+    "TwoLayerTrack",
     "WheelFlat",
     "__version__",
     "examples",
+    "infinite_rail_receptance",
     "modal_forced_response",
     "modal_free_response",
     "solve_modes",

@@ -33,7 +33,7 @@ class Excitation(_core.Excitation):
         ``z(x)`` (m, positive up; piecewise linear between samples, held at its end
         values): the exact upper envelope of circles ``h = max z(xi) + sqrt(R^2 - (x-xi)^2)``,
         ``r = R - h``. O(n); 10^5 samples take milliseconds."""
-        return cls(_core.Excitation.from_rail_profile(
+        return Excitation(_core.Excitation.from_rail_profile(
             as_float_array(x, "x", 1), as_float_array(z, "z", 1),
             as_scalar(wheel_radius, "wheel_radius")))
 
@@ -43,14 +43,14 @@ class Excitation(_core.Excitation):
         """A trajectory r(x) (m) given by samples, held at its end values outside them.
         ``interpolation="linear"`` (kinks where the slope changes by more than
         ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline)."""
-        return cls(_core.Excitation.from_trajectory(
+        return Excitation(_core.Excitation.from_trajectory(
             as_float_array(x, "x", 1), as_float_array(r, "r", 1), interpolation,
             as_scalar(kink_tolerance, "kink_tolerance")))
 
     @classmethod
     def harmonic(cls, amplitude: float, wavelength: float, phase: float = 0.0) -> Excitation:
         """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)`` (m, m, rad)."""
-        return cls(_core.Excitation.harmonic(as_scalar(amplitude, "amplitude"),
+        return Excitation(_core.Excitation.harmonic(as_scalar(amplitude, "amplitude"),
                                              as_scalar(wavelength, "wavelength"),
                                              as_scalar(phase, "phase")))
 

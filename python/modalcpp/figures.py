@@ -37,3 +37,82 @@ def three_dof_figure(study: dict, path: str | pathlib.Path, title: str) -> pathl
     fig.savefig(path, dpi=120)
     plt.close(fig)
     return path
+
+
+def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
+    """The paper's Fig. 5: magnitude of the radial point receptance at the contact point."""
+    import numpy as np
+
+    plt = _pyplot()
+    f = np.linspace(10.0, f_max, 4000)
+    h = np.abs(wheel.receptance(f))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.semilogy(f, h, color="k", lw=1)
+    flexible = wheel.omega[~wheel.is_rigid] / (2 * np.pi)
+    for fn in flexible:
+        ax.axvline(fn, color="C0", lw=0.5, alpha=0.4)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("|receptance| (m/N)")
+    ax.set_title("Radial point receptance of the representative wheel at the contact point")
+    ax.set_xlim(0, f_max)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    path = pathlib.Path(path)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def joint_trajectory_figure(joint, path, wheel_radius: float = 0.46) -> pathlib.Path:
+    """The paper's Fig. 6: the rail surface of the joint and the wheel-centre trajectory."""
+    import numpy as np
+
+    plt = _pyplot()
+    x0, L = joint.position, joint.half_length
+    x = np.linspace(x0 - 1.5 * L, x0 + 1.5 * L, 3001)
+    u = np.clip(1 - np.abs(x - x0) / L, 0, None)
+    if joint.shape == "parabolic":
+        z = -joint.total_angle * L / 4 * u**2
+    else:
+        z = -joint.total_angle * L / 2 * u
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(x, z * 1e3, color="0.4", lw=1.2, label="rail surface z(x)")
+    ax.plot(x, -joint.r(x) * 1e3, color="C3", lw=1.5, label="wheel-centre trajectory -r(x)")
+    for b in joint.breakpoints:
+        ax.axvline(b, color="k", lw=0.5, ls="--")
+    ax.set_xlabel("distance along the rail (m)")
+    ax.set_ylabel("vertical position (mm, up)")
+    ax.set_title(f"{joint.shape} dipped joint, total angle {joint.total_angle * 1e3:g} mrad, "
+                 f"half-length {L:g} m, R = {wheel_radius:g} m")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path = pathlib.Path(path)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def impact_force_figure(result, path, title: str = "") -> pathlib.Path:
+    """The paper's Fig. 7: contact force against time, and its amplitude spectrum."""
+    plt = _pyplot()
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7))
+    a1.plot(result.time * 1e3, result.contact_force / 1e3, color="k", lw=0.8)
+    a1.axhline(result.contact_force[0] / 1e3, color="0.6", lw=0.6, ls=":")
+    for t0, t1 in result.contact_loss_intervals:
+        a1.axvspan(t0 * 1e3, t1 * 1e3, color="C3", alpha=0.2)
+    a1.set_xlabel("time (ms)")
+    a1.set_ylabel("contact force (kN)")
+    a1.set_title(title or "Wheel/rail contact force", fontsize=10)
+    a1.grid(alpha=0.3)
+    f, amp = result.spectrum()
+    keep = (f > 0) & (f <= 6000)
+    a2.semilogy(f[keep], amp[keep], color="k", lw=0.8)
+    a2.set_xlabel("frequency (Hz)")
+    a2.set_ylabel("force amplitude (N)")
+    a2.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    path = pathlib.Path(path)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

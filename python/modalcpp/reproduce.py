@@ -8,6 +8,7 @@ import pathlib
 import numpy as np
 
 from . import figures, paper
+from .cases import ImpactCase
 
 
 def _jsonable(value):
@@ -18,8 +19,9 @@ def _jsonable(value):
     return value
 
 
-def reproduce(out: str | pathlib.Path) -> dict:
-    """Write fig2_undamped.png, fig3_damped.png and summary.json into ``out``."""
+def reproduce(out: str | pathlib.Path, method: str = "rk4") -> dict:
+    """Write fig2_undamped.png, fig3_damped.png (Examples 1-2), fig5_wheel_receptance.png,
+    fig6_joint_trajectory.png, fig7_impact_force.png (Example 3) and summary.json."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary: dict = {}
@@ -36,5 +38,29 @@ def reproduce(out: str | pathlib.Path) -> dict:
         }
         summary[key]["figure"] = name
         summary[key]["t_end"] = float(s["t"][-1])
+
+    case = ImpactCase()
+    model = case.model()
+    figures.wheel_receptance_figure(model.wheel, out / "fig5_wheel_receptance.png")
+    figures.joint_trajectory_figure(model.excitation, out / "fig6_joint_trajectory.png")
+    runs = {
+        "rk4": model.simulate(case.duration(), "rk4", dt=1e-6, output_dt=1e-6),
+        "cvode": model.simulate(case.duration(), "cvode", rtol=1e-8, output_dt=1e-6),
+    }
+    main = runs[method]
+    figures.impact_force_figure(
+        main, out / "fig7_impact_force.png",
+        f"Representative wheel over a {case.angle_mrad:g} mrad {case.shape} dipped joint at "
+        f"{case.speed_kmh:g} km/h ({main.stats.method})")
+    summary["example3"] = {
+        "case": case.as_dict(),
+        "figure": "fig7_impact_force.png",
+        "peak_force_N": main.peak_force,
+        "peak_time_s": main.peak_time,
+        "contact_loss_intervals_s": main.contact_loss_intervals.tolist(),
+        "runs": {k: r.summary() for k, r in runs.items()},
+        "rk4_vs_cvode_peak_relative_difference":
+            abs(runs["rk4"].peak_force / runs["cvode"].peak_force - 1),
+    }
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     return summary

@@ -1,0 +1,61 @@
+#pragma once
+// What a wheel/rail impact simulation returns. Units: s, N, m.
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace modalcpp {
+
+struct SolverStats {
+  std::string method;          // "rk4", "cvode-bdf", "cvode-adams"
+  long steps = 0;              // accepted steps
+  long rhs_evaluations = 0;    // right-hand-side evaluations (all, incl. Jacobian FD: none)
+  long jacobian_evaluations = 0;
+  long nonlinear_iterations = 0;
+  long nonlinear_convergence_failures = 0;
+  long error_test_failures = 0;
+  long root_events = 0;        // contact losses + regains located by the root function
+  long breakpoint_stops = 0;   // stops at excitation breakpoints (solver restarted)
+  long force_extrema = 0;      // CVODE: extrema of delta located by a second root
+                               // function (used for peak_force only)
+  int last_order = 0;          // last method order used (CVODE)
+  double last_step = 0.0;      // s
+  double wall_time = 0.0;      // s, measured around the integration
+};
+
+enum class SpectrumWindow { none, hann };
+
+struct Spectrum {
+  Eigen::VectorXd frequency;  // Hz, 0 .. Nyquist
+  Eigen::VectorXd amplitude;  // N: single-sided amplitude spectrum of the force
+};
+
+struct ImpactResult {
+  Eigen::VectorXd time;                 // s
+  Eigen::VectorXd contact_force;        // N (>= 0)
+  Eigen::VectorXd wheel_displacement;   // m, contact point, positive down
+  Eigen::VectorXd rail_displacement;    // m, contact point, positive down
+  Eigen::VectorXd excitation;           // m, r at the wheel position at each time
+  Eigen::Array<bool, Eigen::Dynamic, 1> in_contact;
+  // Largest contact force and its time. RK4: the largest recorded sample refined by the
+  // parabola through it and its two neighbours (when it is an interior, strict local
+  // maximum in contact). CVODE: the largest of the recorded samples and of the force at
+  // the located extrema of delta (roots of d delta/dt, exact to CVODE's accuracy).
+  double peak_force = 0.0;              // N
+  double peak_time = 0.0;               // s
+  // [t_loss, t_regain] (s) of each contact loss; t_regain = end time if not regained
+  // (t_loss = 0 if the run starts out of contact). RK4: sign changes of delta between
+  // consecutive steps located by linear interpolation; CVODE: roots of delta.
+  std::vector<std::pair<double, double>> contact_loss_intervals;
+  SolverStats stats;
+
+  // Amplitude spectrum of the force (requires a uniform time grid: use output_dt).
+  // The mean (static load) is removed before windowing. Single-sided amplitude: a
+  // sinusoid of amplitude A at a bin frequency k / (N dt) gives A at that bin. Hann is
+  // the periodic (DFT-even) window, amplitude-corrected (divided by its mean). Sizes
+  // N/2 + 1, frequencies k / (N dt). Any length N >= 2 (radix-2 or Bluestein FFT).
+  Spectrum spectrum(SpectrumWindow window = SpectrumWindow::hann) const;
+};
+
+}  // namespace modalcpp

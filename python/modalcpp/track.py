@@ -1,0 +1,121 @@
+"""Track models seen from the contact point, as state-space systems (rail displacement
+positive down, the contact force pushing the rail down), and the infinite-rail receptance
+they are fitted to."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, as_scalar
+
+
+def _receptance(track: _core.Track, f_hz) -> np.ndarray:
+    return track.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
+
+
+class LumpedTrack(_core.LumpedTrack):
+    """One mass (kg) on a spring (N/m) and a viscous damper (N s/m) to ground."""
+
+    def __init__(self, mass: float, stiffness: float, damping: float) -> None:
+        super().__init__(as_scalar(mass, "mass"), as_scalar(stiffness, "stiffness"),
+                         as_scalar(damping, "damping"))
+
+    def receptance(self, f_hz) -> np.ndarray:
+        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        return _receptance(self, f_hz)
+
+    def __repr__(self) -> str:
+        return f"LumpedTrack(mass={self.mass}, stiffness={self.stiffness:.4g}, damping={self.damping:.4g})"
+
+
+class EquivalentTrack(_core.EquivalentTrack):
+    """The paper's fourth-order equivalent track in its general rational form
+    ``sum a_k x^(k) = sum b_k f^(k)`` (``a = [a0..an]``, ``b = [b0..bm]``, ``m < n``),
+    realised as a balanced state-space system."""
+
+    def __init__(self, a, b) -> None:
+        super().__init__(as_float_array(a, "a", 1), as_float_array(b, "b", 1))
+
+    def receptance(self, f_hz) -> np.ndarray:
+        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        return _receptance(self, f_hz)
+
+    def __repr__(self) -> str:
+        return f"EquivalentTrack(order={len(self.a) - 1})"
+
+
+class TwoLayerTrack(_core.TwoLayerTrack):
+    """Rail mass on a pad over a sleeper mass on ballast: the fourth-order equivalent track.
+
+    Parameters: ``rail_mass`` (kg), ``pad_stiffness`` (N/m), ``pad_damping`` (N s/m),
+    ``sleeper_mass`` (kg), ``ballast_stiffness`` (N/m), ``ballast_damping`` (N s/m).
+    """
+
+    def __init__(self, rail_mass: float, pad_stiffness: float, pad_damping: float,
+                 sleeper_mass: float, ballast_stiffness: float, ballast_damping: float) -> None:
+        super().__init__(as_scalar(rail_mass, "rail_mass"), as_scalar(pad_stiffness, "pad_stiffness"),
+                         as_scalar(pad_damping, "pad_damping"), as_scalar(sleeper_mass, "sleeper_mass"),
+                         as_scalar(ballast_stiffness, "ballast_stiffness"),
+                         as_scalar(ballast_damping, "ballast_damping"))
+
+    @classmethod
+    def _wrap(cls, t: _core.TwoLayerTrack) -> TwoLayerTrack:
+        return cls(t.rail_mass, t.pad_stiffness, t.pad_damping, t.sleeper_mass,
+                   t.ballast_stiffness, t.ballast_damping)
+
+    @classmethod
+    def uic60_medium(cls) -> TwoLayerTrack:
+        """The default track: this model fitted (20-2000 Hz, log magnitude and phase) to
+        an infinite Euler-Bernoulli UIC60 rail on a continuous two-layer support with
+        medium pads (350 MN/m, loss factor 0.25; 162 kg half sleepers at 0.6 m; ballast
+        50 MN/m, loss factor 1.0). Stored constants: m_r 37.73 kg, k_p 5.938e8 N/m,
+        c_p 8.709e4 N s/m, m_s 360.1 kg, k_b 1.503e8 N/m, c_b 2.404e5 N s/m.
+        Fit error: 1.54 dB rms, 4.79 dB worst, 0.276 rad rms phase (checked by a test
+        that refits)."""
+        return cls._wrap(_core.TwoLayerTrack.uic60_medium())
+
+    @classmethod
+    def fit(cls, f_hz, receptance, initial_guess: _core.TwoLayerTrack | None = None):
+        """Least-squares fit to a complex receptance (m/N) at ``f_hz`` (Hz) on log
+        magnitude and phase. Returns a FitResult with ``track`` (a TwoLayerTrack),
+        ``rms_error_db``, ``max_error_db``, ``rms_phase_error`` (rad), ``iterations``."""
+        f = as_float_array(f_hz, "f_hz", 1)
+        h = np.asarray(receptance, dtype=complex)
+        if h.ndim != 1:
+            raise ValueError(f"receptance: must be 1-D, got shape {h.shape}")
+        if initial_guess is None:
+            res = _core.TwoLayerTrack.fit_receptance(f, h)
+        else:
+            res = _core.TwoLayerTrack.fit_receptance_from(f, h, initial_guess)
+        return res
+
+    def equivalent(self) -> EquivalentTrack:
+        """The same model as an :class:`EquivalentTrack` (rational form)."""
+        e = super().equivalent()
+        return EquivalentTrack(e.a, e.b)
+
+    def receptance(self, f_hz) -> np.ndarray:
+        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        return _receptance(self, f_hz)
+
+    def __repr__(self) -> str:
+        return (f"TwoLayerTrack(rail_mass={self.rail_mass:.4g}, pad_stiffness={self.pad_stiffness:.4g}, "
+                f"pad_damping={self.pad_damping:.4g}, sleeper_mass={self.sleeper_mass:.4g}, "
+                f"ballast_stiffness={self.ballast_stiffness:.4g}, ballast_damping={self.ballast_damping:.4g})")
+
+
+RailProperties = _core.RailProperties
+SupportProperties = _core.SupportProperties
+
+
+def infinite_rail_receptance(f_hz, rail: _core.RailProperties | None = None,
+                             support: _core.SupportProperties | None = None,
+                             theory: str = "euler_bernoulli") -> np.ndarray:
+    """Point receptance (m/N) of an infinite rail on a continuous two-layer support at
+    ``f_hz`` (Hz, > 0); ``theory`` is ``"euler_bernoulli"`` or ``"timoshenko"``. Defaults:
+    UIC60 on medium pads (the values behind :meth:`TwoLayerTrack.uic60_medium`)."""
+    rail = RailProperties.uic60() if rail is None else rail
+    support = SupportProperties.medium_pads() if support is None else support
+    return _core.infinite_rail_receptance(rail, support,
+                                          np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))), theory)

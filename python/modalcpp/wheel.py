@@ -1,0 +1,89 @@
+"""The modal railway wheel and the Hertzian contact (paper Eq. 26-29)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, as_scalar
+
+#: The representative wheel's flexible radial modes (NOT a measured wheel):
+#: natural frequency (Hz), modal mass for a unit radial shape at the contact point (kg),
+#: modal damping ratio (-). Rigid-body mass 600 kg.
+REPRESENTATIVE_MODES = {
+    "frequency_hz": [1150, 1560, 1980, 2380, 2700, 3050, 3390, 3700, 4010, 4320, 4640, 4950],
+    "modal_mass": [320, 250, 180, 140, 220, 120, 160, 110, 200, 130, 170, 150],
+    "damping": [1e-2, 1e-3] + [1e-4] * 10,
+}
+
+
+class ModalWheel(_core.ModalWheel):
+    """A wheel by its modes at the contact point: one rigid-body mode
+    (omega = 0, shape ``1/sqrt(mass)``) plus flexible radial modes of natural frequency
+    ``frequencies_hz`` (Hz), modal mass ``modal_masses`` (kg; shape ``1/sqrt(m_n)``) and
+    damping ratio ``damping`` (-, scalar or one per mode).
+
+    Attributes: ``omega`` (rad/s, mode 0 rigid), ``contact_shapes`` (m/sqrt(kg)),
+    ``damping``, ``is_rigid``, ``mode_count``.
+    """
+
+    def __init__(self, mass: float, frequencies_hz, modal_masses, damping) -> None:
+        f = as_float_array(frequencies_hz, "frequencies_hz", 1)
+        mm = as_float_array(modal_masses, "modal_masses", 1)
+        z = as_float_array(damping, "damping", (0, 1))
+        z = np.full(f.size, float(z)) if z.ndim == 0 else z
+        super().__init__(as_scalar(mass, "mass"), f, mm, z)
+
+    @classmethod
+    def _wrap(cls, impl: _core.ModalWheel) -> ModalWheel:
+        obj = cls.__new__(cls)
+        _core.ModalWheel.__init__(obj, impl)
+        return obj
+
+    @classmethod
+    def from_modes(cls, omega, contact_shapes, damping) -> ModalWheel:
+        """Modes solved elsewhere (e.g. :func:`modalcpp.solve_modes` on an FE model, read
+        at the contact DOF): ``omega`` (rad/s; at least one exactly 0, the rigid mode),
+        ``contact_shapes`` (mass-normalised shape at the contact point), ``damping``."""
+        om = as_float_array(omega, "omega", 1)
+        z = as_float_array(damping, "damping", (0, 1))
+        z = np.full(om.size, float(z)) if z.ndim == 0 else z
+        return cls._wrap(_core.ModalWheel.from_modes(om, as_float_array(contact_shapes, "contact_shapes", 1), z))
+
+    @classmethod
+    def representative(cls) -> ModalWheel:
+        """The built-in default: a REPRESENTATIVE wheel, not a measured one. 600 kg, twelve
+        radial modes 1150-4950 Hz with modal masses 110-320 kg and damping 1e-2 (first),
+        1e-3 (second), 1e-4 (others); see ``REPRESENTATIVE_MODES``."""
+        return cls._wrap(_core.ModalWheel.representative())
+
+    def receptance(self, f_hz) -> np.ndarray:
+        """Complex radial point receptance at the contact point (m/N), Eq. 26, rigid mode
+        included, at frequencies ``f_hz`` (Hz, > 0)."""
+        return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
+
+    def __repr__(self) -> str:
+        return f"ModalWheel(modes={self.mode_count}, rigid={int(np.sum(self.is_rigid))})"
+
+
+class HertzContact(_core.HertzContact):
+    """Non-linear Hertzian spring ``f = c_h delta^1.5`` for ``delta > 0``, else 0 (Eq. 29).
+
+    ``c_h`` in N/m^1.5; the default 9.41e10 is steel on steel with a 0.46 m wheel and a
+    0.30 m rail-head radius.
+    """
+
+    def __init__(self, c_h: float = 9.41e10) -> None:
+        if isinstance(c_h, _core.HertzContact):
+            super().__init__(c_h)
+        else:
+            super().__init__(as_scalar(c_h, "c_h"))
+
+    def force(self, delta):
+        """Contact force (N) for compression(s) ``delta`` (m)."""
+        d = as_float_array(delta, "delta", (0, 1))
+        out = np.array([self.force_scalar(v) for v in np.atleast_1d(d)])
+        return float(out[0]) if d.ndim == 0 else out
+
+    def __repr__(self) -> str:
+        return f"HertzContact(c_h={self.c_h:.4g})"
