@@ -82,6 +82,13 @@ void register_components(py::module_& m) {
 
   using modalcpp::TwoLayerTrack;
   py::class_<TwoLayerTrack, Track> two(m, "TwoLayerTrack");
+  py::class_<TwoLayerTrack::FitResult>(two, "FitResult")
+      .def_readonly("track", &TwoLayerTrack::FitResult::track)
+      .def_readonly("rms_error_db", &TwoLayerTrack::FitResult::rms_error_db)
+      .def_readonly("max_error_db", &TwoLayerTrack::FitResult::max_error_db)
+      .def_readonly("rms_phase_error", &TwoLayerTrack::FitResult::rms_phase_error)
+      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations);
+
   two.def(py::init<double, double, double, double, double, double>(), "rail_mass"_a,
           "pad_stiffness"_a, "pad_damping"_a, "sleeper_mass"_a, "ballast_stiffness"_a,
           "ballast_damping"_a)
@@ -101,13 +108,6 @@ void register_components(py::module_& m) {
                                     const TwoLayerTrack&>(&TwoLayerTrack::fit),
                   "f_hz"_a, "receptance"_a, "initial_guess"_a,
                   py::call_guard<py::gil_scoped_release>());
-  py::class_<TwoLayerTrack::FitResult>(two, "FitResult")
-      .def_readonly("track", &TwoLayerTrack::FitResult::track)
-      .def_readonly("rms_error_db", &TwoLayerTrack::FitResult::rms_error_db)
-      .def_readonly("max_error_db", &TwoLayerTrack::FitResult::max_error_db)
-      .def_readonly("rms_phase_error", &TwoLayerTrack::FitResult::rms_phase_error)
-      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations);
-
   using modalcpp::RailProperties;
   py::class_<RailProperties>(m, "RailProperties")
       .def(py::init([](double E, double G, double rho, double A, double I, double kappa,

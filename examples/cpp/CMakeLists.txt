@@ -5,8 +5,9 @@ project(modalcpp_consumer LANGUAGES CXX)
 
 find_package(modalcpp CONFIG REQUIRED)
 
-add_executable(three_dof_modes three_dof_modes.cpp)
-target_link_libraries(three_dof_modes PRIVATE modalcpp::modalcpp)
-
 enable_testing()
-add_test(NAME three_dof_modes COMMAND three_dof_modes)
+foreach(example three_dof_modes impact_dipped_joint)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE modalcpp::modalcpp)
+  add_test(NAME ${example} COMMAND ${example})
+endforeach()

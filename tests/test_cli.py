@@ -1,0 +1,52 @@
+"""The command line: python -m modalcpp reproduce / impact."""
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from modalcpp.__main__ import build_parser, main
+
+
+def test_reproduce_writes_all_figures_and_summary(tmp_path):
+    assert main(["reproduce", "--out", str(tmp_path)]) == 0
+    for name in ("fig2_undamped.png", "fig3_damped.png", "fig5_wheel_receptance.png",
+                 "fig6_joint_trajectory.png", "fig7_impact_force.png", "summary.json"):
+        assert (tmp_path / name).stat().st_size > 1000, name
+    s = json.loads((tmp_path / "summary.json").read_text())
+    np.testing.assert_allclose(s["example1"]["omega"], [0.66, 1.73, 2.14], atol=5e-3)
+    assert max(s["example2"]["rms_error_last_cycle"]) < 0.1 * min(s["example2"]["rms_error_first_cycle"])
+    e3 = s["example3"]
+    assert 1.5e5 < e3["peak_force_N"] < 5e5
+    assert e3["rk4_vs_cvode_peak_relative_difference"] < 1e-4
+    assert e3["runs"]["cvode"]["stats"]["breakpoint_stops"] >= 1
+
+
+def test_impact_command_writes_history_and_prints_peak(tmp_path, capsys):
+    assert main(["impact", "--speed-kmh", "80", "--angle-mrad", "10", "--t-end", "0.03",
+                 "--method", "cvode", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "peak force" in out
+    with np.load(tmp_path / "impact.npz") as npz:
+        data = dict(npz)
+    assert data["time_s"][-1] == pytest.approx(0.03)
+    summary = json.loads((tmp_path / "impact.json").read_text())
+    assert summary["case"]["speed_kmh"] == 80.0
+    assert summary["peak_force_N"] == pytest.approx(data["contact_force_N"].max(), rel=1e-3)
+    assert (tmp_path / "impact.csv").read_text().startswith("time_s,contact_force_N")
+    assert (tmp_path / "impact_force.png").exists()
+
+
+def test_impact_help_gives_units():
+    text = build_parser()._subparsers._group_actions[0].choices["impact"].format_help()
+    for unit in ("km/h", "mrad", "m (", "N (", "s"):
+        assert unit in text
+
+
+def test_bad_option_value_is_one_clear_line(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "modalcpp", "impact", "--speed-kmh", "-5",
+                           "--out", str(tmp_path)], capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "speed:" in proc.stderr and "Traceback" not in proc.stderr
