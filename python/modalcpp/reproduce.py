@@ -45,7 +45,7 @@ def reproduce(out: str | pathlib.Path, method: str = "rk4") -> dict:
     figures.joint_trajectory_figure(model.excitation, out / "fig6_joint_trajectory.png")
     runs = {
         "rk4": model.simulate(case.duration(), "rk4", dt=1e-6, output_dt=1e-6),
-        "cvode": model.simulate(case.duration(), "cvode", rtol=1e-8, output_dt=1e-6),
+        "cvode": model.simulate(case.duration(), "cvode", rtol=1e-10, output_dt=1e-6),
     }
     main = runs[method]
     figures.impact_force_figure(
