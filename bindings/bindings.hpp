@@ -11,5 +11,6 @@ void register_response(pybind11::module_& m);
 void register_excitation(pybind11::module_& m);
 void register_components(pybind11::module_& m);
 void register_impact(pybind11::module_& m);
+void register_accuracy(pybind11::module_& m);
 
 }  // namespace modalcpp_bindings

@@ -5,7 +5,7 @@ The numerics are in C++ (Eigen, SUNDIALS CVODE); this package converts arguments
 adds figures, file formats and the command line ``python -m modalcpp``.
 """
 
-from . import examples
+from . import accuracy, examples
 from ._core import SolverError, __version__
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
 from .impact import ImpactModel, ImpactResult
@@ -44,6 +44,7 @@ __all__ = [
     "TwoLayerTrack",
     "WheelFlat",
     "__version__",
+    "accuracy",
     "examples",
     "infinite_rail_receptance",
     "modal_forced_response",

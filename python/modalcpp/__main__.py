@@ -2,6 +2,7 @@
 
   reproduce   the paper's figures (Examples 1-3) and summary.json
   impact      one wheel/rail impact case: figure, time history (CSV, NPZ), JSON summary
+  accuracy    RK4 and CVODE accuracy studies of one case: tables, figures, a verdict
 """
 
 from __future__ import annotations
@@ -92,6 +93,41 @@ def _impact(args: argparse.Namespace) -> int:
     return 0
 
 
+def _accuracy(args: argparse.Namespace) -> int:
+    from . import accuracy
+
+    case = case_from_args(args)
+    model = case.model()
+    t_end = case.duration()
+    out = pathlib.Path(args.out)
+    reference = accuracy.make_reference(model, t_end, args.output_dt, rtol=args.reference_rtol)
+    conv = accuracy.convergence_study(model, t_end, args.dts, reference=reference,
+                                      target=args.target)
+    tols = [accuracy.tolerance_study(model, t_end, args.rtols, variant=v, reference=reference)
+            for v in args.variants]
+    wp = accuracy.work_precision(model, t_end, args.dts, args.rtols, variants=args.variants,
+                                 reference=reference)
+    paths = accuracy.write_tables(out, conv, tols, wp)
+    accuracy.work_precision_figure(wp, out / "work_precision.png")
+    accuracy.convergence_figure(conv, out / "convergence.png")
+    print(f"reference: {reference.description}; its estimated peak-force error "
+          f"{reference.estimated_peak_force_error:.1e}")
+    print(f"{'RK4 dt (s)':>12} {'peak err':>10} {'max err':>10} {'order':>6} {'rhs evals':>10}")
+    for r in conv.rows:
+        print(f"{r.dt:>12.3g} {r.peak_force_error:>10.2e} {r.max_force_error:>10.2e} "
+              f"{r.observed_order:>6.2f} {r.rhs_evaluations:>10d}")
+    for st in tols:
+        print(f"{st.method + ' rtol':>12} {'peak err':>10} {'err/rtol':>10} {'rhs evals':>10}")
+        for r in st.rows:
+            print(f"{r.rtol:>12.0e} {r.peak_force_error:>10.2e} {r.peak_error_ratio:>10.2e} "
+                  f"{r.rhs_evaluations:>10d}")
+    print(conv.verdict)
+    rec = accuracy.recommend(wp, args.target)
+    print(rec.text)
+    print(f"wrote {', '.join(sorted(paths))}, work_precision.png, convergence.png to {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m modalcpp", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -114,6 +150,24 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--output-dt", type=float, default=1e-6, help="output interval, s")
     imp.add_argument("--out", default="out/impact", help="output directory")
     imp.set_defaults(func=_impact)
+
+    acc = sub.add_parser("accuracy", help="RK4/CVODE accuracy studies of one impact case",
+                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    add_case_options(acc)
+    a = acc.add_argument_group("studies")
+    a.add_argument("--dts", type=float, nargs="+", default=[1.6e-5, 8e-6, 4e-6, 2e-6, 1e-6],
+                   help="RK4 steps, s, strictly decreasing")
+    a.add_argument("--rtols", type=float, nargs="+",
+                   default=[1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10], help="CVODE tolerances")
+    a.add_argument("--variants", nargs="+", choices=("bdf", "adams"), default=["bdf", "adams"])
+    a.add_argument("--target", type=float, default=1e-4,
+                   help="requested relative peak-force accuracy for the verdict")
+    a.add_argument("--reference-rtol", type=float, default=1e-12,
+                   help="CVODE BDF tolerance of the reference run")
+    a.add_argument("--output-dt", type=float, default=1.6e-5,
+                   help="common output grid, s (a multiple of every dt)")
+    acc.add_argument("--out", default="out/accuracy", help="output directory")
+    acc.set_defaults(func=_accuracy)
     return parser
 
 

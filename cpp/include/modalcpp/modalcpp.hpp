@@ -1,6 +1,7 @@
 #pragma once
 // modalcpp: modal superposition with the paper's initial-condition transform, and a
 // wheel/rail impact engine built on it. This umbrella header includes the public API.
+#include "modalcpp/accuracy.hpp"
 #include "modalcpp/errors.hpp"
 #include "modalcpp/examples.hpp"
 #include "modalcpp/excitation.hpp"

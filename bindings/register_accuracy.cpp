@@ -1,0 +1,246 @@
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "modalcpp/accuracy.hpp"
+#include "modalcpp/errors.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+namespace acc = modalcpp::accuracy;
+
+namespace modalcpp_bindings {
+
+namespace {
+acc::ReferenceMethod reference_method(const std::string& s) {
+  if (s == "cvode") return acc::ReferenceMethod::cvode_bdf;
+  if (s == "rk4") return acc::ReferenceMethod::rk4;
+  throw modalcpp::InvalidArgument("reference_method: must be 'cvode' or 'rk4', got '" + s + "'");
+}
+modalcpp::CvodeVariant variant(const std::string& s) {
+  if (s == "bdf") return modalcpp::CvodeVariant::bdf;
+  if (s == "adams") return modalcpp::CvodeVariant::adams;
+  throw modalcpp::InvalidArgument("variant: must be 'bdf' or 'adams', got '" + s + "'");
+}
+acc::ReferenceOptions reference_options(const std::string& method, double rtol, double dt) {
+  acc::ReferenceOptions o;
+  o.method = reference_method(method);
+  o.rtol = rtol;
+  o.dt = dt;
+  return o;
+}
+}  // namespace
+
+void register_accuracy(py::module_& root) {
+  py::module_ m = root.def_submodule("accuracy", "CVODE-versus-RK4 accuracy studies (C++).");
+
+  py::class_<acc::SeriesDifference>(m, "SeriesDifference")
+      .def_readonly("max_abs", &acc::SeriesDifference::max_abs)
+      .def_readonly("rms_abs", &acc::SeriesDifference::rms_abs)
+      .def_readonly("scale", &acc::SeriesDifference::scale)
+      .def_readonly("max_rel", &acc::SeriesDifference::max_rel)
+      .def_readonly("rms_rel", &acc::SeriesDifference::rms_rel);
+
+  py::class_<acc::Comparison>(m, "Comparison")
+      .def_readonly("samples", &acc::Comparison::samples)
+      .def_readonly("t_first", &acc::Comparison::t_first)
+      .def_readonly("t_last", &acc::Comparison::t_last)
+      .def_readonly("interpolated", &acc::Comparison::interpolated)
+      .def_readonly("note", &acc::Comparison::note)
+      .def_readonly("force", &acc::Comparison::force)
+      .def_readonly("wheel_displacement", &acc::Comparison::wheel_displacement)
+      .def_readonly("rail_displacement", &acc::Comparison::rail_displacement)
+      .def_readonly("peak_force_a", &acc::Comparison::peak_force_a)
+      .def_readonly("peak_force_b", &acc::Comparison::peak_force_b)
+      .def_readonly("peak_force_difference", &acc::Comparison::peak_force_difference)
+      .def_readonly("peak_force_relative", &acc::Comparison::peak_force_relative)
+      .def_readonly("peak_time_difference", &acc::Comparison::peak_time_difference)
+      .def_readonly("contact_losses_a", &acc::Comparison::contact_losses_a)
+      .def_readonly("contact_losses_b", &acc::Comparison::contact_losses_b)
+      .def_readonly("contact_losses_mismatch", &acc::Comparison::contact_losses_mismatch)
+      .def_readonly("contact_loss_time_difference", &acc::Comparison::contact_loss_time_difference);
+  m.def("compare", &acc::compare, "a"_a, "b"_a, py::call_guard<py::gil_scoped_release>());
+
+  py::class_<acc::ReferenceRun>(m, "ReferenceRun")
+      .def_readonly("result", &acc::ReferenceRun::result)
+      .def_readonly("model_fingerprint", &acc::ReferenceRun::model_fingerprint)
+      .def_readonly("t_end", &acc::ReferenceRun::t_end)
+      .def_readonly("description", &acc::ReferenceRun::description)
+      .def_readonly("estimated_peak_force_error", &acc::ReferenceRun::estimated_peak_force_error)
+      .def_readonly("estimated_max_force_error", &acc::ReferenceRun::estimated_max_force_error)
+      .def_readonly("rhs_evaluations", &acc::ReferenceRun::rhs_evaluations)
+      .def_readonly("wall_time", &acc::ReferenceRun::wall_time);
+  m.def("model_fingerprint", &acc::model_fingerprint, "model"_a);
+  m.def(
+      "make_reference",
+      [](const modalcpp::ImpactModel& model, double t_end, double output_dt,
+         const std::string& method, double rtol, double dt) {
+        return acc::make_reference(model, t_end, output_dt, reference_options(method, rtol, dt));
+      },
+      "model"_a, "t_end"_a, "output_dt"_a, "method"_a = "cvode", "rtol"_a = 1e-12, "dt"_a = 0.0,
+      py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "as_reference",
+      [](const modalcpp::ImpactModel& model, double t_end, const modalcpp::ImpactResult& result,
+         const std::string& description) {
+        return acc::as_reference(model, t_end, result, modalcpp::InitialCondition::paper_transform,
+                                 description);
+      },
+      "model"_a, "t_end"_a, "result"_a, "description"_a = "user-supplied result");
+
+  py::class_<acc::ConvergenceRow>(m, "ConvergenceRow")
+      .def_readonly("dt", &acc::ConvergenceRow::dt)
+      .def_readonly("peak_force", &acc::ConvergenceRow::peak_force)
+      .def_readonly("peak_force_error", &acc::ConvergenceRow::peak_force_error)
+      .def_readonly("peak_time_error", &acc::ConvergenceRow::peak_time_error)
+      .def_readonly("max_force_error", &acc::ConvergenceRow::max_force_error)
+      .def_readonly("rms_force_error", &acc::ConvergenceRow::rms_force_error)
+      .def_readonly("observed_order", &acc::ConvergenceRow::observed_order)
+      .def_readonly("observed_order_peak", &acc::ConvergenceRow::observed_order_peak)
+      .def_readonly("steps", &acc::ConvergenceRow::steps)
+      .def_readonly("rhs_evaluations", &acc::ConvergenceRow::rhs_evaluations)
+      .def_readonly("wall_time", &acc::ConvergenceRow::wall_time)
+      .def_readonly("failed", &acc::ConvergenceRow::failed)
+      .def_readonly("failure", &acc::ConvergenceRow::failure)
+      .def_readonly("comparison", &acc::ConvergenceRow::comparison);
+  py::class_<acc::ConvergenceStudy>(m, "ConvergenceStudy")
+      .def_readonly("t_end", &acc::ConvergenceStudy::t_end)
+      .def_readonly("output_dt", &acc::ConvergenceStudy::output_dt)
+      .def_readonly("split_at_breakpoints", &acc::ConvergenceStudy::split_at_breakpoints)
+      .def_readonly("breakpoints_in_window", &acc::ConvergenceStudy::breakpoints_in_window)
+      .def_readonly("reference", &acc::ConvergenceStudy::reference)
+      .def_readonly("rows", &acc::ConvergenceStudy::rows)
+      .def_readonly("target", &acc::ConvergenceStudy::target)
+      .def_readonly("converged", &acc::ConvergenceStudy::converged)
+      .def_readonly("reference_limited", &acc::ConvergenceStudy::reference_limited)
+      .def_readonly("verdict", &acc::ConvergenceStudy::verdict)
+      .def_readonly("notes", &acc::ConvergenceStudy::notes);
+  m.def(
+      "convergence_study",
+      [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
+         std::optional<acc::ReferenceRun> reference, std::optional<double> output_dt,
+         double target, bool split_at_breakpoints) {
+        acc::ConvergenceOptions o;
+        o.output_dt = output_dt;
+        o.target = target;
+        o.rk4.split_at_breakpoints = split_at_breakpoints;
+        return acc::convergence_study(model, t_end, std::move(dts), reference, o);
+      },
+      "model"_a, "t_end"_a, "dts"_a, "reference"_a = py::none(), "output_dt"_a = py::none(),
+      "target"_a = 1e-6, "split_at_breakpoints"_a = true, py::call_guard<py::gil_scoped_release>());
+
+  py::class_<acc::ToleranceRow>(m, "ToleranceRow")
+      .def_readonly("rtol", &acc::ToleranceRow::rtol)
+      .def_readonly("peak_force", &acc::ToleranceRow::peak_force)
+      .def_readonly("peak_force_error", &acc::ToleranceRow::peak_force_error)
+      .def_readonly("peak_time_error", &acc::ToleranceRow::peak_time_error)
+      .def_readonly("max_force_error", &acc::ToleranceRow::max_force_error)
+      .def_readonly("rms_force_error", &acc::ToleranceRow::rms_force_error)
+      .def_readonly("peak_error_ratio", &acc::ToleranceRow::peak_error_ratio)
+      .def_readonly("max_error_ratio", &acc::ToleranceRow::max_error_ratio)
+      .def_readonly("steps", &acc::ToleranceRow::steps)
+      .def_readonly("rhs_evaluations", &acc::ToleranceRow::rhs_evaluations)
+      .def_readonly("jacobian_evaluations", &acc::ToleranceRow::jacobian_evaluations)
+      .def_readonly("last_order", &acc::ToleranceRow::last_order)
+      .def_readonly("wall_time", &acc::ToleranceRow::wall_time)
+      .def_readonly("failed", &acc::ToleranceRow::failed)
+      .def_readonly("failure", &acc::ToleranceRow::failure)
+      .def_readonly("comparison", &acc::ToleranceRow::comparison);
+  py::class_<acc::ToleranceStudy>(m, "ToleranceStudy")
+      .def_readonly("t_end", &acc::ToleranceStudy::t_end)
+      .def_readonly("output_dt", &acc::ToleranceStudy::output_dt)
+      .def_readonly("method", &acc::ToleranceStudy::method)
+      .def_readonly("reference", &acc::ToleranceStudy::reference)
+      .def_readonly("rows", &acc::ToleranceStudy::rows)
+      .def_readonly("peak_error_monotone", &acc::ToleranceStudy::peak_error_monotone)
+      .def_readonly("max_error_monotone", &acc::ToleranceStudy::max_error_monotone)
+      .def_readonly("worst_peak_error_ratio", &acc::ToleranceStudy::worst_peak_error_ratio)
+      .def_readonly("worst_max_error_ratio", &acc::ToleranceStudy::worst_max_error_ratio)
+      .def_readonly("reference_limited", &acc::ToleranceStudy::reference_limited)
+      .def_readonly("verdict", &acc::ToleranceStudy::verdict)
+      .def_readonly("notes", &acc::ToleranceStudy::notes);
+  m.def(
+      "tolerance_study",
+      [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> rtols,
+         const std::string& var, std::optional<acc::ReferenceRun> reference,
+         std::optional<double> output_dt, double atol_scale) {
+        acc::ToleranceOptions o;
+        o.output_dt = output_dt;
+        o.atol_scale = atol_scale;
+        return acc::tolerance_study(model, t_end, std::move(rtols), variant(var), reference, o);
+      },
+      "model"_a, "t_end"_a, "rtols"_a, "variant"_a = "bdf", "reference"_a = py::none(),
+      "output_dt"_a = py::none(), "atol_scale"_a = 1.0, py::call_guard<py::gil_scoped_release>());
+
+  py::class_<acc::WorkPrecisionPoint>(m, "WorkPrecisionPoint")
+      .def_readonly("label", &acc::WorkPrecisionPoint::label)
+      .def_readonly("method", &acc::WorkPrecisionPoint::method)
+      .def_readonly("dt", &acc::WorkPrecisionPoint::dt)
+      .def_readonly("rtol", &acc::WorkPrecisionPoint::rtol)
+      .def_readonly("peak_force_error", &acc::WorkPrecisionPoint::peak_force_error)
+      .def_readonly("max_force_error", &acc::WorkPrecisionPoint::max_force_error)
+      .def_readonly("rms_force_error", &acc::WorkPrecisionPoint::rms_force_error)
+      .def_readonly("steps", &acc::WorkPrecisionPoint::steps)
+      .def_readonly("rhs_evaluations", &acc::WorkPrecisionPoint::rhs_evaluations)
+      .def_readonly("jacobian_evaluations", &acc::WorkPrecisionPoint::jacobian_evaluations)
+      .def_readonly("wall_time", &acc::WorkPrecisionPoint::wall_time)
+      .def_readonly("failed", &acc::WorkPrecisionPoint::failed)
+      .def_readonly("failure", &acc::WorkPrecisionPoint::failure);
+  py::class_<acc::WorkPrecision>(m, "WorkPrecision")
+      .def_readonly("t_end", &acc::WorkPrecision::t_end)
+      .def_readonly("output_dt", &acc::WorkPrecision::output_dt)
+      .def_readonly("reference", &acc::WorkPrecision::reference)
+      .def_readonly("points", &acc::WorkPrecision::points)
+      .def_readonly("notes", &acc::WorkPrecision::notes);
+  m.def(
+      "work_precision",
+      [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
+         std::vector<double> rtols, const std::vector<std::string>& variants,
+         std::optional<acc::ReferenceRun> reference, std::optional<double> output_dt,
+         double atol_scale) {
+        std::vector<modalcpp::CvodeVariant> v;
+        for (const auto& s : variants) v.push_back(variant(s));
+        acc::WorkPrecisionOptions o;
+        o.output_dt = output_dt;
+        o.atol_scale = atol_scale;
+        return acc::work_precision(model, t_end, std::move(dts), std::move(rtols), v, reference, o);
+      },
+      "model"_a, "t_end"_a, "dts"_a, "rtols"_a, "variants"_a = std::vector<std::string>{"bdf", "adams"},
+      "reference"_a = py::none(), "output_dt"_a = py::none(), "atol_scale"_a = 1.0,
+      py::call_guard<py::gil_scoped_release>());
+
+  py::class_<acc::Choice>(m, "Choice")
+      .def_readonly("found", &acc::Choice::found)
+      .def_readonly("label", &acc::Choice::label)
+      .def_readonly("method", &acc::Choice::method)
+      .def_readonly("dt", &acc::Choice::dt)
+      .def_readonly("rtol", &acc::Choice::rtol)
+      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
+      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
+      .def_readonly("wall_time", &acc::Choice::wall_time);
+  py::class_<acc::Recommendation>(m, "Recommendation")
+      .def_readonly("target", &acc::Recommendation::target)
+      .def_readonly("rk4", &acc::Recommendation::rk4)
+      .def_readonly("cvode", &acc::Recommendation::cvode)
+      .def_readonly("best", &acc::Recommendation::best)
+      .def_readonly("reference_resolves_target", &acc::Recommendation::reference_resolves_target)
+      .def_readonly("text", &acc::Recommendation::text);
+  m.def(
+      "recommend",
+      [](const acc::WorkPrecision& wp, double target, const std::string& cost) {
+        acc::CostMeasure c;
+        if (cost == "rhs_evaluations") {
+          c = acc::CostMeasure::rhs_evaluations;
+        } else if (cost == "wall_time") {
+          c = acc::CostMeasure::wall_time;
+        } else {
+          throw modalcpp::InvalidArgument("cost: must be 'rhs_evaluations' or 'wall_time', got '" +
+                                          cost + "'");
+        }
+        return acc::recommend(wp, target, c);
+      },
+      "work_precision"_a, "target"_a, "cost"_a = "rhs_evaluations");
+}
+
+}  // namespace modalcpp_bindings

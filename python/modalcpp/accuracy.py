@@ -1,0 +1,216 @@
+"""CVODE-versus-RK4 accuracy checks on your own impact models (the studies run in C++).
+
+    comparison = mc.accuracy.compare(res_a, res_b)            # b against the reference a
+    conv = mc.accuracy.convergence_study(model, t_end, dts=[8e-6, 4e-6, 2e-6, 1e-6])
+    tol = mc.accuracy.tolerance_study(model, t_end, rtols=[1e-5, 1e-6, 1e-7, 1e-8])
+    wp = mc.accuracy.work_precision(model, t_end, dts=..., rtols=...)
+    mc.accuracy.recommend(wp, target=1e-4).text
+
+Errors are relative: force errors are divided by the reference's peak force.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import pathlib
+from typing import Sequence
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, as_scalar
+from .impact import ImpactModel, ImpactResult
+
+_acc = _core.accuracy
+
+DEFAULT_DTS = (1.6e-5, 8e-6, 4e-6, 2e-6, 1e-6)
+DEFAULT_RTOLS = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
+
+
+def _impl(model) -> _core.ImpactModel:
+    if isinstance(model, ImpactModel):
+        return model._impl
+    if isinstance(model, _core.ImpactModel):
+        return model
+    raise TypeError(f"model: expected a modalcpp.ImpactModel, got {type(model).__name__}")
+
+
+def _result(res, name: str) -> _core.ImpactResult:
+    if isinstance(res, ImpactResult):
+        return res._impl
+    if isinstance(res, _core.ImpactResult):
+        return res
+    raise TypeError(f"{name}: expected a modalcpp.ImpactResult, got {type(res).__name__}")
+
+
+def _list(values, name: str) -> list[float]:
+    return [float(v) for v in as_float_array(values, name, 1)]
+
+
+def to_dict(obj):
+    """A study, row or comparison as plain Python data (for JSON)."""
+    if isinstance(obj, (list, tuple)):
+        return [to_dict(v) for v in obj]
+    if isinstance(obj, float):
+        return None if math.isnan(obj) else obj
+    if isinstance(obj, (int, str, bool)) or obj is None:
+        return obj
+    if isinstance(obj, _core.ImpactResult):
+        return {"peak_force": obj.peak_force, "peak_time": obj.peak_time,
+                "samples": int(len(obj.time)), "method": obj.stats.method}
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    fields = [n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n))]
+    return {n: to_dict(getattr(obj, n)) for n in fields}
+
+
+# ---------------------------------------------------------------------------- API
+def compare(a, b) -> _acc.Comparison:
+    """Metrics of result ``b`` against the reference ``a`` (same model). Grids that differ
+    are interpolated (``.interpolated`` and ``.note`` say so). Fields: ``force``,
+    ``wheel_displacement``, ``rail_displacement`` (each with max/rms, absolute and
+    relative), ``peak_force_relative``, ``peak_time_difference``, contact-loss counts and
+    the largest difference of the loss/regain times."""
+    return _acc.compare(_result(a, "a"), _result(b, "b"))
+
+
+def make_reference(model, t_end: float, output_dt: float, method: str = "cvode",
+                   rtol: float = 1e-12, dt: float = 0.0) -> _acc.ReferenceRun:
+    """A reference run (CVODE BDF at ``rtol``, checked by a second run at a looser tolerance,
+    or RK4 at ``dt``) on a uniform grid of ``output_dt``, tagged with the model's fingerprint."""
+    return _acc.make_reference(_impl(model), as_scalar(t_end, "t_end"),
+                               as_scalar(output_dt, "output_dt"), method, as_scalar(rtol, "rtol"),
+                               as_scalar(dt, "dt"))
+
+
+def as_reference(model, t_end: float, result, description: str = "user-supplied result"):
+    """Use your own result (of this model) as the reference of a study."""
+    return _acc.as_reference(_impl(model), as_scalar(t_end, "t_end"), _result(result, "result"),
+                             description)
+
+
+def convergence_study(model, t_end: float, dts: Sequence[float] = DEFAULT_DTS, reference=None,
+                      output_dt: float | None = None, target: float = 1e-6,
+                      split_at_breakpoints: bool = True) -> _acc.ConvergenceStudy:
+    """RK4 at the strictly decreasing steps ``dts`` (s) against a reference (default: CVODE
+    BDF at rtol 1e-12, itself checked by a run at 1e-11). Rows give the relative errors,
+    the observed order between successive steps and the cost; ``verdict`` says whether
+    the finest step reaches ``target`` (relative peak-force error)."""
+    return _acc.convergence_study(_impl(model), as_scalar(t_end, "t_end"), _list(dts, "dts"),
+                                  reference, output_dt, as_scalar(target, "target"),
+                                  bool(split_at_breakpoints))
+
+
+def tolerance_study(model, t_end: float, rtols: Sequence[float] = DEFAULT_RTOLS,
+                    variant: str = "bdf", reference=None,
+                    output_dt: float | None = None, atol_scale: float = 1.0) -> _acc.ToleranceStudy:
+    """CVODE at each relative tolerance against a reference (default: fine RK4): error,
+    cost and the achieved-error to tolerance ratio. Each run uses
+    ``atol = model.default_atol(rtol) * atol_scale``."""
+    return _acc.tolerance_study(_impl(model), as_scalar(t_end, "t_end"), _list(rtols, "rtols"),
+                                variant, reference, output_dt, as_scalar(atol_scale, "atol_scale"))
+
+
+def work_precision(model, t_end: float, dts: Sequence[float] = DEFAULT_DTS,
+                   rtols: Sequence[float] = DEFAULT_RTOLS, variants=("bdf", "adams"),
+                   reference=None, output_dt: float | None = None,
+                   atol_scale: float = 1.0) -> _acc.WorkPrecision:
+    """RK4 steps and CVODE tolerances against one common reference: error, right-hand-side
+    evaluations and wall time of every run."""
+    return _acc.work_precision(_impl(model), as_scalar(t_end, "t_end"), _list(dts, "dts"),
+                               _list(rtols, "rtols"), list(variants), reference, output_dt,
+                               as_scalar(atol_scale, "atol_scale"))
+
+
+def recommend(wp: _acc.WorkPrecision, target: float, cost: str = "rhs_evaluations"):
+    """The RK4 step and the CVODE tolerance that reach ``target`` relative peak-force
+    error at the lowest cost (``"rhs_evaluations"`` or ``"wall_time"``)."""
+    return _acc.recommend(wp, as_scalar(target, "target"), cost)
+
+
+# ---------------------------------------------------------------------------- output
+def _write_csv(path: pathlib.Path, rows: list[dict]) -> None:
+    keys = [k for k in rows[0] if not isinstance(rows[0][k], (dict, list))] if rows else []
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+
+
+def write_tables(out: pathlib.Path, conv, tol_studies, wp) -> dict[str, pathlib.Path]:
+    """CSV and JSON tables of the studies into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {}
+    conv_rows = [to_dict(r) for r in conv.rows]
+    _write_csv(out / "convergence.csv", conv_rows)
+    paths["convergence.csv"] = out / "convergence.csv"
+    tol_rows = []
+    for study in tol_studies:
+        for r in study.rows:
+            d = to_dict(r)
+            d["method"] = study.method
+            tol_rows.append(d)
+    _write_csv(out / "tolerance.csv", tol_rows)
+    paths["tolerance.csv"] = out / "tolerance.csv"
+    _write_csv(out / "work_precision.csv", [to_dict(p) for p in wp.points])
+    paths["work_precision.csv"] = out / "work_precision.csv"
+    (out / "accuracy.json").write_text(json.dumps(
+        {"convergence": to_dict(conv), "tolerance": [to_dict(s) for s in tol_studies],
+         "work_precision": to_dict(wp)}, indent=2))
+    paths["accuracy.json"] = out / "accuracy.json"
+    return paths
+
+
+def work_precision_figure(wp, path) -> pathlib.Path:
+    """Error against right-hand-side evaluations and against wall time, per method."""
+    from .figures import _pyplot
+
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+    methods = sorted({p.method for p in wp.points if not p.failed})
+    for k, method in enumerate(methods):
+        pts = [p for p in wp.points if p.method == method and not p.failed and p.peak_force_error > 0]
+        err = [p.peak_force_error for p in pts]
+        for ax, cost in zip(axes, ([p.rhs_evaluations for p in pts], [p.wall_time for p in pts])):
+            ax.loglog(cost, err, "o-", color=f"C{k}", label=method, ms=4)
+    axes[0].set_xlabel("right-hand-side evaluations")
+    axes[1].set_xlabel("wall time (s)")
+    axes[0].set_ylabel("relative peak-force error")
+    for ax in axes:
+        ax.grid(alpha=0.3, which="both")
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"Work-precision, {wp.t_end * 1e3:g} ms (reference: {wp.reference.description})",
+                 fontsize=9)
+    fig.tight_layout()
+    path = pathlib.Path(path)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def convergence_figure(conv, path) -> pathlib.Path:
+    """RK4 errors against the step, with slope-4 guide."""
+    from .figures import _pyplot
+
+    plt = _pyplot()
+    rows = [r for r in conv.rows if not r.failed]
+    dt = np.array([r.dt for r in rows])
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.loglog(dt, [r.peak_force_error for r in rows], "o-", label="peak force")
+    ax.loglog(dt, [r.max_force_error for r in rows], "s-", label="max force difference")
+    if len(rows):
+        e0 = max(rows[0].max_force_error, 1e-300)
+        ax.loglog(dt, e0 * (dt / dt[0]) ** 4, "k:", lw=1, label="slope 4")
+    ax.set_xlabel("RK4 step dt (s)")
+    ax.set_ylabel("relative error")
+    ax.set_title("RK4 convergence against the CVODE reference", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = pathlib.Path(path)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
