@@ -14,18 +14,36 @@ import sys
 import tempfile
 
 root = pathlib.Path(__file__).resolve().parents[1]
+def fold(name: str, text: str) -> str:
+    """A submodule's stub as a namespace class: top-level functions become static methods."""
+    lines = [ln for ln in text.splitlines()
+             if not ln.startswith(("from __future__", "import ", "from ", "__all__"))]
+    out = [f"class {name}:"]
+    doc = ""
+    if lines and lines[0].startswith('"""'):
+        end = next(i for i, ln in enumerate(lines) if i > 0 and ln.endswith('"""')) if not (
+            lines[0].count('"""') == 2) else 0
+        doc = "\n".join(lines[: end + 1])
+        lines = lines[end + 1:]
+    if doc:
+        out += ["    " + ln for ln in doc.splitlines()]
+    for ln in lines:
+        if ln.startswith("def "):
+            out.append("    @staticmethod")
+        out.append(("    " + ln) if ln.strip() else ln)
+    return "\n".join(out) + "\n"
+
+
 with tempfile.TemporaryDirectory() as tmp:
     subprocess.run([sys.executable, "-m", "pybind11_stubgen", "modalcpp._core", "-o", tmp],
                    check=True)
     pkg = pathlib.Path(tmp) / "modalcpp" / "_core"
     main = (pkg / "__init__.pyi").read_text()
-    ex = (pkg / "examples.pyi").read_text()
+    subs = {p.stem: p.read_text() for p in sorted(pkg.glob("*.pyi")) if p.stem != "__init__"}
 
-funcs = ex[ex.index("def "):] if "def " in ex else ""
-body = "\n".join(("    @staticmethod\n    " + line) if line.startswith("def ") else
-                 ("    " + line if line.strip() else line) for line in funcs.splitlines())
-main = main.replace("from . import examples\n", "")
-main += "\nclass examples:\n    \"\"\"Small systems from the paper and for tests.\"\"\"\n" + body + "\n"
+for name, text in subs.items():
+    main = main.replace(f"from . import {name}\n", "")
+    main += "\n" + fold(name, text)
 main = re.sub(r"\n{3,}", "\n\n", main)
 (root / "python" / "modalcpp" / "_core.pyi").write_text(main)
 print("wrote python/modalcpp/_core.pyi")
