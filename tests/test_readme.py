@@ -1,19 +1,19 @@
-"""The README's Python examples run as written."""
+"""The Python examples of the README and docs/ run as written."""
 
 import pathlib
 import re
 
 import pytest
 
-README = pathlib.Path(__file__).parents[1] / "README.md"
+ROOT = pathlib.Path(__file__).parents[1]
+DOCS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 
 
 def python_blocks():
-    if not README.exists():
-        return []
-    return re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+    return [block for doc in DOCS if doc.exists()
+            for block in re.findall(r"```python\n(.*?)```", doc.read_text(), flags=re.S)]
 
 
 @pytest.mark.parametrize("index", range(len(python_blocks())))
 def test_readme_python_block_runs(index):
-    exec(compile(python_blocks()[index], f"README.md python block {index}", "exec"), {})
+    exec(compile(python_blocks()[index], f"python block {index} of README.md/docs", "exec"), {})
