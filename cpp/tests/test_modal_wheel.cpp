@@ -1,6 +1,8 @@
 // Tests of ModalWheel (paper Eq. 26-28) and HertzContact (Eq. 29).
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <Eigen/LU>
 #include <cmath>
 #include <complex>
@@ -13,29 +15,13 @@
 
 namespace {
 
+using modalcpp_test::vec;
+using modalcpp_test::kTwoPi;
+
 using modalcpp::HertzContact;
 using modalcpp::InvalidArgument;
 using modalcpp::ModalWheel;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-// Expects InvalidArgument whose message starts with `name` followed by ':'.
-#define EXPECT_INVALID(statement, name)                                              \
-  do {                                                                               \
-    try {                                                                            \
-      statement;                                                                     \
-      ADD_FAILURE() << "no InvalidArgument from: " #statement;                       \
-    } catch (const InvalidArgument& e) {                                             \
-      EXPECT_EQ(std::string(e.what()).rfind(std::string(name) + ":", 0), 0u)         \
-          << "message '" << e.what() << "' does not start with '" << name << ":'";   \
-    }                                                                                \
-  } while (0)
-
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) out[i++] = x;
-  return out;
-}
 
 // Receptance of the modal wheel written as a first-order state-space system
 // [y; y'] and solved by a dense complex LU: an independent route to Eq. 26.

@@ -1,6 +1,8 @@
 // Tests of the infinite rail on a continuous two-layer support (rail_beam.hpp).
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <Eigen/LU>
 #include <cmath>
 #include <complex>
@@ -12,34 +14,14 @@
 
 namespace {
 
+using modalcpp_test::vec;
+using modalcpp_test::logspace;
+using modalcpp_test::kTwoPi;
+
 using namespace modalcpp;
 using cd = std::complex<double>;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kPi = 0.5 * kTwoPi;
 
-#define EXPECT_INVALID(statement, name)                                              \
-  do {                                                                               \
-    try {                                                                            \
-      statement;                                                                     \
-      ADD_FAILURE() << "no InvalidArgument from: " #statement;                       \
-    } catch (const InvalidArgument& e) {                                             \
-      EXPECT_EQ(std::string(e.what()).rfind(std::string(name) + ":", 0), 0u)         \
-          << "message '" << e.what() << "' does not start with '" << name << ":'";   \
-    }                                                                                \
-  } while (0)
-
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) out[i++] = x;
-  return out;
-}
-
-Eigen::VectorXd logspace(double f0, double f1, int n) {
-  Eigen::VectorXd f(n);
-  for (int i = 0; i < n; ++i) f[i] = f0 * std::pow(f1 / f0, i / (n - 1.0));
-  return f;
-}
 
 cd one(const RailProperties& r, double f, cd s, BeamTheory th) {
   Eigen::VectorXcd sv(1);

@@ -1,6 +1,8 @@
 // Tests of the state-space tracks: Track base, LumpedTrack, TwoLayerTrack, EquivalentTrack.
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
@@ -14,33 +16,13 @@
 
 namespace {
 
+using modalcpp_test::vec;
+using modalcpp_test::logspace;
+using modalcpp_test::kTwoPi;
+
 using namespace modalcpp;
 using cd = std::complex<double>;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-#define EXPECT_INVALID(statement, name)                                              \
-  do {                                                                               \
-    try {                                                                            \
-      statement;                                                                     \
-      ADD_FAILURE() << "no InvalidArgument from: " #statement;                       \
-    } catch (const InvalidArgument& e) {                                             \
-      EXPECT_EQ(std::string(e.what()).rfind(std::string(name) + ":", 0), 0u)         \
-          << "message '" << e.what() << "' does not start with '" << name << ":'";   \
-    }                                                                                \
-  } while (0)
-
-Eigen::VectorXd vec(std::initializer_list<double> v) {
-  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index i = 0;
-  for (double x : v) out[i++] = x;
-  return out;
-}
-
-Eigen::VectorXd logspace(double f0, double f1, int n) {
-  Eigen::VectorXd f(n);
-  for (int i = 0; i < n; ++i) f[i] = f0 * std::pow(f1 / f0, i / (n - 1.0));
-  return f;
-}
 
 // A track of the size of the reference fit and a lightly damped one.
 TwoLayerTrack real_track() { return TwoLayerTrack(39.8, 5.81e8, 7.35e4, 362.0, 1.72e8, 2.33e5); }

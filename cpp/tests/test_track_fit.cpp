@@ -1,6 +1,8 @@
 // Tests of TwoLayerTrack::fit and the stored TwoLayerTrack::uic60_medium().
 #include <gtest/gtest.h>
 
+#include "test_helpers.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <complex>
@@ -13,26 +15,12 @@
 
 namespace {
 
+using modalcpp_test::logspace;
+using modalcpp_test::kTwoPi;
+
 using namespace modalcpp;
 using cd = std::complex<double>;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-#define EXPECT_INVALID(statement, name)                                              \
-  do {                                                                               \
-    try {                                                                            \
-      statement;                                                                     \
-      ADD_FAILURE() << "no InvalidArgument from: " #statement;                       \
-    } catch (const InvalidArgument& e) {                                             \
-      EXPECT_EQ(std::string(e.what()).rfind(std::string(name) + ":", 0), 0u)         \
-          << "message '" << e.what() << "' does not start with '" << name << ":'";   \
-    }                                                                                \
-  } while (0)
-
-Eigen::VectorXd logspace(double f0, double f1, int n) {
-  Eigen::VectorXd f(n);
-  for (int i = 0; i < n; ++i) f[i] = f0 * std::pow(f1 / f0, i / (n - 1.0));
-  return f;
-}
 
 Eigen::Matrix<double, 6, 1> params(const TwoLayerTrack& t) {
   Eigen::Matrix<double, 6, 1> p;
