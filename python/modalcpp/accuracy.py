@@ -166,7 +166,7 @@ def write_tables(out: pathlib.Path, conv, tol_studies, wp) -> dict[str, pathlib.
 
 def work_precision_figure(wp, path) -> pathlib.Path:
     """Error against right-hand-side evaluations and against wall time, per method."""
-    from .figures import _pyplot
+    from .figures import _pyplot, save
 
     plt = _pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
@@ -184,16 +184,12 @@ def work_precision_figure(wp, path) -> pathlib.Path:
     axes[0].legend(fontsize=8)
     fig.suptitle(f"Work-precision, {wp.t_end * 1e3:g} ms (reference: {wp.reference.description})",
                  fontsize=9)
-    fig.tight_layout()
-    path = pathlib.Path(path)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def convergence_figure(conv, path) -> pathlib.Path:
     """RK4 errors against the step, with slope-4 guide."""
-    from .figures import _pyplot
+    from .figures import _pyplot, save
 
     plt = _pyplot()
     rows = [r for r in conv.rows if not r.failed]
@@ -209,8 +205,4 @@ def convergence_figure(conv, path) -> pathlib.Path:
     ax.set_title("RK4 convergence against the CVODE reference", fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = pathlib.Path(path)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, path)

@@ -18,6 +18,17 @@ def _pyplot():
     return plt
 
 
+def save(fig, path) -> pathlib.Path:
+    """Write ``fig`` to ``path`` (PNG at 120 dpi) and close it."""
+    import matplotlib.pyplot as plt
+
+    path = pathlib.Path(path)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def three_dof_figure(study: dict, path: str | pathlib.Path, title: str) -> pathlib.Path:
     """The paper's Fig. 2/3: one panel per mass, exact solid, approximation dotted."""
     plt = _pyplot()
@@ -32,11 +43,7 @@ def three_dof_figure(study: dict, path: str | pathlib.Path, title: str) -> pathl
     axes[0].legend(loc="upper right", fontsize=8)
     axes[0].set_title(title)
     axes[-1].set_xlabel("time (s)")
-    fig.tight_layout()
-    path = pathlib.Path(path)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
@@ -56,11 +63,7 @@ def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
     ax.set_title("Radial point receptance of the representative wheel at the contact point")
     ax.set_xlim(0, f_max)
     ax.grid(alpha=0.3, which="both")
-    fig.tight_layout()
-    path = pathlib.Path(path)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def joint_trajectory_figure(joint, path, wheel_radius: float = 0.46) -> pathlib.Path:
@@ -86,11 +89,7 @@ def joint_trajectory_figure(joint, path, wheel_radius: float = 0.46) -> pathlib.
                  f"half-length {L:g} m, R = {wheel_radius:g} m")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path = pathlib.Path(path)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, path)
 
 
 def impact_force_figure(result, path, title: str = "") -> pathlib.Path:
@@ -111,8 +110,4 @@ def impact_force_figure(result, path, title: str = "") -> pathlib.Path:
     a2.set_xlabel("frequency (Hz)")
     a2.set_ylabel("force amplitude (N)")
     a2.grid(alpha=0.3, which="both")
-    fig.tight_layout()
-    path = pathlib.Path(path)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save(fig, path)
