@@ -103,6 +103,18 @@ bool is_multiple(double odt, double dt) {
   return m >= 1.0 && std::abs(q - m) <= 1e-13 * q;
 }
 
+// The reference's result, its self-estimated error (against the check run) and its cost.
+void finish_reference(ReferenceRun& ref, ImpactResult main_run, const ImpactResult& check_run,
+                      std::string description) {
+  ref.result = std::move(main_run);
+  ref.description = std::move(description);
+  const Comparison c = compare(ref.result, check_run);
+  ref.estimated_peak_force_error = c.peak_force_relative;
+  ref.estimated_max_force_error = c.force.max_rel;
+  ref.rhs_evaluations = ref.result.stats.rhs_evaluations + check_run.stats.rhs_evaluations;
+  ref.wall_time = ref.result.stats.wall_time + check_run.stats.wall_time;
+}
+
 }  // namespace
 
 std::uint64_t model_fingerprint(const ImpactModel& model) {
@@ -204,13 +216,8 @@ ReferenceRun make_reference(const ImpactModel& model, double t_end, double outpu
     } catch (const SolverError& e) {
       rethrow_reference(e, what_check + ", the check run");
     }
-    ref.result = std::move(main_run);
-    ref.description = what + " (checked at rtol=" + fmt(check_rtol) + ")";
-    const Comparison c = compare(ref.result, check_run);
-    ref.estimated_peak_force_error = c.peak_force_relative;
-    ref.estimated_max_force_error = c.force.max_rel;
-    ref.rhs_evaluations = ref.result.stats.rhs_evaluations + check_run.stats.rhs_evaluations;
-    ref.wall_time = ref.result.stats.wall_time + check_run.stats.wall_time;
+    finish_reference(ref, std::move(main_run), check_run,
+                     what + " (checked at rtol=" + fmt(check_rtol) + ")");
     return ref;
   }
 
@@ -259,13 +266,8 @@ ReferenceRun make_reference(const ImpactModel& model, double t_end, double outpu
                           "choose a smaller ReferenceOptions::dt",
                       "non-finite", t_end);
   }
-  ref.result = std::move(main_run);
-  ref.description = what + " (checked at dt=" + fmt(2.0 * dt) + " s)";
-  const Comparison c = compare(ref.result, check_run);
-  ref.estimated_peak_force_error = c.peak_force_relative;
-  ref.estimated_max_force_error = c.force.max_rel;
-  ref.rhs_evaluations = ref.result.stats.rhs_evaluations + check_run.stats.rhs_evaluations;
-  ref.wall_time = ref.result.stats.wall_time + check_run.stats.wall_time;
+  finish_reference(ref, std::move(main_run), check_run,
+                   what + " (checked at dt=" + fmt(2.0 * dt) + " s)");
   return ref;
 }
 
