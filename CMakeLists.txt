@@ -28,6 +28,9 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+# Spectra (header-only) is used inside the library's sources only: consumers of the
+# installed package do not need it.
+find_package(Spectra 1.0 REQUIRED)
 
 # ---------------------------------------------------------------- the library
 file(GLOB MODALCPP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp")
@@ -42,7 +45,8 @@ target_include_directories(modalcpp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(modalcpp PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
+    $<BUILD_INTERFACE:Spectra::Spectra>)
 target_compile_features(modalcpp PUBLIC cxx_std_17)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(modalcpp PRIVATE -Wall -Wextra -Wpedantic)

@@ -12,5 +12,8 @@ void register_excitation(pybind11::module_& m);
 void register_components(pybind11::module_& m);
 void register_impact(pybind11::module_& m);
 void register_accuracy(pybind11::module_& m);
+void register_sparse(pybind11::module_& m);
+void register_modal_track(pybind11::module_& m);
+void register_fe_wheel(pybind11::module_& m);
 
 }  // namespace modalcpp_bindings

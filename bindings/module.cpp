@@ -13,4 +13,7 @@ PYBIND11_MODULE(_core, m) {
   modalcpp_bindings::register_components(m);
   modalcpp_bindings::register_impact(m);
   modalcpp_bindings::register_accuracy(m);
+  modalcpp_bindings::register_sparse(m);
+  modalcpp_bindings::register_modal_track(m);
+  modalcpp_bindings::register_fe_wheel(m);
 }

@@ -15,11 +15,17 @@ struct TrackStateSpace {
   Eigen::Index size() const { return A.rows(); }
 };
 
+class ModalTrack;
+
 class Track {
  public:
   virtual ~Track() = default;
   virtual TrackStateSpace state_space() const = 0;
   virtual std::string describe() const = 0;
+  // Non-null for a track whose contact point moves across its mode shapes (ModalTrack);
+  // ImpactModel then moves the contact point with the wheel instead of using the
+  // time-invariant state_space().
+  virtual const ModalTrack* as_modal() const { return nullptr; }
 
   // Complex point receptance (m/N) at frequencies f_hz (Hz, >= 0), by a complex LU of
   // (i w I - A) per frequency. Convention e^{+i w t}: a spring k gives 1/k. At 0 Hz a
