@@ -31,13 +31,23 @@ void register_components(py::module_& m) {
       .def(py::init<double, const VectorXd&, const VectorXd&, const VectorXd&>(), "mass"_a,
            "frequencies_hz"_a, "modal_masses"_a, "damping"_a)
       .def(py::init<const ModalWheel&>(), "other"_a)
-      .def_static("from_modes", &ModalWheel::from_modes, "omega"_a, "contact_shapes"_a,
-                  "damping"_a)
+      .def_static("from_modes",
+                  py::overload_cast<const VectorXd&, const VectorXd&, const VectorXd&>(
+                      &ModalWheel::from_modes),
+                  "omega"_a, "contact_shapes"_a, "damping"_a)
+      .def_static("from_modes",
+                  py::overload_cast<const VectorXd&, const VectorXd&, const VectorXd&,
+                                    const VectorXd&>(&ModalWheel::from_modes),
+                  "omega"_a, "contact_shapes"_a, "damping"_a, "load_shapes"_a)
       .def_static("representative", &ModalWheel::representative)
       .def_property_readonly("mode_count", &ModalWheel::mode_count)
       .def_property_readonly("omega", &ModalWheel::omega)
       .def_property_readonly("contact_shapes", &ModalWheel::contact_shapes)
       .def_property_readonly("damping", &ModalWheel::damping)
+      .def_property_readonly("load_shapes", &ModalWheel::load_shapes)
+      .def_property_readonly("load_at_contact", &ModalWheel::load_at_contact)
+      .def("static_deformation_modal", &ModalWheel::static_deformation_modal, "load"_a)
+      .def("quiet_start_modal", &ModalWheel::quiet_start_modal, "x_w0"_a, "load"_a)
       .def_property_readonly("is_rigid", &ModalWheel::is_rigid)
       .def("receptance_array", &ModalWheel::receptance, "f_hz"_a)
       .def("rigid_displacement_modal", &ModalWheel::rigid_displacement_modal, "x_w0"_a);

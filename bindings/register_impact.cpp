@@ -21,8 +21,10 @@ modalcpp::CvodeVariant variant_from_string(const std::string& s) {
 modalcpp::InitialCondition initial_from_string(const std::string& s) {
   if (s == "paper_transform") return modalcpp::InitialCondition::paper_transform;
   if (s == "zero_modal") return modalcpp::InitialCondition::zero_modal;
+  if (s == "rigid_only") return modalcpp::InitialCondition::rigid_only;
   throw modalcpp::InvalidArgument(
-      "initial_condition: must be 'paper_transform' or 'zero_modal', got '" + s + "'");
+      "initial_condition: must be 'paper_transform', 'rigid_only' or 'zero_modal' (or a "
+      "state vector), got '" + s + "'");
 }
 modalcpp::SpectrumWindow window_from_string(const std::string& s) {
   if (s == "hann") return modalcpp::SpectrumWindow::hann;
@@ -82,22 +84,25 @@ void register_impact(py::module_& m) {
       .def(
           "simulate_rk4",
           [](const ImpactModel& model, double t_end, double dt, std::optional<double> output_dt,
-             bool split_at_breakpoints, const std::string& initial_condition) {
+             bool split_at_breakpoints, const std::string& initial_condition,
+             std::optional<VectorXd> initial_state) {
             modalcpp::Rk4Options o;
             o.dt = dt;
             o.output_dt = output_dt;
             o.split_at_breakpoints = split_at_breakpoints;
             o.initial_condition = initial_from_string(initial_condition);
+            o.initial_state = std::move(initial_state);
             py::gil_scoped_release release;
             return model.simulate_rk4(t_end, o);
           },
           "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
-          "initial_condition"_a = "paper_transform")
+          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none())
       .def(
           "simulate_cvode",
           [](const ImpactModel& model, double t_end, const std::string& variant, double rtol,
              std::optional<VectorXd> atol, long max_num_steps, std::optional<double> output_dt,
-             int max_order, const std::string& initial_condition) {
+             int max_order, const std::string& initial_condition,
+             std::optional<VectorXd> initial_state) {
             modalcpp::CvodeOptions o;
             o.variant = variant_from_string(variant);
             o.rtol = rtol;
@@ -106,12 +111,13 @@ void register_impact(py::module_& m) {
             o.output_dt = output_dt;
             o.max_order = max_order;
             o.initial_condition = initial_from_string(initial_condition);
+            o.initial_state = std::move(initial_state);
             py::gil_scoped_release release;
             return model.simulate_cvode(t_end, o);
           },
           "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
           "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
-          "initial_condition"_a = "paper_transform")
+          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none())
       .def_property_readonly("state_size", &ImpactModel::state_size)
       .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count)
       .def_property_readonly("track_state_count", &ImpactModel::track_state_count)

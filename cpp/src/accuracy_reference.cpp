@@ -54,7 +54,12 @@ std::string hex(std::uint64_t v) {
 }
 
 const char* ic_name(InitialCondition ic) {
-  return ic == InitialCondition::paper_transform ? "paper_transform" : "zero_modal";
+  switch (ic) {
+    case InitialCondition::paper_transform: return "paper_transform";
+    case InitialCondition::rigid_only: return "rigid_only";
+    case InitialCondition::zero_modal: break;
+  }
+  return "zero_modal";
 }
 
 // Output grid k * output_dt <= t_end, exactly as simulate_cvode builds it.
@@ -124,6 +129,7 @@ std::uint64_t model_fingerprint(const ImpactModel& model) {
   h.matrix(w.omega());
   h.matrix(w.contact_shapes());
   h.matrix(w.damping());
+  if (!w.load_at_contact()) h.matrix(w.load_shapes());  // older fingerprints unchanged
   const TrackStateSpace& tr = model.track();
   h.matrix(tr.A);
   h.matrix(tr.B);

@@ -291,7 +291,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   SUNContext_PushErrHandler(ctx.get(), error_handler, &run);
 #endif
 
-  const Eigen::VectorXd x0 = initial_state(options.initial_condition);
+  const Eigen::VectorXd x0 = initial_state(options.initial_condition, options.initial_state);
   VectorPtr y(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
   VectorPtr abstol(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
   if (!y || !abstol) throw SolverError("CVODE: N_VNew_Serial failed", "N_VNew_Serial", 0.0);

@@ -47,6 +47,7 @@ ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact cont
   if (n_w_ == 0) check::fail("wheel", "has no modes");
   phi_ = wheel_.contact_shapes();
   check::finite("wheel.contact_shapes", phi_);
+  load_offset_ = load_ * (wheel_.load_shapes() - phi_);
   omega2_ = wheel_.omega().array().square().matrix();
   two_zeta_omega_ = (2.0 * wheel_.damping().array() * wheel_.omega().array()).matrix();
 
@@ -77,9 +78,18 @@ Eigen::VectorXd ImpactModel::initial_state(InitialCondition ic) const {
   const double r0 = excitation_raw(0.0, cursor, slope);
   const double x_r0 = track_.C.dot(s0_);
   const double x_w0 = x_r0 + r0 + delta0_;
-  x.head(n_w_) = wheel_.rigid_displacement_modal(x_w0);
+  x.head(n_w_) = ic == InitialCondition::rigid_only ? wheel_.rigid_displacement_modal(x_w0)
+                                                     : wheel_.quiet_start_modal(x_w0, load_);
   x.segment(n_w_, n_w_) = wheel_.rigid_displacement_modal(speed_ * slope);
   return x;
+}
+
+Eigen::VectorXd ImpactModel::initial_state(InitialCondition ic,
+                                           const std::optional<Eigen::VectorXd>& given) const {
+  if (!given) return initial_state(ic);
+  check_state_size("initial_state", given->size(), state_size());
+  check::finite("initial_state", *given);
+  return *given;
 }
 
 Eigen::VectorXd ImpactModel::initial_state_zero_modal() const {
@@ -107,6 +117,7 @@ double ImpactModel::rhs_given_excitation(double r, const double* __restrict s,
   const double* __restrict phi = phi_.data();
   const double* __restrict w2 = omega2_.data();
   const double* __restrict c = two_zeta_omega_.data();
+  const double* __restrict lo = load_offset_.data();
   const double* __restrict C = track_.C.data();
   const double* __restrict A = track_.A.data();  // column-major nt x nt
   const double* __restrict B = track_.B.data();
@@ -129,7 +140,7 @@ double ImpactModel::rhs_given_excitation(double r, const double* __restrict s,
   double* __restrict dst = ds + 2 * nw;
   for (Eigen::Index k = 0; k < nw; ++k) {
     dy[k] = yd[k];
-    dyd[k] = phi[k] * g - c[k] * yd[k] - w2[k] * y[k];
+    dyd[k] = (phi[k] * g + lo[k]) - c[k] * yd[k] - w2[k] * y[k];
   }
   for (Eigen::Index j = 0; j < nt; ++j) {
     double acc = B[j] * f;

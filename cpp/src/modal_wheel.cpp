@@ -49,6 +49,7 @@ ModalWheel::ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
     phi_[i] = 1.0 / std::sqrt(modal_masses[i - 1]);
     zeta_[i] = damping[i - 1];
   }
+  psi_ = phi_;
 }
 
 ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
@@ -86,6 +87,30 @@ ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
   w.omega_ = omega;
   w.phi_ = contact_shapes;
   w.zeta_ = damping;
+  w.psi_ = contact_shapes;
+  return w;
+}
+
+ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
+                                  const Eigen::VectorXd& contact_shapes,
+                                  const Eigen::VectorXd& damping,
+                                  const Eigen::VectorXd& load_shapes) {
+  ModalWheel w = from_modes(omega, contact_shapes, damping);
+  check::size("load_shapes", load_shapes.size(), omega.size(), "one per mode in omega");
+  check::finite("load_shapes", load_shapes);
+  const double scale = contact_shapes.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < omega.size(); ++i) {
+    if (omega[i] == 0.0 && std::abs(load_shapes[i] - contact_shapes[i]) > 1e-8 * scale) {
+      std::ostringstream s;
+      s << "W at the load and W at the contact do not balance on rigid mode " << i
+        << " (load shape " << load_shapes[i] << ", contact shape " << contact_shapes[i]
+        << "): the body would accelerate from the quiet start; put the load where it "
+           "balances the contact force (e.g. on the vertical line through the contact "
+           "point, shared symmetrically over the hub)";
+      check::fail("load_shapes", s.str());
+    }
+  }
+  w.psi_ = load_shapes;
   return w;
 }
 
@@ -144,6 +169,21 @@ Eigen::VectorXd ModalWheel::rigid_displacement_modal(double x_w0) const {
     if (rigid[n]) y[n] = phi_[n] * x_w0 / sq;
   }
   return y;
+}
+
+Eigen::VectorXd ModalWheel::static_deformation_modal(double load) const {
+  check::finite("load", load);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(omega_.size());
+  for (Eigen::Index n = 0; n < omega_.size(); ++n) {
+    if (omega_[n] > 0.0) y[n] = load * (psi_[n] - phi_[n]) / (omega_[n] * omega_[n]);
+  }
+  return y;
+}
+
+Eigen::VectorXd ModalWheel::quiet_start_modal(double x_w0, double load) const {
+  check::finite("x_w0", x_w0);
+  Eigen::VectorXd y = static_deformation_modal(load);
+  return y + rigid_displacement_modal(x_w0 - phi_.dot(y));
 }
 
 }  // namespace modalcpp

@@ -81,7 +81,8 @@ class FactoredRk4Step {
  public:
   FactoredRk4Step(const Eigen::VectorXd& phi, const Eigen::VectorXd& omega2,
                   const Eigen::VectorXd& two_zeta_omega, const TrackStateSpace& track,
-                  double load, const HertzContact& contact, double h)
+                  double load, const Eigen::VectorXd& load_offset, const HertzContact& contact,
+                  double h)
       : nw_(phi.size()), nt_(track.size()), n_(2 * nw_ + nt_), contact_(contact) {
     const Eigen::Index nw = nw_, nt = nt_, n = n_;
     Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
@@ -91,7 +92,7 @@ class FactoredRk4Step {
       L(i, nw + i) = 1.0;
       L(nw + i, i) = -omega2[i];
       L(nw + i, nw + i) = -two_zeta_omega[i];
-      u[nw + i] = phi[i] * load;
+      u[nw + i] = phi[i] * load + load_offset[i];
       v[nw + i] = phi[i];
       c[i] = phi[i];
     }
@@ -285,7 +286,7 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
   }
 
   const Eigen::Index n = state_size();
-  Eigen::VectorXd x = initial_state(options.initial_condition);
+  Eigen::VectorXd x = initial_state(options.initial_condition, options.initial_state);
   std::vector<double> work(static_cast<std::size_t>(5 * n));
   double* s = x.data();
   double* k1 = work.data();
@@ -355,7 +356,7 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
   // The factored form of the same step for the regular length dt.
   std::optional<FactoredRk4Step> factored;
   if (options.factored_step) {
-    factored.emplace(phi_, omega2_, two_zeta_omega_, track_, load_, contact_, dt);
+    factored.emplace(phi_, omega2_, two_zeta_omega_, track_, load_, load_offset_, contact_, dt);
     if (!factored->structured()) factored.reset();
   }
   auto regular_step = [&](double ta, double tb) {

@@ -142,7 +142,7 @@ class ImpactModel:
                  variant: Literal["bdf", "adams"] = "bdf", rtol: float = 1e-8, atol=None,
                  max_num_steps: int = 100_000, max_order: int = 0,
                  split_at_breakpoints: bool = True,
-                 initial_condition: Literal["paper_transform", "zero_modal"] = "paper_transform",
+                 initial_condition: str | np.ndarray = "paper_transform",
                  ) -> ImpactResult:
         """Integrate from t = 0 to ``t_end`` (s).
 
@@ -155,20 +155,30 @@ class ImpactModel:
         output interval) as in CVODE.
         ``output_dt``: record on a uniform grid (s); default every step. The GIL is
         released during the integration. Raises ``SolverError`` naming the CVODE flag.
+        ``initial_condition``: "paper_transform" (the quiet start: the paper's P^T M
+        transform of the static state), "rigid_only" (the paper's simplification: the
+        rigid displacement only; the same unless the load acts away from the contact, as
+        at the hub of an FE wheel), "zero_modal" (all wheel modal coordinates zero), or a
+        full state vector of size ``state_size``.
         """
         t_end = as_scalar(t_end, "t_end")
         out = None if output_dt is None else as_scalar(output_dt, "output_dt")
-        ic = initial_condition
+        given = None
+        if isinstance(initial_condition, str):
+            ic = initial_condition
+        else:
+            ic = "paper_transform"
+            given = as_float_array(initial_condition, "initial_condition", 1)
         if method == "rk4":
             res = self._impl.simulate_rk4(t_end, as_scalar(dt, "dt"), out,
-                                          bool(split_at_breakpoints), ic)
+                                          bool(split_at_breakpoints), ic, given)
         elif method == "cvode":
             if atol is not None:
                 a = as_float_array(atol, "atol", (0, 1))
                 atol = np.full(self.state_size, float(a)) if a.ndim == 0 else a
             res = self._impl.simulate_cvode(t_end, variant, as_scalar(rtol, "rtol"), atol,
                                             as_count(max_num_steps, "max_num_steps"), out,
-                                            as_count(max_order, "max_order"), ic)
+                                            as_count(max_order, "max_order"), ic, given)
         else:
             raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
         return ImpactResult(res)

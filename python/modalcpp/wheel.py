@@ -41,14 +41,21 @@ class ModalWheel(_core.ModalWheel):
         return obj
 
     @classmethod
-    def from_modes(cls, omega, contact_shapes, damping) -> ModalWheel:
+    def from_modes(cls, omega, contact_shapes, damping, load_shapes=None) -> ModalWheel:
         """Modes solved elsewhere (e.g. :func:`modalcpp.solve_modes` on an FE model, read
         at the contact DOF): ``omega`` (rad/s; at least one exactly 0, the rigid mode),
-        ``contact_shapes`` (mass-normalised shape at the contact point), ``damping``."""
+        ``contact_shapes`` (mass-normalised shape at the contact point), ``damping``
+        (scalar or one per mode). ``load_shapes``: the shapes where the static load acts,
+        when not at the contact point (e.g. the hub); W at the load and at the contact
+        must balance on the rigid modes."""
         om = as_float_array(omega, "omega", 1)
         z = as_float_array(damping, "damping", (0, 1))
         z = np.full(om.size, float(z)) if z.ndim == 0 else z
-        return cls._wrap(_core.ModalWheel.from_modes(om, as_float_array(contact_shapes, "contact_shapes", 1), z))
+        phi = as_float_array(contact_shapes, "contact_shapes", 1)
+        if load_shapes is None:
+            return cls._wrap(_core.ModalWheel.from_modes(om, phi, z))
+        psi = as_float_array(load_shapes, "load_shapes", 1)
+        return cls._wrap(_core.ModalWheel.from_modes(om, phi, z, psi))
 
     @classmethod
     def representative(cls) -> ModalWheel:

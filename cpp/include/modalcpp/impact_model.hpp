@@ -14,6 +14,10 @@
 // rigid displacement: flexible modes zero), wheel modal velocities
 // rigid_displacement_modal(V r'(start)) (the wheel follows the excitation slope), track
 // velocities zero. On a level rail this state is an exact equilibrium.
+// When the load acts away from the contact point (ModalWheel::load_shapes() != phi, an FE
+// wheel loaded at the hub), the wheel is also statically deformed: y0 =
+// wheel.quiet_start_modal(x_w0, W), the P^T M transform of the static deformation plus
+// the rigid displacement, again an exact equilibrium.
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
@@ -32,7 +36,10 @@ enum class CvodeVariant { bdf, adams };
 // paper_transform: the quiet start described above (default).
 // zero_modal: all wheel modal displacements and velocities zero (track still at its
 //   static state); a deliberately wrong start that shows why the transform matters.
-enum class InitialCondition { paper_transform, zero_modal };
+// rigid_only: the paper's simplification for its large FE wheel: only the rigid
+//   displacement (flexible modes zero). The same as paper_transform when the load acts
+//   at the contact point; with the load at the hub it leaves the static deformation out.
+enum class InitialCondition { paper_transform, zero_modal, rigid_only };
 
 struct Rk4Options {
   // s, fixed step (0 < dt <= t_end). Step n ends at (n + 1) dt; the last step is
@@ -54,6 +61,9 @@ struct Rk4Options {
   // by stage (the textbook form, kept as the reference).
   bool factored_step = true;
   InitialCondition initial_condition = InitialCondition::paper_transform;
+  // A full initial state (size state_size(), finite) instead of initial_condition, e.g.
+  // wheel modal displacements from another transform of an FE static state.
+  std::optional<Eigen::VectorXd> initial_state;
 };
 
 struct CvodeOptions {
@@ -71,6 +81,8 @@ struct CvodeOptions {
   std::optional<double> output_dt;
   int max_order = 0;                  // 0: CVODE default (5 BDF, 12 Adams)
   InitialCondition initial_condition = InitialCondition::paper_transform;
+  // As Rk4Options::initial_state.
+  std::optional<Eigen::VectorXd> initial_state;
 };
 
 class ImpactModel {
@@ -87,6 +99,9 @@ class ImpactModel {
   Eigen::Index wheel_mode_count() const { return n_w_; }
   Eigen::Index track_state_count() const { return n_t_; }
   Eigen::VectorXd initial_state(InitialCondition ic = InitialCondition::paper_transform) const;
+  // `given` if set (checked: size state_size(), finite), else initial_state(ic).
+  Eigen::VectorXd initial_state(InitialCondition ic,
+                                const std::optional<Eigen::VectorXd>& given) const;
   // Shorthand for initial_state(InitialCondition::zero_modal).
   Eigen::VectorXd initial_state_zero_modal() const;
   // Static contact compression (W / c_h)^(2/3) (m).
@@ -157,6 +172,7 @@ class ImpactModel {
   // Precomputed for the right-hand side.
   Eigen::Index n_w_ = 0, n_t_ = 0;
   Eigen::VectorXd phi_, omega2_, two_zeta_omega_;
+  Eigen::VectorXd load_offset_;  // W (psi - phi): wheel modal load beyond phi W
   Eigen::VectorXd s0_;    // static track state under W
   Eigen::RowVectorXd CA_; // C A, for d x_r / dt = C A s + C B f
   double CB_ = 0.0;       // C B

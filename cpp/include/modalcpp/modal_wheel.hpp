@@ -1,7 +1,9 @@
 #pragma once
 // A railway wheel represented by its modes at the contact point (paper Eq. 26-28):
-// y_n'' + 2 zeta_n omega_n y_n' + omega_n^2 y_n = phi_n (W - f_c),  x_w = sum phi_n y_n.
-// phi_n is the mass-normalised radial mode shape at the contact point (m / sqrt(kg)).
+// y_n'' + 2 zeta_n omega_n y_n' + omega_n^2 y_n = psi_n W - phi_n f_c,  x_w = sum phi_n y_n.
+// phi_n is the mass-normalised radial mode shape at the contact point (m / sqrt(kg)) and
+// psi_n the shape where the static load W acts (the axle load at the hub of an FE wheel;
+// psi = phi when the load acts at the contact point, as in the paper).
 #include <Eigen/Core>
 
 namespace modalcpp {
@@ -24,6 +26,15 @@ class ModalWheel {
   static ModalWheel from_modes(const Eigen::VectorXd& omega,
                                const Eigen::VectorXd& contact_shapes,
                                const Eigen::VectorXd& damping);
+  // The same with the load acting elsewhere: load_shapes psi (one per mode) is the
+  // mass-normalised shape where W acts (for a load shared by several DOFs, their
+  // weighted sum). W at the load and W at the contact must balance on the rigid modes
+  // (|psi_n - phi_n| <= 1e-8 max |phi| for every rigid mode), otherwise the quiet start
+  // would accelerate the body: InvalidArgument naming load_shapes.
+  static ModalWheel from_modes(const Eigen::VectorXd& omega,
+                               const Eigen::VectorXd& contact_shapes,
+                               const Eigen::VectorXd& damping,
+                               const Eigen::VectorXd& load_shapes);
 
   // The built-in default: a REPRESENTATIVE wheel, not a measured one (the paper's FE
   // mode table is not available). 600 kg, twelve radial modes:
@@ -36,6 +47,8 @@ class ModalWheel {
   const Eigen::VectorXd& omega() const { return omega_; }            // rad/s, mode 0 rigid
   const Eigen::VectorXd& contact_shapes() const { return phi_; }    // m / sqrt(kg)
   const Eigen::VectorXd& damping() const { return zeta_; }          // -
+  const Eigen::VectorXd& load_shapes() const { return psi_; }       // m / sqrt(kg)
+  bool load_at_contact() const { return psi_ == phi_; }
   Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid() const { return omega_.array() == 0.0; }
 
   // Complex point receptance at the contact point (m/N), Eq. 26, rigid modes included
@@ -49,9 +62,19 @@ class ModalWheel {
   // share it by minimum norm (y_r = phi_r x_w0 / sum phi_r^2).
   Eigen::VectorXd rigid_displacement_modal(double x_w0) const;
 
+  // Modal static deformation under W at the load and W at the contact point: flexible
+  // modes y_n = W (psi_n - phi_n) / omega_n^2, rigid modes 0. This is P^T M X_el of the
+  // FE static deformation X_el (exact: P^T M K^+ F = Omega^-2 P^T F for a self-balanced
+  // F), so it needs no FE matrices. Zero when the load acts at the contact point.
+  Eigen::VectorXd static_deformation_modal(double load) const;
+  // The quiet start (ImpactModel's paper_transform): static_deformation_modal(load) plus
+  // the rigid displacement (shared as in rigid_displacement_modal) that puts the contact
+  // point at x_w0. An exact equilibrium of the modal wheel with f_c = W.
+  Eigen::VectorXd quiet_start_modal(double x_w0, double load) const;
+
  private:
   ModalWheel() = default;
-  Eigen::VectorXd omega_, phi_, zeta_;
+  Eigen::VectorXd omega_, phi_, zeta_, psi_;
 };
 
 }  // namespace modalcpp
