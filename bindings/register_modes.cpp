@@ -45,8 +45,12 @@ void register_modes(py::module_& m) {
       "modes"_a, "x"_a, "method"_a = "mass", py::call_guard<py::gil_scoped_release>());
   m.def("weighted_distance", &modalcpp::weighted_distance, "W"_a, "a"_a, "b"_a,
         py::call_guard<py::gil_scoped_release>());
-  m.def("mass_distance", &modalcpp::mass_distance, "modes"_a, "x"_a, "y"_a);
-  m.def("stiffness_distance", &modalcpp::stiffness_distance, "modes"_a, "x"_a, "y"_a);
+  using Distance = double (*)(const Modes&, const Eigen::Ref<const Eigen::VectorXd>&,
+                              const Eigen::Ref<const Eigen::VectorXd>&);
+  m.def("mass_distance", static_cast<Distance>(&modalcpp::mass_distance), "modes"_a, "x"_a,
+        "y"_a);
+  m.def("stiffness_distance", static_cast<Distance>(&modalcpp::stiffness_distance), "modes"_a,
+        "x"_a, "y"_a);
 
   py::module_ ex = m.def_submodule("examples", "Small systems from the paper and for tests.");
   ex.def("spring_chain", &modalcpp::examples::spring_chain, "masses"_a, "springs"_a);

@@ -134,6 +134,16 @@ std::uint64_t model_fingerprint(const ImpactModel& model) {
   h.matrix(tr.A);
   h.matrix(tr.B);
   h.matrix(tr.C);
+  if (const ModalTrack* mt = model.modal_track()) {  // older fingerprints unchanged
+    h.bytes("modal_track", 11);
+    h.matrix(mt->omega());
+    h.matrix(mt->damping());
+    h.matrix(mt->rail_shapes());
+    h.real(mt->element_length());
+    h.real(mt->shear_parameter());
+    h.real(mt->excitation_origin());
+    h.real(mt->end_margin());
+  }
   h.real(model.contact().c_h());
   h.real(model.load());
   h.real(model.speed());

@@ -2,13 +2,27 @@
 // the analytic Jacobian) for ImpactModel.
 //
 // Discontinuities are never stepped across:
-//  * excitation breakpoints (kinks of r): CVodeSetStopTime at each, CVodeReInit there;
+//  * excitation breakpoints (kinks of r) and, for a moving modal track, the element-node
+//    crossings of the contact point (breakpoint_times): CVodeSetStopTime at each,
+//    CVodeReInit there;
 //  * contact loss/regain (the Hertz law is only C1 at delta = 0): root function
 //    g0 = delta, CVodeReInit at each root.
 // A second root function g1 = d delta / dt locates the extrema of delta (force extrema
 // while in contact) exactly; they only feed peak_force, the solver is not restarted.
 // Everything a run needs (cursor, error text, exception) lives in a per-call struct
 // given to CVODE as user data: no globals, runs in several threads are independent.
+//
+// Moving modal track (CvodeOptions::structured_linear_solver): every state belongs to
+// one damped oscillator (a wheel mode [y_i, yd_i] or a track mode [q_k, qd_k]) and the
+// contact couples them through one scalar, so J = J_lin + k b c^T with J_lin block
+// diagonal (2x2 per oscillator), c = d delta / ds = [phi_w, 0, -phi(x_c), 0], b = [0,
+// -phi_w, 0, phi(x_c)] and k the Hertz stiffness. The Newton matrix I - gamma J = D -
+// gamma k b c^T is solved by Sherman-Morrison with the 2x2 inverses of D: O(n) per
+// setup and per solve instead of an O(n^3) dense LU (a 500-state run: minutes -> well
+// under a second of linear algebra). CVODE still fills the dense J (O(n^2)); gamma is
+// read from M = I - gamma J as -M(0, n_w) (J(0, n_w) = 1 exactly: y_0' = yd_0), and k,
+// phi(x_c) are those of the last Jacobian evaluation (CVODE reuses a saved J with new
+// gamma, so they stay consistent with it).
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_config.h>
@@ -65,13 +79,114 @@ std::string flag_name(long flag) {
   return s;
 }
 
+// The structured Newton solver of a moving modal track (see the file comment).
+// Oscillator o < n_w is wheel mode o (states o, n_w + o); o = n_w + k is track mode k
+// (states 2 n_w + k, 2 n_w + m + k).
+struct StructuredNewton {
+  Eigen::Index nw = 0, m = 0, n = 0;
+  Eigen::VectorXd w2, cw;       // per oscillator: omega^2, 2 zeta omega
+  Eigen::VectorXd phi_w;        // wheel contact shapes
+  // From the last Jacobian evaluation.
+  double k = 0.0;
+  Eigen::VectorXd phi_c;        // track shapes at x_c
+  // From the last setup.
+  Eigen::VectorXd i11, i12, i21, i22;  // 2x2 inverses of D per oscillator
+  Eigen::VectorXd z;            // D^-1 u, u = -gamma k b
+  double denom = 1.0;           // 1 + c^T z
+
+  explicit StructuredNewton(const ImpactModel& model) {
+    const ModalTrack& mt = *model.modal_track();
+    nw = model.wheel_mode_count();
+    m = mt.mode_count();
+    n = model.state_size();
+    const Eigen::Index no = nw + m;
+    w2.resize(no);
+    cw.resize(no);
+    const ModalWheel& w = model.wheel();
+    for (Eigen::Index i = 0; i < nw; ++i) {
+      w2[i] = w.omega()[i] * w.omega()[i];
+      cw[i] = 2.0 * w.damping()[i] * w.omega()[i];
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      w2[nw + j] = mt.omega()[j] * mt.omega()[j];
+      cw[nw + j] = 2.0 * mt.damping()[j] * mt.omega()[j];
+    }
+    phi_w = w.contact_shapes();
+    phi_c = Eigen::VectorXd::Zero(m);
+    i11.resize(no);
+    i12.resize(no);
+    i21.resize(no);
+    i22.resize(no);
+    z = Eigen::VectorXd::Zero(n);
+  }
+  Eigen::Index disp(Eigen::Index o) const { return o < nw ? o : nw + o; }
+  Eigen::Index vel(Eigen::Index o) const { return o < nw ? nw + o : nw + m + o; }
+  // c^T x
+  double c_dot(const double* x) const {
+    double s = 0.0;
+    for (Eigen::Index i = 0; i < nw; ++i) s += phi_w[i] * x[i];
+    for (Eigen::Index j = 0; j < m; ++j) s -= phi_c[j] * x[2 * nw + j];
+    return s;
+  }
+  void setup(double gamma) {
+    const Eigen::Index no = nw + m;
+    for (Eigen::Index o = 0; o < no; ++o) {
+      // D block [[1, -g], [g w2, 1 + g c]].
+      const double det = 1.0 + gamma * cw[o] + gamma * gamma * w2[o];
+      i11[o] = (1.0 + gamma * cw[o]) / det;
+      i12[o] = gamma / det;
+      i21[o] = -gamma * w2[o] / det;
+      i22[o] = 1.0 / det;
+      // u has only velocity entries: -gamma k b_vel (b = -phi_w, +phi_c there).
+      const double b = o < nw ? -phi_w[o] : phi_c[o - nw];
+      const double u = -gamma * k * b;
+      z[disp(o)] = i12[o] * u;
+      z[vel(o)] = i22[o] * u;
+    }
+    denom = 1.0 + c_dot(z.data());
+  }
+  void solve(const double* r, double* x) const {
+    const Eigen::Index no = nw + m;
+    for (Eigen::Index o = 0; o < no; ++o) {
+      const double a = r[disp(o)], v = r[vel(o)];
+      x[disp(o)] = i11[o] * a + i12[o] * v;
+      x[vel(o)] = i21[o] * a + i22[o] * v;
+    }
+    const double s = c_dot(x) / denom;
+    for (Eigen::Index i = 0; i < n; ++i) x[i] -= z[i] * s;
+  }
+};
+
 // Per-call data handed to every CVODE callback.
 struct Run {
   const ImpactModel* model = nullptr;
   Excitation::Cursor cursor;
   std::string error_message;  // last error reported by SUNDIALS
   std::exception_ptr exception;
+  StructuredNewton* structured = nullptr;  // moving modal track with the structured solver
 };
+
+// The SUNLinearSolver around StructuredNewton (content: the Run).
+SUNLinearSolver_Type structured_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID structured_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int structured_setup(SUNLinearSolver S, SUNMatrix A) {
+  auto* run = static_cast<Run*>(S->content);
+  const double gamma = -SM_ELEMENT_D(A, 0, run->structured->nw);
+  if (!(gamma > 0.0) || !std::isfinite(gamma)) return SUNLS_PACKAGE_FAIL_UNREC;
+  run->structured->setup(gamma);
+  return std::isfinite(run->structured->denom) && run->structured->denom != 0.0
+             ? SUNLS_SUCCESS
+             : SUNLS_PACKAGE_FAIL_REC;
+}
+int structured_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  auto* run = static_cast<Run*>(S->content);
+  run->structured->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+  return SUNLS_SUCCESS;
+}
+int structured_free(SUNLinearSolver S) {
+  SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
 
 #if SUNDIALS_VERSION_MAJOR >= 7
 void error_handler(int /*line*/, const char* func, const char* /*file*/, const char* msg,
@@ -124,8 +239,13 @@ int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data, 
            N_Vector, N_Vector) {
   auto* run = static_cast<Run*>(data);
   try {
-    run->model->jacobian_raw(t, N_VGetArrayPointer(y), SM_DATA_D(J), SM_ROWS_D(J),
-                             run->cursor);
+    const double* s = N_VGetArrayPointer(y);
+    run->model->jacobian_raw(t, s, SM_DATA_D(J), SM_ROWS_D(J), run->cursor);
+    if (StructuredNewton* sn = run->structured) {
+      sn->k = run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
+      run->model->modal_track()->shapes_at(run->model->contact_position(t), sn->phi_c.data(),
+                                           nullptr);
+    }
     return 0;
   } catch (...) {
     run->exception = std::current_exception();
@@ -220,6 +340,7 @@ void check_setup(int flag, const char* what, void* mem, const Run& run,
 
 ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& options) const {
   check::positive("t_end", t_end);
+  check_contact_path(t_end);
   const double rtol = options.rtol;
   check::finite("rtol", rtol);
   if (!(rtol >= 1e-14 && rtol < 1.0)) {
@@ -314,7 +435,22 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   MatrixPtr A(SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n),
                              ctx.get()));
   if (!A) throw SolverError("CVODE: SUNDenseMatrix failed", "SUNDenseMatrix", 0.0);
-  SolverPtr LS(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+  std::unique_ptr<StructuredNewton> structured;
+  SolverPtr LS;
+  if (modal_track() && options.structured_linear_solver) {
+    structured = std::make_unique<StructuredNewton>(*this);
+    run.structured = structured.get();
+    LS.reset(SUNLinSolNewEmpty(ctx.get()));
+    if (!LS) throw SolverError("CVODE: SUNLinSolNewEmpty failed", "SUNLinSolNewEmpty", 0.0);
+    LS->content = &run;
+    LS->ops->gettype = structured_type;
+    LS->ops->getid = structured_id;
+    LS->ops->setup = structured_setup;
+    LS->ops->solve = structured_solve;
+    LS->ops->free = structured_free;
+  } else {
+    LS.reset(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
+  }
   if (!LS) throw SolverError("CVODE: SUNLinSol_Dense failed", "SUNLinSol_Dense", 0.0);
   check_setup(CVodeSetLinearSolver(cv, LS.get(), A.get()), "CVodeSetLinearSolver", cv, run,
               method);

@@ -20,6 +20,9 @@
 // step only four dot products, four Hertz evaluations and a block-diagonal update are
 // left. Steps of another length (split at a breakpoint, the last one) use the
 // stage-by-stage evaluation of the right-hand side.
+// A moving modal track is time-varying (its shapes at the contact point change every
+// stage), so the factored map does not exist: every step is stage by stage, with the
+// element-node crossings of the contact point among the split points.
 #include <algorithm>
 #include <optional>
 #include <cmath>
@@ -245,6 +248,7 @@ class FactoredRk4Step {
 
 ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) const {
   check::positive("t_end", t_end);
+  check_contact_path(t_end);
   const double dt = options.dt;
   check::positive("dt", dt);
   if (dt > t_end) {
@@ -335,18 +339,18 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
     const double h6 = h / 6.0;
     const double r_m = excitation_raw(ta + h2, cursor, slope_unused);
     const double r_b = excitation_raw(tb, cursor, slope_unused);
-    const double da = rhs_given_excitation(r_cur, s, k1);
+    const double da = rhs_given_excitation(ta, r_cur, s, k1);
     if (ta > t_last) {
       tracker.step(t_last, d_last, ta, da);
       t_last = ta;
       d_last = da;
     }
     T.noalias() = S + h2 * K1;
-    rhs_given_excitation(r_m, tmp, k2);
+    rhs_given_excitation(ta + h2, r_m, tmp, k2);
     T.noalias() = S + h2 * K2;
-    rhs_given_excitation(r_m, tmp, k3);
+    rhs_given_excitation(ta + h2, r_m, tmp, k3);
     T.noalias() = S + h * K3;
-    rhs_given_excitation(r_b, tmp, k4);
+    rhs_given_excitation(tb, r_b, tmp, k4);
     S.noalias() += h6 * (K1 + 2.0 * (K2 + K3) + K4);
     r_cur = r_b;
     ++steps;
@@ -355,7 +359,7 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
 
   // The factored form of the same step for the regular length dt.
   std::optional<FactoredRk4Step> factored;
-  if (options.factored_step) {
+  if (options.factored_step && !modal_) {
     factored.emplace(phi_, omega2_, two_zeta_omega_, track_, load_, load_offset_, contact_, dt);
     if (!factored->structured()) factored.reset();
   }
@@ -393,14 +397,15 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
     }
     const long nn = step + 1;
     if (every_step) {
-      rec.record(t1, contact_point_given_excitation(r_cur, s));
+      rec.record(t1, contact_point_given_excitation(t1, r_cur, s));
     } else if (--until_record == 0) {
       until_record = stride;
       if (nn < n_steps || last_on_grid)
-        rec.record(static_cast<double>(nn) * dt, contact_point_given_excitation(r_cur, s));
+        rec.record(static_cast<double>(nn) * dt,
+                   contact_point_given_excitation(static_cast<double>(nn) * dt, r_cur, s));
     }
   }
-  const double d_end = contact_point_given_excitation(r_cur, s).compression;
+  const double d_end = contact_point_given_excitation(t_end, r_cur, s).compression;
   tracker.step(t_last, d_last, t_end, d_end);
   tracker.finish(t_end);
   const double wall = clock.seconds();

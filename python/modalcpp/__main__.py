@@ -3,6 +3,7 @@
   reproduce   the paper's figures (Examples 1-3) and summary.json
   impact      one wheel/rail impact case: figure, time history (CSV, NPZ), JSON summary
   accuracy    RK4 and CVODE accuracy studies of one case: tables, figures, a verdict
+  modes       the band of modes of FE matrices (Matrix Market): table, NPZ, receptance plot
 """
 
 from __future__ import annotations
@@ -128,6 +129,77 @@ def _accuracy(args: argparse.Namespace) -> int:
     return 0
 
 
+def _modes(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .fe_io import read_dof_map, read_matrix_market, resolve_dofs
+    from .sparse_modes import solve_sparse_modes
+
+    M = read_matrix_market(args.mass)
+    K = read_matrix_market(args.stiffness)
+    dofs = read_dof_map(args.dofs) if args.dofs else None
+    dof = None
+    if args.dof is not None:
+        idx = resolve_dofs(args.dof, dofs, n=M.shape[0], name="--dof")
+        if idx.size != 1:
+            raise ValueError(f"--dof: {args.dof!r} names {idx.size} DOFs; give a single DOF")
+        dof = int(idx[0])
+    if args.damping < 0:
+        raise ValueError(f"--damping: must be non-negative, got {args.damping}")
+    if args.max_frequency_hz is not None and not args.max_frequency_hz > 0:
+        raise ValueError(f"--max-frequency-hz: must be positive, got {args.max_frequency_hz}")
+    w = None if args.max_frequency_hz is None else 2 * np.pi * args.max_frequency_hz
+    modes = solve_sparse_modes(M, K, count=args.count, max_omega=w)
+    r = modes.report
+    print(f"{M.shape[0]} DOFs; {modes.count} modes "
+          + (f"up to {args.max_frequency_hz:g} Hz" if w is not None else f"(the lowest {args.count})")
+          + f"; Sturm count {r.sturm_count}; {r.attempts} attempt(s), {r.factorizations} "
+          f"factorisations; max residual {r.max_residual:.1e}, max |P^T M P - I| "
+          f"{r.max_orthogonality_error:.1e}")
+    print(f"{'mode':>5} {'f (Hz)':>14} {'rigid':>6} {'residual':>10}")
+    for k, (f, rig, res) in enumerate(zip(modes.frequency_hz, modes.is_rigid, modes.residuals)):
+        print(f"{k:>5} {f:>14.6g} {'yes' if rig else '':>6} {res:>10.1e}")
+    print("solver log:")
+    for line in r.log.strip().splitlines():
+        print(f"  {line}")
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    np.savez(out / "modes.npz", omega=modes.omega, frequency_hz=modes.frequency_hz,
+             shapes=modes.shapes, is_rigid=modes.is_rigid, residuals=modes.residuals)
+    written = ["modes.npz"]
+    if dof is not None and modes.count > 0:
+        f_top = args.max_frequency_hz or 1.2 * modes.frequency_hz.max()
+        flex = modes.frequency_hz[~modes.is_rigid]
+        f_low = 0.1 * flex.min() if flex.size else f_top / 1000
+        f = np.geomspace(min(f_low, f_top / 100), f_top, 2000)
+        H = modes.receptance(dof, dof, f, damping=args.damping)
+        np.savetxt(out / "receptance.csv", np.column_stack([f, np.abs(H), np.angle(H, deg=True)]),
+                   delimiter=",", header="f_hz,abs_m_per_N,phase_deg", comments="")
+        written.append("receptance.csv")
+        try:
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            print("matplotlib is not installed: skipped the receptance plot (the values are "
+                  "in receptance.csv)")
+        else:
+            fig, ax = plt.subplots(figsize=(7, 4))
+            ax.loglog(f, np.abs(H))
+            ax.set_xlabel("frequency (Hz)")
+            ax.set_ylabel("|receptance| (m/N)")
+            ax.set_title(f"point receptance at DOF {args.dof} ({modes.count} modes, "
+                         f"damping {args.damping:g})")
+            ax.grid(True, which="both", alpha=0.3)
+            fig.tight_layout()
+            fig.savefig(out / "receptance.png", dpi=120)
+            plt.close(fig)
+            written.append("receptance.png")
+    print(f"wrote {', '.join(written)} to {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m modalcpp", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -168,6 +240,22 @@ def build_parser() -> argparse.ArgumentParser:
                    help="common output grid, s (a multiple of every dt)")
     acc.add_argument("--out", default="out/accuracy", help="output directory")
     acc.set_defaults(func=_accuracy)
+
+    mod = sub.add_parser("modes", help="band of modes of FE matrices (Matrix Market files)",
+                         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    mod.add_argument("mass", help="mass matrix M, Matrix Market .mtx (kg)")
+    mod.add_argument("stiffness", help="stiffness matrix K, Matrix Market .mtx (N/m)")
+    band = mod.add_mutually_exclusive_group(required=True)
+    band.add_argument("--max-frequency-hz", type=float, default=None,
+                      help="all modes up to this frequency, Hz")
+    band.add_argument("--count", type=int, default=None, help="the lowest COUNT modes")
+    mod.add_argument("--dofs", default=None, help="named-DOF map, .json or .csv")
+    mod.add_argument("--dof", default=None,
+                     help="DOF (name from --dofs, or 0-based index) for the point receptance")
+    mod.add_argument("--damping", type=float, default=0.02,
+                     help="modal damping ratio of the receptance, -")
+    mod.add_argument("--out", default="out/modes", help="output directory")
+    mod.set_defaults(func=_modes)
     return parser
 
 

@@ -183,8 +183,18 @@ class Modes:
 
 
 def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
-                rigid_tolerance: float = 1e-10) -> Modes:
-    """Solve ``K phi = omega^2 M phi`` for dense symmetric M (positive definite) and K.
+                rigid_tolerance: float = 1e-10, *, sparse: bool | None = None,
+                max_frequency_hz: float | None = None, **sparse_options):
+    """Solve ``K phi = omega^2 M phi`` for symmetric M (positive definite) and K.
+
+    Dense array-likes give all modes (or a truncation) as :class:`Modes`. scipy.sparse
+    matrices (or ``sparse=True``) give a band as
+    :class:`~modalcpp.sparse_modes.SparseModes`, by shift-invert Lanczos with a Sturm
+    count so that no mode of the band is missed; exactly one of ``count``, ``max_omega``
+    and ``max_frequency_hz`` is then required, and ``sparse_options`` (``ncv``,
+    ``tolerance``, ``max_iterations``, ``max_attempts``, ``shift``, ``start_vector``,
+    ``slices``) tune the solve (see ``solve_sparse_modes``). ``sparse=False`` solves sparse
+    input densely. ``max_frequency_hz`` is ``max_omega / (2 pi)`` in Hz.
 
     Parameters
     ----------
@@ -199,8 +209,24 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
 
     Returns
     -------
-    Modes
+    Modes or SparseModes
     """
+    if max_frequency_hz is not None:
+        if max_omega is not None:
+            raise ValueError("max_frequency_hz: give either max_omega or max_frequency_hz, not both")
+        max_omega = 2 * np.pi * as_scalar(max_frequency_hz, "max_frequency_hz")
+    from .sparse_modes import is_sparse, solve_sparse_modes
+
+    use_sparse = sparse if sparse is not None else (is_sparse(M) or is_sparse(K))
+    if use_sparse:
+        return solve_sparse_modes(M, K, count, max_omega, rigid_tolerance, **sparse_options)
+    if sparse_options:
+        raise TypeError(f"solve_modes: {', '.join(sorted(sparse_options))} apply to sparse "
+                        "input only (pass scipy.sparse matrices or sparse=True)")
+    if is_sparse(M):
+        M = M.toarray()
+    if is_sparse(K):
+        K = K.toarray()
     Ma = as_float_array(M, "M", ndim=2)
     Ka = as_float_array(K, "K", ndim=2)
     c = None if count is None else as_count(count, "count")

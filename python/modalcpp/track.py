@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, as_scalar
+from ._arrays import as_count, as_float_array, as_scalar, per_mode
 
 
 def _receptance(track: _core.Track, f_hz) -> np.ndarray:
@@ -119,3 +119,107 @@ def infinite_rail_receptance(f_hz, rail: _core.RailProperties | None = None,
     support = SupportProperties.medium_pads() if support is None else support
     return _core.infinite_rail_receptance(rail, support,
                                           np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))), theory)
+
+
+class ModalTrack(_core.ModalTrack):
+    """A track given by its modes whose contact point moves along the rail: in
+    :class:`ImpactModel` the contact point is ``x_c(t) = excitation_origin + start + V t``
+    and the rail's mode shapes there (interpolated inside each Timoshenko element with
+    its own shape functions) couple the modal oscillators to the wheel.
+
+    Parameters: ``omega`` (m,) rad/s > 0; ``damping`` modal ratios (scalar or (m,));
+    ``rail_shapes`` (2 nodes, m): rows ``w_0, theta_0, w_1, ...`` of the rail nodes at
+    ``x_i = i * element_length`` (m, w positive down, theta = dw/dx for Euler-Bernoulli),
+    mass-normalised; ``element_length`` (m); ``shear_parameter`` Phi = 12 EI / (kappa G A
+    L^2) of the elements (0: Euler-Bernoulli); ``excitation_origin`` (m, the rail
+    position of the excitation's x = 0); ``end_margin`` (m, how close to a rail end the
+    contact point may come). Usually built by :meth:`DiscreteSupportTrack.modal_track`.
+    """
+
+    def __init__(self, omega, damping, rail_shapes, element_length: float, shear_parameter: float,
+                 excitation_origin: float, end_margin: float = 0.0) -> None:
+        w = as_float_array(omega, "omega", 1)
+        shapes = as_float_array(rail_shapes, "rail_shapes", 2)
+        super().__init__(w, per_mode(damping, w.shape[0]), shapes,
+                         as_scalar(element_length, "element_length"),
+                         as_scalar(shear_parameter, "shear_parameter"),
+                         as_scalar(excitation_origin, "excitation_origin"),
+                         as_scalar(end_margin, "end_margin"))
+
+    @classmethod
+    def _wrap(cls, t: _core.ModalTrack) -> ModalTrack:
+        obj = cls.__new__(cls)
+        _core.ModalTrack.__init__(obj, t)
+        return obj
+
+    def shapes_at(self, x: float) -> np.ndarray:
+        """Mode shapes (m,) at rail position ``x`` (m)."""
+        return self.shapes_at_scalar(as_scalar(x, "x"))
+
+    def receptance(self, f_hz) -> np.ndarray:
+        """Modal point receptance (m/N) at the excitation origin, at ``f_hz`` (Hz)."""
+        return _receptance(self, f_hz)
+
+    def receptance_at(self, x: float, f_hz) -> np.ndarray:
+        """Modal point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz)."""
+        return self.receptance_at_array(as_scalar(x, "x"),
+                                        np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
+
+    def __repr__(self) -> str:
+        f = self.omega / (2 * np.pi)
+        return (f"ModalTrack({self.mode_count} modes, {f[0]:.1f}-{f[-1]:.1f} Hz, rail {self.length:.4g} m, "
+                f"excitation_origin={self.excitation_origin:.4g})")
+
+
+class DiscreteSupportTrack(_core.DiscreteSupportTrack):
+    """A finite rail (Timoshenko beam elements, ``elements_per_bay`` per sleeper bay) on
+    ``bays + 1`` discrete supports (pad spring, sleeper mass, ballast spring; per rail
+    seat) at the spacing ``support.sleeper_spacing``, rail from 0 to ``bays * d`` with
+    free ends over the first and last support. Defaults: UIC60 on medium pads (350 MN/m,
+    162 kg, 50 MN/m, d = 0.6 m), 60 bays, 12 elements per bay.
+
+    DOFs: rail node i has w at 2 i and theta at 2 i + 1, then one DOF per sleeper.
+    ``mass``/``stiffness`` (and the parts ``rail_stiffness``, ``pad_stiffness``,
+    ``ballast_stiffness``) are ``scipy.sparse`` matrices. :meth:`receptance` is the
+    direct frequency-domain solution with hysteretic damping (the reference);
+    :meth:`modal_track` is the band of modes with modal-strain-energy damping.
+    """
+
+    def __init__(self, rail: _core.RailProperties | None = None,
+                 support: _core.SupportProperties | None = None, bays: int = 60,
+                 elements_per_bay: int = 12) -> None:
+        rail = _core.RailProperties.uic60() if rail is None else rail
+        support = _core.SupportProperties.medium_pads() if support is None else support
+        if not isinstance(rail, _core.RailProperties):
+            raise TypeError(f"rail: expected RailProperties, got {type(rail).__name__}")
+        if not isinstance(support, _core.SupportProperties):
+            raise TypeError(f"support: expected SupportProperties, got {type(support).__name__}")
+        super().__init__(rail, support, as_count(bays, "bays"),
+                         as_count(elements_per_bay, "elements_per_bay"))
+
+    def receptance(self, x: float, f_hz) -> np.ndarray:
+        """Direct point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz >= 0)."""
+        return self.receptance_array(as_scalar(x, "x"),
+                                     np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
+
+    def modal_track(self, max_frequency_hz: float = 5000.0,
+                    excitation_origin: float | None = None) -> ModalTrack:
+        """The modes up to ``max_frequency_hz`` (Hz) as a :class:`ModalTrack`; the default
+        ``excitation_origin`` is mid-span of bay ``bays // 4`` (m)."""
+        fmax = as_scalar(max_frequency_hz, "max_frequency_hz")
+        if excitation_origin is None:
+            t = super().modal_track(fmax)
+        else:
+            t = super().modal_track(fmax, as_scalar(excitation_origin, "excitation_origin"))
+        return ModalTrack._wrap(t)
+
+    def __repr__(self) -> str:
+        return (f"DiscreteSupportTrack(bays={self.bays}, elements_per_bay={self.elements_per_bay}, "
+                f"spacing={self.spacing:.4g}, dofs={self.dof_count})")
+
+
+def pinned_pinned_frequency_hz(rail: _core.RailProperties | None = None, spacing: float = 0.6) -> float:
+    """Closed-form pinned-pinned estimate (Hz): the bending frequency of a simply supported
+    Timoshenko span of length ``spacing`` (m). Default rail UIC60."""
+    rail = _core.RailProperties.uic60() if rail is None else rail
+    return _core.pinned_pinned_frequency_hz(rail, as_scalar(spacing, "spacing"))

@@ -58,6 +58,20 @@ class ModalWheel(_core.ModalWheel):
         return cls._wrap(_core.ModalWheel.from_modes(om, phi, z, psi))
 
     @classmethod
+    def from_fe(cls, M, K, contact_dof, load_dof=None, max_frequency_hz: float = 5000.0,
+                damping=1e-3) -> ModalWheel:
+        """The modal wheel of a free-free FE model: mass ``M`` (kg) and stiffness ``K``
+        (N/m), scipy.sparse or dense; ``contact_dof`` the vertical DOF of the contact
+        point; ``load_dof`` where the static load acts (int, sequence of ints shared
+        equally, e.g. the hub nodes, or None: at the contact); the band of modes up to
+        ``max_frequency_hz`` (Hz); ``damping`` ratio (scalar or one per mode). See
+        :class:`modalcpp.fe_wheel.FeWheel` for the static deformation and the transforms."""
+        from .fe_wheel import FeWheel
+
+        return FeWheel(M, K, contact_dof, load_dof, max_frequency_hz=max_frequency_hz,
+                       damping=damping).modal_wheel()
+
+    @classmethod
     def representative(cls) -> ModalWheel:
         """The built-in default: a REPRESENTATIVE wheel, not a measured one. 600 kg, twelve
         radial modes 1150-4950 Hz with modal masses 110-320 kg and damping 1e-2 (first),

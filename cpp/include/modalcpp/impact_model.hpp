@@ -18,6 +18,19 @@
 // wheel loaded at the hub), the wheel is also statically deformed: y0 =
 // wheel.quiet_start_modal(x_w0, W), the P^T M transform of the static deformation plus
 // the rigid displacement, again an exact equilibrium.
+//
+// A moving modal track (track.as_modal() != null, e.g. DiscreteSupportTrack::modal_track):
+// the model keeps a shared immutable copy; the track states are [q (m), qd (m)] of its m
+// modes and the contact point moves along the rail, x_c(t) = excitation_origin() + start
+// + V t (rail coordinate, m):
+//   q'' = -2 zeta omega q' - omega^2 q + phi(x_c(t)) f_c,  x_r = phi(x_c(t)) . q,
+// phi(x) the rail's mode shapes at x (ModalTrack::shapes_at). The quiet start uses the
+// static modal state under W at x_c(0) (ModalTrack::static_state_at, the P^T M transform
+// of the FE static deflection). track() is then the time-invariant view at the
+// excitation origin (state_space_at) and is not what the integrators use.
+// Breakpoints include the times the contact point crosses element nodes (the shapes'
+// slopes jump there). Before integrating, [x_c(0), x_c(t_end)] is checked to stay inside
+// the rail less the track's end margin (InvalidArgument naming t_end or start).
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
@@ -25,6 +38,7 @@
 
 #include "modalcpp/excitation.hpp"
 #include "modalcpp/hertz_contact.hpp"
+#include "modalcpp/modal_track.hpp"
 #include "modalcpp/impact_result.hpp"
 #include "modalcpp/modal_wheel.hpp"
 #include "modalcpp/track.hpp"
@@ -58,7 +72,9 @@ struct Rk4Options {
   // true: regular steps use the factored form of the RK4 step (the same map, evaluated
   // as an affine function of the state and the four stage contact forces; several times
   // faster, equal to round-off). false: every step evaluates the right-hand side stage
-  // by stage (the textbook form, kept as the reference).
+  // by stage (the textbook form, kept as the reference). The factored form needs a
+  // time-invariant track: with a moving modal track every step is stage by stage
+  // (the option is ignored).
   bool factored_step = true;
   InitialCondition initial_condition = InitialCondition::paper_transform;
   // A full initial state (size state_size(), finite) instead of initial_condition, e.g.
@@ -81,6 +97,12 @@ struct CvodeOptions {
   std::optional<double> output_dt;
   int max_order = 0;                  // 0: CVODE default (5 BDF, 12 Adams)
   InitialCondition initial_condition = InitialCondition::paper_transform;
+  // Moving modal track only: the Newton matrix I - gamma J is block diagonal (one 2x2
+  // block per wheel and track mode) plus the rank-one contact term, and is solved by
+  // Sherman-Morrison in O(n) per solve and O(n) per setup (true, default) instead of a
+  // dense LU, O(n^3) per setup (false; kept as the reference). Other tracks always use
+  // the dense LU.
+  bool structured_linear_solver = true;
   // As Rk4Options::initial_state.
   std::optional<Eigen::VectorXd> initial_state;
 };
@@ -119,11 +141,13 @@ class ImpactModel {
   double compression(double t, const Eigen::Ref<const Eigen::VectorXd>& s,
                      Excitation::Cursor& cursor) const;
   double compression(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
-  // Wheel and rail displacement at the contact point (m, positive down).
+  // Wheel and rail displacement at the contact point (m, positive down); for a moving
+  // modal track the rail displacement is taken at the contact point of time t (s).
   double wheel_displacement(const Eigen::Ref<const Eigen::VectorXd>& s) const;
-  double rail_displacement(const Eigen::Ref<const Eigen::VectorXd>& s) const;
+  double rail_displacement(const Eigen::Ref<const Eigen::VectorXd>& s, double t = 0.0) const;
   // Breakpoint times in (0, t_end): excitation breakpoints mapped by x = start + V t
-  // (sorted; points closer than 1e-12 t_end to each other or to 0 / t_end dropped).
+  // and, for a moving modal track, the times x_c(t) crosses an element node (sorted;
+  // points closer than 1e-12 t_end to each other or to 0 / t_end dropped).
   std::vector<double> breakpoint_times(double t_end) const;
   // CVODE's default absolute tolerances for relative tolerance rtol: rtol times a
   // physical scale per state. Wheel mode n: displacement scale max(|y0_n|,
@@ -141,24 +165,35 @@ class ImpactModel {
   double load() const { return load_; }
   double speed() const { return speed_; }
   double start() const { return start_; }
+  // The moving modal track (null for a time-invariant track) and the contact point's
+  // rail coordinate x_c(t) = excitation_origin() + start + V t (m; for other tracks
+  // start + V t).
+  const ModalTrack* modal_track() const { return modal_.get(); }
+  double contact_position(double t) const { return x_origin_ + speed_ * t; }
+  // InvalidArgument naming t_end (or start) if a moving modal track's contact point
+  // leaves the rail (less its end margin) during [0, t_end]; no-op otherwise.
+  void check_contact_path(double t_end) const;
 
   // Everything at the contact point for state s at time t.
   struct ContactPoint {
     double wheel_displacement, rail_displacement, excitation, compression, force;
   };
   ContactPoint contact_point_raw(double t, const double* s, Excitation::Cursor& cursor) const;
-  ContactPoint contact_point_given_excitation(double r, const double* s) const;
+  ContactPoint contact_point_given_excitation(double t, double r, const double* s) const;
   // Raw kernel used by the integrators: ds = f(t, s), returns delta(t, s). s and ds
   // point to state_size() doubles (they must not overlap). No allocation.
   double rhs_raw(double t, const double* s, double* ds, Excitation::Cursor& cursor) const;
   // The same split in two: r(t) (and its slope dr/dx) once, then the kernel for a given
   // r (RK4 evaluates r twice per step instead of four times).
   double excitation_raw(double t, Excitation::Cursor& cursor, double& slope) const;
-  double rhs_given_excitation(double r, const double* s, double* ds) const;
+  // t (s) places the contact point on a moving modal track (ignored otherwise).
+  double rhs_given_excitation(double t, double r, const double* s, double* ds) const;
   // delta at (t, s) and the rate d delta / dt (uses f_c(delta) for the rail velocity).
   double compression_raw(double t, const double* s, Excitation::Cursor& cursor) const;
   double compression_rate_raw(double t, const double* s, Excitation::Cursor& cursor) const;
-  // Column-major dense Jacobian with leading dimension ld (>= state_size()).
+  // Column-major dense Jacobian with leading dimension ld (>= state_size()). With a
+  // moving modal track it allocates one vector (phi(x_c), mode_count() doubles); the
+  // right-hand side never allocates.
   void jacobian_raw(double t, const double* s, double* jac, Eigen::Index ld,
                     Excitation::Cursor& cursor) const;
 
@@ -178,6 +213,10 @@ class ImpactModel {
   double CB_ = 0.0;       // C B
   double delta0_ = 0.0;
   bool level_ = true;
+  std::shared_ptr<const ModalTrack> modal_;  // non-null for a moving modal track
+  double x_origin_ = 0.0;                    // x_c(0) (m)
+  Eigen::Index m_ = 0;                       // modal track modes (n_t_ = 2 m_)
+  Eigen::VectorXd track_w2_, track_c_;       // modal track omega^2, 2 zeta omega
 };
 
 }  // namespace modalcpp

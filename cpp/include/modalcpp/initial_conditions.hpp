@@ -5,6 +5,7 @@
 #include <string>
 
 #include "modalcpp/modes.hpp"
+#include "modalcpp/sparse_modes.hpp"
 
 namespace modalcpp {
 
@@ -30,6 +31,16 @@ double weighted_distance(const Eigen::Ref<const Eigen::MatrixXd>& W,
 double mass_distance(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd>& x,
                      const Eigen::Ref<const Eigen::VectorXd>& y);
 double stiffness_distance(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd>& x,
+                          const Eigen::Ref<const Eigen::VectorXd>& y);
+
+// The same for a band of modes of a sparse model (M, K sparse; P dense (n, m)):
+// mass: P^T (M x); least_squares: (P^T P)^-1 P^T x; stiffness: omega^-2 P^T K x (refused
+// when the band holds rigid modes).
+Eigen::MatrixXd to_modal(const SparseModes& modes, const Eigen::Ref<const Eigen::MatrixXd>& x,
+                         TransformMethod method = TransformMethod::mass);
+double mass_distance(const SparseModes& modes, const Eigen::Ref<const Eigen::VectorXd>& x,
+                     const Eigen::Ref<const Eigen::VectorXd>& y);
+double stiffness_distance(const SparseModes& modes, const Eigen::Ref<const Eigen::VectorXd>& x,
                           const Eigen::Ref<const Eigen::VectorXd>& y);
 
 }  // namespace modalcpp

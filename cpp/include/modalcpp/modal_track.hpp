@@ -26,9 +26,13 @@ class ModalTrack : public Track {
   // theta = dw/dx for an Euler-Bernoulli beam), element_length (m, > 0), shear_parameter
   // Phi = 12 E I / (kappa G A element_length^2) of the Timoshenko elements (>= 0; 0 gives
   // the cubic Hermite shape functions of the Euler-Bernoulli element), excitation_origin
-  // (m, inside the rail).
+  // (m, inside the rail), end_margin (m, >= 0): how close to a rail end the contact
+  // point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
+  // point near a free rail end would see the end, not a track).
+  // rail_shapes needs at least 2 nodes (4 rows); every input finite.
   ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping, Eigen::MatrixXd rail_shapes,
-             double element_length, double shear_parameter, double excitation_origin);
+             double element_length, double shear_parameter, double excitation_origin,
+             double end_margin = 0.0);
 
   Eigen::Index mode_count() const { return omega_.size(); }
   const Eigen::VectorXd& omega() const { return omega_; }
@@ -38,6 +42,10 @@ class ModalTrack : public Track {
   double shear_parameter() const { return shear_; }
   double length() const;  // m, (nodes - 1) * element_length
   double excitation_origin() const { return origin_; }
+  double end_margin() const { return margin_; }
+  // InvalidArgument (naming `name`) unless [x0, x1] lies inside
+  // [end_margin(), length() - end_margin()]; the message says how far it may go.
+  void check_contact_path(double x0, double x1, const char* name) const;
   void set_excitation_origin(double x);  // InvalidArgument outside [0, length()]
 
   // Mode shapes and their slopes d phi / dx at rail position x in [0, length()]:
@@ -56,6 +64,10 @@ class ModalTrack : public Track {
   // the integrators.
   std::vector<double> kinks(double x0, double x1) const;
 
+  // Element index and local coordinate xi in [0, 1] of rail position x (clamped to the
+  // rail).
+  Eigen::Index locate(double x, double& xi) const;
+
   // Time-invariant views at a fixed rail position x (a stationary load):
   TrackStateSpace state_space_at(double x) const;
   Eigen::VectorXcd receptance_at(double x, const Eigen::VectorXd& f_hz) const;  // modal sum
@@ -72,7 +84,8 @@ class ModalTrack : public Track {
   Eigen::VectorXd omega_, zeta_;
   Eigen::MatrixXd shapes_;  // (2 nodes) x m, column-major as given
   Eigen::MatrixXd rows_;    // m x (2 nodes): shape rows transposed, contiguous per DOF
-  double le_ = 0.0, shear_ = 0.0, origin_ = 0.0;
+  double le_ = 0.0, shear_ = 0.0, origin_ = 0.0, margin_ = 0.0;
+  Eigen::Index elements_ = 0;
 };
 
 }  // namespace modalcpp

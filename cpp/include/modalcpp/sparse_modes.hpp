@@ -27,11 +27,20 @@ struct SparseModeOptions {
   // then with more shifts (spectrum slicing) while the Sturm count disagrees.
   int max_attempts = 4;
   // Shift of the first attempt (rad^2/s^2); default: a small negative value below the
-  // band, -1e-3 times the cut-off (or an estimate of the lowest eigenvalues for `count`),
-  // so that free-free models (singular K) factor.
+  // band so that free-free models (singular K) factor: -1e-3 max_omega^2, or for `count`
+  // -1e-8 max_i(K_ii / M_ii) followed by one subspace-iteration step at -1e-3 times the
+  // count-th eigenvalue (the tiny shift pollutes the vectors through the near-singular
+  // rigid-body directions).
   std::optional<double> shift;
+  // max_omega only: > 1 splits [shift, max_omega^2] into this many intervals (by
+  // eigenvalue) from the first attempt on, one shift at the middle of each (spectrum
+  // slicing; useful for very wide bands). 0 or 1: a single shift.
+  int slices = 0;
   // A mode is rigid when |omega^2| <= rigid_tolerance * max_i (K_ii / M_ii).
   double rigid_tolerance = 1e-10;
+  // Start vector of the first attempt (length n); default: a fixed-seed pseudo-random
+  // vector, so results are reproducible. Retries always use their own seeded vectors.
+  std::optional<Eigen::VectorXd> start_vector;
 };
 
 // What the solver did, for the user to read (and for tests to check).
@@ -59,7 +68,9 @@ class SparseModes {
   Eigen::VectorXd frequency_hz() const;
   const Eigen::MatrixXd& shapes() const { return shapes_; }  // (n, m), P^T M P = I
   const Eigen::Array<bool, Eigen::Dynamic, 1>& is_rigid() const { return rigid_; }
-  const Eigen::VectorXd& residuals() const { return residuals_; }  // per mode, relative
+  // Per mode ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||); for rigid modes (where ||K p|| is
+  // round-off) the denominator is max_i(K_ii / M_ii) ||M p||.
+  const Eigen::VectorXd& residuals() const { return residuals_; }
   const SparseSolveReport& report() const { return report_; }
   const SparseMatrix& mass() const { return mass_; }
   const SparseMatrix& stiffness() const { return stiffness_; }
@@ -68,7 +79,7 @@ class SparseModes {
   Eigen::VectorXd omega_;
   Eigen::MatrixXd shapes_;
   Eigen::Array<bool, Eigen::Dynamic, 1> rigid_;
-  Eigen::VectorXd residuals_;
+  Eigen::VectorXd residuals_;  // see residuals()
   SparseSolveReport report_;
   SparseMatrix mass_, stiffness_;
 };
@@ -78,7 +89,8 @@ class SparseModes {
 // each shape signed so that its largest-magnitude component is positive, rigid modes have
 // omega exactly 0. InvalidArgument for bad input (naming mass, stiffness, count, ...);
 // SolverError when the count still disagrees after max_attempts (the message says what
-// was tried).
+// was tried, flag "STURM_MISMATCH"). When the band holds half the spectrum or more, the
+// modes come from a dense solve (said in the log). Deterministic: no global RNG state.
 SparseModes solve_band_modes(const SparseMatrix& mass, const SparseMatrix& stiffness,
                              const SparseModeOptions& options);
 

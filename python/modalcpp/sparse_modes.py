@@ -1,0 +1,237 @@
+"""A band of modes of a large sparse model (scipy.sparse M and K), by shift-invert Lanczos
+with a Sturm-count check (C++: Spectra on an LDL^T factorisation of K - sigma M).
+
+scipy is needed only here (to pass sparse matrices); the package imports without it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Literal
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_count, as_float_array, as_scalar, per_mode
+
+Method = Literal["mass", "least_squares", "stiffness"]
+
+
+def _scipy_sparse():
+    try:
+        import scipy.sparse as sp
+    except ImportError:  # pragma: no cover - depends on the environment
+        raise ImportError(
+            "sparse matrices and Matrix Market files need scipy (pip install scipy); dense "
+            "numpy arrays work without it (solve_modes(M, K, ..., sparse=False))"
+        ) from None
+    return sp
+
+
+def is_sparse(value) -> bool:
+    """True for scipy.sparse matrices and arrays (tested without importing scipy)."""
+    return type(value).__module__.startswith("scipy.sparse")
+
+
+def as_csc(value, name: str):
+    """``value`` (scipy.sparse or a 2-D array-like) as a float64 csc_matrix with sorted,
+    summed indices (what the C++ side maps), or TypeError/ValueError naming it."""
+    sp = _scipy_sparse()
+    if is_sparse(value):
+        if np.issubdtype(value.dtype, np.complexfloating):
+            raise TypeError(f"{name}: must be real, got a complex sparse matrix")
+        if value.ndim != 2:
+            raise ValueError(f"{name}: must be 2-D, got shape {value.shape}")
+        out = sp.csc_matrix(value, dtype=np.float64, copy=True)
+    else:
+        out = sp.csc_matrix(as_float_array(value, name, ndim=2))
+    out.sum_duplicates()
+    out.sort_indices()
+    return out
+
+
+@dataclasses.dataclass(frozen=True)
+class SolveReport:
+    """What the sparse solver did.
+
+    sturm_count: eigenvalues below the cut-off by the inertia of ``K - lambda_c M``;
+    found: modes returned; attempts: Lanczos solves (retries when the count disagreed);
+    ncv: basis size of the last attempt; shifts: its shifts (rad^2/s^2);
+    factorizations: LDL^T factorisations in all; max_residual: the largest relative
+    residual ``||K p - w^2 M p|| / (||K p|| + w^2 ||M p||)``; max_orthogonality_error:
+    ``max |P^T M P - I|``; log: one line per attempt saying what was done and why.
+    """
+
+    sturm_count: int
+    found: int
+    attempts: int
+    ncv: int
+    shifts: tuple[float, ...]
+    factorizations: int
+    max_residual: float
+    max_orthogonality_error: float
+    log: str
+
+    @classmethod
+    def _from_core(cls, r) -> "SolveReport":
+        return cls(int(r.sturm_count), int(r.found), int(r.attempts), int(r.ncv),
+                   tuple(float(s) for s in r.shifts), int(r.factorizations),
+                   float(r.max_residual), float(r.max_orthogonality_error), str(r.log))
+
+    def as_dict(self) -> dict:
+        d = dataclasses.asdict(self)
+        d["shifts"] = list(self.shifts)
+        return d
+
+
+class SparseModes:
+    """Mass-normalised band of modes of a sparse model (from ``solve_modes`` with sparse input).
+
+    Attributes
+    ----------
+    omega : (m,) ndarray
+        rad/s ascending; rigid-body modes exactly 0.
+    frequency_hz : (m,) ndarray
+    shapes : (n, m) ndarray
+        P with ``P.T @ M @ P = I``; each column's largest-magnitude entry is positive.
+    is_rigid : (m,) bool ndarray
+    residuals : (m,) ndarray
+        Relative residual of each mode (for rigid modes scaled by ``max K_ii / M_ii``).
+    report : SolveReport
+    mass, stiffness : scipy.sparse.csc_matrix (n, n)
+    """
+
+    __slots__ = ("_impl",)
+
+    def __init__(self, impl: _core.SparseModes) -> None:
+        self._impl = impl
+
+    @property
+    def omega(self) -> np.ndarray:
+        return np.array(self._impl.omega)
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        return np.array(self._impl.frequency_hz)
+
+    @property
+    def shapes(self) -> np.ndarray:
+        return np.array(self._impl.shapes)
+
+    @property
+    def is_rigid(self) -> np.ndarray:
+        return np.array(self._impl.is_rigid, dtype=bool)
+
+    @property
+    def residuals(self) -> np.ndarray:
+        return np.array(self._impl.residuals)
+
+    @property
+    def report(self) -> SolveReport:
+        return SolveReport._from_core(self._impl.report)
+
+    @property
+    def mass(self):
+        return self._impl.mass
+
+    @property
+    def stiffness(self):
+        return self._impl.stiffness
+
+    @property
+    def count(self) -> int:
+        return self._impl.count
+
+    @property
+    def dof(self) -> int:
+        return self._impl.dof
+
+    def __len__(self) -> int:
+        return self.count
+
+    def __repr__(self) -> str:
+        om = self.omega
+        return (f"SparseModes(dof={self.dof}, count={self.count}, rigid={int(self.is_rigid.sum())}, "
+                f"omega=[{', '.join(f'{w:.4g}' for w in om[:6])}{', ...' if om.size > 6 else ''}] rad/s)")
+
+    # ------------------------------------------------------------ transforms
+    def to_modal(self, x, method: Method = "mass") -> np.ndarray:
+        """Physical (n,) or (n, k) to modal (m,) or (m, k): ``P^T M x`` (the paper's Eq. 12/25),
+        ``"least_squares"`` ``(P^T P)^-1 P^T x`` or ``"stiffness"`` ``omega^-2 P^T K x``."""
+        arr = as_float_array(x, "x", ndim=(1, 2))
+        out = _core.sparse_to_modal(self._impl, arr.reshape(arr.shape[0], -1), method)
+        return out[:, 0] if arr.ndim == 1 else out
+
+    def to_physical(self, y) -> np.ndarray:
+        """Modal (m,) or (m, k) to physical ``P y``."""
+        arr = as_float_array(y, "y", ndim=(1, 2))
+        if arr.shape[0] != self.count:
+            raise ValueError(f"y: has {arr.shape[0]} rows but must have {self.count} (one per mode)")
+        return np.asarray(self._impl.shapes) @ arr
+
+    def mass_distance(self, x, y) -> float:
+        """``(x - P y)^T M (x - P y)`` (Eq. 10)."""
+        return _core.sparse_mass_distance(self._impl, as_float_array(x, "x", 1),
+                                          as_float_array(y, "y", 1))
+
+    def stiffness_distance(self, x, y) -> float:
+        """``(x - P y)^T K (x - P y)`` (Eq. 19)."""
+        return _core.sparse_stiffness_distance(self._impl, as_float_array(x, "x", 1),
+                                               as_float_array(y, "y", 1))
+
+    def receptance(self, dof_out: int, dof_in: int, f_hz, damping=0.0) -> np.ndarray:
+        """Receptance ``x[dof_out] / F[dof_in]`` (m/N, complex) at frequencies ``f_hz`` (Hz)
+        from the band of modes with modal damping ratio(s) ``damping``:
+        ``sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w)`` (rigid modes ``-1/w^2``).
+        Modes above the band are missing: the result is valid well below the cut-off."""
+        out = self._dof(dof_out, "dof_out")
+        inp = self._dof(dof_in, "dof_in")
+        f = np.atleast_1d(as_float_array(f_hz, "f_hz", ndim=(0, 1)))
+        if not np.all(np.isfinite(f)) or np.any(f <= 0):
+            raise ValueError("f_hz: frequencies must be finite and positive (Hz)")
+        zeta = per_mode(damping, self.count)
+        if np.any(zeta < 0) or not np.all(np.isfinite(zeta)):
+            raise ValueError("damping: modal damping ratios must be finite and non-negative")
+        P = np.asarray(self._impl.shapes)
+        wk = self.omega
+        w = 2 * np.pi * f
+        num = P[out, :] * P[inp, :]
+        den = wk[None, :] ** 2 - w[:, None] ** 2 + 2j * zeta[None, :] * wk[None, :] * w[:, None]
+        return (num[None, :] / den).sum(axis=1)
+
+    def _dof(self, value, name: str) -> int:
+        i = as_count(value, name)
+        if not 0 <= i < self.dof:
+            raise ValueError(f"{name}: DOF index {i} outside 0..{self.dof - 1}")
+        return i
+
+
+def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None = None,
+                       rigid_tolerance: float = 1e-10, *, ncv: int = 0,
+                       tolerance: float = 1e-12, max_iterations: int = 1000,
+                       max_attempts: int = 4, shift: float | None = None,
+                       start_vector=None, slices: int = 0) -> SparseModes:
+    """Band of modes of sparse (scipy.sparse) M (positive definite) and K (semi-definite).
+
+    Exactly one of ``count`` (the lowest modes) and ``max_omega`` (rad/s, all modes up to
+    it) is required. The other options tune the Lanczos solve: ``ncv`` basis size (0:
+    automatic), ``tolerance``, ``max_iterations`` restarts, ``max_attempts`` solves before
+    giving up while the Sturm count disagrees, ``shift`` (rad^2/s^2; default a small
+    negative value below the band), ``start_vector`` (n,), ``slices`` (spectrum slicing).
+    """
+    Ms, Ks = as_csc(M, "M"), as_csc(K, "K")
+    c = None if count is None else as_count(count, "count")
+    w = None if max_omega is None else as_scalar(max_omega, "max_omega")
+    sv = None if start_vector is None else as_float_array(start_vector, "start_vector", 1)
+    impl = _core.solve_band_modes(
+        Ms, Ks, c, w, as_count(ncv, "ncv"), as_scalar(tolerance, "tolerance"),
+        as_count(max_iterations, "max_iterations"), as_count(max_attempts, "max_attempts"),
+        None if shift is None else as_scalar(shift, "shift"),
+        as_scalar(rigid_tolerance, "rigid_tolerance"), sv, as_count(slices, "slices"))
+    return SparseModes(impl)
+
+
+def count_eigenvalues_below(M, K, lam: float) -> int:
+    """Number of eigenvalues ``omega^2`` of ``K phi = omega^2 M phi`` below ``lam`` (rad^2/s^2),
+    from the inertia of ``K - lam M`` (Sturm sequence)."""
+    return int(_core.count_eigenvalues_below(as_csc(M, "M"), as_csc(K, "K"), as_scalar(lam, "lam")))
