@@ -195,11 +195,26 @@ def test_bad_input(model, wheel):
         FeWheel(np.ones((3, 4)), K, c)
     with pytest.raises(ValueError, match="^K:"):
         FeWheel(M, np.eye(3), c)
+    with pytest.raises(ValueError, match="^load_dof: unknown DOF name 'hub'"):
+        FeWheel(M, K, c, "hub")  # a name needs a DOF map (dofs=...)
+    with pytest.raises(ValueError, match="^contact_dof: unknown DOF name 'rim'"):
+        FeWheel(M, K, "rim", dofs={"hub": [0]})
     with pytest.raises(TypeError, match="^load_dof:"):
-        FeWheel(M, K, c, "hub")
+        FeWheel(M, K, c, object())
     with pytest.raises(TypeError, match="^contact_dof:"):
         FeWheel(M, K, 1.5)
     with pytest.raises(ValueError, match="^method:"):
         wheel.initial_modal("nope", 1e-3, W)
     with pytest.raises(ValueError, match="^folder:"):
         load_fe_model(MODEL / "missing")
+
+
+def test_named_dofs_select_the_same_wheel(model, wheel):
+    M, K, dofs = model
+    named = FeWheel(M, K, "contact", "hub", dofs=dofs)
+    assert named.contact_dof == wheel.contact_dof
+    assert named.load_dofs == wheel.load_dofs
+    np.testing.assert_array_equal(named.frequency_hz, wheel.frequency_hz)
+    # the CSV map beside the JSON one names the same DOFs
+    from modalcpp.fe_io import read_dof_map
+    assert read_dof_map(MODEL / "dofs.csv") == dofs

@@ -7,15 +7,21 @@ adds figures, file formats and the command line ``python -m modalcpp``.
 
 from . import accuracy, examples
 from ._core import SolverError, __version__
+from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
+from .fe_wheel import FeWheel, load_fe_model, quiet_start_comparison
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
 from .impact import ImpactModel, ImpactResult
+from .sparse_modes import SolveReport, SparseModes, count_eigenvalues_below
 from .track import (
+    DiscreteSupportTrack,
     EquivalentTrack,
     LumpedTrack,
+    ModalTrack,
     RailProperties,
     SupportProperties,
     TwoLayerTrack,
     infinite_rail_receptance,
+    pinned_pinned_frequency_hz,
 )
 from .wheel import HertzContact, ModalWheel
 from .modes import (
@@ -28,27 +34,41 @@ from .modes import (
 
 __all__ = [
     "DippedJoint",
+    "DiscreteSupportTrack",
     "EquivalentTrack",
     "Excitation",
+    "FeWheel",
     "GapJoint",
     "HertzContact",
     "ImpactModel",
     "ImpactResult",
     "LumpedTrack",
+    "ModalTrack",
     "ModalWheel",
     "Modes",
     "RailProperties",
+    "SolveReport",
     "SolverError",
+    "SparseModes",
     "StepJoint",
     "SupportProperties",
     "TwoLayerTrack",
     "WheelFlat",
     "__version__",
     "accuracy",
+    "count_eigenvalues_below",
     "examples",
     "infinite_rail_receptance",
+    "load_fe_model",
     "modal_forced_response",
     "modal_free_response",
+    "pinned_pinned_frequency_hz",
+    "quiet_start_comparison",
+    "read_dof_map",
+    "read_matrix_market",
+    "resolve_dofs",
     "solve_modes",
     "weighted_distance",
+    "write_dof_map",
+    "write_matrix_market",
 ]

@@ -12,14 +12,15 @@ Needs scipy (sparse matrices; Matrix Market files through ``scipy.io``).
 from __future__ import annotations
 
 import dataclasses
-import json
 import numbers
 import pathlib
 
 import numpy as np
 
 from . import _core
-from ._arrays import as_count, as_float_array, as_scalar
+from ._arrays import as_float_array, as_scalar
+from .fe_io import read_dof_map, read_matrix_market, resolve_dofs
+from .sparse_modes import as_csc
 from .wheel import ModalWheel
 
 #: The transforms of the static state X0 into wheel modal displacements y0:
@@ -31,53 +32,35 @@ from .wheel import ModalWheel
 METHODS = ("modal_equilibrium", "mass", "least_squares", "rigid_only")
 
 
-def _scipy_sparse():
-    try:
-        import scipy.sparse
-    except ImportError as exc:  # pragma: no cover - depends on the environment
-        raise ImportError("modalcpp FE models need scipy: pip install scipy") from exc
-    return scipy.sparse
-
-
 def as_sparse(value, name: str):
-    """``value`` (a scipy.sparse matrix or a dense 2-D array-like) as a square float64 CSC
-    matrix with int32 indices, sorted and without duplicates."""
-    sparse = _scipy_sparse()
-    if sparse.issparse(value):
-        if np.iscomplexobj(value.data):
-            raise TypeError(f"{name}: must be real, got a complex sparse matrix")
-        out = sparse.csc_matrix(value, dtype=np.float64)
-    else:
-        out = sparse.csc_matrix(as_float_array(value, name, 2))
+    """``value`` (scipy.sparse or a dense 2-D array-like) as a square float64 CSC matrix."""
+    out = as_csc(value, name)
     if out.shape[0] != out.shape[1]:
         raise ValueError(f"{name}: must be square, got shape {out.shape}")
-    out = out.copy()
-    out.sum_duplicates()
-    out.sort_indices()
-    out.indices = out.indices.astype(np.int32)
-    out.indptr = out.indptr.astype(np.int32)
     return out
 
 
-def _dof_list(value, name: str) -> list[int]:
+def _dof_list(value, name: str, dofs: dict | None) -> list[int]:
     if value is None:
         return []
-    if isinstance(value, numbers.Integral) and not isinstance(value, bool):
-        return [int(value)]
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name}: expected an int, a sequence of ints or None, got str")
-    try:
-        items = list(value)
-    except TypeError:
-        raise TypeError(f"{name}: expected an int, a sequence of ints or None, got "
-                        f"{type(value).__name__}") from None
-    return [as_count(v, name) for v in items]
+    if isinstance(value, float) or isinstance(value, bool):
+        raise TypeError(f"{name}: expected a DOF index, a name, a sequence of these or None, "
+                        f"got {type(value).__name__}")
+    if not isinstance(value, (str, numbers.Integral, list, tuple)):
+        try:
+            value = list(value)
+        except TypeError:
+            raise TypeError(f"{name}: expected a DOF index, a name, a sequence of these or None, "
+                            f"got {type(value).__name__}") from None
+        value = [int(v) if isinstance(v, numbers.Integral) else v for v in value]
+    return [int(i) for i in resolve_dofs(value, dofs, name=name)]
 
 
 class FeWheel:
     """A wheel given by its FE mass ``M`` (kg) and stiffness ``K`` (N/m), free-free.
 
-    ``contact_dof``: the vertical (radial) DOF of the contact point (positive down).
+    ``contact_dof``: the vertical (radial) DOF of the contact point (positive down); an
+    index, or a name in ``dofs`` (a named-DOF map, e.g. from :func:`load_fe_model`).
     ``load_dof``: where the static load W acts (an int, a sequence of ints, e.g. the hub
     nodes, or None: at the contact point), shared by ``load_weights`` (summing to 1;
     default equal shares). The band: modes up to ``max_frequency_hz`` (Hz), by sparse
@@ -86,16 +69,19 @@ class FeWheel:
     """
 
     def __init__(self, M, K, contact_dof, load_dof=None, load_weights=None,
-                 max_frequency_hz: float = 5000.0, damping=1e-3) -> None:
+                 max_frequency_hz: float = 5000.0, damping=1e-3, dofs: dict | None = None) -> None:
         m = as_sparse(M, "M")
         k = as_sparse(K, "K")
         if m.shape != k.shape:
             raise ValueError(f"K: has shape {k.shape} but M has {m.shape}; they must match")
-        loads = _dof_list(load_dof, "load_dof")
+        loads = _dof_list(load_dof, "load_dof", dofs)
+        contact = _dof_list(contact_dof, "contact_dof", dofs)
+        if len(contact) != 1:
+            raise ValueError(f"contact_dof: must select one DOF, got {len(contact)}")
         weights = (np.zeros(0) if load_weights is None
                    else as_float_array(load_weights, "load_weights", 1))
         z = np.atleast_1d(as_float_array(damping, "damping", (0, 1)))
-        self._impl = _core.FeWheel(m, k, as_count(contact_dof, "contact_dof"), loads, weights,
+        self._impl = _core.FeWheel(m, k, contact[0], loads, weights,
                                    as_scalar(max_frequency_hz, "max_frequency_hz"), z)
 
     dof = property(lambda self: self._impl.dof, doc="number of DOFs n")
@@ -153,19 +139,16 @@ class FeWheel:
 
 def load_fe_model(folder) -> tuple:
     """Read an FE model folder: ``mass.mtx``, ``stiffness.mtx`` (Matrix Market) and
-    ``dofs.json`` (name -> list of DOF indices). Returns ``(M, K, dofs)``."""
-    import scipy.io
-
+    ``dofs.json`` or ``dofs.csv`` (name -> DOF indices). Returns ``(M, K, dofs)``."""
     d = pathlib.Path(folder)
-    for f in ("mass.mtx", "stiffness.mtx", "dofs.json"):
-        if not (d / f).is_file():
-            raise ValueError(f"folder: {d / f} does not exist (an FE model folder holds "
-                             "mass.mtx, stiffness.mtx and dofs.json)")
-    M = scipy.io.mmread(str(d / "mass.mtx")).tocsc()
-    K = scipy.io.mmread(str(d / "stiffness.mtx")).tocsc()
-    named = json.loads((d / "dofs.json").read_text())
-    dofs = {str(k): [int(i) for i in v] for k, v in named.items()}
-    return M, K, dofs
+    names = [d / "dofs.json", d / "dofs.csv"]
+    dof_file = next((f for f in names if f.is_file()), None)
+    for f in (d / "mass.mtx", d / "stiffness.mtx", dof_file):
+        if f is None or not f.is_file():
+            raise ValueError(f"folder: {f or names[0]} does not exist (an FE model folder holds "
+                             "mass.mtx, stiffness.mtx and dofs.json or dofs.csv)")
+    return (read_matrix_market(d / "mass.mtx"), read_matrix_market(d / "stiffness.mtx"),
+            read_dof_map(dof_file))
 
 
 @dataclasses.dataclass
