@@ -22,6 +22,17 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
     assert 1.5e5 < e3["peak_force_N"] < 5e5
     assert e3["rk4_vs_cvode_peak_relative_difference"] < 1e-4
     assert e3["runs"]["cvode"]["stats"]["breakpoint_stops"] >= 1
+    # the large-model part: the modal track on discrete supports and the FE wheel
+    for name in ("fig8_discrete_track_receptance.png", "fig9_sleeper_passing.png",
+                 "fig10_fe_wheel_quiet_start.png"):
+        assert (tmp_path / name).stat().st_size > 1000, name
+    dt = s["discrete_track"]
+    assert abs(dt["pinned_pinned_peak_hz"] / dt["pinned_pinned_estimate_hz"] - 1) < 0.1
+    for line in dt["level_rail_lines"].values():  # spectral resolution 1 / 0.12 s
+        assert abs(line["line_hz"] - line["V_over_d_hz"]) <= 1 / 0.12
+    fe = s["fe_wheel"]["max_force_error_N"]
+    assert fe["modal_equilibrium"] < 1e-6 * 1e5
+    assert fe["mass"] < min(fe["least_squares"], fe["rigid_only"])
 
 
 def test_impact_command_writes_history_and_prints_peak(tmp_path, capsys):

@@ -1,6 +1,6 @@
 """Command line of modalcpp: ``python -m modalcpp COMMAND --help``.
 
-  reproduce   the paper's figures (Examples 1-3) and summary.json
+  reproduce   the paper's figures (Examples 1-3), the large-model figures and summary.json
   impact      one wheel/rail impact case: figure, time history (CSV, NPZ), JSON summary
   accuracy    RK4 and CVODE accuracy studies of one case: tables, figures, a verdict
   modes       the band of modes of FE matrices (Matrix Market): table, NPZ, receptance plot
@@ -19,7 +19,7 @@ from .cases import JOINTS, ImpactCase
 def _reproduce(args: argparse.Namespace) -> int:
     from .reproduce import reproduce
 
-    summary = reproduce(args.out, method=args.method)
+    summary = reproduce(args.out, method=args.method, fe_model=args.fe_model)
     for key in ("example1", "example2"):
         s = summary[key]
         print(f"{key}: omega = {', '.join(f'{w:.4f}' for w in s['omega'])} rad/s; "
@@ -29,6 +29,18 @@ def _reproduce(args: argparse.Namespace) -> int:
     print(f"example3: peak force {e3['peak_force_N'] / 1e3:.2f} kN at {e3['peak_time_s'] * 1e3:.3f} ms, "
           f"contact losses {len(e3['contact_loss_intervals_s'])}, RK4 vs CVODE peak "
           f"difference {e3['rk4_vs_cvode_peak_relative_difference']:.1e}")
+    dt = summary["discrete_track"]
+    print(f"discrete track: {dt['modes_up_to_5kHz']} modes up to 5 kHz, pinned-pinned "
+          f"{dt['pinned_pinned_peak_hz']:.0f} Hz (estimate {dt['pinned_pinned_estimate_hz']:.0f} Hz), "
+          f"dipped-joint peak {dt['dipped_joint_peak_force_N'] / 1e3:.2f} kN; level rail: " +
+          ", ".join(f"{k}: line at {v['line_hz']:.1f} Hz (V/d {v['V_over_d_hz']:.1f} Hz)"
+                    for k, v in dt["level_rail_lines"].items()))
+    fe = summary["fe_wheel"]
+    if "skipped" in fe:
+        print(f"FE wheel: skipped ({fe['skipped']})")
+    else:
+        print("FE wheel loaded at the hub, max |f_c - W| by start: " +
+              ", ".join(f"{k} {v / 1e3:.3g} kN" for k, v in fe["max_force_error_N"].items()))
     print(f"wrote figures and summary.json to {args.out}")
     return 0
 
@@ -209,6 +221,8 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--out", default="out", help="output directory (%(default)s)")
     rep.add_argument("--method", choices=("rk4", "cvode"), default="rk4",
                      help="integrator drawn in fig7 (both are run and compared) (%(default)s)")
+    rep.add_argument("--fe-model", default="examples/models/disc_wheel",
+                     help="FE wheel model folder for fig10 (skipped if absent) (%(default)s)")
     rep.set_defaults(func=_reproduce)
 
     imp = sub.add_parser("impact", help="simulate one wheel/rail impact case",

@@ -111,3 +111,58 @@ def impact_force_figure(result, path, title: str = "") -> pathlib.Path:
     a2.set_ylabel("force amplitude (N)")
     a2.grid(alpha=0.3, which="both")
     return save(fig, path)
+
+
+def discrete_track_receptance_figure(track, modal, path, reference=None) -> pathlib.Path:
+    """Point receptance of a discretely supported rail at mid-span and above a sleeper:
+    the direct FE solution (hysteretic damping) and the modal track, with the pinned-pinned
+    estimate; ``reference`` (a track with ``.receptance(f)``) is drawn for comparison."""
+    import numpy as np
+
+    from .track import pinned_pinned_frequency_hz
+
+    plt = _pyplot()
+    f = np.linspace(20.0, 3000.0, 1200)
+    mid = modal.excitation_origin
+    above = mid + 0.5 * track.spacing
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for x, label, color in ((mid, "mid-span", "C3"), (above, "above a sleeper", "C0")):
+        ax.semilogy(f, np.abs(track.receptance(x, f)), color=color, lw=1.2,
+                    label=f"{label}: FE, direct")
+        ax.semilogy(f, np.abs(modal.receptance_at(x, f)), color=color, lw=0.8, ls="--",
+                    label=f"{label}: {modal.mode_count} modes")
+    if reference is not None:
+        ax.semilogy(f, np.abs(reference.receptance(f)), color="0.5", lw=0.8, ls=":",
+                    label="two-layer equivalent track")
+    f_pp = pinned_pinned_frequency_hz(spacing=track.spacing)
+    ax.axvline(f_pp, color="k", lw=0.6, ls=":")
+    ax.text(f_pp, ax.get_ylim()[1], " pinned-pinned estimate", fontsize=7, va="top")
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("|receptance| (m/N)")
+    ax.set_title(f"UIC60 on discrete supports at {track.spacing:g} m ({track.bays} bays)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3, which="both")
+    return save(fig, path)
+
+
+def sleeper_passing_figure(runs: dict, spacing: float, path) -> pathlib.Path:
+    """Contact force on a level rail over discrete supports: history and amplitude spectrum
+    for each speed (``runs``: speed in m/s -> ImpactResult), V/d marked."""
+    plt = _pyplot()
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7))
+    for (v, res), color in zip(sorted(runs.items()), ("C0", "C3", "C2")):
+        a1.plot(res.time * 1e3, res.contact_force / 1e3, color=color, lw=0.8, label=f"{v:g} m/s")
+        f, amp = res.spectrum()
+        keep = (f > 0) & (f <= 600)
+        a2.semilogy(f[keep], amp[keep], color=color, lw=0.8, label=f"{v:g} m/s")
+        a2.axvline(v / spacing, color=color, lw=0.6, ls=":")
+    a1.set_xlabel("time (ms)")
+    a1.set_ylabel("contact force (kN)")
+    a1.set_title("Level rail on discrete supports: sleeper-passing excitation", fontsize=10)
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3)
+    a2.set_xlabel("frequency (Hz); dotted: V / d")
+    a2.set_ylabel("force amplitude (N)")
+    a2.legend(fontsize=8)
+    a2.grid(alpha=0.3, which="both")
+    return save(fig, path)

@@ -19,9 +19,14 @@ def _jsonable(value):
     return value
 
 
-def reproduce(out: str | pathlib.Path, method: str = "rk4") -> dict:
+def reproduce(out: str | pathlib.Path, method: str = "rk4",
+              fe_model: str | pathlib.Path | None = "examples/models/disc_wheel") -> dict:
     """Write fig2_undamped.png, fig3_damped.png (Examples 1-2), fig5_wheel_receptance.png,
-    fig6_joint_trajectory.png, fig7_impact_force.png (Example 3) and summary.json."""
+    fig6_joint_trajectory.png, fig7_impact_force.png (Example 3), the large-model figures
+    fig8_discrete_track_receptance.png, fig9_sleeper_passing.png (the modal track on
+    discrete supports) and, when the FE model folder ``fe_model`` exists (default: the
+    shipped disc-wheel MODEL, relative to the working directory),
+    fig10_fe_wheel_quiet_start.png; and summary.json."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary: dict = {}
@@ -62,5 +67,58 @@ def reproduce(out: str | pathlib.Path, method: str = "rk4") -> dict:
         "rk4_vs_cvode_peak_relative_difference":
             abs(runs["rk4"].peak_force / runs["cvode"].peak_force - 1),
     }
+    summary["discrete_track"] = _discrete_track(out, case)
+    summary["fe_wheel"] = _fe_wheel(out, fe_model)
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     return summary
+
+
+def _discrete_track(out: pathlib.Path, case: ImpactCase) -> dict:
+    """UIC60 on discrete supports as a moving modal track: receptance, sleeper passing on a
+    level rail and the default dipped joint (RK4) against the two-layer track."""
+    from .impact import ImpactModel
+    from .track import DiscreteSupportTrack, TwoLayerTrack, pinned_pinned_frequency_hz
+    from .wheel import HertzContact, ModalWheel
+
+    track = DiscreteSupportTrack()
+    modal = track.modal_track(5000.0)
+    figures.discrete_track_receptance_figure(track, modal, out / "fig8_discrete_track_receptance.png",
+                                             reference=TwoLayerTrack.uic60_medium())
+    f = np.arange(600.0, 1600.0, 1.0)
+    mid = np.abs(modal.receptance_at(modal.excitation_origin, f))
+    runs = {}
+    for v in (30.0, 40.0):
+        m = ImpactModel(ModalWheel.representative(), modal, HertzContact(case.c_h),
+                        load=case.load, speed=v)
+        runs[v] = m.simulate(0.12, "rk4", dt=5e-6, output_dt=5e-5)
+    figures.sleeper_passing_figure(runs, track.spacing, out / "fig9_sleeper_passing.png")
+    lines = {}
+    for v, res in runs.items():
+        fq, amp = res.spectrum()
+        keep = (fq > 20) & (fq < 200)
+        k = int(np.argmax(np.where(keep, amp, 0)))
+        lines[f"{v:g} m/s"] = {"line_hz": float(fq[k]), "V_over_d_hz": v / track.spacing,
+                               "amplitude_N": float(amp[k]),
+                               "force_range_N": [float(res.contact_force.min()),
+                                                 float(res.contact_force.max())]}
+    dipped = ImpactModel(ModalWheel.representative(), modal, HertzContact(case.c_h),
+                         case.excitation(), load=case.load, speed=case.speed)
+    res = dipped.simulate(case.duration(), "rk4", dt=1e-6, output_dt=1e-6)
+    return {"dofs": int(track.dof_count), "modes_up_to_5kHz": int(modal.mode_count),
+            "pinned_pinned_peak_hz": float(f[int(np.argmax(mid))]),
+            "pinned_pinned_estimate_hz": pinned_pinned_frequency_hz(spacing=track.spacing),
+            "level_rail_lines": lines,
+            "dipped_joint_peak_force_N": res.peak_force, "dipped_joint_peak_time_s": res.peak_time,
+            "figures": ["fig8_discrete_track_receptance.png", "fig9_sleeper_passing.png"]}
+
+
+def _fe_wheel(out: pathlib.Path, folder) -> dict:
+    """The FE disc-wheel MODEL loaded at the hub: quiet start by transform (if found)."""
+    from .fe_wheel import disc_wheel_comparison_figure
+
+    if folder is None or not (pathlib.Path(folder) / "mass.mtx").is_file():
+        return {"skipped": f"no FE model folder at {folder} (run from the repository root)"}
+    _, rows = disc_wheel_comparison_figure(folder, out / "fig10_fe_wheel_quiet_start.png")
+    return {"figure": "fig10_fe_wheel_quiet_start.png",
+            "max_force_error_N": {r.method: r.max_force_error for r in rows},
+            "initial_compression_error_m": {r.method: r.initial_compression_error for r in rows}}
