@@ -28,25 +28,6 @@ SparseMatrix from_triplets(Eigen::Index n, const std::vector<Triplet>& t) {
   return a;
 }
 
-void check_rail(const RailProperties& r) {
-  check::positive("rail.youngs_modulus", r.youngs_modulus);
-  check::positive("rail.shear_modulus", r.shear_modulus);
-  check::positive("rail.density", r.density);
-  check::positive("rail.area", r.area);
-  check::positive("rail.second_moment", r.second_moment);
-  check::positive("rail.shear_coefficient", r.shear_coefficient);
-  check::non_negative("rail.loss_factor", r.loss_factor);
-}
-
-void check_support(const SupportProperties& s) {
-  check::positive("support.pad_stiffness", s.pad_stiffness);
-  check::non_negative("support.pad_loss_factor", s.pad_loss_factor);
-  check::positive("support.sleeper_mass", s.sleeper_mass);
-  check::positive("support.ballast_stiffness", s.ballast_stiffness);
-  check::non_negative("support.ballast_loss_factor", s.ballast_loss_factor);
-  check::positive("support.sleeper_spacing", s.sleeper_spacing);
-}
-
 // The band of modes: the one place that chooses the eigen-solver. Sparse shift-invert
 // Lanczos with a Sturm count (sparse_modes.hpp); building with
 // -DMODALCPP_DENSE_TRACK_MODES uses the dense solver instead (modes.hpp; a few thousand
@@ -79,7 +60,7 @@ TimoshenkoSection rail_section(const RailProperties& rail) {
 }
 
 double pinned_pinned_frequency_hz(const RailProperties& rail, double spacing) {
-  check_rail(rail);
+  rail.validate();
   check::positive("spacing", spacing);
   return timoshenko_simply_supported_omega(rail_section(rail), kPi / spacing) / (2.0 * kPi);
 }
@@ -87,8 +68,8 @@ double pinned_pinned_frequency_hz(const RailProperties& rail, double spacing) {
 DiscreteSupportTrack::DiscreteSupportTrack(RailProperties rail, SupportProperties support,
                                            int bays, int elements_per_bay)
     : rail_(rail), support_(support), bays_(bays), epb_(elements_per_bay) {
-  check_rail(rail_);
-  check_support(support_);
+  rail_.validate();
+  support_.validate();
   if (bays_ < 4) check::fail("bays", "must be >= 4, got " + std::to_string(bays_));
   if (epb_ < 1)
     check::fail("elements_per_bay", "must be >= 1, got " + std::to_string(epb_));

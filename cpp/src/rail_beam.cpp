@@ -15,25 +15,6 @@ using cd = std::complex<double>;
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kPi = 3.14159265358979323846264338328;
 
-void check_rail(const RailProperties& r) {
-  check::positive("rail.youngs_modulus", r.youngs_modulus);
-  check::positive("rail.shear_modulus", r.shear_modulus);
-  check::positive("rail.density", r.density);
-  check::positive("rail.area", r.area);
-  check::positive("rail.second_moment", r.second_moment);
-  check::positive("rail.shear_coefficient", r.shear_coefficient);
-  check::non_negative("rail.loss_factor", r.loss_factor);
-}
-
-void check_support(const SupportProperties& s) {
-  check::positive("support.pad_stiffness", s.pad_stiffness);
-  check::non_negative("support.pad_loss_factor", s.pad_loss_factor);
-  check::positive("support.sleeper_mass", s.sleeper_mass);
-  check::positive("support.ballast_stiffness", s.ballast_stiffness);
-  check::non_negative("support.ballast_loss_factor", s.ballast_loss_factor);
-  check::positive("support.sleeper_spacing", s.sleeper_spacing);
-}
-
 void check_frequencies(const Eigen::VectorXd& f_hz) {
   check::finite("f_hz", f_hz);
   for (Eigen::Index k = 0; k < f_hz.size(); ++k) {
@@ -94,9 +75,28 @@ SupportProperties SupportProperties::medium_pads() {
   return SupportProperties{350e6, 0.25, 162.0, 50e6, 1.0, 0.6};
 }
 
+void RailProperties::validate() const {
+  check::positive("rail.youngs_modulus", youngs_modulus);
+  check::positive("rail.shear_modulus", shear_modulus);
+  check::positive("rail.density", density);
+  check::positive("rail.area", area);
+  check::positive("rail.second_moment", second_moment);
+  check::positive("rail.shear_coefficient", shear_coefficient);
+  check::non_negative("rail.loss_factor", loss_factor);
+}
+
+void SupportProperties::validate() const {
+  check::positive("support.pad_stiffness", pad_stiffness);
+  check::non_negative("support.pad_loss_factor", pad_loss_factor);
+  check::positive("support.sleeper_mass", sleeper_mass);
+  check::positive("support.ballast_stiffness", ballast_stiffness);
+  check::non_negative("support.ballast_loss_factor", ballast_loss_factor);
+  check::positive("support.sleeper_spacing", sleeper_spacing);
+}
+
 Eigen::VectorXcd support_stiffness_per_length(const SupportProperties& support,
                                               const Eigen::VectorXd& f_hz) {
-  check_support(support);
+  support.validate();
   check::non_negative("f_hz", f_hz);
   const double d = support.sleeper_spacing;
   const cd kp = cd(support.pad_stiffness, support.pad_stiffness * support.pad_loss_factor) / d;
@@ -116,7 +116,7 @@ Eigen::VectorXcd infinite_beam_receptance(const RailProperties& rail,
                                           const Eigen::VectorXd& f_hz,
                                           const Eigen::VectorXcd& support_stiffness,
                                           BeamTheory theory) {
-  check_rail(rail);
+  rail.validate();
   check_frequencies(f_hz);
   check::size("support_stiffness", support_stiffness.size(), f_hz.size(),
               "one per entry of f_hz");
@@ -141,8 +141,8 @@ Eigen::VectorXcd infinite_beam_receptance(const RailProperties& rail,
 Eigen::VectorXcd infinite_rail_receptance(const RailProperties& rail,
                                           const SupportProperties& support,
                                           const Eigen::VectorXd& f_hz, BeamTheory theory) {
-  check_rail(rail);
-  check_support(support);
+  rail.validate();
+  support.validate();
   check_frequencies(f_hz);
   return infinite_beam_receptance(rail, f_hz, support_stiffness_per_length(support, f_hz),
                                   theory);

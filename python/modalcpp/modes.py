@@ -8,8 +8,8 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_count, as_float_array, as_scalar, per_mode, times
+from ._mode_set import Method, ModeSet
 
-Method = Literal["mass", "least_squares", "stiffness"]
 Quantity = Literal["displacement", "velocity"]
 
 
@@ -18,7 +18,7 @@ def _check_quantity(quantity: str) -> None:
         raise ValueError(f"quantity: must be 'displacement' or 'velocity', got {quantity!r}")
 
 
-class Modes:
+class Modes(ModeSet):
     """Mass-normalised modes of ``K phi = omega^2 M phi`` (from :func:`solve_modes`).
 
     Attributes
@@ -36,27 +36,10 @@ class Modes:
         The (symmetrised) matrices the modes were solved from.
     """
 
-    __slots__ = ("_impl",)
-
-    def __init__(self, impl: _core.Modes) -> None:
-        self._impl = impl
-
-    # ------------------------------------------------------------------ data
-    @property
-    def omega(self) -> np.ndarray:
-        return np.array(self._impl.omega)
-
-    @property
-    def shapes(self) -> np.ndarray:
-        return np.array(self._impl.shapes)
-
-    @property
-    def is_rigid(self) -> np.ndarray:
-        return np.array(self._impl.is_rigid, dtype=bool)
-
-    @property
-    def frequency_hz(self) -> np.ndarray:
-        return np.array(self._impl.frequency_hz)
+    __slots__ = ()
+    _to_modal = staticmethod(_core.to_modal)
+    _mass_distance = staticmethod(_core.mass_distance)
+    _stiffness_distance = staticmethod(_core.stiffness_distance)
 
     @property
     def mass(self) -> np.ndarray:
@@ -66,56 +49,11 @@ class Modes:
     def stiffness(self) -> np.ndarray:
         return np.array(self._impl.stiffness)
 
-    @property
-    def count(self) -> int:
-        """Number of modes kept (m)."""
-        return self._impl.count
-
-    @property
-    def dof(self) -> int:
-        """Number of physical degrees of freedom (n)."""
-        return self._impl.dof
-
-    def __len__(self) -> int:
-        return self.count
-
-    def __repr__(self) -> str:
-        rigid = int(self.is_rigid.sum())
-        return (
-            f"Modes(dof={self.dof}, count={self.count}, rigid={rigid}, "
-            f"omega=[{', '.join(f'{w:.4g}' for w in self.omega[:6])}"
-            f"{', ...' if self.count > 6 else ''}] rad/s)"
-        )
-
-    # ------------------------------------------------------------ transforms
-    def to_modal(self, x, method: Method = "mass") -> np.ndarray:
-        """Physical displacements or velocities x, shape (n,) or (n, k), to modal (m,) or (m, k).
-
-        ``method="mass"`` (default) is the paper's ``P^T M x`` (Eq. 12 and 25): with a
-        truncated mode set it minimises the M-weighted velocity distance (Eq. 10) and the
-        K-weighted displacement distance (Eq. 19). ``"least_squares"`` is the unweighted
-        ``(P^T P)^-1 P^T x``; ``"stiffness"`` is ``[omega^2]^-1 P^T K x`` (Eq. 21) and
-        refuses rigid-body modes.
-        """
-        arr = as_float_array(x, "x", ndim=(1, 2))
-        out = _core.to_modal(self._impl, arr, method)
-        return out[:, 0] if arr.ndim == 1 else out
-
     def to_physical(self, y) -> np.ndarray:
         """Modal coordinates y, shape (m,) or (m, k), to physical ``P y``."""
         arr = as_float_array(y, "y", ndim=(1, 2))
         out = self._impl.to_physical(arr.reshape(arr.shape[0], -1))
         return out[:, 0] if arr.ndim == 1 else out
-
-    def mass_distance(self, x, y) -> float:
-        """``(x - P y)^T M (x - P y)`` (Eq. 10)."""
-        return _core.mass_distance(self._impl, as_float_array(x, "x", 1), as_float_array(y, "y", 1))
-
-    def stiffness_distance(self, x, y) -> float:
-        """``(x - P y)^T K (x - P y)`` (Eq. 19)."""
-        return _core.stiffness_distance(
-            self._impl, as_float_array(x, "x", 1), as_float_array(y, "y", 1)
-        )
 
     # ------------------------------------------------------------- responses
     def _initial(self, x0, v0) -> tuple[np.ndarray, np.ndarray]:

@@ -7,14 +7,13 @@ scipy is needed only here (to pass sparse matrices); the package imports without
 from __future__ import annotations
 
 import dataclasses
-from typing import Literal
 
 import numpy as np
 
 from . import _core
 from ._arrays import as_count, as_float_array, as_scalar, per_mode
+from ._mode_set import Method, ModeSet
 
-Method = Literal["mass", "least_squares", "stiffness"]
 
 
 def _scipy_sparse():
@@ -84,7 +83,7 @@ class SolveReport:
         return d
 
 
-class SparseModes:
+class SparseModes(ModeSet):
     """Mass-normalised band of modes of a sparse model (from ``solve_modes`` with sparse input).
 
     Attributes
@@ -101,26 +100,10 @@ class SparseModes:
     mass, stiffness : scipy.sparse.csc_matrix (n, n)
     """
 
-    __slots__ = ("_impl",)
-
-    def __init__(self, impl: _core.SparseModes) -> None:
-        self._impl = impl
-
-    @property
-    def omega(self) -> np.ndarray:
-        return np.array(self._impl.omega)
-
-    @property
-    def frequency_hz(self) -> np.ndarray:
-        return np.array(self._impl.frequency_hz)
-
-    @property
-    def shapes(self) -> np.ndarray:
-        return np.array(self._impl.shapes)
-
-    @property
-    def is_rigid(self) -> np.ndarray:
-        return np.array(self._impl.is_rigid, dtype=bool)
+    __slots__ = ()
+    _to_modal = staticmethod(_core.sparse_to_modal)
+    _mass_distance = staticmethod(_core.sparse_mass_distance)
+    _stiffness_distance = staticmethod(_core.sparse_stiffness_distance)
 
     @property
     def residuals(self) -> np.ndarray:
@@ -138,46 +121,12 @@ class SparseModes:
     def stiffness(self):
         return self._impl.stiffness
 
-    @property
-    def count(self) -> int:
-        return self._impl.count
-
-    @property
-    def dof(self) -> int:
-        return self._impl.dof
-
-    def __len__(self) -> int:
-        return self.count
-
-    def __repr__(self) -> str:
-        om = self.omega
-        return (f"SparseModes(dof={self.dof}, count={self.count}, rigid={int(self.is_rigid.sum())}, "
-                f"omega=[{', '.join(f'{w:.4g}' for w in om[:6])}{', ...' if om.size > 6 else ''}] rad/s)")
-
-    # ------------------------------------------------------------ transforms
-    def to_modal(self, x, method: Method = "mass") -> np.ndarray:
-        """Physical (n,) or (n, k) to modal (m,) or (m, k): ``P^T M x`` (the paper's Eq. 12/25),
-        ``"least_squares"`` ``(P^T P)^-1 P^T x`` or ``"stiffness"`` ``omega^-2 P^T K x``."""
-        arr = as_float_array(x, "x", ndim=(1, 2))
-        out = _core.sparse_to_modal(self._impl, arr.reshape(arr.shape[0], -1), method)
-        return out[:, 0] if arr.ndim == 1 else out
-
     def to_physical(self, y) -> np.ndarray:
         """Modal (m,) or (m, k) to physical ``P y``."""
         arr = as_float_array(y, "y", ndim=(1, 2))
         if arr.shape[0] != self.count:
             raise ValueError(f"y: has {arr.shape[0]} rows but must have {self.count} (one per mode)")
         return np.asarray(self._impl.shapes) @ arr
-
-    def mass_distance(self, x, y) -> float:
-        """``(x - P y)^T M (x - P y)`` (Eq. 10)."""
-        return _core.sparse_mass_distance(self._impl, as_float_array(x, "x", 1),
-                                          as_float_array(y, "y", 1))
-
-    def stiffness_distance(self, x, y) -> float:
-        """``(x - P y)^T K (x - P y)`` (Eq. 19)."""
-        return _core.sparse_stiffness_distance(self._impl, as_float_array(x, "x", 1),
-                                               as_float_array(y, "y", 1))
 
     def receptance(self, dof_out: int, dof_in: int, f_hz, damping=0.0) -> np.ndarray:
         """Receptance ``x[dof_out] / F[dof_in]`` (m/N, complex) at frequencies ``f_hz`` (Hz)

@@ -17,6 +17,8 @@ struct RailProperties {
   double loss_factor;        // -
   static RailProperties uic60();  // E 2.1e11, G 0.81e11, 7850, 7.69e-3, 3.055e-5, 0.4, 0.01
   double mass_per_length() const { return density * area; }
+  // InvalidArgument ("rail.<member>: ...") unless all are > 0 (loss_factor >= 0), finite.
+  void validate() const;
 };
 
 // Discrete support values (per rail seat) smeared over the sleeper spacing.
@@ -29,6 +31,9 @@ struct SupportProperties {
   double sleeper_spacing;    // m
   // 350 MN/m, 0.25, 162 kg, 50 MN/m, 1.0, 0.6 m (shared/reference/wheel-rail.md).
   static SupportProperties medium_pads();
+  // InvalidArgument ("support.<member>: ...") unless stiffnesses, mass and spacing are > 0
+  // and loss factors >= 0, all finite.
+  void validate() const;
 };
 
 // Complex point receptance (m/N) at f_hz (Hz, > 0).

@@ -1,0 +1,83 @@
+"""What the dense :class:`~modalcpp.Modes` and the sparse :class:`~modalcpp.SparseModes`
+share: the modal data and the physical -> modal transforms of the paper."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from ._arrays import as_float_array
+
+Method = Literal["mass", "least_squares", "stiffness"]
+
+
+class ModeSet:
+    """Base of the mode-set wrappers (not used directly). Subclasses name the compiled
+    transform and distance functions for their kind of matrices."""
+
+    __slots__ = ("_impl",)
+    _to_modal = staticmethod(lambda impl, x, method: None)
+    _mass_distance = staticmethod(lambda impl, x, y: None)
+    _stiffness_distance = staticmethod(lambda impl, x, y: None)
+
+    def __init__(self, impl) -> None:
+        self._impl = impl
+
+    @property
+    def omega(self) -> np.ndarray:
+        return np.array(self._impl.omega)
+
+    @property
+    def frequency_hz(self) -> np.ndarray:
+        return np.array(self._impl.frequency_hz)
+
+    @property
+    def shapes(self) -> np.ndarray:
+        return np.array(self._impl.shapes)
+
+    @property
+    def is_rigid(self) -> np.ndarray:
+        return np.array(self._impl.is_rigid, dtype=bool)
+
+    @property
+    def count(self) -> int:
+        """Number of modes kept (m)."""
+        return self._impl.count
+
+    @property
+    def dof(self) -> int:
+        """Number of physical degrees of freedom (n)."""
+        return self._impl.dof
+
+    def __len__(self) -> int:
+        return self.count
+
+    def __repr__(self) -> str:
+        om = self.omega
+        return (f"{type(self).__name__}(dof={self.dof}, count={self.count}, "
+                f"rigid={int(self.is_rigid.sum())}, "
+                f"omega=[{', '.join(f'{w:.4g}' for w in om[:6])}{', ...' if om.size > 6 else ''}] rad/s)")
+
+    def to_modal(self, x, method: Method = "mass") -> np.ndarray:
+        """Physical displacements or velocities x, shape (n,) or (n, k), to modal (m,) or (m, k).
+
+        ``method="mass"`` (default) is the paper's ``P^T M x`` (Eq. 12 and 25): with a
+        truncated mode set it minimises the M-weighted velocity distance (Eq. 10) and the
+        K-weighted displacement distance (Eq. 19). ``"least_squares"`` is the unweighted
+        ``(P^T P)^-1 P^T x``; ``"stiffness"`` is ``[omega^2]^-1 P^T K x`` (Eq. 21) and
+        refuses rigid-body modes.
+        """
+        arr = as_float_array(x, "x", ndim=(1, 2))
+        out = type(self)._to_modal(self._impl, arr.reshape(arr.shape[0], -1), method)
+        return out[:, 0] if arr.ndim == 1 else out
+
+    def mass_distance(self, x, y) -> float:
+        """``(x - P y)^T M (x - P y)`` (Eq. 10)."""
+        return type(self)._mass_distance(self._impl, as_float_array(x, "x", 1),
+                                         as_float_array(y, "y", 1))
+
+    def stiffness_distance(self, x, y) -> float:
+        """``(x - P y)^T K (x - P y)`` (Eq. 19)."""
+        return type(self)._stiffness_distance(self._impl, as_float_array(x, "x", 1),
+                                              as_float_array(y, "y", 1))
