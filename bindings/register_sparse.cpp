@@ -47,6 +47,8 @@ void register_sparse(py::module_& m) {
       .def_property_readonly("mass", &SparseModes::mass)
       .def_property_readonly("stiffness", &SparseModes::stiffness)
       .def_property_readonly("frequency_hz", &SparseModes::frequency_hz)
+      .def("receptance", &SparseModes::receptance, "dof_out"_a, "dof_in"_a, "f_hz"_a, "zeta"_a,
+           py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("count", &SparseModes::count)
       .def_property_readonly("dof", &SparseModes::dof);
 

@@ -7,8 +7,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "modalcpp/validation.hpp"
@@ -40,6 +43,33 @@ SparseModes::SparseModes(VectorXd omega, MatrixXd shapes,
 }
 
 VectorXd SparseModes::frequency_hz() const { return omega_ / (2.0 * M_PI); }
+
+Eigen::VectorXcd SparseModes::receptance(Eigen::Index dof_out, Eigen::Index dof_in,
+                                         const VectorXd& f_hz, const VectorXd& zeta) const {
+  for (auto [name, d] : {std::pair<const char*, Eigen::Index>{"dof_out", dof_out},
+                         std::pair<const char*, Eigen::Index>{"dof_in", dof_in}}) {
+    if (d < 0 || d >= dof()) {
+      check::fail(name, "DOF index " + std::to_string(d) + " outside 0.." +
+                            std::to_string(dof() - 1));
+    }
+  }
+  check::finite("f_hz", f_hz);
+  for (Eigen::Index j = 0; j < f_hz.size(); ++j)
+    if (!(f_hz[j] > 0.0)) check::fail("f_hz", "frequencies must be positive (Hz)");
+  if (zeta.size() != 1) check::size("damping", zeta.size(), count(), "1 or one per mode");
+  check::non_negative("damping", zeta);
+  Eigen::VectorXcd h = Eigen::VectorXcd::Zero(f_hz.size());
+  for (Eigen::Index k = 0; k < count(); ++k) {
+    const double num = shapes_(dof_out, k) * shapes_(dof_in, k);
+    const double z = zeta.size() == 1 ? zeta[0] : zeta[k];
+    const double wk = omega_[k];
+    for (Eigen::Index j = 0; j < f_hz.size(); ++j) {
+      const double w = 2.0 * M_PI * f_hz[j];
+      h[j] += num / std::complex<double>(wk * wk - w * w, 2.0 * z * wk * w);
+    }
+  }
+  return h;
+}
 
 namespace {
 

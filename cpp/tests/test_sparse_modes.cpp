@@ -409,3 +409,35 @@ TEST(SparseModes, BadInput) {
   sv.start_vector = VectorXd::Ones(3);
   EXPECT_INVALID(modalcpp::solve_band_modes(md.M, md.K, sv), "start_vector");
 }
+
+namespace modalcpp {
+namespace {
+
+// With every mode in the band, the modal receptance is the exact dynamic flexibility
+// (K - w^2 M)^-1 (independent truth: a dense LU); damping enters as 2 i zeta w_k w.
+TEST(SparseModesReceptance, AllModesGiveTheDirectDynamicFlexibility) {
+  const Model md = ring(60, 0.3);
+  SparseModeOptions o;
+  o.max_omega = 1e6;  // the whole spectrum (the solver falls back to dense and says so)
+  const SparseModes s = solve_band_modes(md.M, md.K, o);
+  ASSERT_EQ(s.count(), 60);
+  const Eigen::MatrixXd K = Eigen::MatrixXd(md.K), M = Eigen::MatrixXd(md.M);
+  const Eigen::VectorXd f = (Eigen::VectorXd(3) << 0.013, 0.21, 0.37).finished();
+  const Eigen::VectorXcd h = s.receptance(7, 19, f, Eigen::VectorXd::Zero(1));
+  for (Eigen::Index j = 0; j < f.size(); ++j) {
+    const double w = 2.0 * M_PI * f[j];
+    const Eigen::MatrixXd D = K - w * w * M;
+    const double direct = D.partialPivLu().solve(Eigen::VectorXd::Unit(60, 19))[7];
+    EXPECT_NEAR(h[j].real(), direct, 1e-9 * std::abs(direct)) << f[j] << " Hz";
+    EXPECT_EQ(h[j].imag(), 0.0);
+  }
+  const Eigen::VectorXcd hd = s.receptance(7, 19, f, Eigen::VectorXd::Constant(1, 0.05));
+  EXPECT_GT((hd - h).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_INVALID(s.receptance(60, 0, f, Eigen::VectorXd::Zero(1)), "dof_out");
+  EXPECT_INVALID(s.receptance(0, -1, f, Eigen::VectorXd::Zero(1)), "dof_in");
+  EXPECT_INVALID(s.receptance(0, 0, -f, Eigen::VectorXd::Zero(1)), "f_hz");
+  EXPECT_INVALID(s.receptance(0, 0, f, Eigen::VectorXd::Zero(2)), "damping");
+}
+
+}  // namespace
+}  // namespace modalcpp

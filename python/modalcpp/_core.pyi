@@ -494,6 +494,8 @@ class SparseModes:
     """
     A band of mass-normalised modes of a sparse model (C++ object).
     """
+    def receptance(self, dof_out: typing.SupportsInt | typing.SupportsIndex, dof_in: typing.SupportsInt | typing.SupportsIndex, f_hz: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], zeta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.complex128], "[m, 1]"]:
+        ...
     @property
     def count(self) -> int:
         ...

@@ -133,20 +133,10 @@ class SparseModes(ModeSet):
         from the band of modes with modal damping ratio(s) ``damping``:
         ``sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w)`` (rigid modes ``-1/w^2``).
         Modes above the band are missing: the result is valid well below the cut-off."""
-        out = self._dof(dof_out, "dof_out")
-        inp = self._dof(dof_in, "dof_in")
         f = np.atleast_1d(as_float_array(f_hz, "f_hz", ndim=(0, 1)))
-        if not np.all(np.isfinite(f)) or np.any(f <= 0):
-            raise ValueError("f_hz: frequencies must be finite and positive (Hz)")
-        zeta = per_mode(damping, self.count)
-        if np.any(zeta < 0) or not np.all(np.isfinite(zeta)):
-            raise ValueError("damping: modal damping ratios must be finite and non-negative")
-        P = np.asarray(self._impl.shapes)
-        wk = self.omega
-        w = 2 * np.pi * f
-        num = P[out, :] * P[inp, :]
-        den = wk[None, :] ** 2 - w[:, None] ** 2 + 2j * zeta[None, :] * wk[None, :] * w[:, None]
-        return (num[None, :] / den).sum(axis=1)
+        zeta = np.atleast_1d(as_float_array(damping, "damping", ndim=(0, 1)))
+        return self._impl.receptance(self._dof(dof_out, "dof_out"), self._dof(dof_in, "dof_in"),
+                                     f, zeta)
 
     def _dof(self, value, name: str) -> int:
         i = as_count(value, name)

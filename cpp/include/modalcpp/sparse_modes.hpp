@@ -5,6 +5,7 @@
 // K - lambda_c M) so that no mode of the band is missed.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <complex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,12 @@ class SparseModes {
   Eigen::Index dof() const { return shapes_.rows(); }      // n, physical DOFs
   const Eigen::VectorXd& omega() const { return omega_; }  // rad/s, ascending, rigid = 0
   Eigen::VectorXd frequency_hz() const;
+  // Transfer receptance x[dof_out] / F[dof_in] (m/N, complex, convention e^{+i w t}) at
+  // f_hz (Hz, > 0) from the modes of the band with modal damping ratios zeta (one value,
+  // or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w); rigid modes
+  // give -p_ok p_ik / w^2. The modes above the band are missing: valid well below it.
+  Eigen::VectorXcd receptance(Eigen::Index dof_out, Eigen::Index dof_in,
+                              const Eigen::VectorXd& f_hz, const Eigen::VectorXd& zeta) const;
   const Eigen::MatrixXd& shapes() const { return shapes_; }  // (n, m), P^T M P = I
   const Eigen::Array<bool, Eigen::Dynamic, 1>& is_rigid() const { return rigid_; }
   // Per mode ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||); for rigid modes (where ||K p|| is
