@@ -228,11 +228,11 @@ def test_bad_input_is_named():
         mc.solve_modes(M, K, count=3, max_omega=10.0)
     Kb = K.tolil()
     Kb[0, 1] += 1.0
-    with pytest.raises(ValueError, match="^stiffness: must be symmetric"):
+    with pytest.raises(ValueError, match="^K: must be symmetric"):
         mc.solve_modes(M, Kb.tocsc(), count=3)
-    with pytest.raises(ValueError, match="^mass: must be positive definite"):
+    with pytest.raises(ValueError, match="^M: must be positive definite"):
         mc.solve_modes(-M, K, count=3)
-    with pytest.raises(ValueError, match="^stiffness: must be positive semi-definite"):
+    with pytest.raises(ValueError, match="^K: must be positive semi-definite"):
         mc.solve_modes(M, K - 30.0 * M, count=3)
     with pytest.raises(TypeError, match="^M: must be real"):
         mc.solve_modes(M.astype(complex), K, count=3)

@@ -110,13 +110,13 @@ void check_sparse(const std::string& name, const SparseMatrix& A) {
 }
 
 void check_inputs(const SparseMatrix& M, const SparseMatrix& K, const SparseModeOptions& o) {
-  check_sparse("mass", M);
-  check_sparse("stiffness", K);
+  check_sparse("M", M);
+  check_sparse("K", K);
   if (K.rows() != M.rows()) {
     std::ostringstream s;
     s << "has shape (" << K.rows() << ", " << K.cols() << ") but mass has shape (" << M.rows()
       << ", " << M.cols() << "); they must have the same size";
-    check::fail("stiffness", s.str());
+    check::fail("K", s.str());
   }
   const Index n = M.rows();
   if (o.count.has_value() == o.max_omega.has_value()) {
@@ -333,8 +333,8 @@ Index sturm(const SparseMatrix& M, const SparseMatrix& K, double& lambda, double
 
 Index count_eigenvalues_below(const SparseMatrix& mass, const SparseMatrix& stiffness,
                               double lambda) {
-  check_sparse("mass", mass);
-  check_sparse("stiffness", stiffness);
+  check_sparse("M", mass);
+  check_sparse("K", stiffness);
   check::size("stiffness (rows)", stiffness.rows(), mass.rows(), "the size of mass");
   check::finite("lambda", lambda);
   ShiftedFactor f(mass, stiffness, lambda);
@@ -363,7 +363,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   if (diagonal_mass) {
     for (Index i = 0; i < n; ++i) {
       if (!(M.coeff(i, i) > 0.0)) {
-        check::fail("mass", "must be positive definite, but the lumped (diagonal) mass has " +
+        check::fail("M", "must be positive definite, but the lumped (diagonal) mass has " +
                                 fmt(M.coeff(i, i)) + " at DOF " + std::to_string(i) +
                                 "; check for zero or negative masses");
       }
@@ -372,7 +372,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
     ShiftedFactor fm(SparseMatrix(n, n), M, 0.0);
     ++rep.factorizations;
     if (fm.singular() || fm.negative_pivots() > 0) {
-      check::fail("mass", "must be positive definite (its LDL^T factorisation has " +
+      check::fail("M", "must be positive definite (its LDL^T factorisation has " +
                               std::to_string(fm.negative_pivots()) +
                               " negative pivots or a zero one); check for zero or negative "
                               "masses");
@@ -380,7 +380,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   }
   double dmax = 0.0;
   for (Index i = 0; i < n; ++i) dmax = std::max(dmax, std::abs(K.coeff(i, i)) / M.coeff(i, i));
-  if (!(dmax > 0.0)) check::fail("stiffness", "has a zero diagonal; nothing to solve");
+  if (!(dmax > 0.0)) check::fail("K", "has a zero diagonal; nothing to solve");
   const double rigid_limit = o.rigid_tolerance * dmax;
 
   const bool band_mode = o.max_omega.has_value();
@@ -407,7 +407,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
     Index below = f0->negative_pivots();
     if (check_at != sigma) below = sturm(M, K, check_at, dmax, rep.factorizations);
     if (below > 0) {
-      check::fail("stiffness", "must be positive semi-definite, but " + std::to_string(below) +
+      check::fail("K", "must be positive semi-definite, but " + std::to_string(below) +
                                    " eigenvalues of K phi = lambda M phi lie below " +
                                    fmt(check_at) + " (Sturm count); check its assembly and "
                                    "constraints");

@@ -376,24 +376,24 @@ TEST(SparseModes, BadInput) {
   const Model md = ring(50, 10.0);
   SparseModeOptions o;
   o.count = 3;
-  EXPECT_INVALID(modalcpp::solve_band_modes(SparseMatrix(50, 49), md.K, o), "mass");
-  EXPECT_INVALID(modalcpp::solve_band_modes(md.M, ring(40, 1.0).K, o), "stiffness");
+  EXPECT_INVALID(modalcpp::solve_band_modes(SparseMatrix(50, 49), md.K, o), "M");
+  EXPECT_INVALID(modalcpp::solve_band_modes(md.M, ring(40, 1.0).K, o), "K");
   SparseMatrix bad = md.K;
   bad.coeffRef(0, 1) += 1.0;  // not symmetric
-  EXPECT_INVALID(modalcpp::solve_band_modes(md.M, bad, o), "stiffness");
+  EXPECT_INVALID(modalcpp::solve_band_modes(md.M, bad, o), "K");
   SparseMatrix nan = md.M;
   nan.coeffRef(3, 3) = std::nan("");
-  EXPECT_INVALID(modalcpp::solve_band_modes(nan, md.K, o), "mass");
+  EXPECT_INVALID(modalcpp::solve_band_modes(nan, md.K, o), "M");
   SparseMatrix negm = md.M;
   negm.coeffRef(7, 7) = -1.0;
-  EXPECT_INVALID(modalcpp::solve_band_modes(negm, md.K, o), "mass");
+  EXPECT_INVALID(modalcpp::solve_band_modes(negm, md.K, o), "M");
   const Model bar = fixed_bar(50);  // consistent (non-diagonal) mass: checked by LDL^T
   SparseMatrix negbar = bar.M;
   negbar.coeffRef(5, 5) = -0.2;
-  EXPECT_INVALID(modalcpp::solve_band_modes(negbar, bar.K, o), "mass");
+  EXPECT_INVALID(modalcpp::solve_band_modes(negbar, bar.K, o), "M");
   SparseMatrix negk = md.K;
   negk.coeffRef(7, 7) = -2000.0;  // indefinite stiffness
-  EXPECT_INVALID(modalcpp::solve_band_modes(md.M, negk, o), "stiffness");
+  EXPECT_INVALID(modalcpp::solve_band_modes(md.M, negk, o), "K");
   SparseModeOptions none;
   EXPECT_INVALID(modalcpp::solve_band_modes(md.M, md.K, none), "count");
   SparseModeOptions both = o;

@@ -94,7 +94,7 @@ class SparseModes {
 // M symmetric positive definite, K symmetric positive semi-definite (both n x n, n >= 2,
 // symmetric to 1e-10 relative; full storage of both triangles). Modes are mass-normalised,
 // each shape signed so that its largest-magnitude component is positive, rigid modes have
-// omega exactly 0. InvalidArgument for bad input (naming mass, stiffness, count, ...);
+// omega exactly 0. InvalidArgument for bad input (naming M, K, count, ...);
 // SolverError when the count still disagrees after max_attempts (the message says what
 // was tried, flag "STURM_MISMATCH"). When the band holds half the spectrum or more, the
 // modes come from a dense solve (said in the log). Deterministic: no global RNG state.
