@@ -1,13 +1,13 @@
 """The wheel/rail impact engine against an independent numpy/scipy reference, closed
 forms and the physics trends the literature expects."""
 
-import threading
 
 import numpy as np
 import pytest
 
 import modalcpp as mc
 import reference_impact as ref
+from thread_helpers import in_two_threads
 
 REF_TRACK = dict(rail_mass=39.8, pad_stiffness=5.81e8, pad_damping=7.35e4, sleeper_mass=362.0,
                  ballast_stiffness=1.72e8, ballast_damping=2.33e5)
@@ -159,16 +159,7 @@ def test_solver_error_names_the_flag():
 def test_two_models_in_two_threads():
     models = [mc.ImpactModel(excitation=mc.DippedJoint(a, 0.5, 0.3)) for a in (0.01, 0.02)]
     expected = [m.simulate(0.015, dt=2e-6).contact_force for m in models]
-    got = [None, None]
-
-    def run(i):
-        got[i] = models[i].simulate(0.015, dt=2e-6).contact_force
-
-    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
-    for th in threads:
-        th.start()
-    for th in threads:
-        th.join()
+    got = in_two_threads(lambda i: models[i].simulate(0.015, dt=2e-6).contact_force)
     for g, e in zip(got, expected):
         np.testing.assert_array_equal(g, e)
 

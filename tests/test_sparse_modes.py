@@ -3,7 +3,6 @@ eigen-solvers (independent implementations: LAPACK and ARPACK)."""
 
 import subprocess
 import sys
-import threading
 
 import numpy as np
 import pytest
@@ -18,6 +17,7 @@ from modalcpp.sparse_modes import (  # noqa: E402
     count_eigenvalues_below,
     solve_sparse_modes,
 )
+from thread_helpers import in_two_threads  # noqa: E402
 
 
 def lattice(nx, ny, seed=0):
@@ -163,16 +163,7 @@ def test_missed_modes_are_found_by_the_retry_and_reported():
 
 def test_two_threads_give_identical_results():
     M, K = lattice(30, 25)
-    results = [None, None]
-
-    def run(i):
-        results[i] = mc.solve_modes(M, K, count=30)
-
-    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    results = in_two_threads(lambda i: mc.solve_modes(M, K, count=30))
     np.testing.assert_array_equal(results[0].omega, results[1].omega)
     np.testing.assert_array_equal(results[0].shapes, results[1].shapes)
 

@@ -5,6 +5,7 @@ import threading
 import numpy as np
 
 import modalcpp as mc
+from thread_helpers import in_two_threads
 
 
 def random_pair(n, seed):
@@ -39,16 +40,9 @@ def test_solve_modes_releases_the_gil():
 def test_two_threads_give_the_sequential_answers():
     pairs = [random_pair(120, s) for s in (1, 2)]
     expected = [mc.solve_modes(M, K).omega for M, K in pairs]
-    got = [None, None]
-
     def run(i):
-        for _ in range(5):
-            got[i] = mc.solve_modes(*pairs[i]).omega
+        return [mc.solve_modes(*pairs[i]).omega for _ in range(5)][-1]
 
-    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
-    for th in threads:
-        th.start()
-    for th in threads:
-        th.join()
+    got = in_two_threads(run)
     for g, e in zip(got, expected):
         np.testing.assert_array_equal(g, e)

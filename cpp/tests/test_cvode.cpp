@@ -11,6 +11,7 @@
 
 #include "modalcpp/errors.hpp"
 #include "modalcpp/impact_model.hpp"
+#include "test_helpers.hpp"
 
 namespace modalcpp {
 namespace {
@@ -164,27 +165,6 @@ TEST(Cvode, StraightDipLosesContactAndRootsLocateIt) {
   EXPECT_EQ(parabolic.stats.root_events, 0);
 }
 
-std::complex<double> fit_harmonic(const ImpactResult& r, double w, double t0) {
-  double ss = 0, sc = 0, cc = 0, ys = 0, yc = 0, n = 0, mean = 0;
-  for (Eigen::Index i = 0; i < r.time.size(); ++i)
-    if (r.time[i] >= t0) {
-      mean += r.contact_force[i];
-      n += 1;
-    }
-  mean /= n;
-  for (Eigen::Index i = 0; i < r.time.size(); ++i) {
-    if (r.time[i] < t0) continue;
-    const double s = std::sin(w * r.time[i]), c = std::cos(w * r.time[i]);
-    const double y = r.contact_force[i] - mean;
-    ss += s * s;
-    sc += s * c;
-    cc += c * c;
-    ys += y * s;
-    yc += y * c;
-  }
-  const double det = ss * cc - sc * sc;
-  return {(ys * cc - yc * sc) / det, (yc * ss - ys * sc) / det};
-}
 
 TEST(Cvode, SmallHarmonicExcitationMatchesTheLinearisedReceptance) {
   Eigen::VectorXd fw(2), mw(2), zw(2);
@@ -204,7 +184,7 @@ TEST(Cvode, SmallHarmonicExcitationMatchesTheLinearisedReceptance) {
   f << f_hz;
   const std::complex<double> want =
       -a / (wheel.receptance(f)[0] + track.receptance(f)[0] + 1.0 / HertzContact().linear_stiffness(kW));
-  const std::complex<double> got = fit_harmonic(r, 2.0 * kPi * f_hz, 0.05);
+  const std::complex<double> got = modalcpp_test::fit_harmonic(r, 2.0 * kPi * f_hz, 0.05);
   std::printf("[ info ] linear check (cvode): |F| %.6g vs %.6g N\n", std::abs(got), std::abs(want));
   EXPECT_LT(std::abs(got - want) / std::abs(want), 1e-2);
 }

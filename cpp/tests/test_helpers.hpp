@@ -4,10 +4,12 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <complex>
 #include <initializer_list>
 #include <string>
 
 #include "modalcpp/errors.hpp"
+#include "modalcpp/impact_result.hpp"
 
 // Expects modalcpp::InvalidArgument whose message starts with `name` followed by ':'.
 #define EXPECT_INVALID(statement, name)                                              \
@@ -37,6 +39,32 @@ inline Eigen::VectorXd logspace(double f0, double f1, int n) {
   Eigen::VectorXd f(n);
   for (int i = 0; i < n; ++i) f[i] = f0 * std::pow(f1 / f0, i / (n - 1.0));
   return f;
+}
+
+// Complex amplitude F of f(t) - mean = Im(F e^{i w t}), by least squares over the
+// samples with t >= t0.
+inline std::complex<double> fit_harmonic(const modalcpp::ImpactResult& r, double w, double t0) {
+  double ss = 0, sc = 0, cc = 0, ys = 0, yc = 0, n = 0, mean = 0;
+  for (Eigen::Index i = 0; i < r.time.size(); ++i)
+    if (r.time[i] >= t0) {
+      mean += r.contact_force[i];
+      n += 1;
+    }
+  mean /= n;
+  for (Eigen::Index i = 0; i < r.time.size(); ++i) {
+    if (r.time[i] < t0) continue;
+    const double s = std::sin(w * r.time[i]), c = std::cos(w * r.time[i]);
+    const double y = r.contact_force[i] - mean;
+    ss += s * s;
+    sc += s * c;
+    cc += c * c;
+    ys += y * s;
+    yc += y * c;
+  }
+  const double det = ss * cc - sc * sc;
+  const double p = (ys * cc - yc * sc) / det;  // coefficient of sin
+  const double q = (yc * ss - ys * sc) / det;  // coefficient of cos
+  return {p, q};                               // Im((p + i q) e^{iwt}) = p sin + q cos
 }
 
 }  // namespace modalcpp_test

@@ -12,6 +12,7 @@
 
 #include "modalcpp/errors.hpp"
 #include "modalcpp/impact_model.hpp"
+#include "test_helpers.hpp"
 
 // Counting global operator new (this test binary only) for the allocation-free check.
 namespace {
@@ -109,30 +110,6 @@ std::complex<double> linear_force(const ImpactModel& m, const Track& track, doub
   return -a / (aw + ar + 1.0 / kh);
 }
 
-// Complex amplitude F of f(t) - mean = Im(F e^{i w t}) by least squares on [t0, t1].
-std::complex<double> fit_harmonic(const ImpactResult& r, double w, double t0) {
-  double ss = 0, sc = 0, cc = 0, ys = 0, yc = 0, n = 0, mean = 0;
-  for (Eigen::Index i = 0; i < r.time.size(); ++i)
-    if (r.time[i] >= t0) {
-      mean += r.contact_force[i];
-      n += 1;
-    }
-  mean /= n;
-  for (Eigen::Index i = 0; i < r.time.size(); ++i) {
-    if (r.time[i] < t0) continue;
-    const double s = std::sin(w * r.time[i]), c = std::cos(w * r.time[i]);
-    const double y = r.contact_force[i] - mean;
-    ss += s * s;
-    sc += s * c;
-    cc += c * c;
-    ys += y * s;
-    yc += y * c;
-  }
-  const double det = ss * cc - sc * sc;
-  const double p = (ys * cc - yc * sc) / det;  // coefficient of sin
-  const double q = (yc * ss - ys * sc) / det;  // coefficient of cos
-  return {p, q};                               // Im((p + i q) e^{iwt}) = p sin + q cos
-}
 
 TEST(Rk4, SmallHarmonicExcitationMatchesTheLinearisedReceptance) {
   // A damped wheel (two flexible modes, 5 %) on a damped lumped track; 300 Hz lies
@@ -151,7 +128,7 @@ TEST(Rk4, SmallHarmonicExcitationMatchesTheLinearisedReceptance) {
   o.output_dt = 1e-5;
   const ImpactResult r = m.simulate_rk4(0.1, o);
   EXPECT_TRUE(r.in_contact.all());
-  const std::complex<double> got = fit_harmonic(r, 2.0 * kPi * f_hz, 0.05);  // 15 periods
+  const std::complex<double> got = modalcpp_test::fit_harmonic(r, 2.0 * kPi * f_hz, 0.05);  // 15 periods
   const std::complex<double> want = linear_force(m, track, a, f_hz);
   std::printf("[ info ] linear check: |F| simulated %.6g N, linearised %.6g N; phase %.5f vs %.5f\n",
               std::abs(got), std::abs(want), std::arg(got), std::arg(want));
