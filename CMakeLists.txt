@@ -5,7 +5,9 @@ file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modalcpp/version.hpp" _mod
      REGEX "^#define MODALCPP_VERSION \"")
 string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" _modalcpp_version "${_modalcpp_version_line}")
 
-project(modalcpp VERSION ${_modalcpp_version} LANGUAGES CXX)
+# C as well as C++: an MPI-enabled SUNDIALS (Debian's) links MPI::MPI_C, which FindMPI
+# only defines when C is enabled.
+project(modalcpp VERSION ${_modalcpp_version} LANGUAGES C CXX)
 
 include(GNUInstallDirs)
 
@@ -27,7 +29,19 @@ if(SKBUILD)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+# SUNDIALS 6.4 (Debian 12) and 7.x (Debian 13). No version in find_package: the version
+# files of 6.4.1 and 7.0.x are SameMajorVersion and reject any range spanning two majors
+# (even "6.4...<8"), so the range is checked here instead.
+find_package(SUNDIALS REQUIRED CONFIG COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+if(SUNDIALS_VERSION VERSION_LESS 6.4 OR NOT SUNDIALS_VERSION VERSION_LESS 8)
+  message(FATAL_ERROR "modalcpp needs SUNDIALS 6.4 to 7.x; found ${SUNDIALS_VERSION} in ${SUNDIALS_DIR}")
+endif()
+if(TARGET MPI::MPI_C)
+  set(MODALCPP_SUNDIALS_MPI ON)    # recorded in the installed package config
+else()
+  set(MODALCPP_SUNDIALS_MPI OFF)
+endif()
+message(STATUS "modalcpp: SUNDIALS ${SUNDIALS_VERSION} (${SUNDIALS_DIR}, MPI ${MODALCPP_SUNDIALS_MPI})")
 # Spectra (header-only) is used inside the library's sources only: consumers of the
 # installed package do not need it.
 find_package(Spectra 1.0 REQUIRED)

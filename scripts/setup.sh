@@ -1,6 +1,12 @@
-# Sourced by the other scripts: installs what a fresh Debian 12 machine lacks and
-# builds the Python package into a virtual environment at .venv (override: MODALCPP_VENV).
+# Sourced by the other scripts: installs what a fresh Debian machine lacks and builds the
+# Python package into a virtual environment at .venv (override: MODALCPP_VENV).
 # Usage: source scripts/setup.sh [extras]   e.g. "test" or "plot"
+#
+# Supported and tested: Debian 12 "bookworm" (SUNDIALS 6.4.1, Spectra 1.0.1, Eigen 3.4.0,
+# GoogleTest 1.12.1) natively, and Debian 13 "trixie" (SUNDIALS 7.1.1, Spectra 1.1.0):
+# CI builds and tests against trixie's SUNDIALS and Spectra from Debian's archive
+# (scripts/check_sundials.sh; on a Debian 13 machine it checks bookworm's instead).
+# The package names are the same on both, and on Ubuntu 24.04 (not tested there).
 set -euo pipefail
 MODALCPP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export MODALCPP_ROOT
@@ -32,6 +38,15 @@ fi
 PY="$VENV/bin/python"
 export PY
 echo "== building and installing modalcpp[$extras] (C++ extension via scikit-build-core)"
-(cd "$MODALCPP_ROOT" && "$PY" -m pip install -q --disable-pip-version-check ".[$extras]" 2>&1 \
-  | grep -v -E "Running pip as the 'root' user|^$" || true)
+# pip's own exit status decides (a failed build must never leave an old one in place);
+# only its "running as root" notice is filtered out of the log.
+log="$(mktemp)"
+if ! (cd "$MODALCPP_ROOT" && "$PY" -m pip install -q --disable-pip-version-check ".[$extras]" >"$log" 2>&1); then
+  cat "$log" >&2
+  rm -f "$log"
+  echo "setup.sh: building or installing modalcpp[$extras] failed (log above)" >&2
+  exit 1
+fi
+grep -v -E "Running pip as the 'root' user|^$" "$log" || true
+rm -f "$log"
 "$PY" -c "import modalcpp; print('modalcpp', modalcpp.__version__, 'ready')"

@@ -81,3 +81,17 @@ def test_version_matches_cpp_header():
         version = re.search(r'MODALCPP_VERSION "([0-9.]+)"', header.read_text()).group(1)
         assert mc.__version__ == version
     assert re.fullmatch(r"\d+\.\d+\.\d+", mc.__version__)
+
+
+def test_build_info_names_the_libraries_behind_the_numerics():
+    import re
+
+    info = mc.build_info()
+    assert info["version"] == mc.__version__
+    # SUNDIALS 6.4 (Debian 12) or 7.x (Debian 13): the two majors CMake accepts.
+    major, minor = (int(p) for p in info["sundials_version"].split(".")[:2])
+    assert (major, minor) >= (6, 4) and major < 8
+    assert isinstance(info["sundials_mpi"], bool)
+    assert re.fullmatch(r"3\.4\.\d+", info["eigen_version"])
+    assert re.fullmatch(r"1\.\d+\.\d+", info["spectra_version"])
+    assert info["compiler"] and info["compiler"] != "unknown"

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "integrator_common.hpp"
+#include "sundials_compat.hpp"
 #include "modalcpp/errors.hpp"
 #include "modalcpp/impact_model.hpp"
 #include "modalcpp/validation.hpp"
@@ -172,20 +173,20 @@ SUNLinearSolver_ID structured_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTO
 int structured_setup(SUNLinearSolver S, SUNMatrix A) {
   auto* run = static_cast<Run*>(S->content);
   const double gamma = -SM_ELEMENT_D(A, 0, run->structured->nw);
-  if (!(gamma > 0.0) || !std::isfinite(gamma)) return SUNLS_PACKAGE_FAIL_UNREC;
+  if (!(gamma > 0.0) || !std::isfinite(gamma)) return detail::sundials::ls_fail_unrecoverable;
   run->structured->setup(gamma);
   return std::isfinite(run->structured->denom) && run->structured->denom != 0.0
-             ? SUNLS_SUCCESS
-             : SUNLS_PACKAGE_FAIL_REC;
+             ? detail::sundials::ls_success
+             : detail::sundials::ls_fail_recoverable;
 }
 int structured_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   auto* run = static_cast<Run*>(S->content);
   run->structured->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
-  return SUNLS_SUCCESS;
+  return detail::sundials::ls_success;
 }
 int structured_free(SUNLinearSolver S) {
   SUNLinSolFreeEmpty(S);
-  return SUNLS_SUCCESS;
+  return detail::sundials::ls_success;
 }
 
 #if SUNDIALS_VERSION_MAJOR >= 7
@@ -399,14 +400,8 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   run.model = this;
   run.cursor = excitation_.make_cursor();
 
-  SUNContext raw_ctx = nullptr;
-#if SUNDIALS_VERSION_MAJOR >= 7
-  if (SUNContext_Create(SUN_COMM_NULL, &raw_ctx) != 0 || !raw_ctx)
-#else
-  if (SUNContext_Create(nullptr, &raw_ctx) != 0 || !raw_ctx)
-#endif
-    throw SolverError("CVODE: SUNContext_Create failed", "SUNContext_Create", 0.0);
-  ContextPtr ctx(raw_ctx);
+  ContextPtr ctx(detail::sundials::create_context());
+  if (!ctx) throw SolverError("CVODE: SUNContext_Create failed", "SUNContext_Create", 0.0);
 #if SUNDIALS_VERSION_MAJOR >= 7
   SUNContext_ClearErrHandlers(ctx.get());
   SUNContext_PushErrHandler(ctx.get(), error_handler, &run);

@@ -6,7 +6,7 @@ adds figures, file formats and the command line ``python -m modalcpp``.
 """
 
 from . import accuracy, examples
-from ._core import SolverError, __version__
+from ._core import SolverError, __version__, build_info
 from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
 from .fe_wheel import FeWheel, load_fe_model, quiet_start_comparison
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
@@ -56,6 +56,7 @@ __all__ = [
     "WheelFlat",
     "__version__",
     "accuracy",
+    "build_info",
     "count_eigenvalues_below",
     "examples",
     "infinite_rail_receptance",

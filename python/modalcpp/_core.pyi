@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import scipy.sparse
 import typing
-__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'RailProperties', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'read_dof_map_csv', 'read_matrix_market', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
+__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'RailProperties', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'build_info', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'read_dof_map_csv', 'read_matrix_market', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
 class SolverError(RuntimeError):
     pass
 class Modes:
@@ -703,6 +703,10 @@ class FeWheel:
     @property
     def sturm_count(self) -> int:
         ...
+def build_info() -> dict:
+    """
+    What this build was compiled with: a dict of library versions (modalcpp, SUNDIALS and whether it has MPI, Eigen, Spectra) and the compiler.
+    """
 def count_eigenvalues_below(M: scipy.sparse.csc_matrix, K: scipy.sparse.csc_matrix, lam: typing.SupportsFloat | typing.SupportsIndex) -> int:
     ...
 def forced_response(modes: Modes, t: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], force: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.f_contiguous"], x0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], v0: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], damping: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], method: str = 'mass', quantity: str = 'both') -> tuple:

@@ -2,6 +2,7 @@
 // modalcpp: modal superposition with the paper's initial-condition transform, and a
 // wheel/rail impact engine built on it. This umbrella header includes the public API.
 #include "modalcpp/accuracy.hpp"
+#include "modalcpp/build_info.hpp"
 #include "modalcpp/discrete_track.hpp"
 #include "modalcpp/errors.hpp"
 #include "modalcpp/examples.hpp"

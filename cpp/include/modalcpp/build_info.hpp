@@ -1,0 +1,19 @@
+#pragma once
+// What this build of modalcpp was compiled with: the library versions behind each numerical
+// path, so that a result can be traced to them (Python: modalcpp.build_info()).
+#include <string>
+
+namespace modalcpp {
+
+struct BuildInfo {
+  std::string version;           // modalcpp's own (MODALCPP_VERSION)
+  std::string sundials_version;  // SUNDIALS whose CVODE is linked, e.g. "6.4.1" or "7.1.1"
+  bool sundials_mpi = false;     // that SUNDIALS was built with MPI (Debian's is)
+  std::string eigen_version;     // e.g. "3.4.0"
+  std::string spectra_version;   // e.g. "1.0.1"
+  std::string compiler;          // e.g. "GCC 12.2.0"
+};
+
+BuildInfo build_info();
+
+}  // namespace modalcpp
