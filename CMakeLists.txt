@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.18...3.31)
 
-# The version lives in cpp/include/modalcpp/version.hpp only.
-file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modalcpp/version.hpp" _modalcpp_version_line
+# The version lives in cpp/include/modalcpp/core/version.hpp only.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/include/modalcpp/core/version.hpp" _modalcpp_version_line
      REGEX "^#define MODALCPP_VERSION \"")
 string(REGEX REPLACE ".*\"([0-9.]+)\".*" "\\1" _modalcpp_version "${_modalcpp_version_line}")
 
@@ -47,7 +47,20 @@ message(STATUS "modalcpp: SUNDIALS ${SUNDIALS_VERSION} (${SUNDIALS_DIR}, MPI ${M
 find_package(Spectra 1.0 REQUIRED)
 
 # ---------------------------------------------------------------- the library
-file(GLOB MODALCPP_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp")
+# One folder per concept, the same in cpp/src/ and cpp/include/modalcpp/ (docs/architecture.md).
+set(MODALCPP_MODULES core modal contact wheel track excitation impact accuracy io)
+set(MODALCPP_SOURCES)
+foreach(module IN LISTS MODALCPP_MODULES)
+  file(GLOB _module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/${module}/*.cpp")
+  list(APPEND MODALCPP_SOURCES ${_module_sources})
+endforeach()
+# A source outside the module folders would be silently left out: refuse it.
+file(GLOB_RECURSE _all_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp")
+foreach(source IN LISTS _all_sources)
+  if(NOT source IN_LIST MODALCPP_SOURCES)
+    message(FATAL_ERROR "${source} is not in a module folder (${MODALCPP_MODULES})")
+  endif()
+endforeach()
 # Static inside the Python extension; shared or static (BUILD_SHARED_LIBS) for C++ users.
 if(MODALCPP_BUILD_PYTHON)
   add_library(modalcpp STATIC ${MODALCPP_SOURCES})
@@ -58,6 +71,8 @@ add_library(modalcpp::modalcpp ALIAS modalcpp)
 target_include_directories(modalcpp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Internal headers (cpp/src/<module>/*.hpp, included as "<module>/x.hpp"): never installed.
+target_include_directories(modalcpp PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src")
 target_link_libraries(modalcpp PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
     $<BUILD_INTERFACE:Spectra::Spectra>)
@@ -82,9 +97,11 @@ endif()
 if(MODALCPP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB MODALCPP_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/tests/test_*.cpp")
+  # cpp/tests/<module>/test_*.cpp, mirroring the library's folders.
+  file(GLOB_RECURSE MODALCPP_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/tests/test_*.cpp")
   add_executable(modalcpp_tests ${MODALCPP_TEST_SOURCES})
   target_link_libraries(modalcpp_tests PRIVATE modalcpp::modalcpp GTest::gtest GTest::gtest_main)
+  target_include_directories(modalcpp_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/cpp/tests")
   include(GoogleTest)
   gtest_discover_tests(modalcpp_tests DISCOVERY_TIMEOUT 60)
 endif()
@@ -98,7 +115,8 @@ if(MODALCPP_INSTALL)
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
           INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(DIRECTORY cpp/include/modalcpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/modalcpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.hpp")
   install(EXPORT modalcppTargets NAMESPACE modalcpp:: DESTINATION ${MODALCPP_CMAKE_DIR})
   configure_package_config_file(cmake/modalcppConfig.cmake.in
     "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfig.cmake" INSTALL_DESTINATION ${MODALCPP_CMAKE_DIR})

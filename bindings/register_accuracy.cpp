@@ -4,7 +4,7 @@
 
 #include "bindings.hpp"
 #include "modalcpp/accuracy.hpp"
-#include "modalcpp/errors.hpp"
+#include "modalcpp/core/errors.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;

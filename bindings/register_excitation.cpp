@@ -4,8 +4,8 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "modalcpp/errors.hpp"
-#include "modalcpp/excitation.hpp"
+#include "modalcpp/core/errors.hpp"
+#include "modalcpp/excitation/excitation.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;

@@ -3,8 +3,8 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "modalcpp/errors.hpp"
-#include "modalcpp/impact_model.hpp"
+#include "modalcpp/core/errors.hpp"
+#include "modalcpp/impact/impact_model.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;

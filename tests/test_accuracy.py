@@ -1,4 +1,4 @@
-"""The accuracy studies through the Python API (numerics in C++; see cpp/tests/test_accuracy.cpp)."""
+"""The accuracy studies through the Python API (numerics in C++; see cpp/tests/accuracy/test_accuracy.cpp)."""
 
 import json
 

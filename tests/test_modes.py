@@ -76,7 +76,7 @@ def test_version_matches_cpp_header():
     import pathlib
     import re
 
-    header = pathlib.Path(__file__).parents[1] / "cpp/include/modalcpp/version.hpp"
+    header = pathlib.Path(__file__).parents[1] / "cpp/include/modalcpp/core/version.hpp"
     if header.exists():
         version = re.search(r'MODALCPP_VERSION "([0-9.]+)"', header.read_text()).group(1)
         assert mc.__version__ == version

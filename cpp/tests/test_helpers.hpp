@@ -8,8 +8,8 @@
 #include <initializer_list>
 #include <string>
 
-#include "modalcpp/errors.hpp"
-#include "modalcpp/impact_result.hpp"
+#include "modalcpp/core/errors.hpp"
+#include "modalcpp/impact/impact_result.hpp"
 
 // Expects modalcpp::InvalidArgument whose message starts with `name` followed by ':'.
 #define EXPECT_INVALID(statement, name)                                              \

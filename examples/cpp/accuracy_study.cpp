@@ -16,7 +16,7 @@
 #include <string>
 
 #include "modalcpp/accuracy.hpp"
-#include "modalcpp/impact_model.hpp"
+#include "modalcpp/impact/impact_model.hpp"
 
 namespace acc = modalcpp::accuracy;
 using modalcpp::CvodeVariant;

@@ -1,25 +1,13 @@
 #pragma once
 // modalcpp: modal superposition with the paper's initial-condition transform, and a
-// wheel/rail impact engine built on it. This umbrella header includes the public API.
+// wheel/rail impact engine built on it. This umbrella header includes every module; each
+// module header (modalcpp/<module>.hpp) includes the headers of its folder.
 #include "modalcpp/accuracy.hpp"
-#include "modalcpp/build_info.hpp"
-#include "modalcpp/discrete_track.hpp"
-#include "modalcpp/errors.hpp"
-#include "modalcpp/examples.hpp"
+#include "modalcpp/contact.hpp"
+#include "modalcpp/core.hpp"
 #include "modalcpp/excitation.hpp"
-#include "modalcpp/fe_wheel.hpp"
-#include "modalcpp/hertz_contact.hpp"
-#include "modalcpp/impact_model.hpp"
-#include "modalcpp/impact_result.hpp"
-#include "modalcpp/initial_conditions.hpp"
-#include "modalcpp/matrix_market.hpp"
-#include "modalcpp/modal_response.hpp"
-#include "modalcpp/modal_track.hpp"
-#include "modalcpp/modal_wheel.hpp"
-#include "modalcpp/modes.hpp"
-#include "modalcpp/rail_beam.hpp"
-#include "modalcpp/sparse_modes.hpp"
-#include "modalcpp/timoshenko_beam.hpp"
+#include "modalcpp/impact.hpp"
+#include "modalcpp/io.hpp"
+#include "modalcpp/modal.hpp"
 #include "modalcpp/track.hpp"
-#include "modalcpp/validation.hpp"
-#include "modalcpp/version.hpp"
+#include "modalcpp/wheel.hpp"

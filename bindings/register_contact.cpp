@@ -1,0 +1,24 @@
+// Bindings of the contact module: the Hertz law.
+#include <pybind11/pybind11.h>
+
+#include "bindings.hpp"
+#include "modalcpp/contact/hertz_contact.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace modalcpp_bindings {
+
+void register_contact(py::module_& m) {
+  using modalcpp::HertzContact;
+  py::class_<HertzContact>(m, "HertzContact")
+      .def(py::init<double>(), "c_h"_a = 9.41e10)
+      .def(py::init<const HertzContact&>(), "other"_a)
+      .def_property_readonly("c_h", &HertzContact::c_h)
+      .def("force_scalar", &HertzContact::force, "delta"_a)
+      .def("stiffness_scalar", &HertzContact::stiffness, "delta"_a)
+      .def("static_compression", &HertzContact::static_compression, "load"_a)
+      .def("linear_stiffness", &HertzContact::linear_stiffness, "load"_a);
+}
+
+}  // namespace modalcpp_bindings

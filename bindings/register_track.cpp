@@ -1,0 +1,193 @@
+// Bindings of the track module: state-space tracks and their fit, rail receptances, the
+// discretely supported rail and its moving modal track. Conversion and GIL release only.
+#include <pybind11/complex.h>
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "modalcpp/core/errors.hpp"
+#include "modalcpp/track.hpp"
+#include "modalcpp/track/discrete_support_track.hpp"
+#include "modalcpp/track/modal_track.hpp"
+#include "modalcpp/track/rail_beam.hpp"
+#include "modalcpp/track/timoshenko_beam.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using Eigen::VectorXd;
+using Eigen::MatrixXd;
+
+namespace modalcpp_bindings {
+
+namespace {
+modalcpp::BeamTheory theory_from_string(const std::string& s) {
+  if (s == "euler_bernoulli") return modalcpp::BeamTheory::euler_bernoulli;
+  if (s == "timoshenko") return modalcpp::BeamTheory::timoshenko;
+  throw modalcpp::InvalidArgument("theory: must be 'euler_bernoulli' or 'timoshenko', got '" +
+                                  s + "'");
+}
+}  // namespace
+
+void register_track(py::module_& m) {
+  using modalcpp::TrackStateSpace;
+  py::class_<TrackStateSpace>(m, "TrackStateSpace")
+      .def_readonly("A", &TrackStateSpace::A)
+      .def_readonly("B", &TrackStateSpace::B)
+      .def_readonly("C", &TrackStateSpace::C)
+      .def_property_readonly("size", &TrackStateSpace::size);
+
+  using modalcpp::Track;
+  py::class_<Track>(m, "Track")
+      .def_property_readonly("state_space", &Track::state_space)
+      .def("describe", &Track::describe)
+      .def("receptance_array", &Track::receptance, "f_hz"_a)
+      .def_property_readonly("static_compliance", &Track::static_compliance)
+      .def("static_state", &Track::static_state, "load"_a);
+
+  using modalcpp::LumpedTrack;
+  py::class_<LumpedTrack, Track>(m, "LumpedTrack")
+      .def(py::init<double, double, double>(), "mass"_a, "stiffness"_a, "damping"_a)
+      .def_readonly("mass", &LumpedTrack::mass)
+      .def_readonly("stiffness", &LumpedTrack::stiffness)
+      .def_readonly("damping", &LumpedTrack::damping);
+
+  using modalcpp::EquivalentTrack;
+  py::class_<EquivalentTrack, Track>(m, "EquivalentTrack")
+      .def(py::init<const VectorXd&, const VectorXd&>(), "a"_a, "b"_a)
+      .def_property_readonly("a", &EquivalentTrack::a)
+      .def_property_readonly("b", &EquivalentTrack::b);
+
+  using modalcpp::TwoLayerTrack;
+  py::class_<TwoLayerTrack, Track> two(m, "TwoLayerTrack");
+  py::class_<TwoLayerTrack::FitResult>(two, "FitResult")
+      .def_readonly("track", &TwoLayerTrack::FitResult::track)
+      .def_readonly("rms_error_db", &TwoLayerTrack::FitResult::rms_error_db)
+      .def_readonly("max_error_db", &TwoLayerTrack::FitResult::max_error_db)
+      .def_readonly("rms_phase_error", &TwoLayerTrack::FitResult::rms_phase_error)
+      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations);
+
+  two.def(py::init<double, double, double, double, double, double>(), "rail_mass"_a,
+          "pad_stiffness"_a, "pad_damping"_a, "sleeper_mass"_a, "ballast_stiffness"_a,
+          "ballast_damping"_a)
+      .def_readonly("rail_mass", &TwoLayerTrack::rail_mass)
+      .def_readonly("pad_stiffness", &TwoLayerTrack::pad_stiffness)
+      .def_readonly("pad_damping", &TwoLayerTrack::pad_damping)
+      .def_readonly("sleeper_mass", &TwoLayerTrack::sleeper_mass)
+      .def_readonly("ballast_stiffness", &TwoLayerTrack::ballast_stiffness)
+      .def_readonly("ballast_damping", &TwoLayerTrack::ballast_damping)
+      .def("equivalent", &TwoLayerTrack::equivalent)
+      .def_static("uic60_medium", &TwoLayerTrack::uic60_medium)
+      .def_static("fit_receptance",
+                  py::overload_cast<const VectorXd&, const Eigen::VectorXcd&>(&TwoLayerTrack::fit),
+                  "f_hz"_a, "receptance"_a, py::call_guard<py::gil_scoped_release>())
+      .def_static("fit_receptance_from",
+                  py::overload_cast<const VectorXd&, const Eigen::VectorXcd&,
+                                    const TwoLayerTrack&>(&TwoLayerTrack::fit),
+                  "f_hz"_a, "receptance"_a, "initial_guess"_a,
+                  py::call_guard<py::gil_scoped_release>());
+  using modalcpp::RailProperties;
+  py::class_<RailProperties>(m, "RailProperties")
+      .def(py::init([](double E, double G, double rho, double A, double I, double kappa,
+                       double eta) { return RailProperties{E, G, rho, A, I, kappa, eta}; }),
+           "youngs_modulus"_a, "shear_modulus"_a, "density"_a, "area"_a, "second_moment"_a,
+           "shear_coefficient"_a, "loss_factor"_a)
+      .def_static("uic60", &RailProperties::uic60)
+      .def_readwrite("youngs_modulus", &RailProperties::youngs_modulus)
+      .def_readwrite("shear_modulus", &RailProperties::shear_modulus)
+      .def_readwrite("density", &RailProperties::density)
+      .def_readwrite("area", &RailProperties::area)
+      .def_readwrite("second_moment", &RailProperties::second_moment)
+      .def_readwrite("shear_coefficient", &RailProperties::shear_coefficient)
+      .def_readwrite("loss_factor", &RailProperties::loss_factor)
+      .def_property_readonly("mass_per_length", &RailProperties::mass_per_length);
+
+  using modalcpp::SupportProperties;
+  py::class_<SupportProperties>(m, "SupportProperties")
+      .def(py::init([](double kp, double etap, double ms, double kb, double etab, double d) {
+             return SupportProperties{kp, etap, ms, kb, etab, d};
+           }),
+           "pad_stiffness"_a, "pad_loss_factor"_a, "sleeper_mass"_a, "ballast_stiffness"_a,
+           "ballast_loss_factor"_a, "sleeper_spacing"_a)
+      .def_static("medium_pads", &SupportProperties::medium_pads)
+      .def_readwrite("pad_stiffness", &SupportProperties::pad_stiffness)
+      .def_readwrite("pad_loss_factor", &SupportProperties::pad_loss_factor)
+      .def_readwrite("sleeper_mass", &SupportProperties::sleeper_mass)
+      .def_readwrite("ballast_stiffness", &SupportProperties::ballast_stiffness)
+      .def_readwrite("ballast_loss_factor", &SupportProperties::ballast_loss_factor)
+      .def_readwrite("sleeper_spacing", &SupportProperties::sleeper_spacing);
+
+  m.def(
+      "infinite_rail_receptance",
+      [](const RailProperties& rail, const SupportProperties& support, const VectorXd& f_hz,
+         const std::string& theory) {
+        return modalcpp::infinite_rail_receptance(rail, support, f_hz, theory_from_string(theory));
+      },
+      "rail"_a, "support"_a, "f_hz"_a, "theory"_a = "euler_bernoulli",
+      py::call_guard<py::gil_scoped_release>());
+
+  using modalcpp::ModalTrack;
+  using modalcpp::Track;
+  using release = py::call_guard<py::gil_scoped_release>;
+  py::class_<ModalTrack, Track>(m, "ModalTrack")
+      .def(py::init<VectorXd, VectorXd, MatrixXd, double, double, double, double>(), "omega"_a,
+           "damping"_a, "rail_shapes"_a, "element_length"_a, "shear_parameter"_a,
+           "excitation_origin"_a, "end_margin"_a = 0.0)
+      .def(py::init<const ModalTrack&>(), "other"_a)
+      .def_property_readonly("mode_count", &ModalTrack::mode_count)
+      .def_property_readonly("omega", &ModalTrack::omega)
+      .def_property_readonly("damping", &ModalTrack::damping)
+      .def_property_readonly("rail_shapes", &ModalTrack::rail_shapes)
+      .def_property_readonly("element_length", &ModalTrack::element_length)
+      .def_property_readonly("shear_parameter", &ModalTrack::shear_parameter)
+      .def_property_readonly("length", &ModalTrack::length)
+      .def_property_readonly("end_margin", &ModalTrack::end_margin)
+      .def_property("excitation_origin", &ModalTrack::excitation_origin,
+                    &ModalTrack::set_excitation_origin)
+      .def("shapes_at_scalar", py::overload_cast<double>(&ModalTrack::shapes_at, py::const_),
+           "x"_a)
+      .def("kinks", &ModalTrack::kinks, "x0"_a, "x1"_a)
+      .def("state_space_at", &ModalTrack::state_space_at, "x"_a)
+      .def("receptance_at_array", &ModalTrack::receptance_at, "x"_a, "f_hz"_a, release())
+      .def("static_state_at", &ModalTrack::static_state_at, "x"_a, "load"_a);
+
+  using modalcpp::DiscreteSupportTrack;
+  py::class_<DiscreteSupportTrack>(m, "DiscreteSupportTrack")
+      .def(py::init<modalcpp::RailProperties, modalcpp::SupportProperties, int, int>(), "rail"_a,
+           "support"_a, "bays"_a = 60, "elements_per_bay"_a = 12)
+      .def_property_readonly("rail", &DiscreteSupportTrack::rail)
+      .def_property_readonly("support", &DiscreteSupportTrack::support)
+      .def_property_readonly("bays", &DiscreteSupportTrack::bays)
+      .def_property_readonly("elements_per_bay", &DiscreteSupportTrack::elements_per_bay)
+      .def_property_readonly("spacing", &DiscreteSupportTrack::spacing)
+      .def_property_readonly("length", &DiscreteSupportTrack::length)
+      .def_property_readonly("element_length", &DiscreteSupportTrack::element_length)
+      .def_property_readonly("shear_parameter", &DiscreteSupportTrack::shear_parameter)
+      .def_property_readonly("node_count", &DiscreteSupportTrack::node_count)
+      .def_property_readonly("dof_count", &DiscreteSupportTrack::dof_count)
+      .def("sleeper_dof", &DiscreteSupportTrack::sleeper_dof, "j"_a)
+      .def_property_readonly("sleeper_positions", &DiscreteSupportTrack::sleeper_positions)
+      .def_property_readonly("default_excitation_origin",
+                             &DiscreteSupportTrack::default_excitation_origin)
+      .def_property_readonly("mass", &DiscreteSupportTrack::mass)
+      .def_property_readonly("stiffness", &DiscreteSupportTrack::stiffness)
+      .def_property_readonly("rail_stiffness", &DiscreteSupportTrack::rail_stiffness)
+      .def_property_readonly("pad_stiffness", &DiscreteSupportTrack::pad_stiffness)
+      .def_property_readonly("ballast_stiffness", &DiscreteSupportTrack::ballast_stiffness)
+      .def("load_vector", &DiscreteSupportTrack::load_vector, "x"_a)
+      .def("static_deflection", &DiscreteSupportTrack::static_deflection, "x"_a, "load"_a,
+           release())
+      .def("receptance_array", &DiscreteSupportTrack::receptance, "x"_a, "f_hz"_a, release())
+      .def("modal_track",
+           py::overload_cast<double, double>(&DiscreteSupportTrack::modal_track, py::const_),
+           "max_frequency_hz"_a, "excitation_origin"_a, release())
+      .def("modal_track",
+           py::overload_cast<double>(&DiscreteSupportTrack::modal_track, py::const_),
+           "max_frequency_hz"_a, release())
+      .def("describe", &DiscreteSupportTrack::describe);
+
+  m.def("pinned_pinned_frequency_hz", &modalcpp::pinned_pinned_frequency_hz, "rail"_a,
+        "spacing"_a);
+}
+
+}  // namespace modalcpp_bindings

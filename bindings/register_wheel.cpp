@@ -1,0 +1,89 @@
+// Bindings of the wheel module: the modal wheel and the FE wheel. Conversion only: the
+// band solve and the static solve run with the GIL released.
+#include <pybind11/complex.h>
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "modalcpp/wheel/fe_wheel.hpp"
+#include "modalcpp/wheel/modal_wheel.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using Eigen::Index;
+using Eigen::VectorXd;
+
+namespace modalcpp_bindings {
+
+void register_wheel(py::module_& m) {
+  using modalcpp::ModalWheel;
+  py::class_<ModalWheel>(m, "ModalWheel")
+      .def(py::init<double, const VectorXd&, const VectorXd&, const VectorXd&>(), "mass"_a,
+           "frequencies_hz"_a, "modal_masses"_a, "damping"_a)
+      .def(py::init<const ModalWheel&>(), "other"_a)
+      .def_static("from_modes",
+                  py::overload_cast<const VectorXd&, const VectorXd&, const VectorXd&>(
+                      &ModalWheel::from_modes),
+                  "omega"_a, "contact_shapes"_a, "damping"_a)
+      .def_static("from_modes",
+                  py::overload_cast<const VectorXd&, const VectorXd&, const VectorXd&,
+                                    const VectorXd&>(&ModalWheel::from_modes),
+                  "omega"_a, "contact_shapes"_a, "damping"_a, "load_shapes"_a)
+      .def_static("representative", &ModalWheel::representative)
+      .def_property_readonly("mode_count", &ModalWheel::mode_count)
+      .def_property_readonly("omega", &ModalWheel::omega)
+      .def_property_readonly("contact_shapes", &ModalWheel::contact_shapes)
+      .def_property_readonly("damping", &ModalWheel::damping)
+      .def_property_readonly("load_shapes", &ModalWheel::load_shapes)
+      .def_property_readonly("load_at_contact", &ModalWheel::load_at_contact)
+      .def("static_deformation_modal", &ModalWheel::static_deformation_modal, "load"_a)
+      .def("quiet_start_modal", &ModalWheel::quiet_start_modal, "x_w0"_a, "load"_a)
+      .def_property_readonly("is_rigid", &ModalWheel::is_rigid)
+      .def("receptance_array", &ModalWheel::receptance, "f_hz"_a)
+      .def("rigid_displacement_modal", &ModalWheel::rigid_displacement_modal, "x_w0"_a);
+
+  using modalcpp::FeStaticSolution;
+  using modalcpp::FeWheel;
+  using modalcpp::SparseMatrix;
+
+  py::class_<FeStaticSolution>(m, "FeStaticSolution")
+      .def_readonly("displacement", &FeStaticSolution::displacement)
+      .def_readonly("residual", &FeStaticSolution::residual)
+      .def_readonly("balance", &FeStaticSolution::balance)
+      .def_readonly("refinements", &FeStaticSolution::refinements);
+
+  py::class_<FeWheel>(m, "FeWheel")
+      .def(py::init<const SparseMatrix&, const SparseMatrix&, Index, std::vector<Index>,
+                    VectorXd, double, const VectorXd&>(),
+           "mass"_a, "stiffness"_a, "contact_dof"_a, "load_dofs"_a, "load_weights"_a,
+           "max_frequency_hz"_a, "damping"_a, py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("dof", &FeWheel::dof)
+      .def_property_readonly("contact_dof", &FeWheel::contact_dof)
+      .def_property_readonly("load_dofs", &FeWheel::load_dofs)
+      .def_property_readonly("load_weights", &FeWheel::load_weights)
+      .def_property_readonly("modal_wheel", &FeWheel::modal_wheel)
+      .def_property_readonly("omega", [](const FeWheel& w) { return w.modes().omega(); })
+      .def_property_readonly("frequency_hz",
+                             [](const FeWheel& w) { return w.modes().frequency_hz(); })
+      .def_property_readonly("shapes", [](const FeWheel& w) { return w.modes().shapes(); })
+      .def_property_readonly("is_rigid", [](const FeWheel& w) { return w.modes().is_rigid(); })
+      .def_property_readonly("residuals",
+                             [](const FeWheel& w) { return w.modes().residuals(); })
+      .def_property_readonly("sturm_count",
+                             [](const FeWheel& w) { return w.modes().report().sturm_count; })
+      .def_property_readonly("solve_log", [](const FeWheel& w) { return w.modes().report().log; })
+      .def("load_vector", &FeWheel::load_vector, "load"_a)
+      .def("solve_static", &FeWheel::solve_static, "load"_a,
+           py::call_guard<py::gil_scoped_release>())
+      .def("static_state", &FeWheel::static_state, "x_w0"_a, "load"_a,
+           py::call_guard<py::gil_scoped_release>())
+      .def(
+          "initial_modal",
+          [](const FeWheel& w, const std::string& method, double x_w0, double load) {
+            return w.initial_modal(modalcpp::fe_initial_method_from_string(method), x_w0, load);
+          },
+          "method"_a, "x_w0"_a, "load"_a, py::call_guard<py::gil_scoped_release>());
+}
+
+}  // namespace modalcpp_bindings

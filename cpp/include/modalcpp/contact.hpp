@@ -1,0 +1,3 @@
+#pragma once
+// modalcpp contact module: the wheel/rail contact: the Hertz law with loss of contact.
+#include "modalcpp/contact/hertz_contact.hpp"

@@ -1,0 +1,30 @@
+#pragma once
+// Argument checks shared by the library. Each throws InvalidArgument with a message
+// that starts with the argument's name.
+#include <Eigen/Core>
+#include <string>
+
+#include "modalcpp/core/errors.hpp"
+
+namespace modalcpp::check {
+
+[[noreturn]] void fail(const std::string& name, const std::string& what);
+
+void finite(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a);
+void finite(const std::string& name, double value);
+void positive(const std::string& name, double value);      // > 0 and finite
+void non_negative(const std::string& name, double value);  // >= 0 and finite
+void non_negative(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v);
+void square(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a);
+// Symmetric to a relative tolerance: max|A - A^T| <= rtol * max|A|.
+void symmetric(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a,
+               double rtol = 1e-10);
+void size(const std::string& name, Eigen::Index actual, Eigen::Index expected,
+          const std::string& expected_what);
+// 1-D array of finite values, non-empty.
+void times(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& t);
+// Strictly increasing, finite, at least `min_size` samples.
+void increasing(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& x,
+                Eigen::Index min_size = 2);
+
+}  // namespace modalcpp::check

@@ -1,0 +1,222 @@
+#pragma once
+// The paper's Example 3: a modal wheel on a track through a Hertzian contact, excited
+// by the relative displacement r(start + V t) (relative-displacement excitation model).
+//
+// State vector (size 2 n_w + n_t): [y (n_w wheel modal displacements), ydot (n_w),
+// s (n_t track states)]. With x_w = phi . y, x_r = C s, delta = x_w - x_r - r:
+//   y'' = -2 zeta omega y' - omega^2 y + phi (W - f_c(delta)),  s' = A s + B f_c(delta).
+// Displacements are positive DOWN (shared/reference/wheel-rail.md).
+//
+// Initial state (InitialCondition::paper_transform, the default): static equilibrium
+// under W on the excitation at t = 0 ("quiet start"): f_c = W, delta0 = (W/c_h)^(2/3),
+// s0 = track static state under W, x_w0 = C s0 + r(start) + delta0, wheel modal
+// displacements y0 = wheel.rigid_displacement_modal(x_w0) (the paper's P^T M X0 of the
+// rigid displacement: flexible modes zero), wheel modal velocities
+// rigid_displacement_modal(V r'(start)) (the wheel follows the excitation slope), track
+// velocities zero. On a level rail this state is an exact equilibrium.
+// When the load acts away from the contact point (ModalWheel::load_shapes() != phi, an FE
+// wheel loaded at the hub), the wheel is also statically deformed: y0 =
+// wheel.quiet_start_modal(x_w0, W), the P^T M transform of the static deformation plus
+// the rigid displacement, again an exact equilibrium.
+//
+// A moving modal track (track.as_modal() != null, e.g. DiscreteSupportTrack::modal_track):
+// the model keeps a shared immutable copy; the track states are [q (m), qd (m)] of its m
+// modes and the contact point moves along the rail, x_c(t) = excitation_origin() + start
+// + V t (rail coordinate, m):
+//   q'' = -2 zeta omega q' - omega^2 q + phi(x_c(t)) f_c,  x_r = phi(x_c(t)) . q,
+// phi(x) the rail's mode shapes at x (ModalTrack::shapes_at). The quiet start uses the
+// static modal state under W at x_c(0) (ModalTrack::static_state_at, the P^T M transform
+// of the FE static deflection). track() is then the time-invariant view at the
+// excitation origin (state_space_at) and is not what the integrators use.
+// Breakpoints include the times the contact point crosses element nodes (the shapes'
+// slopes jump there). Before integrating, [x_c(0), x_c(t_end)] is checked to stay inside
+// the rail less the track's end margin (InvalidArgument naming t_end or start).
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "modalcpp/contact/hertz_contact.hpp"
+#include "modalcpp/excitation/excitation.hpp"
+#include "modalcpp/impact/impact_result.hpp"
+#include "modalcpp/track/modal_track.hpp"
+#include "modalcpp/track/state_space.hpp"
+#include "modalcpp/wheel/modal_wheel.hpp"
+
+namespace modalcpp {
+
+enum class CvodeVariant { bdf, adams };
+
+// paper_transform: the quiet start described above (default).
+// zero_modal: all wheel modal displacements and velocities zero (track still at its
+//   static state); a deliberately wrong start that shows why the transform matters.
+// rigid_only: the paper's simplification for its large FE wheel: only the rigid
+//   displacement (flexible modes zero). The same as paper_transform when the load acts
+//   at the contact point; with the load at the hub it leaves the static deformation out.
+enum class InitialCondition { paper_transform, zero_modal, rigid_only };
+
+struct Rk4Options {
+  // s, fixed step (0 < dt <= t_end). Step n ends at (n + 1) dt; the last step is
+  // shortened to land on t_end exactly.
+  double dt = 1e-6;
+  // s; default: every step (including the shortened last one, at t_end). Otherwise it
+  // must be an integer multiple of dt (within 1e-9 relative; InvalidArgument if not) and
+  // samples are taken every output_dt / dt steps, at the step times k output_dt <= t_end
+  // (t_end itself only if it lies on that grid), so the grid is exactly uniform.
+  std::optional<double> output_dt;
+  // A step that would straddle an excitation breakpoint (a kink of r, e.g. the bottom of
+  // a dip) is split into two sub-steps meeting at the breakpoint, so RK4 keeps its order
+  // there. The output grid is unchanged (sub-step ends are not recorded). false: plain
+  // fixed-step RK4 across the kink (as in the paper).
+  bool split_at_breakpoints = true;
+  // true: regular steps use the factored form of the RK4 step (the same map, evaluated
+  // as an affine function of the state and the four stage contact forces; several times
+  // faster, equal to round-off). false: every step evaluates the right-hand side stage
+  // by stage (the textbook form, kept as the reference). The factored form needs a
+  // time-invariant track: with a moving modal track every step is stage by stage
+  // (the option is ignored).
+  bool factored_step = true;
+  InitialCondition initial_condition = InitialCondition::paper_transform;
+  // A full initial state (size state_size(), finite) instead of initial_condition, e.g.
+  // wheel modal displacements from another transform of an FE static state.
+  std::optional<Eigen::VectorXd> initial_state;
+};
+
+struct CvodeOptions {
+  CvodeVariant variant = CvodeVariant::bdf;
+  double rtol = 1e-8;                 // in [1e-14, 1)
+  // Absolute tolerance per state (size state_size(), all > 0); empty: derived from the
+  // physical scales of each state, see ImpactModel::default_atol.
+  std::optional<Eigen::VectorXd> atol;
+  // CVODE mxstep: internal steps allowed while advancing to the next output time (with
+  // output_dt) or, when recording every step, to the next stop (excitation breakpoint,
+  // contact root or t_end). Exceeding it raises SolverError with flag CV_TOO_MUCH_WORK.
+  long max_num_steps = 100000;
+  // s; default: every internal step (plus breakpoints and located roots). With
+  // output_dt the samples are at exact multiples k * output_dt <= t_end.
+  std::optional<double> output_dt;
+  int max_order = 0;                  // 0: CVODE default (5 BDF, 12 Adams)
+  InitialCondition initial_condition = InitialCondition::paper_transform;
+  // Moving modal track only: the Newton matrix I - gamma J is block diagonal (one 2x2
+  // block per wheel and track mode) plus the rank-one contact term, and is solved by
+  // Sherman-Morrison in O(n) per solve and O(n) per setup (true, default) instead of a
+  // dense LU, O(n^3) per setup (false; kept as the reference). Other tracks always use
+  // the dense LU.
+  bool structured_linear_solver = true;
+  // As Rk4Options::initial_state.
+  std::optional<Eigen::VectorXd> initial_state;
+};
+
+class ImpactModel {
+ public:
+  ImpactModel(ModalWheel wheel, const Track& track, HertzContact contact,
+              Excitation excitation, double load = 1e5, double speed = 120.0 / 3.6,
+              double start = 0.0);
+
+  ImpactResult simulate_rk4(double t_end, const Rk4Options& options = {}) const;
+  ImpactResult simulate_cvode(double t_end, const CvodeOptions& options = {}) const;
+
+  // Building blocks (public so that tests and integrator studies can use them).
+  Eigen::Index state_size() const;
+  Eigen::Index wheel_mode_count() const { return n_w_; }
+  Eigen::Index track_state_count() const { return n_t_; }
+  Eigen::VectorXd initial_state(InitialCondition ic = InitialCondition::paper_transform) const;
+  // `given` if set (checked: size state_size(), finite), else initial_state(ic).
+  Eigen::VectorXd initial_state(InitialCondition ic,
+                                const std::optional<Eigen::VectorXd>& given) const;
+  // Shorthand for initial_state(InitialCondition::zero_modal).
+  Eigen::VectorXd initial_state_zero_modal() const;
+  // Static contact compression (W / c_h)^(2/3) (m).
+  double static_compression() const { return delta0_; }
+  // ds = f(t, s). Allocation-free given `cursor` from excitation().make_cursor().
+  void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> ds,
+           Excitation::Cursor& cursor) const;
+  // df/ds (dense, state_size() square): wheel and track blocks plus the rank-one contact
+  // term -k(delta) (contact-row outer product), k = 1.5 c_h sqrt(delta) (0 out of contact).
+  Eigen::MatrixXd jacobian(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
+  // The same into a preallocated square matrix (every entry written); no allocation.
+  void jacobian(double t, const Eigen::Ref<const Eigen::VectorXd>& s,
+                Eigen::Ref<Eigen::MatrixXd> jac, Excitation::Cursor& cursor) const;
+  // Contact compression delta(t, s) (m).
+  double compression(double t, const Eigen::Ref<const Eigen::VectorXd>& s,
+                     Excitation::Cursor& cursor) const;
+  double compression(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
+  // Wheel and rail displacement at the contact point (m, positive down); for a moving
+  // modal track the rail displacement is taken at the contact point of time t (s).
+  double wheel_displacement(const Eigen::Ref<const Eigen::VectorXd>& s) const;
+  double rail_displacement(const Eigen::Ref<const Eigen::VectorXd>& s, double t = 0.0) const;
+  // Breakpoint times in (0, t_end): excitation breakpoints mapped by x = start + V t
+  // and, for a moving modal track, the times x_c(t) crosses an element node (sorted;
+  // points closer than 1e-12 t_end to each other or to 0 / t_end dropped).
+  std::vector<double> breakpoint_times(double t_end) const;
+  // CVODE's default absolute tolerances for relative tolerance rtol: rtol times a
+  // physical scale per state. Wheel mode n: displacement scale max(|y0_n|,
+  // delta0/|phi_n|) (an error of that size moves the contact point by delta0), velocity
+  // scale that times max(omega_n, omega_H), omega_H = sqrt(k_H sum phi^2) the contact
+  // frequency of the wheel. Track state j: max over f in {0, 10, 100, 1000, 5000} Hz
+  // of |((i w - A)^-1 B W)_j| (its response to a force of size W), with a floor of
+  // 1e-6 times the largest of those scales.
+  Eigen::VectorXd default_atol(double rtol) const;
+
+  const ModalWheel& wheel() const { return wheel_; }
+  const TrackStateSpace& track() const { return track_; }
+  const HertzContact& contact() const { return contact_; }
+  const Excitation& excitation() const { return excitation_; }
+  double load() const { return load_; }
+  double speed() const { return speed_; }
+  double start() const { return start_; }
+  // The moving modal track (null for a time-invariant track) and the contact point's
+  // rail coordinate x_c(t) = excitation_origin() + start + V t (m; for other tracks
+  // start + V t).
+  const ModalTrack* modal_track() const { return modal_.get(); }
+  double contact_position(double t) const { return x_origin_ + speed_ * t; }
+  // InvalidArgument naming t_end (or start) if a moving modal track's contact point
+  // leaves the rail (less its end margin) during [0, t_end]; no-op otherwise.
+  void check_contact_path(double t_end) const;
+
+  // Everything at the contact point for state s at time t.
+  struct ContactPoint {
+    double wheel_displacement, rail_displacement, excitation, compression, force;
+  };
+  ContactPoint contact_point_raw(double t, const double* s, Excitation::Cursor& cursor) const;
+  ContactPoint contact_point_given_excitation(double t, double r, const double* s) const;
+  // Raw kernel used by the integrators: ds = f(t, s), returns delta(t, s). s and ds
+  // point to state_size() doubles (they must not overlap). No allocation.
+  double rhs_raw(double t, const double* s, double* ds, Excitation::Cursor& cursor) const;
+  // The same split in two: r(t) (and its slope dr/dx) once, then the kernel for a given
+  // r (RK4 evaluates r twice per step instead of four times).
+  double excitation_raw(double t, Excitation::Cursor& cursor, double& slope) const;
+  // t (s) places the contact point on a moving modal track (ignored otherwise).
+  double rhs_given_excitation(double t, double r, const double* s, double* ds) const;
+  // delta at (t, s) and the rate d delta / dt (uses f_c(delta) for the rail velocity).
+  double compression_raw(double t, const double* s, Excitation::Cursor& cursor) const;
+  double compression_rate_raw(double t, const double* s, Excitation::Cursor& cursor) const;
+  // Column-major dense Jacobian with leading dimension ld (>= state_size()). With a
+  // moving modal track it allocates one vector (phi(x_c), mode_count() doubles); the
+  // right-hand side never allocates.
+  void jacobian_raw(double t, const double* s, double* jac, Eigen::Index ld,
+                    Excitation::Cursor& cursor) const;
+
+ private:
+  ModalWheel wheel_;
+  TrackStateSpace track_;
+  HertzContact contact_;
+  Excitation excitation_;
+  double load_, speed_, start_;
+
+  // Precomputed for the right-hand side.
+  Eigen::Index n_w_ = 0, n_t_ = 0;
+  Eigen::VectorXd phi_, omega2_, two_zeta_omega_;
+  Eigen::VectorXd load_offset_;  // W (psi - phi): wheel modal load beyond phi W
+  Eigen::VectorXd s0_;    // static track state under W
+  Eigen::RowVectorXd CA_; // C A, for d x_r / dt = C A s + C B f
+  double CB_ = 0.0;       // C B
+  double delta0_ = 0.0;
+  bool level_ = true;
+  std::shared_ptr<const ModalTrack> modal_;  // non-null for a moving modal track
+  double x_origin_ = 0.0;                    // x_c(0) (m)
+  Eigen::Index m_ = 0;                       // modal track modes (n_t_ = 2 m_)
+  Eigen::VectorXd track_w2_, track_c_;       // modal track omega^2, 2 zeta omega
+};
+
+}  // namespace modalcpp

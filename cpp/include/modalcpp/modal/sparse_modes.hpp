@@ -1,0 +1,109 @@
+#pragma once
+// A band of modes of a large sparse model, K phi = omega^2 M phi, by shift-invert Lanczos
+// (Spectra's SymGEigsShiftSolver) on a symmetric LDL^T factorisation of K - sigma M, with an
+// independent count of the eigenvalues below the cut-off (Sturm sequence: the inertia of
+// K - lambda_c M) so that no mode of the band is missed.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "modalcpp/core/sparse_matrix.hpp"
+
+namespace modalcpp {
+
+struct SparseModeOptions {
+  // Exactly one of the two must be set.
+  std::optional<Eigen::Index> count;  // the lowest `count` modes, 1 <= count < n
+  std::optional<double> max_omega;    // all modes with omega <= max_omega (rad/s), > 0
+  // Lanczos basis size of the first attempt; 0: automatic, max(2 nev + 1, nev + 20),
+  // capped at n. A retry doubles it (see max_attempts).
+  Eigen::Index ncv = 0;
+  double tolerance = 1e-12;   // Spectra's relative tolerance on the Ritz values
+  int max_iterations = 1000;  // Spectra restarts per attempt
+  // Solves allowed before SolverError: the first, then retries with a larger basis and
+  // then with more shifts (spectrum slicing) while the Sturm count disagrees.
+  int max_attempts = 4;
+  // Shift of the first attempt (rad^2/s^2); default: a small negative value below the
+  // band so that free-free models (singular K) factor: -1e-3 max_omega^2, or for `count`
+  // -1e-8 max_i(K_ii / M_ii) followed by one subspace-iteration step at -1e-3 times the
+  // count-th eigenvalue (the tiny shift pollutes the vectors through the near-singular
+  // rigid-body directions).
+  std::optional<double> shift;
+  // max_omega only: > 1 splits [shift, max_omega^2] into this many intervals (by
+  // eigenvalue) from the first attempt on, one shift at the middle of each (spectrum
+  // slicing; useful for very wide bands). 0 or 1: a single shift.
+  int slices = 0;
+  // A mode is rigid when |omega^2| <= rigid_tolerance * max_i (K_ii / M_ii).
+  double rigid_tolerance = 1e-10;
+  // Start vector of the first attempt (length n); default: a fixed-seed pseudo-random
+  // vector, so results are reproducible. Retries always use their own seeded vectors.
+  std::optional<Eigen::VectorXd> start_vector;
+};
+
+// What the solver did, for the user to read (and for tests to check).
+struct SparseSolveReport {
+  Eigen::Index sturm_count = 0;   // eigenvalues below the cut-off by the inertia count
+  Eigen::Index found = 0;         // modes returned
+  int attempts = 0;               // solves performed
+  Eigen::Index ncv = 0;           // basis size of the last attempt
+  std::vector<double> shifts;     // shifts of the last attempt (rad^2/s^2)
+  int factorizations = 0;         // LDL^T factorisations (solves and counts)
+  double max_residual = 0.0;      // max_k ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||)
+  double max_orthogonality_error = 0.0;  // max |P^T M P - I|
+  std::string log;                // one line per attempt: what was done and why
+};
+
+class SparseModes {
+ public:
+  SparseModes(Eigen::VectorXd omega, Eigen::MatrixXd shapes,
+              Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid, Eigen::VectorXd residuals,
+              SparseSolveReport report, SparseMatrix mass, SparseMatrix stiffness);
+
+  Eigen::Index count() const { return omega_.size(); }     // m, modes found
+  Eigen::Index dof() const { return shapes_.rows(); }      // n, physical DOFs
+  const Eigen::VectorXd& omega() const { return omega_; }  // rad/s, ascending, rigid = 0
+  Eigen::VectorXd frequency_hz() const;
+  // Transfer receptance x[dof_out] / F[dof_in] (m/N, complex, convention e^{+i w t}) at
+  // f_hz (Hz, > 0) from the modes of the band with modal damping ratios zeta (one value,
+  // or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w); rigid modes
+  // give -p_ok p_ik / w^2. The modes above the band are missing: valid well below it.
+  Eigen::VectorXcd receptance(Eigen::Index dof_out, Eigen::Index dof_in,
+                              const Eigen::VectorXd& f_hz, const Eigen::VectorXd& zeta) const;
+  const Eigen::MatrixXd& shapes() const { return shapes_; }  // (n, m), P^T M P = I
+  const Eigen::Array<bool, Eigen::Dynamic, 1>& is_rigid() const { return rigid_; }
+  // Per mode ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||); for rigid modes (where ||K p|| is
+  // round-off) the denominator is max_i(K_ii / M_ii) ||M p||.
+  const Eigen::VectorXd& residuals() const { return residuals_; }
+  const SparseSolveReport& report() const { return report_; }
+  const SparseMatrix& mass() const { return mass_; }
+  const SparseMatrix& stiffness() const { return stiffness_; }
+
+ private:
+  Eigen::VectorXd omega_;
+  Eigen::MatrixXd shapes_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> rigid_;
+  Eigen::VectorXd residuals_;  // see residuals()
+  SparseSolveReport report_;
+  SparseMatrix mass_, stiffness_;
+};
+
+// M symmetric positive definite, K symmetric positive semi-definite (both n x n, n >= 2,
+// symmetric to 1e-10 relative; full storage of both triangles). Modes are mass-normalised,
+// each shape signed so that its largest-magnitude component is positive, rigid modes have
+// omega exactly 0. InvalidArgument for bad input (naming M, K, count, ...);
+// SolverError when the count still disagrees after max_attempts (the message says what
+// was tried, flag "STURM_MISMATCH"). When the band holds half the spectrum or more, the
+// modes come from a dense solve (said in the log). Deterministic: no global RNG state.
+SparseModes solve_band_modes(const SparseMatrix& mass, const SparseMatrix& stiffness,
+                             const SparseModeOptions& options);
+
+// Number of eigenvalues of K phi = lambda M phi strictly below lambda (Sturm sequence
+// property: the number of negative pivots of the LDL^T factorisation of K - lambda M).
+// SolverError if K - lambda M is numerically singular (lambda is an eigenvalue: move it).
+Eigen::Index count_eigenvalues_below(const SparseMatrix& mass, const SparseMatrix& stiffness,
+                                     double lambda);
+
+}  // namespace modalcpp

@@ -1,0 +1,117 @@
+#pragma once
+// A finite rail on discrete supports: Timoshenko beam elements (timoshenko_beam.hpp) on
+// `bays + 1` pad-sleeper-ballast supports at spacing d, its sparse mass and stiffness
+// matrices, the direct frequency-domain receptance (the reference) and its band of modes
+// as a ModalTrack whose contact point moves along the rail.
+//
+// Geometry: the rail runs from x = 0 to x = bays d (m); support j (j = 0..bays) sits at
+// x_j = j d under rail node j * elements_per_bay. Each support is a pad spring (k_p,
+// rail node w to sleeper j) over a sleeper mass m_s on a ballast spring (k_b, sleeper to
+// ground): one rail, per-rail-seat values as in SupportProperties.
+// Rail ends: free, above the first and last support. Waves reflected there are damped by
+// the supports on their way back (track decay rates of about 1-10 dB/m above the
+// pad resonance); with the default 60 bays (36 m) and the excitation origin a quarter of
+// the way along, the nearer end is 9 m away (an 18 m round trip). Shorter tracks (the
+// tests use 20 bays) show end reflections mainly below ~100 Hz, where the whole track
+// moves.
+//
+// DOF layout (n = 2 (nodes) + bays + 1): rail node i (x_i = i * element_length) has w at
+// 2 i and theta at 2 i + 1 (timoshenko_beam.hpp: w positive down, theta = dw/dx for
+// Euler-Bernoulli); sleeper j's displacement (m, positive down) is DOF 2 nodes + j.
+//
+// Damping (hysteretic, loss factors): rail eta_r = RailProperties::loss_factor on the rail
+// stiffness, pads eta_p, ballast eta_b (SupportProperties). The direct receptance uses
+// K_r (1 + i eta_r) + K_p (1 + i eta_p) + K_b (1 + i eta_b) - omega^2 M. The modal track
+// uses viscous modal damping from the modal strain energy method,
+//   zeta_k = (1 / (2 omega_k^2)) sum_parts eta_part phi_k^T K_part phi_k,
+// i.e. zeta_k = eta_k / 2 with eta_k the strain-energy weighted loss factor of mode k:
+// at omega = omega_k a viscous ratio zeta dissipates what a loss factor 2 zeta does, so
+// each mode's resonance has the hysteretic model's height (exact when the loss factors
+// are proportional, the approximation otherwise; it differs most where pads and ballast
+// dominate, below ~300 Hz).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "modalcpp/modal/sparse_modes.hpp"
+#include "modalcpp/track/modal_track.hpp"
+#include "modalcpp/track/rail_beam.hpp"
+#include "modalcpp/track/timoshenko_beam.hpp"
+
+namespace modalcpp {
+
+class DiscreteSupportTrack {
+ public:
+  // rail, support: UIC60 on medium pads by default (shared/reference/wheel-rail.md, d =
+  // support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 12
+  // (0.05 m elements): a moving contact point interpolated inside elements adds a
+  // spurious parametric excitation at the element-passing frequency V / element_length
+  // (the interpolated point compliance dips between nodes; a Timoshenko point load's
+  // shear kink is not in the cubic). With 6 elements per bay (0.1 m) it gave a 0.8 kN
+  // force line at 300 Hz for 30 m/s on level rail, comparable to the 1.6 kN sleeper-
+  // passing line; with 12 the spectrum below 800 Hz is the same as with 24.
+  explicit DiscreteSupportTrack(RailProperties rail = RailProperties::uic60(),
+                                SupportProperties support = SupportProperties::medium_pads(),
+                                int bays = 60, int elements_per_bay = 12);
+
+  const RailProperties& rail() const { return rail_; }
+  const SupportProperties& support() const { return support_; }
+  int bays() const { return bays_; }
+  int elements_per_bay() const { return epb_; }
+  double spacing() const { return support_.sleeper_spacing; }  // m
+  double length() const;                                       // m, bays * d
+  double element_length() const;                               // m, d / elements_per_bay
+  double shear_parameter() const;                              // Phi of the elements
+  Eigen::Index node_count() const;                             // rail nodes
+  Eigen::Index dof_count() const;                              // n
+  Eigen::Index sleeper_dof(int j) const;                       // 2 nodes + j
+  std::vector<double> sleeper_positions() const;               // m, j d
+  // Default excitation origin: mid-span of bay floor(bays / 4) (the first third),
+  // (floor(bays / 4) + 0.5) d (m).
+  double default_excitation_origin() const;
+
+  // Sparse matrices (full symmetric storage): M (kg), K = K_rail + K_pad + K_ballast (N/m).
+  const SparseMatrix& mass() const { return mass_; }
+  SparseMatrix stiffness() const;
+  const SparseMatrix& rail_stiffness() const { return k_rail_; }
+  const SparseMatrix& pad_stiffness() const { return k_pad_; }
+  const SparseMatrix& ballast_stiffness() const { return k_ballast_; }
+
+  // Consistent nodal load vector (n) of a unit downward point force at rail position x
+  // (m, in [0, length()]): the element's displacement shape functions at x.
+  Eigen::VectorXd load_vector(double x) const;
+  // Static deflection X0 = K^-1 F (m, length n) under a point force `load` (N) at x
+  // (sparse LDL^T).
+  Eigen::VectorXd static_deflection(double x, double load) const;
+  // Direct point receptance (m/N) at rail position x: N(x)^T [K_r (1 + i eta_r) +
+  // K_p (1 + i eta_p) + K_b (1 + i eta_b) - w^2 M]^-1 N(x), w = 2 pi f, f_hz >= 0 (Hz),
+  // one sparse complex LU per frequency. Convention e^{+i w t}.
+  Eigen::VectorXcd receptance(double x, const Eigen::VectorXd& f_hz) const;
+
+  // The band of modes with frequencies <= max_frequency_hz (Hz, > 0), mass-normalised,
+  // modal damping by strain energy (above), as a ModalTrack with excitation_origin (m;
+  // default default_excitation_origin()) and an end margin of 3 bays (the contact point
+  // must stay that far from the rail ends in ImpactModel).
+  ModalTrack modal_track(double max_frequency_hz, double excitation_origin) const;
+  ModalTrack modal_track(double max_frequency_hz) const {
+    return modal_track(max_frequency_hz, default_excitation_origin());
+  }
+
+  std::string describe() const;
+
+ private:
+  RailProperties rail_;
+  SupportProperties support_;
+  int bays_, epb_;
+  SparseMatrix mass_, k_rail_, k_pad_, k_ballast_;
+};
+
+// Closed-form estimate of the pinned-pinned frequency (Hz): the bending frequency of a
+// simply supported Timoshenko beam of span d (m, > 0), wavenumber pi / d
+// (timoshenko_simply_supported_omega).
+double pinned_pinned_frequency_hz(const RailProperties& rail, double spacing);
+
+// The rail's section as a TimoshenkoSection.
+TimoshenkoSection rail_section(const RailProperties& rail);
+
+}  // namespace modalcpp

@@ -1,0 +1,91 @@
+#pragma once
+// A track represented by its modes, seen by a contact point that MOVES along the rail:
+//   q_k'' + 2 zeta_k omega_k q_k' + omega_k^2 q_k = phi_k(x_c(t)) f,
+//   x_r = sum_k phi_k(x_c(t)) q_k,
+// with phi_k(x) the k-th mass-normalised mode shape of the rail at rail position x
+// (interpolated inside each rail element with the element's own shape functions from the
+// nodal displacement and rotation), f the contact force pushing the rail down and x_r the
+// rail displacement under the wheel (m, positive down). States [q (m), q' (m)].
+//
+// In ImpactModel the contact point is x_c(t) = excitation_origin() + start + V t: the
+// excitation's coordinate x = start + V t measured along the rail from
+// excitation_origin() (m, rail coordinate of the excitation's x = 0).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "modalcpp/track/state_space.hpp"
+
+namespace modalcpp {
+
+class ModalTrack : public Track {
+ public:
+  // omega (m, rad/s, > 0), damping (m, ratios >= 0), rail_shapes ((2 nodes) x m: rows
+  // w_0, theta_0, w_1, theta_1, ... of the rail nodes at x_i = i * element_length, w
+  // positive down, theta = the bending rotation of the cross-section, positive so that
+  // theta = dw/dx for an Euler-Bernoulli beam), element_length (m, > 0), shear_parameter
+  // Phi = 12 E I / (kappa G A element_length^2) of the Timoshenko elements (>= 0; 0 gives
+  // the cubic Hermite shape functions of the Euler-Bernoulli element), excitation_origin
+  // (m, inside the rail), end_margin (m, >= 0): how close to a rail end the contact
+  // point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
+  // point near a free rail end would see the end, not a track).
+  // rail_shapes needs at least 2 nodes (4 rows); every input finite.
+  ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping, Eigen::MatrixXd rail_shapes,
+             double element_length, double shear_parameter, double excitation_origin,
+             double end_margin = 0.0);
+
+  Eigen::Index mode_count() const { return omega_.size(); }
+  const Eigen::VectorXd& omega() const { return omega_; }
+  const Eigen::VectorXd& damping() const { return zeta_; }
+  const Eigen::MatrixXd& rail_shapes() const { return shapes_; }
+  double element_length() const { return le_; }
+  double shear_parameter() const { return shear_; }
+  double length() const;  // m, (nodes - 1) * element_length
+  double excitation_origin() const { return origin_; }
+  double end_margin() const { return margin_; }
+  // InvalidArgument (naming `name`) unless [x0, x1] lies inside
+  // [end_margin(), length() - end_margin()]; the message says how far it may go.
+  void check_contact_path(double x0, double x1, const char* name) const;
+  void set_excitation_origin(double x);  // InvalidArgument outside [0, length()]
+
+  // Mode shapes and their slopes d phi / dx at rail position x in [0, length()]:
+  // phi, dphi_dx point to mode_count() doubles each (dphi_dx may be null). No allocation.
+  void shapes_at(double x, double* phi, double* dphi_dx) const;
+  Eigen::VectorXd shapes_at(double x) const;
+  // The fast kernels of the moving contact (no allocation):
+  //   rail displacement sum_k phi_k(x) q_k (and, when rate != null, its time derivative
+  //   sum_k phi_k(x) qd_k + speed sum_k phi_k'(x) q_k),
+  //   force distribution dqd_k += f phi_k(x).
+  double displacement_at(double x, const double* q, const double* qd = nullptr,
+                         double speed = 0.0, double* rate = nullptr) const;
+  void add_force_at(double x, double f, double* dqd) const;
+  // Rail positions (nodes) in the open interval (x0, x1) where the interpolation passes
+  // from one element to the next (the shapes' slopes may jump there): breakpoints for
+  // the integrators.
+  std::vector<double> kinks(double x0, double x1) const;
+
+  // Element index and local coordinate xi in [0, 1] of rail position x (clamped to the
+  // rail).
+  Eigen::Index locate(double x, double& xi) const;
+
+  // Time-invariant views at a fixed rail position x (a stationary load):
+  TrackStateSpace state_space_at(double x) const;
+  Eigen::VectorXcd receptance_at(double x, const Eigen::VectorXd& f_hz) const;  // modal sum
+  // Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
+  // (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
+  Eigen::VectorXd static_state_at(double x, double load) const;
+
+  // Track interface, at the excitation origin.
+  TrackStateSpace state_space() const override { return state_space_at(origin_); }
+  std::string describe() const override;
+  const ModalTrack* as_modal() const override { return this; }
+
+ private:
+  Eigen::VectorXd omega_, zeta_;
+  Eigen::MatrixXd shapes_;  // (2 nodes) x m, column-major as given
+  Eigen::MatrixXd rows_;    // m x (2 nodes): shape rows transposed, contiguous per DOF
+  double le_ = 0.0, shear_ = 0.0, origin_ = 0.0, margin_ = 0.0;
+  Eigen::Index elements_ = 0;
+};
+
+}  // namespace modalcpp

@@ -1,0 +1,92 @@
+#pragma once
+// A wheel given as a free-free finite element model (sparse M in kg, K in N/m): its band
+// of modes, the modal wheel of the impact model built from them, the static elastic
+// deformation under the axle load, and the physical -> modal transforms of the static
+// state that the quiet start of the impact model can use.
+//
+// Load case (displacements positive DOWN, N): the static load W acts downward at the load
+// DOFs (shared by the weights, summing to 1; the hub of a wheel) and the contact force W
+// pushes the wheel up at the contact DOF. The load must balance on the rigid-body modes.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "modalcpp/modal/sparse_modes.hpp"
+#include "modalcpp/wheel/modal_wheel.hpp"
+
+namespace modalcpp {
+
+// How the physical static state X0 of the FE wheel becomes modal displacements y0.
+enum class FeInitialMethod {
+  modal_equilibrium,  // ModalWheel::quiet_start_modal: the exact equilibrium of the modal
+                      // wheel (P^T M X_el on the flexible modes, the rigid part chosen so
+                      // that the modal contact displacement is x_w0). The default.
+  mass,               // y0 = P^T M X0 (paper Eq. 25) of the full static state X0
+  least_squares,      // y0 = (P^T P)^-1 P^T X0: unweighted fit (Code_Aster's PROJ_VECT_BASE)
+  rigid_only,         // the paper's simplification: rigid displacement only, flexible 0
+};
+
+FeInitialMethod fe_initial_method_from_string(const std::string& name);  // "mass", ...
+std::string to_string(FeInitialMethod method);
+
+// The static solution and how well it satisfies K x = F.
+struct FeStaticSolution {
+  Eigen::VectorXd displacement;  // X_el (m), M-orthogonal to the rigid-body modes
+  double residual = 0.0;         // ||K X_el - F|| / ||F||
+  double balance = 0.0;          // max_r |r^T F| / (W max|r|) over the rigid modes r
+  int refinements = 0;           // iterative-refinement steps taken
+};
+
+class FeWheel {
+ public:
+  // mass, stiffness: n x n, full storage of both triangles (as solve_band_modes).
+  // contact_dof: index of the vertical (radial) DOF at the contact point, in [0, n).
+  // load_dofs: where W acts (distinct, in [0, n)); empty: at the contact DOF (the paper's
+  //   simplification: no static deformation). load_weights: the share of W at each load DOF
+  //   (finite, summing to 1 within 1e-12); empty: equal shares.
+  // max_frequency_hz: the band, modes with f <= max_frequency_hz (Hz, > 0).
+  // damping: modal damping ratio (-, >= 0), one value for every mode or one per mode of
+  //   the band (rigid modes included, their value is unused).
+  FeWheel(const SparseMatrix& mass, const SparseMatrix& stiffness, Eigen::Index contact_dof,
+          std::vector<Eigen::Index> load_dofs = {}, Eigen::VectorXd load_weights = {},
+          double max_frequency_hz = 5000.0,
+          const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3));
+  // The same with the modes already solved (they carry M and K).
+  FeWheel(SparseModes modes, Eigen::Index contact_dof, std::vector<Eigen::Index> load_dofs = {},
+          Eigen::VectorXd load_weights = {},
+          const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3));
+
+  const SparseModes& modes() const { return modes_; }
+  // The modal wheel: omega, phi = P(contact, :), psi = sum_k w_k P(load_k, :), damping.
+  const ModalWheel& modal_wheel() const { return wheel_; }
+  Eigen::Index dof() const { return modes_.dof(); }
+  Eigen::Index contact_dof() const { return contact_; }
+  const std::vector<Eigen::Index>& load_dofs() const { return load_dofs_; }
+  const Eigen::VectorXd& load_weights() const { return load_weights_; }
+
+  // The load vector F (N): +W w_k at the load DOFs, -W at the contact DOF.
+  Eigen::VectorXd load_vector(double load) const;
+  // The elastic deformation X_el (m) of the free-free body under F, relative to its
+  // rigid-body motion (M-orthogonal to the rigid modes). Solved with an LDL^T of
+  // K - sigma M (sigma < 0, a hundredth of the lowest flexible eigenvalue) and iterative
+  // refinement to ||K x - F|| <= 1e-10 ||F||. InvalidArgument naming load_dofs if F does
+  // not balance on the rigid modes (max |r^T F| > 1e-8 W max|r|); SolverError if the
+  // refinement does not converge.
+  FeStaticSolution solve_static(double load) const;
+  Eigen::VectorXd static_deformation(double load) const { return solve_static(load).displacement; }
+  // X_el plus the rigid-body motion (the minimum-norm combination of the rigid modes, a
+  // vertical translation for a symmetric wheel) that puts the contact DOF at x_w0 (m).
+  Eigen::VectorXd static_state(double x_w0, double load) const;
+  // Modal displacements y0 (one per mode of modes()) of the static state by `method`.
+  Eigen::VectorXd initial_modal(FeInitialMethod method, double x_w0, double load) const;
+
+ private:
+  SparseModes modes_;
+  Eigen::Index contact_ = 0;
+  std::vector<Eigen::Index> load_dofs_;
+  Eigen::VectorXd load_weights_;
+  Eigen::VectorXd damping_;
+  ModalWheel wheel_;
+};
+
+}  // namespace modalcpp

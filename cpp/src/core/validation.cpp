@@ -1,0 +1,104 @@
+#include "modalcpp/core/validation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace modalcpp::check {
+
+void fail(const std::string& name, const std::string& what) {
+  throw InvalidArgument(name + ": " + what);
+}
+
+void finite(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a) {
+  if (!a.allFinite()) {
+    fail(name, "contains NaN or infinity; pass finite values only");
+  }
+}
+
+void finite(const std::string& name, double value) {
+  if (!std::isfinite(value)) fail(name, "must be finite, got " + std::to_string(value));
+}
+
+void positive(const std::string& name, double value) {
+  finite(name, value);
+  if (!(value > 0.0)) {
+    std::ostringstream s;
+    s << "must be positive, got " << value;
+    fail(name, s.str());
+  }
+}
+
+void non_negative(const std::string& name, double value) {
+  finite(name, value);
+  if (value < 0.0) {
+    std::ostringstream s;
+    s << "must be non-negative, got " << value;
+    fail(name, s.str());
+  }
+}
+
+void non_negative(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v) {
+  finite(name, v);
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (v[i] < 0.0) {
+      std::ostringstream s;
+      s << "must be non-negative, got " << v[i] << " at index " << i;
+      fail(name, s.str());
+    }
+  }
+}
+
+void square(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a) {
+  if (a.rows() != a.cols() || a.rows() == 0) {
+    std::ostringstream s;
+    s << "must be a non-empty square matrix, got shape (" << a.rows() << ", " << a.cols()
+      << ")";
+    fail(name, s.str());
+  }
+}
+
+void symmetric(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a,
+               double rtol) {
+  const double scale = a.cwiseAbs().maxCoeff();
+  const double asym = (a - a.transpose()).cwiseAbs().maxCoeff();
+  if (asym > rtol * scale) {
+    std::ostringstream s;
+    s << "must be symmetric: max |A - A^T| = " << asym << " exceeds " << rtol
+      << " * max |A| = " << rtol * scale << "; symmetrise it, e.g. (A + A^T) / 2";
+    fail(name, s.str());
+  }
+}
+
+void size(const std::string& name, Eigen::Index actual, Eigen::Index expected,
+          const std::string& expected_what) {
+  if (actual != expected) {
+    std::ostringstream s;
+    s << "has length " << actual << " but must have length " << expected << " ("
+      << expected_what << ")";
+    fail(name, s.str());
+  }
+}
+
+void times(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& t) {
+  if (t.size() == 0) fail(name, "must be a non-empty 1-D array of times");
+  finite(name, t);
+}
+
+void increasing(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& x,
+                Eigen::Index min_size) {
+  if (x.size() < min_size) {
+    fail(name, "needs at least " + std::to_string(min_size) + " samples, got " +
+                   std::to_string(x.size()));
+  }
+  finite(name, x);
+  for (Eigen::Index i = 1; i < x.size(); ++i) {
+    if (!(x[i] > x[i - 1])) {
+      std::ostringstream s;
+      s << "must be strictly increasing, but x[" << i << "] = " << x[i] << " <= x["
+        << i - 1 << "] = " << x[i - 1];
+      fail(name, s.str());
+    }
+  }
+}
+
+}  // namespace modalcpp::check

@@ -1,0 +1,131 @@
+#include "modalcpp/modal/modes.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "modalcpp/core/validation.hpp"
+
+namespace modalcpp {
+
+Modes::Modes(Eigen::VectorXd omega, Eigen::MatrixXd shapes,
+             Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid, Eigen::MatrixXd mass,
+             Eigen::MatrixXd stiffness)
+    : omega_(std::move(omega)),
+      shapes_(std::move(shapes)),
+      rigid_(std::move(is_rigid)),
+      mass_(std::move(mass)),
+      stiffness_(std::move(stiffness)) {
+  if (shapes_.cols() != omega_.size() || rigid_.size() != omega_.size() ||
+      mass_.rows() != shapes_.rows() || stiffness_.rows() != shapes_.rows()) {
+    throw InvalidArgument("Modes: omega, shapes, is_rigid, mass and stiffness sizes disagree");
+  }
+}
+
+Eigen::VectorXd Modes::frequency_hz() const { return omega_ / (2.0 * M_PI); }
+
+Eigen::MatrixXd Modes::to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const {
+  check::size("y (rows)", y.rows(), count(), "one row per mode");
+  return shapes_ * y;
+}
+
+namespace {
+
+void check_matrices(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                    const Eigen::Ref<const Eigen::MatrixXd>& K) {
+  check::square("M", M);
+  check::square("K", K);
+  if (M.rows() != K.rows()) {
+    std::ostringstream s;
+    s << "has shape (" << K.rows() << ", " << K.cols() << ") but M has shape (" << M.rows()
+      << ", " << M.cols() << "); M and K must have the same size";
+    check::fail("K", s.str());
+  }
+  check::finite("M", M);
+  check::finite("K", K);
+  check::symmetric("M", M);
+  check::symmetric("K", K);
+}
+
+// Largest-magnitude component positive; the first such component on (near) ties.
+void fix_sign(Eigen::Ref<Eigen::VectorXd> v) {
+  const double largest = v.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (std::abs(v[i]) >= largest * (1.0 - 1e-9)) {
+      if (v[i] < 0.0) v = -v;
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                  const Eigen::Ref<const Eigen::MatrixXd>& K, const ModeSelection& selection) {
+  check_matrices(M, K);
+  const Eigen::Index n = M.rows();
+  if (selection.count && selection.max_omega) {
+    check::fail("count", "give either count or max_omega, not both");
+  }
+  if (selection.count && (*selection.count < 1 || *selection.count > n)) {
+    check::fail("count", "must lie in 1.." + std::to_string(n) + " (the number of DOFs), got " +
+                             std::to_string(*selection.count));
+  }
+  if (selection.max_omega) check::non_negative("max_omega", *selection.max_omega);
+  check::positive("rigid_tolerance", selection.rigid_tolerance);
+
+  // Symmetrise exactly: the solver reads one triangle only.
+  const Eigen::MatrixXd Ms = 0.5 * (M + M.transpose());
+  const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
+  Eigen::LLT<Eigen::MatrixXd> llt(Ms);
+  if (llt.info() != Eigen::Success) {
+    check::fail("M", "must be positive definite (its Cholesky factorisation failed); "
+                     "check for zero or negative masses");
+  }
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(Ks, Ms,
+                                                                   Eigen::ComputeEigenvectors);
+  if (solver.info() != Eigen::Success) {
+    throw SolverError("solve_modes: the generalized eigen-solver did not converge",
+                      "EIGEN_NO_CONVERGENCE");
+  }
+  const Eigen::VectorXd lambda = solver.eigenvalues();  // ascending
+  const double scale = lambda.cwiseAbs().maxCoeff();
+  const double rigid_limit = selection.rigid_tolerance * scale;
+  if (lambda[0] < -rigid_limit) {
+    std::ostringstream s;
+    s << "must be positive semi-definite, but the eigenvalue omega^2 = " << lambda[0]
+      << " is negative beyond round-off (tolerance " << rigid_limit << ")";
+    check::fail("K", s.str());
+  }
+
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double w = lambda[j] <= rigid_limit ? 0.0 : std::sqrt(lambda[j]);
+    if (selection.count && j >= *selection.count) break;
+    if (selection.max_omega && w > *selection.max_omega) break;
+    keep.push_back(j);
+  }
+  if (keep.empty()) {
+    std::ostringstream s;
+    s << "selects no mode: the lowest natural frequency is " << std::sqrt(std::max(lambda[0], 0.0))
+      << " rad/s; raise max_omega";
+    check::fail("max_omega", s.str());
+  }
+
+  const auto m = static_cast<Eigen::Index>(keep.size());
+  Eigen::VectorXd omega(m);
+  Eigen::MatrixXd P(n, m);
+  Eigen::Array<bool, Eigen::Dynamic, 1> rigid(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const Eigen::Index j = keep[static_cast<std::size_t>(k)];
+    rigid[k] = lambda[j] <= rigid_limit;
+    omega[k] = rigid[k] ? 0.0 : std::sqrt(lambda[j]);
+    P.col(k) = solver.eigenvectors().col(j);
+    fix_sign(P.col(k));
+  }
+  return Modes(std::move(omega), std::move(P), std::move(rigid), Ms, Ks);
+}
+
+}  // namespace modalcpp

@@ -1,0 +1,219 @@
+// ModalTrack: a track given by its modes, seen by a contact point moving along the rail
+// (see modal_track.hpp).
+#include "modalcpp/track/modal_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <sstream>
+
+#include "modalcpp/core/validation.hpp"
+#include "modalcpp/track/timoshenko_beam.hpp"
+
+namespace modalcpp {
+
+namespace {
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+}
+
+ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
+                       Eigen::MatrixXd rail_shapes, double element_length,
+                       double shear_parameter, double excitation_origin, double end_margin)
+    : omega_(std::move(omega)),
+      zeta_(std::move(damping)),
+      shapes_(std::move(rail_shapes)),
+      le_(element_length),
+      shear_(shear_parameter),
+      margin_(end_margin) {
+  const Eigen::Index m = omega_.size();
+  if (m == 0) check::fail("omega", "is empty: give at least one mode");
+  check::finite("omega", omega_);
+  for (Eigen::Index k = 0; k < m; ++k)
+    if (!(omega_[k] > 0.0))
+      check::fail("omega", "must be > 0 (a track mode has stiffness), got " +
+                               std::to_string(omega_[k]) + " at index " + std::to_string(k));
+  check::size("damping", zeta_.size(), m, "the number of modes (size of omega)");
+  check::non_negative("damping", zeta_);
+  check::size("rail_shapes", shapes_.cols(), m, "the number of modes (columns)");
+  if (shapes_.rows() < 4 || shapes_.rows() % 2 != 0)
+    check::fail("rail_shapes", "must have an even number >= 4 of rows (w, theta per rail node), got " +
+                                   std::to_string(shapes_.rows()));
+  check::finite("rail_shapes", shapes_);
+  check::positive("element_length", le_);
+  check::non_negative("shear_parameter", shear_);
+  check::non_negative("end_margin", margin_);
+  elements_ = shapes_.rows() / 2 - 1;
+  rows_ = shapes_.transpose();
+  set_excitation_origin(excitation_origin);
+}
+
+double ModalTrack::length() const { return static_cast<double>(elements_) * le_; }
+
+void ModalTrack::set_excitation_origin(double x) {
+  check::finite("excitation_origin", x);
+  if (!(x >= 0.0 && x <= length())) {
+    std::ostringstream s;
+    s << "must lie on the rail, in [0, " << length() << "] m, got " << x << " m";
+    check::fail("excitation_origin", s.str());
+  }
+  origin_ = x;
+}
+
+void ModalTrack::check_contact_path(double x0, double x1, const char* name) const {
+  const double lo = margin_, hi = length() - margin_;
+  if (x0 >= lo && x1 <= hi) return;
+  std::ostringstream s;
+  s << "moves the contact point over rail positions [" << x0 << ", " << x1
+    << "] m, outside [" << lo << ", " << hi << "] m (the rail of " << length()
+    << " m less an end margin of " << margin_ << " m at each end); shorten t_end, change "
+    << "start or the track's excitation_origin, or use a longer track (more bays)";
+  check::fail(name, s.str());
+}
+
+Eigen::Index ModalTrack::locate(double x, double& xi) const {
+  const double u = x / le_;
+  double e = std::floor(u);
+  if (!(e >= 0.0)) e = 0.0;  // also NaN
+  const double last = static_cast<double>(elements_ - 1);
+  if (e > last) e = last;
+  xi = std::min(1.0, std::max(0.0, u - e));
+  return static_cast<Eigen::Index>(e);
+}
+
+void ModalTrack::shapes_at(double x, double* phi, double* dphi_dx) const {
+  double xi;
+  const Eigen::Index e = locate(x, xi);
+  double n[4], dn[4];
+  timoshenko_displacement_shapes(xi, le_, shear_, n, dphi_dx ? dn : nullptr);
+  const Eigen::Index m = omega_.size();
+  const double* __restrict r0 = rows_.data() + (2 * e) * m;
+  const double* __restrict r1 = r0 + m;
+  const double* __restrict r2 = r1 + m;
+  const double* __restrict r3 = r2 + m;
+  for (Eigen::Index k = 0; k < m; ++k)
+    phi[k] = (n[0] * r0[k] + n[1] * r1[k]) + (n[2] * r2[k] + n[3] * r3[k]);
+  if (dphi_dx)
+    for (Eigen::Index k = 0; k < m; ++k)
+      dphi_dx[k] = (dn[0] * r0[k] + dn[1] * r1[k]) + (dn[2] * r2[k] + dn[3] * r3[k]);
+}
+
+Eigen::VectorXd ModalTrack::shapes_at(double x) const {
+  check::finite("x", x);
+  Eigen::VectorXd phi(mode_count());
+  shapes_at(x, phi.data(), nullptr);
+  return phi;
+}
+
+double ModalTrack::displacement_at(double x, const double* q, const double* qd, double speed,
+                                   double* rate) const {
+  double xi;
+  const Eigen::Index e = locate(x, xi);
+  double n[4], dn[4];
+  const bool want_rate = rate != nullptr && qd != nullptr;
+  timoshenko_displacement_shapes(xi, le_, shear_, n, want_rate ? dn : nullptr);
+  const Eigen::Index m = omega_.size();
+  const double* __restrict r0 = rows_.data() + (2 * e) * m;
+  const double* __restrict r1 = r0 + m;
+  const double* __restrict r2 = r1 + m;
+  const double* __restrict r3 = r2 + m;
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    a += r0[k] * q[k];
+    b += r1[k] * q[k];
+    c += r2[k] * q[k];
+    d += r3[k] * q[k];
+  }
+  const double x_r = (n[0] * a + n[1] * b) + (n[2] * c + n[3] * d);
+  if (want_rate) {
+    double av = 0.0, bv = 0.0, cv = 0.0, dv = 0.0;
+    for (Eigen::Index k = 0; k < m; ++k) {
+      av += r0[k] * qd[k];
+      bv += r1[k] * qd[k];
+      cv += r2[k] * qd[k];
+      dv += r3[k] * qd[k];
+    }
+    *rate = ((n[0] * av + n[1] * bv) + (n[2] * cv + n[3] * dv)) +
+            speed * ((dn[0] * a + dn[1] * b) + (dn[2] * c + dn[3] * d));
+  }
+  return x_r;
+}
+
+void ModalTrack::add_force_at(double x, double f, double* dqd) const {
+  double xi;
+  const Eigen::Index e = locate(x, xi);
+  double n[4];
+  timoshenko_displacement_shapes(xi, le_, shear_, n, nullptr);
+  const Eigen::Index m = omega_.size();
+  const double* __restrict r0 = rows_.data() + (2 * e) * m;
+  const double* __restrict r1 = r0 + m;
+  const double* __restrict r2 = r1 + m;
+  const double* __restrict r3 = r2 + m;
+  const double f0 = f * n[0], f1 = f * n[1], f2 = f * n[2], f3 = f * n[3];
+  for (Eigen::Index k = 0; k < m; ++k)
+    dqd[k] += (f0 * r0[k] + f1 * r1[k]) + (f2 * r2[k] + f3 * r3[k]);
+}
+
+std::vector<double> ModalTrack::kinks(double x0, double x1) const {
+  std::vector<double> out;
+  if (!(x1 > x0)) return out;
+  const double tol = 1e-12 * std::max(1.0, length());
+  const double first = std::max(1.0, std::ceil(x0 / le_));
+  for (double i = first; i <= static_cast<double>(elements_ - 1); i += 1.0) {
+    const double x = i * le_;
+    if (x >= x1 - tol) break;
+    if (x > x0 + tol) out.push_back(x);
+  }
+  return out;
+}
+
+TrackStateSpace ModalTrack::state_space_at(double x) const {
+  check::finite("x", x);
+  const Eigen::Index m = mode_count();
+  TrackStateSpace ss;
+  ss.A = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+  ss.A.topRightCorner(m, m).setIdentity();
+  ss.A.bottomLeftCorner(m, m).diagonal() = -omega_.array().square().matrix();
+  ss.A.bottomRightCorner(m, m).diagonal() = (-2.0 * zeta_.array() * omega_.array()).matrix();
+  const Eigen::VectorXd phi = shapes_at(x);
+  ss.B = Eigen::VectorXd::Zero(2 * m);
+  ss.B.tail(m) = phi;
+  ss.C = Eigen::RowVectorXd::Zero(2 * m);
+  ss.C.head(m) = phi.transpose();
+  return ss;
+}
+
+Eigen::VectorXcd ModalTrack::receptance_at(double x, const Eigen::VectorXd& f_hz) const {
+  check::finite("x", x);
+  check::finite("f_hz", f_hz);
+  check::non_negative("f_hz", f_hz);
+  const Eigen::VectorXd phi = shapes_at(x);
+  Eigen::VectorXcd h(f_hz.size());
+  for (Eigen::Index i = 0; i < f_hz.size(); ++i) {
+    const double w = kTwoPi * f_hz[i];
+    std::complex<double> acc = 0.0;
+    for (Eigen::Index k = 0; k < mode_count(); ++k)
+      acc += phi[k] * phi[k] /
+             std::complex<double>(omega_[k] * omega_[k] - w * w, 2.0 * zeta_[k] * omega_[k] * w);
+    h[i] = acc;
+  }
+  return h;
+}
+
+Eigen::VectorXd ModalTrack::static_state_at(double x, double load) const {
+  check::finite("x", x);
+  check::finite("load", load);
+  const Eigen::Index m = mode_count();
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(2 * m);
+  s.head(m) = (load * shapes_at(x).array() / omega_.array().square()).matrix();
+  return s;
+}
+
+std::string ModalTrack::describe() const {
+  std::ostringstream s;
+  s << "ModalTrack(" << mode_count() << " modes, " << omega_[0] / kTwoPi << "-"
+    << omega_[mode_count() - 1] / kTwoPi << " Hz, rail " << length() << " m in "
+    << elements_ << " elements of " << le_ << " m, excitation origin " << origin_ << " m)";
+  return s.str();
+}
+
+}  // namespace modalcpp

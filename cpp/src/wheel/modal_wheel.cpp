@@ -1,0 +1,189 @@
+// Modal wheel at the contact point (paper Eq. 26-28).
+#include "modalcpp/wheel/modal_wheel.hpp"
+
+#include <cmath>
+#include <complex>
+#include <sstream>
+
+#include "modalcpp/core/validation.hpp"
+
+namespace modalcpp {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+
+void check_positive_entries(const std::string& name, const Eigen::VectorXd& v) {
+  check::finite(name, v);
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!(v[i] > 0.0)) {
+      std::ostringstream s;
+      s << "must be positive, got " << v[i] << " at index " << i;
+      check::fail(name, s.str());
+    }
+  }
+}
+
+}  // namespace
+
+ModalWheel::ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
+                       const Eigen::VectorXd& modal_masses, const Eigen::VectorXd& damping) {
+  check::positive("mass", mass);
+  check_positive_entries("frequencies_hz", frequencies_hz);
+  check::size("modal_masses", modal_masses.size(), frequencies_hz.size(),
+              "one per entry of frequencies_hz");
+  check_positive_entries("modal_masses", modal_masses);
+  check::size("damping", damping.size(), frequencies_hz.size(),
+              "one per entry of frequencies_hz");
+  check::non_negative("damping", damping);
+
+  const Eigen::Index n = frequencies_hz.size() + 1;
+  omega_.resize(n);
+  phi_.resize(n);
+  zeta_.resize(n);
+  omega_[0] = 0.0;
+  phi_[0] = 1.0 / std::sqrt(mass);
+  zeta_[0] = 0.0;  // a rigid mode has no modal damping term (2 zeta omega = 0)
+  for (Eigen::Index i = 1; i < n; ++i) {
+    omega_[i] = kTwoPi * frequencies_hz[i - 1];
+    phi_[i] = 1.0 / std::sqrt(modal_masses[i - 1]);
+    zeta_[i] = damping[i - 1];
+  }
+  psi_ = phi_;
+}
+
+ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
+                                  const Eigen::VectorXd& contact_shapes,
+                                  const Eigen::VectorXd& damping) {
+  if (omega.size() == 0) {
+    check::fail("omega", "must hold at least one mode (a rigid one, omega == 0)");
+  }
+  check::non_negative("omega", omega);
+  check::size("contact_shapes", contact_shapes.size(), omega.size(), "one per mode in omega");
+  check::finite("contact_shapes", contact_shapes);
+  check::size("damping", damping.size(), omega.size(), "one per mode in omega");
+  check::non_negative("damping", damping);
+
+  double rigid_sq = 0.0;
+  Eigen::Index rigid_count = 0;
+  for (Eigen::Index i = 0; i < omega.size(); ++i) {
+    if (omega[i] == 0.0) {
+      ++rigid_count;
+      rigid_sq += contact_shapes[i] * contact_shapes[i];
+    }
+  }
+  if (rigid_count == 0) {
+    check::fail("omega",
+                "has no rigid mode (omega == 0); the rigid mode carries the static "
+                "displacement, so include it (phi = 1/sqrt(mass) for a free wheel)");
+  }
+  if (!(rigid_sq > 0.0)) {
+    check::fail("contact_shapes",
+                "is zero for every rigid mode (omega == 0); a rigid mode must move the "
+                "contact point");
+  }
+
+  ModalWheel w;
+  w.omega_ = omega;
+  w.phi_ = contact_shapes;
+  w.zeta_ = damping;
+  w.psi_ = contact_shapes;
+  return w;
+}
+
+ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
+                                  const Eigen::VectorXd& contact_shapes,
+                                  const Eigen::VectorXd& damping,
+                                  const Eigen::VectorXd& load_shapes) {
+  ModalWheel w = from_modes(omega, contact_shapes, damping);
+  check::size("load_shapes", load_shapes.size(), omega.size(), "one per mode in omega");
+  check::finite("load_shapes", load_shapes);
+  const double scale = contact_shapes.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < omega.size(); ++i) {
+    if (omega[i] == 0.0 && std::abs(load_shapes[i] - contact_shapes[i]) > 1e-8 * scale) {
+      std::ostringstream s;
+      s << "W at the load and W at the contact do not balance on rigid mode " << i
+        << " (load shape " << load_shapes[i] << ", contact shape " << contact_shapes[i]
+        << "): the body would accelerate from the quiet start; put the load where it "
+           "balances the contact force (e.g. on the vertical line through the contact "
+           "point, shared symmetrically over the hub)";
+      check::fail("load_shapes", s.str());
+    }
+  }
+  w.psi_ = load_shapes;
+  return w;
+}
+
+ModalWheel ModalWheel::representative() {
+  // REPRESENTATIVE wheel, NOT MEASURED. The paper's FE mode table is not available; these
+  // numbers only follow what is known of ~920 mm wheels (shared/reference/wheel-rail.md):
+  // radial modes 1-5 kHz a few hundred Hz apart, modal masses of the order of the rim
+  // mass, damping ~1e-2 (no nodal diameter), ~1e-3 (one), ~1e-4 (two or more).
+  //   f (Hz):          1150 1560 1980 2380 2700 3050 3390 3700 4010 4320 4640 4950
+  //   modal mass (kg):  320  250  180  140  220  120  160  110  200  130  170  150
+  //   damping ratio:   1e-2 1e-3 then 1e-4 for the remaining ten.
+  // Total (rigid-mode) mass 600 kg as in the paper.
+  Eigen::VectorXd f(12), mm(12), z(12);
+  f << 1150, 1560, 1980, 2380, 2700, 3050, 3390, 3700, 4010, 4320, 4640, 4950;
+  mm << 320, 250, 180, 140, 220, 120, 160, 110, 200, 130, 170, 150;
+  z.setConstant(1e-4);
+  z[0] = 1e-2;
+  z[1] = 1e-3;
+  return ModalWheel(600.0, f, mm, z);
+}
+
+Eigen::VectorXcd ModalWheel::receptance(const Eigen::VectorXd& f_hz) const {
+  check::finite("f_hz", f_hz);
+  const bool has_rigid = is_rigid().any();
+  for (Eigen::Index k = 0; k < f_hz.size(); ++k) {
+    if (f_hz[k] < 0.0 || (has_rigid && f_hz[k] == 0.0)) {
+      std::ostringstream s;
+      s << "must be > 0 (the wheel has a rigid mode, infinite receptance at 0 Hz), got "
+        << f_hz[k] << " at index " << k;
+      check::fail("f_hz", s.str());
+    }
+  }
+  Eigen::VectorXcd h(f_hz.size());
+  for (Eigen::Index k = 0; k < f_hz.size(); ++k) {
+    const double w = kTwoPi * f_hz[k];
+    std::complex<double> sum = 0.0;
+    for (Eigen::Index n = 0; n < omega_.size(); ++n) {
+      const double wn = omega_[n];
+      const std::complex<double> den(wn * wn - w * w, 2.0 * zeta_[n] * wn * w);
+      sum += phi_[n] * phi_[n] / den;
+    }
+    h[k] = sum;
+  }
+  return h;
+}
+
+Eigen::VectorXd ModalWheel::rigid_displacement_modal(double x_w0) const {
+  check::finite("x_w0", x_w0);
+  const auto rigid = is_rigid();
+  double sq = 0.0;
+  for (Eigen::Index n = 0; n < omega_.size(); ++n) {
+    if (rigid[n]) sq += phi_[n] * phi_[n];
+  }
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(omega_.size());
+  for (Eigen::Index n = 0; n < omega_.size(); ++n) {
+    if (rigid[n]) y[n] = phi_[n] * x_w0 / sq;
+  }
+  return y;
+}
+
+Eigen::VectorXd ModalWheel::static_deformation_modal(double load) const {
+  check::finite("load", load);
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(omega_.size());
+  for (Eigen::Index n = 0; n < omega_.size(); ++n) {
+    if (omega_[n] > 0.0) y[n] = load * (psi_[n] - phi_[n]) / (omega_[n] * omega_[n]);
+  }
+  return y;
+}
+
+Eigen::VectorXd ModalWheel::quiet_start_modal(double x_w0, double load) const {
+  check::finite("x_w0", x_w0);
+  Eigen::VectorXd y = static_deformation_modal(load);
+  return y + rigid_displacement_modal(x_w0 - phi_.dot(y));
+}
+
+}  // namespace modalcpp

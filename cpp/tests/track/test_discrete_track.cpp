@@ -1,0 +1,251 @@
+// DiscreteSupportTrack and its ModalTrack: assembly, static deflection, direct and modal
+// receptances, the pinned-pinned resonance, the P^T M static transform.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <complex>
+#include <iostream>
+
+#include "modalcpp/modal/modes.hpp"
+#include "modalcpp/track/discrete_support_track.hpp"
+#include "test_helpers.hpp"
+
+namespace modalcpp {
+namespace {
+
+using modalcpp_test::logspace;
+
+DiscreteSupportTrack short_track(int bays = 20) {
+  return DiscreteSupportTrack(RailProperties::uic60(), SupportProperties::medium_pads(), bays, 6);
+}
+
+TEST(DiscreteTrack, LayoutAndMatrices) {
+  const DiscreteSupportTrack t = short_track(10);
+  EXPECT_EQ(t.node_count(), 61);
+  EXPECT_EQ(t.dof_count(), 2 * 61 + 11);
+  EXPECT_EQ(t.sleeper_dof(0), 122);
+  EXPECT_DOUBLE_EQ(t.length(), 6.0);
+  EXPECT_DOUBLE_EQ(t.default_excitation_origin(), 2.5 * 0.6);
+  const Eigen::MatrixXd M = Eigen::MatrixXd(t.mass()), K = Eigen::MatrixXd(t.stiffness());
+  EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
+  EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-12 * K.cwiseAbs().maxCoeff());
+  // Total mass: rail 60.37 kg/m x 6 m plus 11 sleepers (a unit translation of every w and
+  // sleeper DOF).
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(t.dof_count());
+  for (Eigen::Index i = 0; i < t.node_count(); ++i) u[2 * i] = 1.0;
+  for (int j = 0; j <= 10; ++j) u[t.sleeper_dof(j)] = 1.0;
+  const double total = RailProperties::uic60().mass_per_length() * 6.0 + 11 * 162.0;
+  EXPECT_NEAR(u.dot(M * u), total, 1e-10 * total);
+  // The rigid translation strains only the ballast: u^T K u = 11 k_b.
+  EXPECT_NEAR(u.dot(K * u), 11 * 50e6, 1e-6 * 11 * 50e6);
+  // The load vector of a force at a node is the unit vector of its w DOF.
+  const Eigen::VectorXd f = t.load_vector(0.6);
+  EXPECT_DOUBLE_EQ(f[12], 1.0);
+  EXPECT_NEAR(f.cwiseAbs().sum(), 1.0, 1e-15);
+}
+
+// Static stiffness of the long default-type track against the beam on a continuous
+// elastic foundation (Winkler, k' = (k_p k_b / (k_p + k_b)) / d): 2 (k'^3 EI 64)^(1/4)/...
+// i.e. K_static = 8 beta^3 EI with beta = (k' / (4 EI))^(1/4). A discrete support is
+// stiffer over a sleeper than at mid-span; both lie within 10 % of the continuous value.
+TEST(DiscreteTrack, StaticDeflectionNearTheContinuousSupportValue) {
+  const DiscreteSupportTrack t = short_track(30);
+  const RailProperties r = RailProperties::uic60();
+  const double ei = r.youngs_modulus * r.second_moment;
+  const double kser = 350e6 * 50e6 / 400e6 / 0.6;
+  const double beta = std::pow(kser / (4.0 * ei), 0.25);
+  const double k_cont = 8.0 * beta * beta * beta * ei;
+  const double x_mid = 15.5 * 0.6, x_sl = 15 * 0.6;
+  const double k_mid = 1.0 / t.load_vector(x_mid).dot(t.static_deflection(x_mid, 1.0));
+  const double k_sl = 1.0 / t.load_vector(x_sl).dot(t.static_deflection(x_sl, 1.0));
+  std::cout << "static stiffness: continuous " << k_cont / 1e6 << " MN/m, mid-span "
+            << k_mid / 1e6 << ", above sleeper " << k_sl / 1e6 << "\n";
+  EXPECT_GT(k_sl, k_mid);
+  EXPECT_NEAR(k_mid / k_cont, 1.0, 0.1);
+  EXPECT_NEAR(k_sl / k_cont, 1.0, 0.1);
+  // Without loss factors the receptance at 0 Hz is that compliance (complex LU against
+  // the real LDL^T of the same matrices).
+  RailProperties r0 = r;
+  r0.loss_factor = 0.0;
+  SupportProperties s0 = SupportProperties::medium_pads();
+  s0.pad_loss_factor = s0.ballast_loss_factor = 0.0;
+  const Eigen::VectorXcd h0 =
+      DiscreteSupportTrack(r0, s0, 30, 6).receptance(x_mid, Eigen::VectorXd::Zero(1));
+  EXPECT_NEAR(h0[0].real() * k_mid, 1.0, 1e-10);
+  EXPECT_NEAR(h0[0].imag() * k_mid, 0.0, 1e-12);
+}
+
+// (a) Mid-span vs above a sleeper: alike at low frequency, the pinned-pinned peak only at
+// mid-span (above the sleeper the rail sits on a node of that mode: a trough).
+// (b) The peak within 10 % of the closed-form simply supported span estimate.
+TEST(DiscreteTrack, PinnedPinnedResonanceAtMidSpanOnly) {
+  const DiscreteSupportTrack t = short_track(20);
+  const double x_mid = 10.5 * 0.6, x_sl = 10 * 0.6;
+  const Eigen::VectorXd low = logspace(20.0, 60.0, 5);
+  const Eigen::VectorXcd lm = t.receptance(x_mid, low), ls = t.receptance(x_sl, low);
+  for (Eigen::Index i = 0; i < low.size(); ++i)
+    EXPECT_NEAR(std::abs(lm[i]) / std::abs(ls[i]), 1.0, 0.06) << low[i] << " Hz";
+  Eigen::VectorXd f(301);
+  for (int i = 0; i <= 300; ++i) f[i] = 700.0 + 2.0 * i;  // 700-1300 Hz, 2 Hz steps
+  const Eigen::VectorXcd hm = t.receptance(x_mid, f), hs = t.receptance(x_sl, f);
+  Eigen::Index im, is;
+  hm.cwiseAbs().maxCoeff(&im);
+  hs.cwiseAbs().minCoeff(&is);
+  const double f_pp = f[im], est = pinned_pinned_frequency_hz(t.rail(), 0.6);
+  std::cout << "pinned-pinned: mid-span peak " << f_pp << " Hz (|H| " << std::abs(hm[im])
+            << " m/N), above-sleeper trough " << f[is] << " Hz (|H| " << std::abs(hs[is])
+            << "), closed-form estimate " << est << " Hz\n";
+  EXPECT_GT(im, 0);
+  EXPECT_LT(im, f.size() - 1);  // a true interior maximum
+  EXPECT_NEAR(f_pp / est, 1.0, 0.10);
+  EXPECT_GT(std::abs(hm[im]) / std::abs(hs[im]), 5.0);
+  EXPECT_NEAR(f[is] / f_pp, 1.0, 0.10);
+}
+
+// The modal sum equals the direct FE receptance when the modal damping is exact: with
+// one loss factor for every part, zeta_k = eta / 2 and the two differ only by viscous
+// against hysteretic damping off resonance (second order in eta = 0.02) and by the
+// truncated modes above 20 kHz (their quasi-static residual, below 0.5 % at 2 kHz).
+// Viscous against hysteretic: the imaginary parts differ by up to eta |H| well below a
+// resonance (eta w_k^2 against eta w_k w), so the complex difference is bounded by about
+// eta = 0.02; the tolerance is 1.5 eta. Antiresonance troughs (the magnitude an order below
+// its neighbours) are measured against the largest |H| within +-4 samples.
+TEST(DiscreteTrack, ModalReceptanceMatchesDirectWithUniformLossFactor) {
+  RailProperties r = RailProperties::uic60();
+  r.loss_factor = 0.02;
+  SupportProperties s = SupportProperties::medium_pads();
+  s.pad_loss_factor = s.ballast_loss_factor = 0.02;
+  const DiscreteSupportTrack t(r, s, 20, 6);
+  const ModalTrack mt = t.modal_track(20000.0);
+  for (Eigen::Index k = 0; k < mt.mode_count(); ++k) EXPECT_NEAR(mt.damping()[k], 0.01, 1e-9);
+  const Eigen::VectorXd f = logspace(30.0, 2000.0, 120);
+  for (double x : {6.3, 6.0, 6.17}) {
+    const Eigen::VectorXcd hd = t.receptance(x, f), hm = mt.receptance_at(x, f);
+    double err = 0.0;
+    for (Eigen::Index i = 0; i < f.size(); ++i) {
+      const Eigen::Index a = std::max<Eigen::Index>(0, i - 4);
+      const Eigen::Index b = std::min<Eigen::Index>(f.size() - 1, i + 4);
+      const double ref = hd.segment(a, b - a + 1).cwiseAbs().maxCoeff();
+      err = std::max(err, std::abs(hm[i] - hd[i]) / ref);
+    }
+    std::cout << "uniform eta: modal vs direct at x = " << x << ": max rel " << err << "\n";
+    EXPECT_LT(err, 0.03) << "x = " << x;
+  }
+}
+
+// With the real (non-proportional) loss factors the strain-energy damping is an
+// approximation. Above the heavily damped whole-track band (ballast eta = 1: below
+// ~200 Hz the viscous modal form cannot reproduce a hysteretic 1 / (k (1 + i)) and is
+// 30-40 % off) and below the cut-off's truncation region, the magnitudes agree within
+// 1.5 dB; measured worst values are printed.
+TEST(DiscreteTrack, ModalReceptanceOfTheDefaultTrackAwayFromHeavyDamping) {
+  const DiscreteSupportTrack t = short_track(20);
+  const ModalTrack mt = t.modal_track(5000.0);
+  const Eigen::VectorXd f = logspace(300.0, 2500.0, 120);
+  for (double x : {6.3, 6.0}) {
+    const Eigen::VectorXcd hd = t.receptance(x, f), hm = mt.receptance_at(x, f);
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < f.size(); ++i) {
+      // Skip the deep above-sleeper trough near the pinned-pinned frequency, where the
+      // magnitude is two orders down and the relative error is meaningless.
+      if (std::abs(hd[i]) < 0.2 * hd.cwiseAbs().maxCoeff()) continue;
+      worst = std::max(worst, std::abs(20.0 * std::log10(std::abs(hm[i]) / std::abs(hd[i]))));
+    }
+    std::cout << "default track: modal vs direct 300-2500 Hz at x = " << x << ": worst "
+              << worst << " dB\n";
+    EXPECT_LT(worst, 1.5) << "x = " << x;
+  }
+}
+
+// q0 = W phi(x) / omega^2 is P^T M X0 of the FE static deflection X0 = K^-1 F (to the
+// accuracy of the eigenvectors), and its truncation error at the contact point is small.
+TEST(DiscreteTrack, ModalStaticStateIsTheMassWeightedTransform) {
+  const DiscreteSupportTrack t = short_track(20);
+  const double fmax = 5000.0;
+  const ModalTrack mt = t.modal_track(fmax);
+  SparseModeOptions opt;
+  opt.max_omega = 2.0 * 3.14159265358979323846 * fmax;
+  const SparseModes modes = solve_band_modes(t.mass(), t.stiffness(), opt);
+  ASSERT_EQ(modes.count(), mt.mode_count());
+  const double W = 1e5;
+  for (double x : {6.3, 6.0, 5.93}) {
+    const Eigen::VectorXd X0 = t.static_deflection(x, W);
+    const Eigen::VectorXd y = modes.shapes().transpose() * (t.mass() * X0);
+    const Eigen::VectorXd q = mt.static_state_at(x, W).head(mt.mode_count());
+    EXPECT_LT((y - q).cwiseAbs().maxCoeff(), 1e-8 * q.cwiseAbs().maxCoeff()) << "x = " << x;
+    const double exact = t.load_vector(x).dot(X0);
+    const double modal = mt.shapes_at(x).dot(q);
+    std::cout << "static deflection at x = " << x << ": FE " << exact << " m, modal "
+              << modal << " m, truncation error " << (modal - exact) / exact << "\n";
+    EXPECT_LT(modal, exact);  // the truncated modal sum misses only positive terms
+    EXPECT_NEAR(modal / exact, 1.0, 0.05);
+  }
+}
+
+TEST(DiscreteTrack, ModalTrackShapesAndKernels) {
+  const DiscreteSupportTrack t = short_track(8);
+  const ModalTrack mt = t.modal_track(3000.0);
+  const Eigen::Index m = mt.mode_count();
+  // Shapes at a node are the nodal w rows; between nodes continuous; slopes by FD.
+  const Eigen::VectorXd at_node = mt.shapes_at(0.6);
+  EXPECT_LT((at_node - mt.rail_shapes().row(12).transpose()).cwiseAbs().maxCoeff(), 1e-15);
+  Eigen::VectorXd phi(m), dphi(m), pp(m), pm(m);
+  const double x = 1.234, h = 1e-6;
+  mt.shapes_at(x, phi.data(), dphi.data());
+  mt.shapes_at(x + h, pp.data(), nullptr);
+  mt.shapes_at(x - h, pm.data(), nullptr);
+  EXPECT_LT((dphi - (pp - pm) / (2 * h)).cwiseAbs().maxCoeff(), 1e-6 * dphi.cwiseAbs().maxCoeff());
+  Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(m, -1.0, 2.0), qd = q.reverse();
+  double rate = 0.0;
+  const double xr = mt.displacement_at(x, q.data(), qd.data(), 30.0, &rate);
+  EXPECT_NEAR(xr, phi.dot(q), 1e-14 * phi.cwiseAbs().sum() * 2);
+  EXPECT_NEAR(rate, phi.dot(qd) + 30.0 * dphi.dot(q), 1e-12 * std::abs(rate));
+  Eigen::VectorXd acc = Eigen::VectorXd::Ones(m);
+  mt.add_force_at(x, 2.5, acc.data());
+  EXPECT_LT((acc - (Eigen::VectorXd::Ones(m) + 2.5 * phi)).cwiseAbs().maxCoeff(), 1e-14);
+  // Kinks are the interior nodes in the open interval.
+  const std::vector<double> k = mt.kinks(0.05, 0.35);
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_NEAR(k[0], 0.1, 1e-15);
+  EXPECT_NEAR(k[2], 0.3, 1e-15);
+  // The state-space view reproduces the modal receptance.
+  const Eigen::VectorXd f = logspace(100.0, 2000.0, 7);
+  const Eigen::VectorXcd a = mt.receptance_at(x, f);
+  const TrackStateSpace ss = mt.state_space_at(x);
+  EXPECT_EQ(ss.size(), 2 * m);
+  ModalTrack copy = mt;
+  copy.set_excitation_origin(x);
+  const Eigen::VectorXcd b = copy.receptance(f);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * a.cwiseAbs().maxCoeff());
+  EXPECT_NE(copy.as_modal(), nullptr);
+}
+
+TEST(DiscreteTrack, BadInput) {
+  RailProperties r = RailProperties::uic60();
+  SupportProperties s = SupportProperties::medium_pads();
+  EXPECT_INVALID(DiscreteSupportTrack(r, s, 3, 6), "bays");
+  EXPECT_INVALID(DiscreteSupportTrack(r, s, 10, 0), "elements_per_bay");
+  s.pad_stiffness = -1.0;
+  EXPECT_INVALID(DiscreteSupportTrack(r, s, 10, 6), "support.pad_stiffness");
+  s = SupportProperties::medium_pads();
+  r.loss_factor = std::nan("");
+  EXPECT_INVALID(DiscreteSupportTrack(r, s, 10, 6), "rail.loss_factor");
+  const DiscreteSupportTrack t = short_track(6);
+  EXPECT_INVALID(t.load_vector(-0.1), "x");
+  EXPECT_INVALID(t.load_vector(3.7), "x");
+  EXPECT_INVALID(t.receptance(1.0, modalcpp_test::vec({-1.0})), "f_hz");
+  EXPECT_INVALID(t.modal_track(-5.0), "max_frequency_hz");
+  EXPECT_INVALID(t.modal_track(10.0), "max_frequency_hz");  // no mode below 10 Hz
+  EXPECT_INVALID(t.modal_track(2000.0, 4.0), "excitation_origin");
+  EXPECT_INVALID(pinned_pinned_frequency_hz(RailProperties::uic60(), 0.0), "spacing");
+  const ModalTrack mt = t.modal_track(2000.0);
+  EXPECT_INVALID(ModalTrack(mt.omega(), mt.damping().head(1), mt.rail_shapes(), 0.1, 0.0, 1.0),
+                 "damping");
+  EXPECT_INVALID(ModalTrack(mt.omega(), mt.damping(), mt.rail_shapes().topRows(3), 0.1, 0.0, 0.1),
+                 "rail_shapes");
+  EXPECT_INVALID(ModalTrack(-mt.omega(), mt.damping(), mt.rail_shapes(), 0.1, 0.0, 1.0), "omega");
+}
+
+}  // namespace
+}  // namespace modalcpp
