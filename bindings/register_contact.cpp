@@ -1,4 +1,5 @@
 // Bindings of the contact module: the Hertz law.
+#include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 
 #include "bindings.hpp"
@@ -15,8 +16,14 @@ void register_contact(py::module_& m) {
       .def(py::init<double>(), "c_h"_a = 9.41e10)
       .def(py::init<const HertzContact&>(), "other"_a)
       .def_property_readonly("c_h", &HertzContact::c_h)
-      .def("force_scalar", &HertzContact::force, "delta"_a)
-      .def("stiffness_scalar", &HertzContact::stiffness, "delta"_a)
+      .def("force_array",
+           py::overload_cast<const Eigen::Ref<const Eigen::VectorXd>&>(&HertzContact::force,
+                                                                       py::const_),
+           "delta"_a)
+      .def("stiffness_array",
+           py::overload_cast<const Eigen::Ref<const Eigen::VectorXd>&>(
+               &HertzContact::stiffness, py::const_),
+           "delta"_a)
       .def("static_compression", &HertzContact::static_compression, "load"_a)
       .def("linear_stiffness", &HertzContact::linear_stiffness, "load"_a);
 }

@@ -53,6 +53,14 @@ void register_excitation(py::module_& m) {
           },
           "total_angle"_a, "half_length"_a, "position"_a, "shape"_a = "parabolic",
           "wheel_radius"_a = 0.46, py::call_guard<py::gil_scoped_release>())
+      .def_static(
+          "dipped_joint_surface",
+          [](double total_angle, double half_length, double position, const std::string& shape,
+             const Eigen::VectorXd& x) {
+            return Excitation::dipped_joint_surface(total_angle, half_length, position,
+                                                    shape_from_string(shape), x);
+          },
+          "total_angle"_a, "half_length"_a, "position"_a, "shape"_a, "x"_a)
       .def_static("step_joint", &Excitation::step_joint, "height"_a, "position"_a,
                   "wheel_radius"_a = 0.46)
       .def_static("gap_joint", &Excitation::gap_joint, "width"_a, "position"_a,

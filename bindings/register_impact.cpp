@@ -5,6 +5,7 @@
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/impact/impact_model.hpp"
+#include "modalcpp/impact/quiet_start.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -154,6 +155,33 @@ void register_impact(py::module_& m) {
       .def_property_readonly("load", &ImpactModel::load)
       .def_property_readonly("speed", &ImpactModel::speed)
       .def_property_readonly("start", &ImpactModel::start);
+
+  using modalcpp::QuietStartRow;
+  py::class_<QuietStartRow>(m, "QuietStartRow")
+      .def_property_readonly("method",
+                             [](const QuietStartRow& r) { return modalcpp::to_string(r.method); })
+      .def_readonly("initial_compression_error", &QuietStartRow::initial_compression_error)
+      .def_readonly("max_force_error", &QuietStartRow::max_force_error)
+      .def_readonly("rms_force_error", &QuietStartRow::rms_force_error)
+      .def_readonly("time", &QuietStartRow::time)
+      .def_readonly("force_error", &QuietStartRow::force_error);
+  m.def(
+      "quiet_start_comparison",
+      [](const modalcpp::FeWheel& wheel, const modalcpp::Track& track,
+         const modalcpp::HertzContact& contact, double load, double t_end, double dt,
+         double speed, const std::vector<std::string>& methods) {
+        modalcpp::QuietStartOptions o;
+        o.load = load;
+        o.t_end = t_end;
+        o.dt = dt;
+        o.speed = speed;
+        o.methods.clear();
+        for (const std::string& name : methods)
+          o.methods.push_back(modalcpp::fe_initial_method_from_string(name));
+        py::gil_scoped_release release;
+        return modalcpp::quiet_start_comparison(wheel, track, contact, o);
+      },
+      "wheel"_a, "track"_a, "contact"_a, "load"_a, "t_end"_a, "dt"_a, "speed"_a, "methods"_a);
 }
 
 }  // namespace modalcpp_bindings

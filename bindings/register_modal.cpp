@@ -161,6 +161,8 @@ void register_modal(py::module_& m) {
       .def_property_readonly("frequency_hz", &SparseModes::frequency_hz)
       .def("receptance", &SparseModes::receptance, "dof_out"_a, "dof_in"_a, "f_hz"_a, "zeta"_a,
            py::call_guard<py::gil_scoped_release>())
+      .def("to_physical", &SparseModes::to_physical, "y"_a,
+           py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("count", &SparseModes::count)
       .def_property_readonly("dof", &SparseModes::dof);
 

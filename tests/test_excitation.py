@@ -64,6 +64,20 @@ def test_parabolic_joint_is_smooth_but_at_the_bottom():
     assert e.r(0.0) == 0.0 and e.r(2.0) == 0.0
 
 
+@pytest.mark.parametrize("shape,depth", [("parabolic", 0.02 * 0.5 / 4), ("straight", 0.02 * 0.5 / 2)])
+def test_dipped_joint_surface_is_the_profile_under_the_trajectory(shape, depth):
+    e = mc.DippedJoint(0.02, 0.5, 1.0, shape=shape)
+    x = np.linspace(0.0, 2.0, 2001)
+    u = np.clip(1.0 - np.abs(x - 1.0) / 0.5, 0.0, None)
+    z = -depth * (u**2 if shape == "parabolic" else u)
+    np.testing.assert_allclose(e.surface(x), z, rtol=0, atol=1e-18)
+    assert e.surface(1.0) == pytest.approx(-depth, abs=1e-18)
+    # The wheel centre is never below the rail surface: r <= -z (equality at contact).
+    assert np.all(e.r(x) <= -z + 1e-10)
+    # ... and it meets it at the edges of the dip, where the rail is level again.
+    assert e.r(0.2) == 0.0 and e.surface(0.2) == 0.0
+
+
 def test_new_flat_depth_and_repeat():
     f = mc.WheelFlat(0.05, 1.0)
     assert f.r(1.0) == pytest.approx(R - np.sqrt(R**2 - 0.025**2), rel=1e-12)

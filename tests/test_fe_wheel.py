@@ -14,11 +14,9 @@ import scipy.sparse as sp  # noqa: E402
 import scipy.sparse.linalg as sla  # noqa: E402
 
 import modalcpp as mc  # noqa: E402
-from modalcpp.fe_wheel import (  # noqa: E402
-    METHODS,
-    FeWheel,
+from modalcpp.fe_wheel import METHODS, FeWheel, load_fe_model  # noqa: E402
+from modalcpp.quiet_start import (  # noqa: E402
     comparison_table,
-    load_fe_model,
     quiet_start_comparison,
     quiet_start_figure,
 )
@@ -148,6 +146,15 @@ def test_from_fe_runs_in_the_impact_model_with_rk4_and_cvode(model):
     # Level-rail quiet start (the default paper_transform): the force stays at W.
     quiet = mc.ImpactModel(wheel).simulate(0.005, "rk4", dt=2e-6)
     assert np.abs(quiet.contact_force - W).max() < 1e-6 * W
+
+
+def test_from_fe_takes_dof_names_and_equals_the_fe_wheels_modal_wheel(model, wheel):
+    M, K, dofs = model
+    named = mc.ModalWheel.from_fe(M, K, "contact", load_dof="hub", dofs=dofs)
+    np.testing.assert_array_equal(named.omega, wheel.modal_wheel().omega)
+    np.testing.assert_array_equal(named.load_shapes, wheel.modal_wheel().load_shapes)
+    with pytest.raises(ValueError, match="^contact_dof"):
+        mc.ModalWheel.from_fe(M, K, "no such dof", dofs=dofs)
 
 
 def test_from_fe_with_dense_arrays_matches_from_modes():

@@ -207,3 +207,15 @@ def test_bad_input_raises_value_error(call, pattern):
 def test_wrong_component_types_raise_type_error():
     with pytest.raises(TypeError, match="^track:"):
         mc.ImpactModel(track="ballasted")
+
+
+def test_hertz_force_and_stiffness_vectorised_and_nan_is_not_a_loss_of_contact():
+    c = mc.HertzContact(9.41e10)
+    d = np.array([-1e-4, 0.0, 2e-5, 1.04e-4])
+    np.testing.assert_allclose(c.force(d), 9.41e10 * np.clip(d, 0, None) ** 1.5, rtol=1e-15)
+    h = 1e-10
+    fd = (c.force(d[2:] + h) - c.force(d[2:] - h)) / (2 * h)
+    np.testing.assert_allclose(c.stiffness(d[2:]), fd, rtol=1e-6)
+    assert c.stiffness(-1e-4) == 0.0 and isinstance(c.force(1e-4), float)
+    assert np.isnan(c.force(float("nan"))) and np.isnan(c.stiffness(float("nan")))
+    assert np.isnan(c.force([1e-4, np.nan])[1])

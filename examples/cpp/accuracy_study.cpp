@@ -15,8 +15,12 @@
 #include <exception>
 #include <string>
 
-#include "modalcpp/accuracy.hpp"
-#include "modalcpp/impact/impact_model.hpp"
+#include <modalcpp/accuracy.hpp>
+#include <modalcpp/contact.hpp>
+#include <modalcpp/excitation.hpp>
+#include <modalcpp/impact.hpp>
+#include <modalcpp/track.hpp>
+#include <modalcpp/wheel.hpp>
 
 namespace acc = modalcpp::accuracy;
 using modalcpp::CvodeVariant;

@@ -8,9 +8,10 @@ adds figures, file formats and the command line ``python -m modalcpp``.
 from . import accuracy, examples
 from ._core import SolverError, __version__, build_info
 from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
-from .fe_wheel import FeWheel, load_fe_model, quiet_start_comparison
+from .fe_wheel import FeWheel, load_fe_model
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
 from .impact import ImpactModel, ImpactResult
+from .quiet_start import quiet_start_comparison
 from .sparse_modes import SolveReport, SparseModes, count_eigenvalues_below
 from .track import (
     DiscreteSupportTrack,

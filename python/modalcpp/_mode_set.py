@@ -59,6 +59,12 @@ class ModeSet:
                 f"rigid={int(self.is_rigid.sum())}, "
                 f"omega=[{', '.join(f'{w:.4g}' for w in om[:6])}{', ...' if om.size > 6 else ''}] rad/s)")
 
+    def to_physical(self, y) -> np.ndarray:
+        """Modal coordinates y, shape (m,) or (m, k), to physical ``P y``."""
+        arr = as_float_array(y, "y", ndim=(1, 2))
+        out = self._impl.to_physical(arr.reshape(arr.shape[0], -1))
+        return out[:, 0] if arr.ndim == 1 else out
+
     def to_modal(self, x, method: Method = "mass") -> np.ndarray:
         """Physical displacements or velocities x, shape (n,) or (n, k), to modal (m,) or (m, k).
 

@@ -105,6 +105,15 @@ class DippedJoint(Excitation):
         super().__init__(_core.Excitation.dipped_joint(
             self.total_angle, self.half_length, self.position, shape, self.wheel_radius))
 
+    def surface(self, x) -> np.ndarray:
+        """The rail surface ``z(x)`` (m, positive up) of the joint at positions ``x`` (m):
+        the continuous shape the trajectory ``r`` is built from."""
+        xa = as_float_array(x, "x", (0, 1))
+        z = _core.Excitation.dipped_joint_surface(self.total_angle, self.half_length,
+                                                  self.position, self.shape,
+                                                  np.atleast_1d(xa))
+        return float(z[0]) if xa.ndim == 0 else z
+
     def __repr__(self) -> str:
         return (f"DippedJoint(total_angle={self.total_angle}, half_length={self.half_length}, "
                 f"position={self.position}, shape={self.shape!r})")

@@ -73,11 +73,7 @@ def joint_trajectory_figure(joint, path, wheel_radius: float = 0.46) -> pathlib.
     plt = _pyplot()
     x0, L = joint.position, joint.half_length
     x = np.linspace(x0 - 1.5 * L, x0 + 1.5 * L, 3001)
-    u = np.clip(1 - np.abs(x - x0) / L, 0, None)
-    if joint.shape == "parabolic":
-        z = -joint.total_angle * L / 4 * u**2
-    else:
-        z = -joint.total_angle * L / 2 * u
+    z = joint.surface(x)
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(x, z * 1e3, color="0.4", lw=1.2, label="rail surface z(x)")
     ax.plot(x, -joint.r(x) * 1e3, color="C3", lw=1.5, label="wheel-centre trajectory -r(x)")

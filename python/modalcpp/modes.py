@@ -9,6 +9,7 @@ import numpy as np
 from . import _core
 from ._arrays import as_count, as_float_array, as_scalar, per_mode, times
 from ._mode_set import Method, ModeSet
+from .sparse_modes import is_sparse, solve_sparse_modes
 
 Quantity = Literal["displacement", "velocity"]
 
@@ -48,12 +49,6 @@ class Modes(ModeSet):
     @property
     def stiffness(self) -> np.ndarray:
         return np.array(self._impl.stiffness)
-
-    def to_physical(self, y) -> np.ndarray:
-        """Modal coordinates y, shape (m,) or (m, k), to physical ``P y``."""
-        arr = as_float_array(y, "y", ndim=(1, 2))
-        out = self._impl.to_physical(arr.reshape(arr.shape[0], -1))
-        return out[:, 0] if arr.ndim == 1 else out
 
     # ------------------------------------------------------------- responses
     def _initial(self, x0, v0) -> tuple[np.ndarray, np.ndarray]:
@@ -153,8 +148,6 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
         if max_omega is not None:
             raise ValueError("max_frequency_hz: give either max_omega or max_frequency_hz, not both")
         max_omega = 2 * np.pi * as_scalar(max_frequency_hz, "max_frequency_hz")
-    from .sparse_modes import is_sparse, solve_sparse_modes
-
     use_sparse = sparse if sparse is not None else (is_sparse(M) or is_sparse(K))
     if use_sparse:
         return solve_sparse_modes(M, K, count, max_omega, rigid_tolerance, **sparse_options)

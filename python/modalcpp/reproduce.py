@@ -114,7 +114,7 @@ def _discrete_track(out: pathlib.Path, case: ImpactCase) -> dict:
 
 def _fe_wheel(out: pathlib.Path, folder) -> dict:
     """The FE disc-wheel MODEL loaded at the hub: quiet start by transform (if found)."""
-    from .fe_wheel import disc_wheel_comparison_figure
+    from .quiet_start import disc_wheel_comparison_figure
 
     if folder is None or not (pathlib.Path(folder) / "mass.mtx").is_file():
         return {"skipped": f"no FE model folder at {folder} (run from the repository root)"}

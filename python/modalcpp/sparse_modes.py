@@ -121,13 +121,6 @@ class SparseModes(ModeSet):
     def stiffness(self):
         return self._impl.stiffness
 
-    def to_physical(self, y) -> np.ndarray:
-        """Modal (m,) or (m, k) to physical ``P y``."""
-        arr = as_float_array(y, "y", ndim=(1, 2))
-        if arr.shape[0] != self.count:
-            raise ValueError(f"y: has {arr.shape[0]} rows but must have {self.count} (one per mode)")
-        return np.asarray(self._impl.shapes) @ arr
-
     def receptance(self, dof_out: int, dof_in: int, f_hz, damping=0.0) -> np.ndarray:
         """Receptance ``x[dof_out] / F[dof_in]`` (m/N, complex) at frequencies ``f_hz`` (Hz)
         from the band of modes with modal damping ratio(s) ``damping``:

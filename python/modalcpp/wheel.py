@@ -6,6 +6,7 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, as_scalar
+from ._fe_args import fe_wheel_impl
 
 #: The representative wheel's flexible radial modes (NOT a measured wheel):
 #: natural frequency (Hz), modal mass for a unit radial shape at the contact point (kg),
@@ -59,17 +60,16 @@ class ModalWheel(_core.ModalWheel):
 
     @classmethod
     def from_fe(cls, M, K, contact_dof, load_dof=None, max_frequency_hz: float = 5000.0,
-                damping=1e-3) -> ModalWheel:
+                damping=1e-3, dofs: dict | None = None) -> ModalWheel:
         """The modal wheel of a free-free FE model: mass ``M`` (kg) and stiffness ``K``
         (N/m), scipy.sparse or dense; ``contact_dof`` the vertical DOF of the contact
         point; ``load_dof`` where the static load acts (int, sequence of ints shared
-        equally, e.g. the hub nodes, or None: at the contact); the band of modes up to
-        ``max_frequency_hz`` (Hz); ``damping`` ratio (scalar or one per mode). See
-        :class:`modalcpp.fe_wheel.FeWheel` for the static deformation and the transforms."""
-        from .fe_wheel import FeWheel
-
-        return FeWheel(M, K, contact_dof, load_dof, max_frequency_hz=max_frequency_hz,
-                       damping=damping).modal_wheel()
+        equally, e.g. the hub nodes, or None: at the contact); either may be a name in
+        ``dofs``; the band of modes up to ``max_frequency_hz`` (Hz); ``damping`` ratio
+        (scalar or one per mode). :class:`modalcpp.FeWheel` keeps the FE model for the
+        static deformation and the transforms."""
+        impl = fe_wheel_impl(M, K, contact_dof, load_dof, None, max_frequency_hz, damping, dofs)
+        return cls._wrap(impl.modal_wheel)
 
     @classmethod
     def representative(cls) -> ModalWheel:
@@ -101,9 +101,17 @@ class HertzContact(_core.HertzContact):
             super().__init__(as_scalar(c_h, "c_h"))
 
     def force(self, delta):
-        """Contact force (N) for compression(s) ``delta`` (m)."""
+        """Contact force (N) for compression(s) ``delta`` (m): 0 out of contact
+        (``delta <= 0``), NaN for a NaN compression."""
         d = as_float_array(delta, "delta", (0, 1))
-        out = np.array([self.force_scalar(v) for v in np.atleast_1d(d)])
+        out = self.force_array(np.atleast_1d(d))
+        return float(out[0]) if d.ndim == 0 else out
+
+    def stiffness(self, delta):
+        """Tangent stiffness df/ddelta = 1.5 c_h sqrt(delta) (N/m) at compression(s)
+        ``delta`` (m): 0 out of contact, NaN for a NaN compression."""
+        d = as_float_array(delta, "delta", (0, 1))
+        out = self.stiffness_array(np.atleast_1d(d))
         return float(out[0]) if d.ndim == 0 else out
 
     def __repr__(self) -> str:

@@ -3,3 +3,4 @@
 // CVODE integrators and their result.
 #include "modalcpp/impact/impact_model.hpp"
 #include "modalcpp/impact/impact_result.hpp"
+#include "modalcpp/impact/quiet_start.hpp"

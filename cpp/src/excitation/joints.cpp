@@ -19,28 +19,57 @@ constexpr double kMaxSamplesPerFlank = 200000.0;
 
 void check_radius(double wheel_radius) { check::positive("wheel_radius", wheel_radius); }
 
-}  // namespace
-
-Excitation Excitation::dipped_joint(double total_angle, double half_length, double position,
-                                    JointShape shape, double wheel_radius) {
+void check_dipped_joint(double total_angle, double half_length, double position,
+                        JointShape shape) {
   check::non_negative("total_angle", total_angle);
   check::positive("half_length", half_length);
   check::finite("position", position);
   if (shape != JointShape::parabolic && shape != JointShape::straight) {
     check::fail("shape", "must be JointShape::parabolic or JointShape::straight");
   }
+}
+
+// The dip's depth at the joint (m): total_angle L / 4 (parabolic), total_angle L / 2
+// (straight), so that the rail slope changes by total_angle across the joint.
+double dip_depth(double total_angle, double half_length, JointShape shape) {
+  return total_angle * half_length / (shape == JointShape::parabolic ? 4.0 : 2.0);
+}
+
+// z at u = 1 - |x - x_j| / L in [0, 1] (u = 1 at the joint): -d u^2 or -d u.
+double dip_surface(double depth, JointShape shape, double u) {
+  return -depth * (shape == JointShape::parabolic ? u * u : u);
+}
+
+}  // namespace
+
+Eigen::VectorXd Excitation::dipped_joint_surface(double total_angle, double half_length,
+                                                 double position, JointShape shape,
+                                                 const Eigen::VectorXd& x) {
+  check_dipped_joint(total_angle, half_length, position, shape);
+  check::finite("x", x);
+  const double d = dip_depth(total_angle, half_length, shape);
+  Eigen::VectorXd z(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double u = std::max(0.0, 1.0 - std::abs(x[i] - position) / half_length);
+    z[i] = dip_surface(d, shape, u);
+  }
+  return z;
+}
+
+Excitation Excitation::dipped_joint(double total_angle, double half_length, double position,
+                                    JointShape shape, double wheel_radius) {
+  check_dipped_joint(total_angle, half_length, position, shape);
   check_radius(wheel_radius);
   const double L = half_length, xj = position;
+  const double d = dip_depth(total_angle, half_length, shape);
   std::vector<double> x, z;
   double min_jump = 0.0;  // slope jumps reported as breakpoints (see below)
   if (shape == JointShape::straight) {
-    const double d = total_angle * L / 2.0;
     x = {xj - L, xj, xj + L};
-    z = {0.0, -d, 0.0};
+    z = {0.0, dip_surface(d, shape, 1.0), 0.0};
   } else {
     // z = -d (1 - |x - xj|/L)^2 has curvature 2d/L^2 = total_angle / (2L): n uniform
     // chords per flank keep the sag kappa (L/n)^2 / 8 below kSagTolerance.
-    const double d = total_angle * L / 4.0;
     const double kappa = total_angle / (2.0 * L);
     const double n_needed = L * std::sqrt(kappa / (8.0 * kSagTolerance));
     const long n =
@@ -50,13 +79,13 @@ Excitation Excitation::dipped_joint(double total_angle, double half_length, doub
     for (long i = 0; i <= n; ++i) {  // left flank, up to the bottom at xj
       const double u = static_cast<double>(i) / static_cast<double>(n);
       x.push_back(i == n ? xj : xj - L * (1.0 - u));
-      z.push_back(-d * u * u);
+      z.push_back(dip_surface(d, shape, u));
     }
     for (long i = 1; i <= n; ++i) {  // right flank
       const double u = static_cast<double>(i) / static_cast<double>(n);
       const double w = 1.0 - u;
       x.push_back(i == n ? xj + L : xj + L * u);
-      z.push_back(-d * w * w);
+      z.push_back(dip_surface(d, shape, w));
     }
     // The chords of the sampled parabola turn by kappa L / n at each vertex: sampling
     // artefacts, not kinks of the joint. Report only larger slope jumps.

@@ -42,6 +42,11 @@ SparseModes::SparseModes(VectorXd omega, MatrixXd shapes,
   }
 }
 
+Eigen::MatrixXd SparseModes::to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const {
+  check::size("y (rows)", y.rows(), count(), "one row per mode");
+  return shapes_ * y;
+}
+
 VectorXd SparseModes::frequency_hz() const { return omega_ / (2.0 * M_PI); }
 
 Eigen::VectorXcd SparseModes::receptance(Eigen::Index dof_out, Eigen::Index dof_in,

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "modalcpp/excitation/excitation.hpp"
+#include "test_helpers.hpp"
 
 using modalcpp::Excitation;
 using modalcpp::JointShape;
+using modalcpp_test::vec;
 
 namespace {
 
@@ -152,6 +154,34 @@ TEST(ExcitationJoints, ParabolicBottomDepthBreakpointAndSlopeJump) {
   }
   EXPECT_EQ(e.r(xj - L - R - 1e-9), 0.0);
   EXPECT_EQ(e.r(xj + L + R + 1e-9), 0.0);
+}
+
+TEST(ExcitationJoints, DippedJointSurfaceIsTheProfileUnderTheTrajectory) {
+  const double angle = 0.02, L = 0.5, xj = 1.0;
+  for (const JointShape shape : {JointShape::parabolic, JointShape::straight}) {
+    const double d = angle * L / (shape == JointShape::parabolic ? 4.0 : 2.0);
+    const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(4001, xj - 2.0 * L, xj + 2.0 * L);
+    const Eigen::VectorXd z = Excitation::dipped_joint_surface(angle, L, xj, shape, x);
+    const Excitation e = Excitation::dipped_joint(angle, L, xj, shape, R);
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      const double u = std::max(0.0, 1.0 - std::abs(x[i] - xj) / L);
+      const double want = -d * (shape == JointShape::parabolic ? u * u : u);
+      EXPECT_NEAR(z[i], want, 1e-18) << x[i];
+      // The wheel centre never goes below the surface: r(x) <= -z(x).
+      EXPECT_LE(e.r(x[i]), -z[i] + 1e-10) << x[i];
+    }
+    // The rail slope changes by the total angle across the joint.
+    const Eigen::VectorXd near =
+        Excitation::dipped_joint_surface(angle, L, xj, shape, vec({xj - 1e-7, xj, xj + 1e-7}));
+    const double jump = (near[2] - near[1]) / 1e-7 - (near[1] - near[0]) / 1e-7;
+    EXPECT_NEAR(jump, angle, 1e-6);
+    EXPECT_NEAR(near[1], -d, 1e-18);
+  }
+  EXPECT_INVALID(Excitation::dipped_joint_surface(-0.01, L, xj, JointShape::parabolic, vec({0.0})),
+                 "total_angle");
+  EXPECT_INVALID(
+      Excitation::dipped_joint_surface(angle, L, xj, JointShape::parabolic, vec({std::nan("")})),
+      "x");
 }
 
 TEST(ExcitationJoints, StepUpFollowsArcAroundCorner) {

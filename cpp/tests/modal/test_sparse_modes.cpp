@@ -341,6 +341,12 @@ TEST(SparseModes, ToModalMatchesDense) {
               modalcpp::stiffness_distance(d, x, modalcpp::to_modal(d, x)), 1e-6 * x.squaredNorm());
   EXPECT_INVALID(modalcpp::to_modal(s, x, modalcpp::TransformMethod::stiffness), "method");
   EXPECT_INVALID(modalcpp::to_modal(s, VectorXd::Ones(3)), "x");
+  // to_physical is P y, and inverts to_modal on the span of the band (P^T M P = I).
+  const MatrixXd Y = MatrixXd::Random(12, 3);
+  const MatrixXd X = s.to_physical(Y);
+  EXPECT_LT((X - s.shapes() * Y).norm(), 1e-14 * X.norm());
+  EXPECT_LT((modalcpp::to_modal(s, X) - Y).norm(), 1e-10 * Y.norm());
+  EXPECT_INVALID(s.to_physical(MatrixXd::Ones(11, 1)), "y (rows)");
 }
 
 TEST(SparseModes, StiffnessTransformWithoutRigidModes) {

@@ -13,6 +13,7 @@
 #include "modalcpp/contact.hpp"
 #include "modalcpp/excitation.hpp"
 #include "modalcpp/impact/impact_model.hpp"
+#include "modalcpp/impact/quiet_start.hpp"
 #include "modalcpp/io/dof_map.hpp"
 #include "modalcpp/io/matrix_market.hpp"
 #include "modalcpp/modal/modes.hpp"
@@ -167,48 +168,60 @@ TEST(FeWheelLattice, LoadAtTheContactHasNoDeformationAndAllMethodsAgree) {
   }
 }
 
-// Max |f_c - W| (N) over 20 ms of RK4 from the static state transformed by `method`, and
-// the initial compression error (m).
-std::pair<double, double> quiet_start(const FeWheel& w, FeInitialMethod method) {
-  const double W = 1e5;
-  const ImpactModel model(w.modal_wheel(), TwoLayerTrack::uic60_medium(), HertzContact(),
-                          Excitation(), W, 30.0);
-  VectorXd s0 = model.initial_state();
-  const Index nw = model.wheel_mode_count();
-  const double x_w0 = model.wheel_displacement(s0);
-  s0.head(nw) = w.initial_modal(method, x_w0, W);
-  s0.segment(nw, nw).setZero();
-  const double error = model.compression(0.0, s0) - model.static_compression();
-  Rk4Options o;
-  o.dt = 2e-6;
-  o.initial_state = s0;
-  const ImpactResult r = model.simulate_rk4(0.02, o);
-  return {error, (r.contact_force.array() - W).abs().maxCoeff()};
+// The quiet starts of modalcpp::quiet_start_comparison (20 ms of RK4, level UIC60 track,
+// W = 100 kN) by method.
+std::map<FeInitialMethod, QuietStartRow> quiet_starts(const FeWheel& w) {
+  QuietStartOptions o;
+  o.t_end = 0.02;
+  std::map<FeInitialMethod, QuietStartRow> out;
+  for (QuietStartRow& r :
+       quiet_start_comparison(w, TwoLayerTrack::uic60_medium(), HertzContact(), o)) {
+    out[r.method] = std::move(r);
+  }
+  EXPECT_EQ(out.size(), o.methods.size());
+  return out;
 }
 
 TEST(FeWheelLattice, QuietStartComparisonOrdering) {
   const Fixture& f = fixture();
-  std::map<FeInitialMethod, std::pair<double, double>> out;
-  for (auto m : {FeInitialMethod::modal_equilibrium, FeInitialMethod::mass,
-                 FeInitialMethod::least_squares, FeInitialMethod::rigid_only}) {
-    out[m] = quiet_start(f.wheel, m);
-  }
+  const auto out = quiet_starts(f.wheel);
   const double W = 1e5;
+  const QuietStartRow& eq = out.at(FeInitialMethod::modal_equilibrium);
   // The modal equilibrium is exact: nothing moves (round-off only).
-  EXPECT_LT(std::abs(out[FeInitialMethod::modal_equilibrium].first), 1e-15);
-  EXPECT_LT(out[FeInitialMethod::modal_equilibrium].second, 1e-6 * W);
+  EXPECT_LT(std::abs(eq.initial_compression_error), 1e-15);
+  EXPECT_LT(eq.max_force_error, 1e-6 * W);
   // rigid_only starts at the right compression but with the flexible modes undeformed.
-  EXPECT_LT(std::abs(out[FeInitialMethod::rigid_only].first), 1e-15);
+  EXPECT_LT(std::abs(out.at(FeInitialMethod::rigid_only).initial_compression_error), 1e-15);
   // The paper's P^T M disturbs less than rigid-only and least squares.
-  EXPECT_LT(out[FeInitialMethod::mass].second, out[FeInitialMethod::rigid_only].second);
-  EXPECT_LT(out[FeInitialMethod::mass].second, out[FeInitialMethod::least_squares].second);
-  for (const auto& [m, v] : out) {
+  const double mass = out.at(FeInitialMethod::mass).max_force_error;
+  EXPECT_LT(mass, out.at(FeInitialMethod::rigid_only).max_force_error);
+  EXPECT_LT(mass, out.at(FeInitialMethod::least_squares).max_force_error);
+  for (const auto& [m, r] : out) {
+    // The row's statistics are those of its own history: 20 ms at 2 us, every step.
+    ASSERT_EQ(r.time.size(), 10001);
+    EXPECT_DOUBLE_EQ(r.max_force_error, r.force_error.cwiseAbs().maxCoeff());
+    EXPECT_LE(r.rms_force_error, r.max_force_error);
+    EXPECT_GT(r.rms_force_error, 0.0);
     std::ostringstream e, fmax;
-    e << v.first;
-    fmax << v.second;
+    e << r.initial_compression_error;
+    fmax << r.max_force_error;
     RecordProperty(to_string(m) + "_initial_compression_error_m", e.str());
     RecordProperty(to_string(m) + "_max_force_error_N", fmax.str());
   }
+}
+
+TEST(FeWheelLattice, QuietStartComparisonChecksItsOptions) {
+  const Fixture& f = fixture();
+  const TwoLayerTrack track = TwoLayerTrack::uic60_medium();
+  QuietStartOptions o;
+  o.load = -1.0;
+  EXPECT_INVALID(quiet_start_comparison(f.wheel, track, HertzContact(), o), "load");
+  o = QuietStartOptions{};
+  o.dt = 0.0;
+  EXPECT_INVALID(quiet_start_comparison(f.wheel, track, HertzContact(), o), "dt");
+  o = QuietStartOptions{};
+  o.methods.clear();
+  EXPECT_INVALID(quiet_start_comparison(f.wheel, track, HertzContact(), o), "methods");
 }
 
 // The shipped disc-wheel MODEL (examples/models/disc_wheel, found from this file's path).
@@ -235,13 +248,11 @@ TEST(FeWheelDiscModel, ShippedModelGivesTheDocumentedBandAndOrdering) {
   const FeStaticSolution s = w.solve_static(1e5);
   EXPECT_LT(s.residual, 1e-10);
   EXPECT_LT(s.balance, 1e-10);
-  const auto eq = quiet_start(w, FeInitialMethod::modal_equilibrium);
-  const auto mass = quiet_start(w, FeInitialMethod::mass);
-  const auto ls = quiet_start(w, FeInitialMethod::least_squares);
-  const auto rigid = quiet_start(w, FeInitialMethod::rigid_only);
-  EXPECT_LT(eq.second, 1e-6 * 1e5);
-  EXPECT_LT(mass.second, ls.second);
-  EXPECT_LT(mass.second, rigid.second);
+  const auto out = quiet_starts(w);
+  const double mass = out.at(FeInitialMethod::mass).max_force_error;
+  EXPECT_LT(out.at(FeInitialMethod::modal_equilibrium).max_force_error, 1e-6 * 1e5);
+  EXPECT_LT(mass, out.at(FeInitialMethod::least_squares).max_force_error);
+  EXPECT_LT(mass, out.at(FeInitialMethod::rigid_only).max_force_error);
 }
 
 TEST(FeWheelLattice, BadInputIsRefused) {

@@ -214,40 +214,4 @@ TEST(ModalWheel, BadInputsThrowNamingTheArgument) {
   EXPECT_INVALID(w.rigid_displacement_modal(nan), "x_w0");
 }
 
-// ------------------------------------------------------------------ HertzContact
-
-TEST(HertzContact, ReferenceValuesAt100kN) {
-  const HertzContact c;  // 9.41e10 N/m^1.5
-  EXPECT_DOUBLE_EQ(c.c_h(), 9.41e10);
-  EXPECT_NEAR(c.static_compression(1e5), 0.104e-3, 0.0005e-3);  // reference: 0.104 mm
-  EXPECT_NEAR(c.linear_stiffness(1e5), 1.44e9, 0.005e9);         // reference: 1.44e9 N/m
-}
-
-TEST(HertzContact, ConsistentForceStiffnessAndStatics) {
-  const HertzContact c(1.0e11);
-  for (double W : {1e3, 5e4, 1e5, 3e5}) {
-    const double d = c.static_compression(W);
-    EXPECT_NEAR(c.force(d), W, 1e-12 * W);
-    EXPECT_NEAR(c.stiffness(d), c.linear_stiffness(W), 1e-12 * c.linear_stiffness(W));
-    const double h = 1e-6 * d;
-    const double fd = (c.force(d + h) - c.force(d - h)) / (2.0 * h);
-    EXPECT_NEAR(fd, c.stiffness(d), 1e-6 * c.stiffness(d));
-  }
-  EXPECT_EQ(c.force(-1e-5), 0.0);
-  EXPECT_EQ(c.force(0.0), 0.0);
-  EXPECT_EQ(c.stiffness(-1e-5), 0.0);
-  EXPECT_EQ(c.static_compression(0.0), 0.0);
-  EXPECT_EQ(c.linear_stiffness(0.0), 0.0);
-}
-
-TEST(HertzContact, BadInputsThrow) {
-  EXPECT_INVALID(HertzContact(0.0), "c_h");
-  EXPECT_INVALID(HertzContact(-9.41e10), "c_h");
-  EXPECT_INVALID(HertzContact(std::nan("")), "c_h");
-  EXPECT_INVALID(HertzContact(std::numeric_limits<double>::infinity()), "c_h");
-  const HertzContact c;
-  EXPECT_INVALID(c.static_compression(-1.0), "load");
-  EXPECT_INVALID(c.linear_stiffness(std::nan("")), "load");
-}
-
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Non-linear Hertzian contact spring (paper Eq. 29): f = c_h * delta^1.5 for delta > 0,
 // zero otherwise (loss of contact). delta = x_w - x_r - r (m, positive = compression).
+#include <Eigen/Core>
 #include <cmath>
 
 namespace modalcpp {
@@ -11,9 +12,20 @@ class HertzContact {
   explicit HertzContact(double c_h = 9.41e10);
 
   double c_h() const { return c_h_; }
-  double force(double delta) const { return delta > 0.0 ? c_h_ * delta * std::sqrt(delta) : 0.0; }
-  // df/ddelta = 1.5 c_h sqrt(delta) (zero out of contact).
-  double stiffness(double delta) const { return delta > 0.0 ? 1.5 * c_h_ * std::sqrt(delta) : 0.0; }
+  // f (N) at compression delta (m): 0 for delta <= 0; NaN for a NaN delta (a diverged
+  // state must not look like a loss of contact).
+  double force(double delta) const {
+    if (delta > 0.0) return c_h_ * delta * std::sqrt(delta);
+    return delta <= 0.0 ? 0.0 : delta;
+  }
+  // df/ddelta = 1.5 c_h sqrt(delta) (zero out of contact, NaN for a NaN delta).
+  double stiffness(double delta) const {
+    if (delta > 0.0) return 1.5 * c_h_ * std::sqrt(delta);
+    return delta <= 0.0 ? 0.0 : delta;
+  }
+  // Element-wise force(delta) and stiffness(delta) of a vector of compressions.
+  Eigen::VectorXd force(const Eigen::Ref<const Eigen::VectorXd>& delta) const;
+  Eigen::VectorXd stiffness(const Eigen::Ref<const Eigen::VectorXd>& delta) const;
   // Static compression under load W (N): (W / c_h)^(2/3).
   double static_compression(double load) const;
   // Linearised stiffness at load W: 1.5 c_h^(2/3) W^(1/3).

@@ -61,6 +61,11 @@ class Excitation {
   static Excitation dipped_joint(double total_angle, double half_length, double position,
                                  JointShape shape = JointShape::parabolic,
                                  double wheel_radius = 0.46);
+  // The rail surface z(x) (m, positive up) that dipped_joint builds its trajectory from,
+  // at the positions x (finite): the continuous shape above, zero beyond the bent ends.
+  static Eigen::VectorXd dipped_joint_surface(double total_angle, double half_length,
+                                              double position, JointShape shape,
+                                              const Eigen::VectorXd& x);
   // Rail surface steps by `height` (m, > 0 up, < 0 down) at `position`; |height| must
   // be below wheel_radius. Up: an arc around the top corner from where it rises above
   // the level (a breakpoint) to the upper level, r = -height after. Down: an arc around

@@ -73,6 +73,8 @@ class SparseModes {
   Eigen::VectorXcd receptance(Eigen::Index dof_out, Eigen::Index dof_in,
                               const Eigen::VectorXd& f_hz, const Eigen::VectorXd& zeta) const;
   const Eigen::MatrixXd& shapes() const { return shapes_; }  // (n, m), P^T M P = I
+  // Physical P y (n x k) of modal coordinates y (m x k); InvalidArgument unless m rows.
+  Eigen::MatrixXd to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const;
   const Eigen::Array<bool, Eigen::Dynamic, 1>& is_rigid() const { return rigid_; }
   // Per mode ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||); for rigid modes (where ||K p|| is
   // round-off) the denominator is max_i(K_ii / M_ii) ||M p||.
