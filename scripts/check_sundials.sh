@@ -21,6 +21,7 @@
 # Without a Debian apt (a non-Debian machine) it prints why and skips.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$root/scripts/build_env.sh"
 start=$(date +%s)
 jobs="$(nproc 2>/dev/null || echo 2)"
 

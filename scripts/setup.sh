@@ -15,7 +15,7 @@ extras="${1:-plot}"
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
 missing=()
-for pkg in libeigen3-dev libsundials-dev libspectra-dev libgtest-dev cmake g++ python3-venv python3-dev; do
+for pkg in libeigen3-dev libsundials-dev libspectra-dev libgtest-dev ccache cmake g++ python3-venv python3-dev; do
   case "$pkg" in
     cmake) command -v cmake >/dev/null 2>&1 && continue ;;
     g++) command -v g++ >/dev/null 2>&1 && continue ;;
@@ -29,6 +29,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   as_root apt-get update -qq
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+
+source "$MODALCPP_ROOT/scripts/build_env.sh"
 
 VENV="${MODALCPP_VENV:-$MODALCPP_ROOT/.venv}"
 if [ ! -x "$VENV/bin/python" ]; then
