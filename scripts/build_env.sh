@@ -7,4 +7,8 @@ if command -v ccache >/dev/null 2>&1; then
   export CCACHE_NOHASHDIR=1   # the same sources built in different build dirs share entries
   export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
   export CMAKE_C_COMPILER_LAUNCHER="${CMAKE_C_COMPILER_LAUNCHER:-ccache}"
+  # One compiler name for every build: ccache keys on it, and CMake's Makefile builds
+  # would pick /usr/bin/c++ where scikit-build-core's Ninja build picks g++.
+  if [ -z "${CXX:-}" ] && command -v g++ >/dev/null 2>&1; then export CXX=g++; fi
+  if [ -z "${CC:-}" ] && command -v gcc >/dev/null 2>&1; then export CC=gcc; fi
 fi
