@@ -41,7 +41,7 @@ if(TARGET MPI::MPI_C)
 else()
   set(MODALCPP_SUNDIALS_MPI OFF)
 endif()
-message(STATUS "modalcpp: SUNDIALS ${SUNDIALS_VERSION} (${SUNDIALS_DIR}, MPI ${MODALCPP_SUNDIALS_MPI})")
+message(STATUS "modalcpp: SUNDIALS ${SUNDIALS_VERSION} (${SUNDIALS_DIR}; links MPI::MPI_C: ${MODALCPP_SUNDIALS_MPI})")
 # Spectra (header-only) is used inside the library's sources only: consumers of the
 # installed package do not need it.
 find_package(Spectra 1.0 REQUIRED)

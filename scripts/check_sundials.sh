@@ -110,7 +110,8 @@ if [ ! -f "$stamp" ]; then
     || { cat "$work/sundials-configure.log" >&2; exit 1; }
   cmake --build "$work/sundials-build" -j "$jobs" >"$work/sundials-build.log" 2>&1 \
     || { tail -n 50 "$work/sundials-build.log" >&2; exit 1; }
-  cmake --install "$work/sundials-build" >/dev/null
+  cmake --install "$work/sundials-build" >"$work/sundials-install.log" 2>&1 \
+    || { tail -n 50 "$work/sundials-install.log" >&2; exit 1; }
   touch "$stamp"
 fi
 spectra_root="$work/spectra"
