@@ -2,6 +2,11 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/impact/impact_model.hpp"
@@ -49,7 +54,32 @@ void register_impact(py::module_& m) {
       .def_readonly("force_extrema", &SolverStats::force_extrema)
       .def_readonly("last_order", &SolverStats::last_order)
       .def_readonly("last_step", &SolverStats::last_step)
-      .def_readonly("wall_time", &SolverStats::wall_time);
+      .def_readonly("wall_time", &SolverStats::wall_time)
+      .def(py::pickle(
+          [](const SolverStats& s) {
+            return py::make_tuple(s.method, s.steps, s.rhs_evaluations, s.jacobian_evaluations,
+                                  s.nonlinear_iterations, s.nonlinear_convergence_failures,
+                                  s.error_test_failures, s.root_events, s.breakpoint_stops,
+                                  s.force_extrema, s.last_order, s.last_step, s.wall_time);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 13) throw std::runtime_error("SolverStats: invalid pickle state");
+            SolverStats s;
+            s.method = t[0].cast<std::string>();
+            s.steps = t[1].cast<long>();
+            s.rhs_evaluations = t[2].cast<long>();
+            s.jacobian_evaluations = t[3].cast<long>();
+            s.nonlinear_iterations = t[4].cast<long>();
+            s.nonlinear_convergence_failures = t[5].cast<long>();
+            s.error_test_failures = t[6].cast<long>();
+            s.root_events = t[7].cast<long>();
+            s.breakpoint_stops = t[8].cast<long>();
+            s.force_extrema = t[9].cast<long>();
+            s.last_order = t[10].cast<int>();
+            s.last_step = t[11].cast<double>();
+            s.wall_time = t[12].cast<double>();
+            return s;
+          }));
 
   using modalcpp::ImpactResult;
   py::class_<ImpactResult>(m, "ImpactResult")
@@ -74,7 +104,32 @@ void register_impact(py::module_& m) {
             }
             return py::make_tuple(std::move(s.frequency), std::move(s.amplitude));
           },
-          "window"_a = "hann");
+          "window"_a = "hann")
+      .def("low_pass_force", &ImpactResult::low_pass_force, "cutoff_hz"_a,
+           py::call_guard<py::gil_scoped_release>())
+      .def("low_pass_peak", &ImpactResult::low_pass_peak, "cutoff_hz"_a,
+           py::call_guard<py::gil_scoped_release>())
+      .def(py::pickle(
+          [](const ImpactResult& r) {
+            return py::make_tuple(r.time, r.contact_force, r.wheel_displacement,
+                                  r.rail_displacement, r.excitation, r.in_contact, r.peak_force,
+                                  r.peak_time, r.contact_loss_intervals, r.stats);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 10) throw std::runtime_error("ImpactResult: invalid pickle state");
+            ImpactResult r;
+            r.time = t[0].cast<VectorXd>();
+            r.contact_force = t[1].cast<VectorXd>();
+            r.wheel_displacement = t[2].cast<VectorXd>();
+            r.rail_displacement = t[3].cast<VectorXd>();
+            r.excitation = t[4].cast<VectorXd>();
+            r.in_contact = t[5].cast<Eigen::Array<bool, Eigen::Dynamic, 1>>();
+            r.peak_force = t[6].cast<double>();
+            r.peak_time = t[7].cast<double>();
+            r.contact_loss_intervals = t[8].cast<std::vector<std::pair<double, double>>>();
+            r.stats = t[9].cast<modalcpp::SolverStats>();
+            return r;
+          }));
 
   using modalcpp::ImpactModel;
   py::class_<ImpactModel>(m, "ImpactModel")

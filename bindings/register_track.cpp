@@ -5,6 +5,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <stdexcept>
+
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/track.hpp"
@@ -100,7 +102,18 @@ void register_track(py::module_& m) {
       .def_readwrite("second_moment", &RailProperties::second_moment)
       .def_readwrite("shear_coefficient", &RailProperties::shear_coefficient)
       .def_readwrite("loss_factor", &RailProperties::loss_factor)
-      .def_property_readonly("mass_per_length", &RailProperties::mass_per_length);
+      .def_property_readonly("mass_per_length", &RailProperties::mass_per_length)
+      .def(py::pickle(
+          [](const RailProperties& r) {
+            return py::make_tuple(r.youngs_modulus, r.shear_modulus, r.density, r.area,
+                                  r.second_moment, r.shear_coefficient, r.loss_factor);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 7) throw std::runtime_error("RailProperties: invalid pickle state");
+            return RailProperties{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                                  t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>(),
+                                  t[6].cast<double>()};
+          }));
 
   using modalcpp::SupportProperties;
   py::class_<SupportProperties>(m, "SupportProperties")
@@ -115,7 +128,18 @@ void register_track(py::module_& m) {
       .def_readwrite("sleeper_mass", &SupportProperties::sleeper_mass)
       .def_readwrite("ballast_stiffness", &SupportProperties::ballast_stiffness)
       .def_readwrite("ballast_loss_factor", &SupportProperties::ballast_loss_factor)
-      .def_readwrite("sleeper_spacing", &SupportProperties::sleeper_spacing);
+      .def_readwrite("sleeper_spacing", &SupportProperties::sleeper_spacing)
+      .def(py::pickle(
+          [](const SupportProperties& p) {
+            return py::make_tuple(p.pad_stiffness, p.pad_loss_factor, p.sleeper_mass,
+                                  p.ballast_stiffness, p.ballast_loss_factor, p.sleeper_spacing);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw std::runtime_error("SupportProperties: invalid pickle state");
+            return SupportProperties{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                                     t[3].cast<double>(), t[4].cast<double>(),
+                                     t[5].cast<double>()};
+          }));
 
   m.def(
       "infinite_rail_receptance",
@@ -149,7 +173,18 @@ void register_track(py::module_& m) {
       .def("kinks", &ModalTrack::kinks, "x0"_a, "x1"_a)
       .def("state_space_at", &ModalTrack::state_space_at, "x"_a)
       .def("receptance_at_array", &ModalTrack::receptance_at, "x"_a, "f_hz"_a, release())
-      .def("static_state_at", &ModalTrack::static_state_at, "x"_a, "load"_a);
+      .def("static_state_at", &ModalTrack::static_state_at, "x"_a, "load"_a)
+      .def(py::pickle(
+          [](const ModalTrack& t) {
+            return py::make_tuple(t.omega(), t.damping(), t.rail_shapes(), t.element_length(),
+                                  t.shear_parameter(), t.excitation_origin(), t.end_margin());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 7) throw std::runtime_error("ModalTrack: invalid pickle state");
+            return ModalTrack(t[0].cast<VectorXd>(), t[1].cast<VectorXd>(),
+                              t[2].cast<MatrixXd>(), t[3].cast<double>(), t[4].cast<double>(),
+                              t[5].cast<double>(), t[6].cast<double>());
+          }));
 
   using modalcpp::DiscreteSupportTrack;
   py::class_<DiscreteSupportTrack>(m, "DiscreteSupportTrack")

@@ -6,12 +6,14 @@ adds figures, file formats and the command line ``python -m modalcpp``.
 """
 
 from . import accuracy, examples
+from .cases import ImpactCase
 from ._core import SolverError, __version__, build_info
 from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
 from .fe_wheel import FeWheel, load_fe_model
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
 from .impact import ImpactModel, ImpactResult
 from .quiet_start import quiet_start_comparison
+from .sweep import sweep
 from .sparse_modes import SolveReport, SparseModes, count_eigenvalues_below
 from .track import (
     DiscreteSupportTrack,
@@ -41,6 +43,7 @@ __all__ = [
     "FeWheel",
     "GapJoint",
     "HertzContact",
+    "ImpactCase",
     "ImpactModel",
     "ImpactResult",
     "LumpedTrack",
@@ -70,6 +73,7 @@ __all__ = [
     "read_matrix_market",
     "resolve_dofs",
     "solve_modes",
+    "sweep",
     "weighted_distance",
     "write_dof_map",
     "write_matrix_market",

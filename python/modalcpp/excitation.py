@@ -6,6 +6,9 @@ flat); a rail profile z(x) is positive UP. x is the rolling distance along the r
 
 from __future__ import annotations
 
+import operator
+import pickle
+
 import numpy as np
 
 from . import _core
@@ -18,13 +21,34 @@ class Excitation(_core.Excitation):
     ``Excitation()`` is a level rail. Build others with the class methods or the
     conveniences :class:`DippedJoint`, :class:`StepJoint`, :class:`GapJoint`,
     :class:`WheelFlat`; add them (``joint + roughness``).
+
+    Pickling rebuilds the excitation from its recipe (the factory and its arguments, or
+    the terms of a sum), so a pickled excitation gives the same r(x) bit for bit. An
+    excitation copied from a bare ``_core.Excitation`` has no recipe and refuses pickling.
     """
 
     def __init__(self, other: _core.Excitation | None = None) -> None:
         if other is None:
             super().__init__()
+            self._recipe = (Excitation, ())
         else:
             super().__init__(other)
+            self._recipe = (Excitation, (other,)) if isinstance(other, Excitation) else None
+
+    @classmethod
+    def _built(cls, impl: _core.Excitation, recipe: tuple | None) -> Excitation:
+        out = Excitation(impl)
+        out._recipe = recipe
+        return out
+
+    def __reduce__(self):
+        recipe = getattr(self, "_recipe", None)
+        if recipe is None:
+            raise pickle.PicklingError(
+                f"{type(self).__name__}: cannot pickle an excitation copied from a bare "
+                "_core.Excitation (its recipe is unknown); build it with the Excitation "
+                "factories, the joint and flat classes and sums of them")
+        return recipe
 
     # ------------------------------------------------------------ factories
     @classmethod
@@ -33,9 +57,10 @@ class Excitation(_core.Excitation):
         ``z(x)`` (m, positive up; piecewise linear between samples, held at its end
         values): the exact upper envelope of circles ``h = max z(xi) + sqrt(R^2 - (x-xi)^2)``,
         ``r = R - h``. O(n); 10^5 samples take milliseconds."""
-        return Excitation(_core.Excitation.from_rail_profile(
-            as_float_array(x, "x", 1), as_float_array(z, "z", 1),
-            as_scalar(wheel_radius, "wheel_radius")))
+        args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(z, "z", 1)),
+                as_scalar(wheel_radius, "wheel_radius"))
+        return cls._built(_core.Excitation.from_rail_profile(*args),
+                          (Excitation.from_rail_profile, args))
 
     @classmethod
     def from_trajectory(cls, x, r, interpolation: str = "linear",
@@ -43,16 +68,17 @@ class Excitation(_core.Excitation):
         """A trajectory r(x) (m) given by samples, held at its end values outside them.
         ``interpolation="linear"`` (kinks where the slope changes by more than
         ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline)."""
-        return Excitation(_core.Excitation.from_trajectory(
-            as_float_array(x, "x", 1), as_float_array(r, "r", 1), interpolation,
-            as_scalar(kink_tolerance, "kink_tolerance")))
+        args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(r, "r", 1)),
+                interpolation, as_scalar(kink_tolerance, "kink_tolerance"))
+        return cls._built(_core.Excitation.from_trajectory(*args),
+                          (Excitation.from_trajectory, args))
 
     @classmethod
     def harmonic(cls, amplitude: float, wavelength: float, phase: float = 0.0) -> Excitation:
         """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)`` (m, m, rad)."""
-        return Excitation(_core.Excitation.harmonic(as_scalar(amplitude, "amplitude"),
-                                             as_scalar(wavelength, "wavelength"),
-                                             as_scalar(phase, "phase")))
+        args = (as_scalar(amplitude, "amplitude"), as_scalar(wavelength, "wavelength"),
+                as_scalar(phase, "phase"))
+        return cls._built(_core.Excitation.harmonic(*args), (Excitation.harmonic, args))
 
     # ------------------------------------------------------------ evaluation
     def r(self, x):
@@ -81,7 +107,8 @@ class Excitation(_core.Excitation):
     def __add__(self, other: _core.Excitation) -> Excitation:
         if not isinstance(other, _core.Excitation):
             return NotImplemented
-        return Excitation(_core.Excitation.__add__(self, other))
+        recipe = (operator.add, (self, other)) if isinstance(other, Excitation) else None
+        return Excitation._built(_core.Excitation.__add__(self, other), recipe)
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}(breakpoints={len(self.breakpoints)})"
@@ -105,6 +132,10 @@ class DippedJoint(Excitation):
         super().__init__(_core.Excitation.dipped_joint(
             self.total_angle, self.half_length, self.position, shape, self.wheel_radius))
 
+    def __reduce__(self):
+        return (DippedJoint, (self.total_angle, self.half_length, self.position, self.shape,
+                              self.wheel_radius))
+
     def surface(self, x) -> np.ndarray:
         """The rail surface ``z(x)`` (m, positive up) of the joint at positions ``x`` (m):
         the continuous shape the trajectory ``r`` is built from."""
@@ -125,8 +156,12 @@ class StepJoint(Excitation):
     def __init__(self, height: float, position: float, wheel_radius: float = 0.46) -> None:
         self.height = as_scalar(height, "height")
         self.position = as_scalar(position, "position")
+        self.wheel_radius = as_scalar(wheel_radius, "wheel_radius")
         super().__init__(_core.Excitation.step_joint(self.height, self.position,
-                                                     as_scalar(wheel_radius, "wheel_radius")))
+                                                     self.wheel_radius))
+
+    def __reduce__(self):
+        return (StepJoint, (self.height, self.position, self.wheel_radius))
 
     def __repr__(self) -> str:
         return f"StepJoint(height={self.height}, position={self.position})"
@@ -138,8 +173,12 @@ class GapJoint(Excitation):
     def __init__(self, width: float, position: float, wheel_radius: float = 0.46) -> None:
         self.width = as_scalar(width, "width")
         self.position = as_scalar(position, "position")
+        self.wheel_radius = as_scalar(wheel_radius, "wheel_radius")
         super().__init__(_core.Excitation.gap_joint(self.width, self.position,
-                                                    as_scalar(wheel_radius, "wheel_radius")))
+                                                    self.wheel_radius))
+
+    def __reduce__(self):
+        return (GapJoint, (self.width, self.position, self.wheel_radius))
 
     def __repr__(self) -> str:
         return f"GapJoint(width={self.width}, position={self.position})"
@@ -160,9 +199,13 @@ class WheelFlat(Excitation):
         self.position = as_scalar(position, "position")
         self.rounded = bool(rounded)
         self.repeat = bool(repeat)
+        self.wheel_radius = as_scalar(wheel_radius, "wheel_radius")
         super().__init__(_core.Excitation.wheel_flat(
-            self.length, self.position, self.rounded, as_scalar(wheel_radius, "wheel_radius"),
-            self.repeat))
+            self.length, self.position, self.rounded, self.wheel_radius, self.repeat))
+
+    def __reduce__(self):
+        return (WheelFlat, (self.length, self.position, self.rounded, self.wheel_radius,
+                            self.repeat))
 
     def __repr__(self) -> str:
         return (f"WheelFlat(length={self.length}, position={self.position}, "

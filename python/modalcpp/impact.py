@@ -23,13 +23,16 @@ class ImpactResult:
     ``in_contact`` (bool), ``peak_force`` (N), ``peak_time`` (s),
     ``contact_loss_intervals`` ((k, 2) array of [t_loss, t_regain] in s), ``stats``
     (solver statistics: steps, rhs_evaluations, jacobian_evaluations, root_events,
-    breakpoint_stops, wall_time, ...).
+    breakpoint_stops, wall_time, ...). Pickles with every array and statistic.
     """
 
     __slots__ = ("_impl",)
 
     def __init__(self, impl: _core.ImpactResult) -> None:
         self._impl = impl
+
+    def __reduce__(self):
+        return (ImpactResult, (self._impl,))
 
     time = property(lambda self: np.array(self._impl.time))
     contact_force = property(lambda self: np.array(self._impl.contact_force))
@@ -49,6 +52,19 @@ class ImpactResult:
         """Single-sided amplitude spectrum of the force (mean removed): (frequency Hz,
         amplitude N). Needs a uniform time grid (simulate with ``output_dt``)."""
         return self._impl.spectrum_arrays(window)
+
+    def low_pass_force(self, cutoff_hz: float = 100.0) -> np.ndarray:
+        """The contact force (N) low-passed at ``cutoff_hz`` (Hz) without phase shift: a
+        2nd-order Butterworth run forward and backward (gain |H|^2, -6 dB at the cut-off),
+        with ``scipy.signal.filtfilt``'s default edges (odd extension of 9 samples, steady
+        initial state). Needs a uniform time grid (simulate with ``output_dt``), at least
+        10 samples and a cut-off below the Nyquist frequency."""
+        return self._impl.low_pass_force(as_scalar(cutoff_hz, "cutoff_hz"))
+
+    def low_pass_peak(self, cutoff_hz: float = 100.0) -> float:
+        """The peak (N) of :meth:`low_pass_force`: at 100 Hz, a P2-type force (the
+        low-frequency peak that loads the sleepers and ballast)."""
+        return self._impl.low_pass_peak(as_scalar(cutoff_hz, "cutoff_hz"))
 
     def stats_dict(self) -> dict:
         s = self.stats
@@ -110,6 +126,9 @@ class ImpactModel:
     The state starts in static equilibrium under W on the excitation at t = 0, the
     wheel's modal initial conditions by the paper's transform (so a level rail keeps the
     force at W).
+
+    Pickles as its parts (wheel, track, contact, excitation, load, speed, start), so an
+    unpickled model simulates bit for bit the same.
     """
 
     def __init__(self, wheel: _core.ModalWheel | None = None, track: _core.Track | None = None,
@@ -130,6 +149,10 @@ class ImpactModel:
         self._impl = _core.ImpactModel(self.wheel, self.track, self.contact, self.excitation,
                                        as_scalar(load, "load"), as_scalar(speed, "speed"),
                                        as_scalar(start, "start"))
+
+    def __reduce__(self):
+        return (ImpactModel, (self.wheel, self.track, self.contact, self.excitation, self.load,
+                              self.speed, self.start))
 
     load = property(lambda self: self._impl.load)
     speed = property(lambda self: self._impl.speed)

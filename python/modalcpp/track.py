@@ -25,6 +25,9 @@ class LumpedTrack(_core.LumpedTrack):
         """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
         return _receptance(self, f_hz)
 
+    def __reduce__(self):
+        return (LumpedTrack, (self.mass, self.stiffness, self.damping))
+
     def __repr__(self) -> str:
         return f"LumpedTrack(mass={self.mass}, stiffness={self.stiffness:.4g}, damping={self.damping:.4g})"
 
@@ -40,6 +43,9 @@ class EquivalentTrack(_core.EquivalentTrack):
     def receptance(self, f_hz) -> np.ndarray:
         """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
         return _receptance(self, f_hz)
+
+    def __reduce__(self):
+        return (EquivalentTrack, (self.a, self.b))
 
     def __repr__(self) -> str:
         return f"EquivalentTrack(order={len(self.a) - 1})"
@@ -99,6 +105,10 @@ class TwoLayerTrack(_core.TwoLayerTrack):
         """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
         return _receptance(self, f_hz)
 
+    def __reduce__(self):
+        return (TwoLayerTrack, (self.rail_mass, self.pad_stiffness, self.pad_damping,
+                                self.sleeper_mass, self.ballast_stiffness, self.ballast_damping))
+
     def __repr__(self) -> str:
         return (f"TwoLayerTrack(rail_mass={self.rail_mass:.4g}, pad_stiffness={self.pad_stiffness:.4g}, "
                 f"pad_damping={self.pad_damping:.4g}, sleeper_mass={self.sleeper_mass:.4g}, "
@@ -134,6 +144,7 @@ class ModalTrack(_core.ModalTrack):
     L^2) of the elements (0: Euler-Bernoulli); ``excitation_origin`` (m, the rail
     position of the excitation's x = 0); ``end_margin`` (m, how close to a rail end the
     contact point may come). Usually built by :meth:`DiscreteSupportTrack.modal_track`.
+    Pickles through the compiled class (its modes, shapes and excitation origin).
     """
 
     def __init__(self, omega, damping, rail_shapes, element_length: float, shear_parameter: float,
@@ -212,6 +223,9 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         else:
             t = super().modal_track(fmax, as_scalar(excitation_origin, "excitation_origin"))
         return ModalTrack._wrap(t)
+
+    def __reduce__(self):
+        return (DiscreteSupportTrack, (self.rail, self.support, self.bays, self.elements_per_bay))
 
     def __repr__(self) -> str:
         return (f"DiscreteSupportTrack(bays={self.bays}, elements_per_bay={self.elements_per_bay}, "

@@ -83,6 +83,11 @@ class ModalWheel(_core.ModalWheel):
         included, at frequencies ``f_hz`` (Hz, > 0)."""
         return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
 
+    def __reduce__(self):
+        # from_modes stores omega, phi, zeta and psi as given: the same wheel bit for bit.
+        psi = None if self.load_at_contact else self.load_shapes
+        return (ModalWheel.from_modes, (self.omega, self.contact_shapes, self.damping, psi))
+
     def __repr__(self) -> str:
         return f"ModalWheel(modes={self.mode_count}, rigid={int(np.sum(self.is_rigid))})"
 
@@ -113,6 +118,9 @@ class HertzContact(_core.HertzContact):
         d = as_float_array(delta, "delta", (0, 1))
         out = self.stiffness_array(np.atleast_1d(d))
         return float(out[0]) if d.ndim == 0 else out
+
+    def __reduce__(self):
+        return (HertzContact, (self.c_h,))
 
     def __repr__(self) -> str:
         return f"HertzContact(c_h={self.c_h:.4g})"

@@ -1,13 +1,16 @@
-// ImpactResult::spectrum (own radix-2 / Bluestein FFT) and the shared recorder helpers.
+// ImpactResult::spectrum (own radix-2 / Bluestein FFT), the uniform-grid check and the
+// shared recorder helpers.
 #include "modalcpp/impact/impact_result.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "impact/integrator_common.hpp"
+#include "impact/uniform_grid.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
@@ -86,19 +89,8 @@ Spectrum ImpactResult::spectrum(SpectrumWindow window) const {
   const Eigen::Index n = time.size();
   if (n < 2) check::fail("time", "needs at least 2 samples for a spectrum");
   check::size("contact_force", contact_force.size(), n, "one per time sample");
-  check::finite("time", time);
   check::finite("contact_force", contact_force);
-  const double dt = (time[n - 1] - time[0]) / static_cast<double>(n - 1);
-  if (!(dt > 0.0)) check::fail("time", "must be increasing for a spectrum");
-  for (Eigen::Index i = 1; i < n; ++i) {
-    const double h = time[i] - time[i - 1];
-    if (std::abs(h - dt) > 1e-6 * dt) {
-      std::ostringstream s;
-      s << "is not a uniform grid (step " << h << " s at index " << i << " vs mean " << dt
-        << " s); the spectrum needs uniform samples: simulate with output_dt";
-      check::fail("time", s.str());
-    }
-  }
+  const double dt = detail::uniform_step(time, "the spectrum");
   const double mean = contact_force.mean();
   std::vector<double> w(static_cast<std::size_t>(n), 1.0);
   if (window == SpectrumWindow::hann) {
@@ -123,6 +115,23 @@ Spectrum ImpactResult::spectrum(SpectrumWindow window) const {
 }
 
 namespace detail {
+
+double uniform_step(const Eigen::VectorXd& time, const char* purpose) {
+  const Eigen::Index n = time.size();
+  check::finite("time", time);
+  const double dt = n > 1 ? (time[n - 1] - time[0]) / static_cast<double>(n - 1) : 0.0;
+  if (!(dt > 0.0)) check::fail("time", std::string("must be increasing for ") + purpose);
+  for (Eigen::Index i = 1; i < n; ++i) {
+    const double h = time[i] - time[i - 1];
+    if (std::abs(h - dt) > 1e-6 * dt) {
+      std::ostringstream s;
+      s << "is not a uniform grid (step " << h << " s at index " << i << " vs mean " << dt
+        << " s); " << purpose << " needs uniform samples: simulate with output_dt";
+      check::fail("time", s.str());
+    }
+  }
+  return dt;
+}
 
 bool parabola_peak(double t0, double f0, double t1, double f1, double t2, double f2,
                    double& t_peak, double& f_peak) {

@@ -1,0 +1,339 @@
+"""Parameter studies: :func:`sweep` runs one impact simulation per case of a grid, in this
+thread, on threads, on a process pool or on a Dask cluster, with a progress bar and a
+resumable store, and returns one table row per case."""
+
+from __future__ import annotations
+
+import concurrent.futures
+import dataclasses
+import inspect
+import itertools
+import math
+import pickle
+import sys
+import time
+import uuid
+from typing import Callable, Iterator, Literal
+
+import numpy as np
+
+from . import _core
+from .cases import ImpactCase
+from .impact import ImpactModel, ImpactResult
+from .study_store import StudyStore, jsonable
+
+#: Cut-off (Hz) of the low-pass filter behind the ``p2_force`` metric.
+P2_CUTOFF_HZ = 100.0
+
+#: The metrics every sweep records, with their units.
+DEFAULT_METRICS = {
+    "peak_force": "N, largest contact force",
+    "peak_time": "s, time of peak_force",
+    "min_force": "N, smallest recorded contact force (0 when contact is lost)",
+    "contact_loss_time": "s, total time out of contact",
+    "p2_force": "N, peak of the force low-passed at P2_CUTOFF_HZ by a zero-phase (forward-"
+                "backward) 2nd-order Butterworth filter (ImpactResult.low_pass_peak)",
+}
+
+#: How often Dask runs a case again after its task failed (e.g. the worker died).
+DASK_RETRIES = 2
+
+_RESULT_COLUMNS = ("status", "error", "wall_time")
+_SIMULATE_OPTIONS = tuple(p for p in inspect.signature(ImpactModel.simulate).parameters
+                          if p not in ("self", "t_end", "method"))
+
+
+def default_metrics(result: ImpactResult) -> dict[str, float]:
+    """The :data:`DEFAULT_METRICS` of one result (``p2_force`` needs a uniform grid)."""
+    loss = result.contact_loss_intervals
+    return {
+        "peak_force": float(result.peak_force),
+        "peak_time": float(result.peak_time),
+        "min_force": float(result.contact_force.min()),
+        "contact_loss_time": float(np.sum(loss[:, 1] - loss[:, 0])) if len(loss) else 0.0,
+        "p2_force": float(result.low_pass_peak(P2_CUTOFF_HZ)),
+    }
+
+
+@dataclasses.dataclass(frozen=True)
+class _Study:
+    """Everything a case needs besides its parameters (pickled to process and Dask workers)."""
+
+    factory: object
+    t_end: object
+    method: str
+    options: dict
+    metrics: dict
+
+    def model_and_end(self, params: dict) -> tuple[ImpactModel, float]:
+        if isinstance(self.factory, ImpactCase):
+            case = dataclasses.replace(self.factory, **params)
+            model = case.model()
+            end = case.duration() if self.t_end is None else self.t_end
+        else:
+            model = self.factory(**params)
+            end = self.t_end
+        if not isinstance(model, ImpactModel):
+            raise TypeError(f"factory: returned a {type(model).__name__}, not an ImpactModel")
+        return model, (end(**params) if callable(end) else end)
+
+
+def run_case(study: _Study, params: dict) -> dict:
+    """One case: build, simulate, measure. A case that raises is recorded as failed (never
+    raised): ``{"metrics", "status", "error", "wall_time"}``."""
+    t0 = time.perf_counter()
+    try:
+        model, end = study.model_and_end(params)
+        result = model.simulate(end, study.method, **study.options)
+        values = default_metrics(result)
+        for name, fn in study.metrics.items():
+            values[name] = float(fn(result))
+        status, error = "ok", ""
+    except Exception as e:  # noqa: BLE001 - every case error is data
+        values, status, error = {}, "failed", f"{type(e).__name__}: {e}"
+    return {"metrics": values, "status": status, "error": error,
+            "wall_time": time.perf_counter() - t0}
+
+
+def _lost(e: BaseException) -> dict:
+    # The case never reported (worker lost, pool broken): failed, and not stored, so that
+    # a later call with the same store computes it again.
+    return {"metrics": {}, "status": "failed", "error": f"{type(e).__name__}: {e}",
+            "wall_time": math.nan, "stored": False}
+
+
+# ------------------------------------------------------------------ argument checks
+def _cases(grid) -> tuple[list[dict], list[str]]:
+    """The cases of ``grid`` and the parameter names (in first-seen order)."""
+    if isinstance(grid, dict):
+        names = list(grid)
+        values = []
+        for k in names:
+            v = grid[k]
+            if isinstance(v, (str, bytes)) or not hasattr(v, "__iter__"):
+                raise TypeError(f"grid: {k!r} must be a sequence of values, got "
+                                f"{type(v).__name__}; write [{v!r}] for a single value")
+            values.append(list(v))
+        cases = [dict(zip(names, combo)) for combo in itertools.product(*values)]
+    elif isinstance(grid, (list, tuple)):
+        for i, c in enumerate(grid):
+            if not isinstance(c, dict):
+                raise TypeError(f"grid: case {i} must be a dict of parameters, got "
+                                f"{type(c).__name__}")
+        cases = [dict(c) for c in grid]
+        names = list(dict.fromkeys(k for c in cases for k in c))
+    else:
+        raise TypeError("grid: must be a dict name -> sequence (the Cartesian product) or a "
+                        f"list of dicts (explicit cases), got {type(grid).__name__}")
+    for k in names:
+        if not isinstance(k, str):
+            raise TypeError(f"grid: parameter names must be strings, got {k!r}")
+    return cases, names
+
+
+def _describe(obj):
+    """A stable name of a factory, t_end or metric for the store's manifest."""
+    if isinstance(obj, ImpactCase):
+        return {"ImpactCase": jsonable(dataclasses.asdict(obj), "factory")}
+    if obj is None or isinstance(obj, (int, float)):
+        return obj
+    target = obj if hasattr(obj, "__qualname__") else type(obj)
+    return f"{getattr(target, '__module__', '?')}.{target.__qualname__}"
+
+
+def _check(factory, params: list[str], t_end, method: str, metrics, options: dict):
+    if isinstance(factory, ImpactCase):
+        fields = {f.name for f in dataclasses.fields(ImpactCase)}
+        unknown = [p for p in params if p not in fields]
+        if unknown:
+            raise ValueError(f"grid: {', '.join(map(repr, unknown))} not a field of ImpactCase "
+                             f"(fields: {', '.join(sorted(fields))})")
+    elif not callable(factory):
+        raise TypeError("factory: must be a callable factory(**params) -> ImpactModel or an "
+                        f"ImpactCase, got {type(factory).__name__}")
+    if t_end is None:
+        if not isinstance(factory, ImpactCase):
+            raise TypeError("t_end: None (the case's own duration) needs an ImpactCase factory; "
+                            "give seconds or a callable t_end(**params)")
+    elif not callable(t_end):
+        if isinstance(t_end, bool) or not isinstance(t_end, (int, float, np.floating, np.integer)):
+            raise TypeError(f"t_end: must be seconds or a callable t_end(**params), got "
+                            f"{type(t_end).__name__}")
+        if not (math.isfinite(t_end) and t_end > 0):
+            raise ValueError(f"t_end: must be positive and finite, got {t_end}")
+    if method not in ("rk4", "cvode"):
+        raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
+    unknown = [k for k in options if k not in _SIMULATE_OPTIONS]
+    if unknown:
+        raise TypeError(f"simulate_options: unknown option {', '.join(map(repr, unknown))}; "
+                        f"ImpactModel.simulate takes {', '.join(_SIMULATE_OPTIONS)}")
+    metrics = {} if metrics is None else dict(metrics)
+    reserved = set(DEFAULT_METRICS) | set(_RESULT_COLUMNS) | set(params)
+    for name, fn in metrics.items():
+        if not isinstance(name, str) or name in reserved:
+            raise ValueError(f"metrics: {name!r} is already a column (a default metric, a "
+                             "parameter or status/error/wall_time); choose another name")
+        if not callable(fn):
+            raise TypeError(f"metrics: {name!r} must be a callable(ImpactResult) -> float, got "
+                            f"{type(fn).__name__}")
+    clash = [p for p in params if p in set(DEFAULT_METRICS) | set(_RESULT_COLUMNS)]
+    if clash:
+        raise ValueError(f"grid: parameter {clash[0]!r} has the name of a result column; "
+                         "rename it")
+    return metrics
+
+
+# ------------------------------------------------------------------ executors
+def _dask_client(executor):
+    distributed = sys.modules.get("distributed")
+    if distributed is not None and isinstance(executor, distributed.Client):
+        return executor
+    return None
+
+
+def _on_futures(pool: concurrent.futures.Executor, study, cases, todo) -> Iterator:
+    futures = {pool.submit(run_case, study, cases[i]): i for i in todo}
+    try:
+        for fut in concurrent.futures.as_completed(futures):
+            try:
+                yield futures[fut], fut.result()
+            except Exception as e:  # noqa: BLE001 - e.g. BrokenProcessPool
+                yield futures[fut], _lost(e)
+    finally:
+        for fut in futures:
+            fut.cancel()
+
+
+def _on_dask(client, study, cases, todo) -> Iterator:
+    from distributed import as_completed
+
+    token = uuid.uuid4().hex[:12]
+    futures = {client.submit(run_case, study, cases[i], pure=False, retries=DASK_RETRIES,
+                             key=f"modalcpp-sweep-{token}-{i}"): i for i in todo}
+    try:
+        for fut in as_completed(list(futures)):
+            try:
+                yield futures[fut], fut.result()
+            except Exception as e:  # noqa: BLE001 - e.g. KilledWorker after the retries
+                yield futures[fut], _lost(e)
+    finally:
+        client.cancel(list(futures))
+
+
+def _run(executor, study, cases, todo) -> Iterator:
+    if executor is None:
+        for i in todo:
+            yield i, run_case(study, cases[i])
+        return
+    client = _dask_client(executor)
+    if client is not None:
+        yield from _on_dask(client, study, cases, todo)
+    elif isinstance(executor, concurrent.futures.Executor):
+        yield from _on_futures(executor, study, cases, todo)
+    elif isinstance(executor, (int, np.integer)) and not isinstance(executor, bool):
+        if executor < 1:
+            raise ValueError(f"executor: a number of threads must be >= 1, got {executor}")
+        with concurrent.futures.ThreadPoolExecutor(int(executor)) as pool:
+            yield from _on_futures(pool, study, cases, todo)
+    else:
+        raise TypeError("executor: must be None (serial), a number of threads, a "
+                        "concurrent.futures.Executor or a dask.distributed.Client, got "
+                        f"{type(executor).__name__}")
+
+
+# ------------------------------------------------------------------ the study
+def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
+          method: Literal["rk4", "cvode"] = "rk4", executor=None, store=None,
+          progress: bool = True, metrics: dict | None = None, **simulate_options):
+    """Run one impact simulation per case of ``grid`` and tabulate its metrics.
+
+    factory : ``factory(**params) -> ImpactModel`` (a module-level function for process
+        and Dask executors: it is pickled), or an :class:`ImpactCase` whose fields the
+        parameters override.
+    grid : a dict ``name -> sequence`` (the Cartesian product, row-major in the dict's
+        order: the last name varies fastest) or a list of dicts (explicit cases, e.g.
+        Monte Carlo samples).
+    t_end : seconds, a callable ``t_end(**params)``, or None with an ImpactCase factory
+        (each case's own ``duration()``).
+    method, simulate_options : passed to :meth:`ImpactModel.simulate` (``dt``,
+        ``output_dt``, ``rtol``, ...). The ``p2_force`` metric needs a uniform time grid,
+        so ``output_dt`` defaults to ``dt`` (RK4's own step times) with ``method="rk4"``
+        and to 1e-5 s with ``method="cvode"``.
+    executor : None (serial, in this thread), an int n (n threads: the integrators
+        release the GIL), a ``concurrent.futures.Executor`` (e.g. a process pool) or a
+        ``dask.distributed.Client``. Dask reschedules the cases of a lost worker and runs
+        a failed task again up to :data:`DASK_RETRIES` times; a process pool cannot
+        survive a killed worker, whose cases are then recorded as failed.
+    store : a directory. Each finished case is written there atomically as it finishes;
+        a later call with the same store, factory, grid, t_end, method, options and
+        metrics computes only the missing cases (and those whose worker was lost). A
+        store of another study is refused (ValueError).
+    progress : a tqdm bar on stderr (done/total, failures, time left); silent if False.
+    metrics : ``name -> callable(ImpactResult) -> float``, added to
+        :data:`DEFAULT_METRICS` (``peak_force`` N, ``peak_time`` s, ``min_force`` N,
+        ``contact_loss_time`` s, ``p2_force`` N).
+
+    Returns a pandas DataFrame, one row per case in grid order: the parameters, the
+    metrics (NaN for a failed case), ``status`` ("ok" or "failed"), ``error`` ("Type:
+    message" of a failed case, else "") and ``wall_time`` (s, the case's own time in its
+    worker). ``df.attrs["computed"]`` is the number of cases this call computed (the rest
+    came from the store). A case that raises never stops the study. The numbers do not
+    depend on the executor (the integrators are deterministic).
+    """
+    import pandas as pd
+    from tqdm import tqdm
+
+    cases, params = _cases(grid)
+    metrics = _check(factory, params, t_end, method, metrics, simulate_options)
+    options = dict(simulate_options)
+    if "output_dt" not in options:
+        options["output_dt"] = options.get("dt", 1e-6) if method == "rk4" else 1e-5
+    study = _Study(factory, t_end, method, options, metrics)
+    if isinstance(executor, concurrent.futures.ProcessPoolExecutor):
+        try:
+            pickle.dumps(study)
+        except Exception as e:  # noqa: BLE001 - said with the argument's name
+            raise TypeError(f"factory: a process pool needs a picklable factory, t_end and "
+                            f"metrics (module-level functions or an ImpactCase): {e}") from None
+
+    records: dict[int, dict] = {}
+    st = None
+    if store is not None:
+        st = StudyStore(store, {
+            "modalcpp_version": _core.__version__,
+            "factory": _describe(factory),
+            "grid": [jsonable(c, "grid") for c in cases],
+            "t_end": _describe(t_end),
+            "method": method,
+            "simulate_options": jsonable(options, "simulate_options"),
+            "metrics": {k: _describe(v) for k, v in metrics.items()},
+        })
+        records = st.load()
+    todo = [i for i in range(len(cases)) if i not in records]
+
+    failed = sum(r["status"] != "ok" for r in records.values())
+    bar = tqdm(total=len(cases), initial=len(cases) - len(todo), desc="sweep", unit="case",
+               file=sys.stderr, disable=not progress, dynamic_ncols=True)
+    try:
+        bar.set_postfix(failed=failed)
+        for i, record in _run(executor, study, cases, todo):
+            keep = record.pop("stored", True)
+            records[i] = record
+            if st is not None and keep:
+                st.save(i, record)
+            failed += record["status"] != "ok"
+            bar.set_postfix(failed=failed, refresh=False)
+            bar.update(1)
+    finally:
+        bar.close()
+
+    names = [*DEFAULT_METRICS, *metrics]
+    rows = []
+    for i, c in enumerate(cases):
+        r = records[i]
+        rows.append({**{p: c.get(p, math.nan) for p in params},
+                     **{m: r["metrics"].get(m, math.nan) for m in names},
+                     "status": r["status"], "error": r["error"], "wall_time": r["wall_time"]})
+    df = pd.DataFrame(rows, columns=[*params, *names, *_RESULT_COLUMNS])
+    df.attrs["computed"] = len(todo)
+    return df

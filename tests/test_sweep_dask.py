@@ -1,0 +1,97 @@
+"""mc.sweep on a Dask LocalCluster (2 worker processes on loopback): the serial table,
+and a complete identical table when a worker is killed mid-study. The cluster is closed
+and every worker process is gone at the end."""
+
+import os
+import signal
+import threading
+import time
+
+import pandas as pd
+import pytest
+
+import modalcpp as mc
+import sweep_helpers as h
+
+distributed = pytest.importorskip("distributed")
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+@pytest.fixture(scope="module")
+def client():
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                       host="127.0.0.1", dashboard_address=None,
+                                       silence_logs=50)
+    c = distributed.Client(cluster)
+    pids = set()
+    try:
+        c.pids = pids  # every worker pid seen, checked after the cluster is closed
+        yield c
+        pids.update(c.run(os.getpid).values())
+    finally:
+        c.close()
+        cluster.close()
+    deadline = time.monotonic() + 30.0
+    while any(_alive(p) for p in pids) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not [p for p in pids if _alive(p)], "worker processes left behind"
+
+
+def same_table(a, b):
+    pd.testing.assert_frame_equal(a.drop(columns="wall_time"), b.drop(columns="wall_time"),
+                                  check_exact=True)
+
+
+def test_dask_gives_the_serial_table_with_failures_and_the_store(client, tmp_path):
+    grid = [{"speed_kmh": 60.0, "angle_mrad": 10.0}, {"speed_kmh": 160.0, "angle_mrad": 30.0},
+            {"joint": "bogus"}, {"speed_kmh": 100.0, "joint": "step"}]
+    client.pids.update(client.run(os.getpid).values())
+    serial = mc.sweep(h.BASE, grid, t_end=h.T_END, dt=h.DT, progress=False)
+    dask = mc.sweep(h.BASE, grid, t_end=h.T_END, dt=h.DT, progress=False, executor=client,
+                    store=tmp_path)
+    same_table(dask, serial)
+    assert dask.status.tolist() == ["ok", "ok", "failed", "ok"]
+    assert dask.attrs["computed"] == 4
+    again = mc.sweep(h.BASE, grid, t_end=h.T_END, dt=h.DT, progress=False, executor=client,
+                     store=tmp_path)
+    assert again.attrs["computed"] == 0
+    # a callable factory and t_end are shipped to the workers too
+    cases = [{"stiffness": 1.5e8, "angle_mrad": 20.0}, {"stiffness": 3e8, "angle_mrad": 5.0}]
+    kw = dict(t_end=h.time_to_pass, dt=h.DT, progress=False,
+              metrics={"max_rail": h.max_rail_displacement})
+    same_table(mc.sweep(h.lumped_model, cases, executor=client, **kw),
+               mc.sweep(h.lumped_model, cases, **kw))
+
+
+def test_a_worker_killed_mid_study_still_gives_the_complete_identical_table(client, tmp_path):
+    pids = list(client.run(os.getpid).values())
+    client.pids.update(pids)
+    total = len(h.SLOW_GRID["speed_kmh"]) * len(h.SLOW_GRID["angle_mrad"])
+    killed = {}
+
+    def kill_one_worker_after_two_cases():
+        deadline = time.monotonic() + 120.0
+        while len(list((tmp_path / "cases").glob("*.json"))) < 2:
+            if time.monotonic() > deadline:
+                return
+            time.sleep(0.01)
+        killed["done_before"] = len(list((tmp_path / "cases").glob("*.json")))
+        os.kill(pids[0], signal.SIGKILL)
+
+    killer = threading.Thread(target=kill_one_worker_after_two_cases)
+    killer.start()
+    try:
+        dask = h.run_slow_study(tmp_path, executor=client)
+    finally:
+        killer.join()
+    assert 2 <= killed["done_before"] < total  # killed mid-study
+    assert not _alive(pids[0]) or pids[0] not in client.run(os.getpid).values()
+    assert dask.attrs["computed"] == total and (dask.status == "ok").all(), dask.error.tolist()
+    same_table(dask, h.run_slow_study(None))
