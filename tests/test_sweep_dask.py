@@ -12,6 +12,7 @@ import pytest
 
 import modalcpp as mc
 import sweep_helpers as h
+from modalcpp.__main__ import main
 
 distributed = pytest.importorskip("distributed")
 
@@ -68,6 +69,17 @@ def test_dask_gives_the_serial_table_with_failures_and_the_store(client, tmp_pat
               metrics={"max_rail": h.max_rail_displacement})
     same_table(mc.sweep(h.lumped_model, cases, executor=client, **kw),
                mc.sweep(h.lumped_model, cases, **kw))
+
+
+def test_the_sweep_command_runs_on_a_scheduler_address(client, tmp_path, capsys):
+    args = ["sweep", "--speed-kmh", "100,160", "--angle-mrad", "10", "--half-length", "0.2",
+            "--position", "0.25", "--t-end", "0.015", "--dt", "5e-6", "--quiet", "--out",
+            str(tmp_path)]
+    assert main(args + ["--scheduler", client.scheduler.address]) == 0
+    assert "2 cases: 2 computed" in capsys.readouterr().out
+    on_dask = pd.read_csv(tmp_path / "results.csv")
+    assert main(args + ["--out", str(tmp_path / "serial")]) == 0
+    same_table(on_dask, pd.read_csv(tmp_path / "serial" / "results.csv"))
 
 
 def test_a_worker_killed_mid_study_still_gives_the_complete_identical_table(client, tmp_path):

@@ -4,6 +4,8 @@
   impact      one wheel/rail impact case: figure, time history (CSV, NPZ), JSON summary
   accuracy    RK4 and CVODE accuracy studies of one case: tables, figures, a verdict
   modes       the band of modes of FE matrices (Matrix Market): table, NPZ, receptance plot
+  sweep       a study of impact cases over a grid (threads or Dask, resumable):
+              results.csv and peak-force figures
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import json
 import pathlib
 import sys
 
-from .cases import JOINTS, ImpactCase
+from .cases import JOINTS, PARAMETER_LABELS, ImpactCase
 
 
 def _reproduce(args: argparse.Namespace) -> int:
@@ -212,6 +214,97 @@ def _modes(args: argparse.Namespace) -> int:
     return 0
 
 
+def parse_values(text: str, name: str) -> list[float]:
+    """A swept parameter's values: ``start:stop:count`` (equally spaced, both ends
+    included), ``a,b,c`` or one number."""
+    import numpy as np
+
+    try:
+        if ":" in text:
+            parts = text.split(":")
+            if len(parts) != 3:
+                raise ValueError("give start:stop:count")
+            count = int(parts[2])
+            if count < 1:
+                raise ValueError("count must be >= 1")
+            return np.linspace(float(parts[0]), float(parts[1]), count).tolist()
+        return [float(v) for v in text.split(",")]
+    except ValueError as e:
+        raise ValueError(f"{name}: {text!r} is not start:stop:count, a,b,c or a number ({e})") \
+            from None
+
+
+class _SweptValues(argparse.Action):
+    """Stores the values and remembers the order in which the parameters were given."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        try:
+            setattr(namespace, self.dest, parse_values(values, option_string))
+        except ValueError as e:
+            parser.error(str(e))
+        order = [k for k in (namespace.swept_order or []) if k != self.dest]
+        namespace.swept_order = order + [self.dest]
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    import itertools
+
+    from . import figures
+    from .sweep import sweep
+
+    out = pathlib.Path(args.out)
+    names = args.swept_order or []
+    grid = {k: getattr(args, k) for k in names}
+    base = ImpactCase(joint=args.joint, shape=args.shape, rounded=args.rounded,
+                      track=args.track, t_end=args.t_end)
+    options = {"output_dt": args.output_dt} if args.output_dt is not None else {}
+    if args.method == "rk4":
+        options["dt"] = args.dt
+    else:
+        options.update(variant=args.variant, rtol=args.rtol)
+    client = None
+    if args.scheduler is not None:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise ValueError("--scheduler: needs dask.distributed: pip install "
+                             "'modalcpp[dask]'") from None
+        client = executor = Client(args.scheduler)
+    elif args.workers < 1:
+        raise ValueError(f"--workers: must be >= 1, got {args.workers}")
+    else:
+        executor = None if args.workers == 1 else args.workers
+    try:
+        table = sweep(base, grid, t_end=None, method=args.method, executor=executor,
+                      store=out / "store", progress=not args.quiet, **options)
+    finally:
+        if client is not None:
+            client.close()
+    written = ["results.csv"]
+    table.to_csv(out / "results.csv", index=False)
+    try:
+        import pyarrow  # noqa: F401
+    except ImportError:
+        pass
+    else:
+        table.to_parquet(out / "results.parquet", index=False)
+        written.append("results.parquet")
+    varied = [k for k in names if len(set(grid[k])) > 1]
+    pairs = list(itertools.combinations(varied, 2)) or [(k, None) for k in varied]
+    for x, by in pairs:
+        name = f"peak_force_vs_{x}" + (f"_by_{by}.png" if by else ".png")
+        figures.sweep_figure(table, x, by, out / name, PARAMETER_LABELS)
+        written.append(name)
+    failed = int((table.status != "ok").sum())
+    print(f"{len(table)} cases: {table.attrs['computed']} computed, "
+          f"{len(table) - table.attrs['computed']} from the store, {failed} failed")
+    if failed:
+        first = table[table.status != "ok"].iloc[0]
+        print(f"first failure: {first.error}")
+    print(f"wrote {', '.join(written)} to {out} (store: {out / 'store'})")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m modalcpp", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -270,6 +363,49 @@ def build_parser() -> argparse.ArgumentParser:
                      help="modal damping ratio of the receptance, -")
     mod.add_argument("--out", default="out/modes", help="output directory")
     mod.set_defaults(func=_modes)
+
+    swp = sub.add_parser(
+        "sweep", help="a study over a grid of impact cases (threads or Dask, resumable)",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        description="Every combination of the given parameter values (start:stop:count, "
+                    "a,b,c or one number; the others keep the Example 3 defaults), each case "
+                    "until the wheel is 0.4 m past the joint unless --t-end. Cases are kept "
+                    "in OUT/store as they finish: rerun the same command to resume. Writes "
+                    "results.csv (and results.parquet with pyarrow) and one figure per pair "
+                    "of swept parameters: peak force against the first, one line per value "
+                    "of the second.")
+    swp.set_defaults(func=_sweep, swept_order=None)
+    g = swp.add_argument_group("swept parameters (start:stop:count, a,b,c or one number)")
+    for field, label in PARAMETER_LABELS.items():
+        g.add_argument("--" + field.replace("_", "-"), dest=field, action=_SweptValues,
+                       metavar="VALUES", help=label)
+    d = ImpactCase()
+    c = swp.add_argument_group("fixed case options")
+    c.add_argument("--joint", choices=JOINTS, default=d.joint, help="irregularity type")
+    c.add_argument("--shape", choices=("parabolic", "straight"), default=d.shape,
+                   help="dipped joint shape")
+    c.add_argument("--rounded", action="store_true", help="wheel flat: worn (cosine) shape")
+    c.add_argument("--track", choices=("uic60_medium", "lumped"), default=d.track,
+                   help="track model")
+    c.add_argument("--t-end", type=float, default=None,
+                   help="simulated time of every case, s (default: each case until the wheel "
+                        "is 0.4 m past the joint)")
+    s = swp.add_argument_group("integrator")
+    s.add_argument("--method", choices=("rk4", "cvode"), default="rk4")
+    s.add_argument("--dt", type=float, default=1e-6, help="RK4 step, s")
+    s.add_argument("--variant", choices=("bdf", "adams"), default="bdf", help="CVODE method")
+    s.add_argument("--rtol", type=float, default=1e-8, help="CVODE relative tolerance")
+    s.add_argument("--output-dt", type=float, default=None,
+                   help="output interval, s (default: dt for RK4, 1e-5 s for CVODE)")
+    r = swp.add_argument_group("where the cases run")
+    w = r.add_mutually_exclusive_group()
+    w.add_argument("--workers", type=int, default=1,
+                   help="threads in this process (the integrators release the GIL)")
+    w.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="a Dask scheduler, e.g. tcp://10.0.0.5:8786 (pip install "
+                        "'modalcpp[dask]')")
+    swp.add_argument("--quiet", action="store_true", help="no progress bar")
+    swp.add_argument("--out", default="out/sweep", help="output directory (and its store)")
     return parser
 
 

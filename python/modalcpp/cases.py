@@ -12,6 +12,19 @@ from .wheel import HertzContact, ModalWheel
 
 JOINTS = ("dipped", "step", "gap", "flat", "none")
 
+#: The numeric fields of ImpactCase a study can sweep, with axis labels and units.
+PARAMETER_LABELS = {
+    "speed_kmh": "speed (km/h)",
+    "angle_mrad": "total dip angle (mrad)",
+    "half_length": "dip half-length (m)",
+    "height_mm": "step height (mm)",
+    "width_mm": "gap width (mm)",
+    "flat_length_mm": "flat length (mm)",
+    "position": "joint position (m)",
+    "load": "static wheel load (N)",
+    "c_h": "Hertz constant (N/m^1.5)",
+}
+
 
 @dataclass
 class ImpactCase:

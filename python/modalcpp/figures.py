@@ -162,3 +162,30 @@ def sleeper_passing_figure(runs: dict, spacing: float, path) -> pathlib.Path:
     a2.legend(fontsize=8)
     a2.grid(alpha=0.3, which="both")
     return save(fig, path)
+
+
+def sweep_figure(table, x: str, by: str | None, path, labels: dict[str, str]) -> pathlib.Path:
+    """Peak contact force of a study (a :func:`modalcpp.sweep` table) against parameter
+    ``x``, one line per value of ``by`` (or one line if None); with more swept parameters
+    each point is the largest peak over them. Failed cases are left out."""
+    plt = _pyplot()
+    ok = table[table["status"] == "ok"]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    keys = [by, x] if by is not None else [x]
+    peaks = ok.groupby(keys)["peak_force"].max()
+    groups = peaks.groupby(level=0) if by is not None else [(None, peaks)]
+    for value, part in groups:
+        xs = part.index.get_level_values(-1)
+        label = None if by is None else f"{value:g}"
+        ax.plot(xs, part.to_numpy() / 1e3, "o-", label=label)
+    ax.set_xlabel(labels.get(x, x))
+    ax.set_ylabel("peak contact force (kN)")
+    swept = [c for c in labels if c in table and c not in keys and table[c].nunique() > 1]
+    title = "peak contact force"
+    if swept:
+        title += f" (largest over {', '.join(swept)})"
+    ax.set_title(title)
+    if by is not None:
+        ax.legend(title=labels.get(by, by), fontsize=8)
+    ax.grid(True, alpha=0.3)
+    return save(fig, path)
