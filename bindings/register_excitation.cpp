@@ -3,9 +3,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
+#include <utility>
+
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/excitation/excitation.hpp"
+#include "modalcpp/excitation/roughness.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -78,6 +82,19 @@ void register_excitation(py::module_& m) {
            py::overload_cast<double, double>(&Excitation::breakpoints, py::const_), "x_min"_a,
            "x_max"_a)
       .def_property_readonly("is_level", &Excitation::is_level);
+
+  m.def(
+      "roughness_profile",
+      [](const Eigen::VectorXd& wavelengths, const Eigen::VectorXd& levels_db, double length,
+         double dx, std::uint64_t seed) {
+        modalcpp::RoughnessProfile p;
+        {
+          py::gil_scoped_release release;
+          p = modalcpp::roughness_profile(wavelengths, levels_db, length, dx, seed);
+        }
+        return py::make_tuple(std::move(p.x), std::move(p.z));
+      },
+      "wavelengths"_a, "levels_db"_a, "length"_a, "dx"_a, "seed"_a);
 }
 
 }  // namespace modalcpp_bindings

@@ -10,7 +10,7 @@ from .cases import ImpactCase
 from ._core import SolverError, __version__, build_info
 from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
 from .fe_wheel import FeWheel, load_fe_model
-from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat
+from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat, roughness_profile
 from .impact import ImpactModel, ImpactResult
 from .quiet_start import quiet_start_comparison
 from .sweep import sweep
@@ -72,6 +72,7 @@ __all__ = [
     "read_dof_map",
     "read_matrix_market",
     "resolve_dofs",
+    "roughness_profile",
     "solve_modes",
     "sweep",
     "weighted_distance",

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import scipy.sparse
 import typing
-__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'QuietStartRow', 'RailProperties', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'build_info', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'read_dof_map_csv', 'read_matrix_market', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
+__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'QuietStartRow', 'RailProperties', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'build_info', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'read_dof_map_csv', 'read_matrix_market', 'roughness_profile', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
 class SolverError(RuntimeError):
     pass
 class Modes:
@@ -776,6 +776,8 @@ def quiet_start_comparison(wheel: FeWheel, track: Track, contact: HertzContact, 
 def read_dof_map_csv(path: str) -> dict[str, list[int]]:
     ...
 def read_matrix_market(path: str) -> scipy.sparse.csc_matrix:
+    ...
+def roughness_profile(wavelengths: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], levels_db: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], length: typing.SupportsFloat | typing.SupportsIndex, dx: typing.SupportsFloat | typing.SupportsIndex, seed: typing.SupportsInt | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     ...
 def solve_band_modes(M: scipy.sparse.csc_matrix, K: scipy.sparse.csc_matrix, count: typing.SupportsInt | typing.SupportsIndex | None = None, max_omega: typing.SupportsFloat | typing.SupportsIndex | None = None, ncv: typing.SupportsInt | typing.SupportsIndex = 0, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12, max_iterations: typing.SupportsInt | typing.SupportsIndex = 1000, max_attempts: typing.SupportsInt | typing.SupportsIndex = 4, shift: typing.SupportsFloat | typing.SupportsIndex | None = None, rigid_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10, start_vector: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, slices: typing.SupportsInt | typing.SupportsIndex = 0) -> SparseModes:
     ...

@@ -210,3 +210,25 @@ class WheelFlat(Excitation):
     def __repr__(self) -> str:
         return (f"WheelFlat(length={self.length}, position={self.position}, "
                 f"rounded={self.rounded}, repeat={self.repeat})")
+
+
+def roughness_profile(wavelengths, levels_db, length: float, dx: float,
+                      seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """A random rail surface ``(x, z)`` (m; z positive up) over ``[0, length]`` sampled
+    every ``dx`` (``length / dx`` whole), whose one-third-octave band spectrum is
+    ``levels_db`` (dB re 1 um, r.m.s. per band, as in EN 15610 and ISO 3095) at the band
+    centre wavelengths ``wavelengths`` (m). Band k holds the wavenumbers between the
+    geometric means of its centre and its neighbours' (for a one-third-octave series the
+    standard edges ``2^(+-1/6) / lambda``). A random-phase sum: every wavenumber
+    ``j / length`` inside a band carries a cosine of equal amplitude, phases from a
+    Mersenne Twister (``std::mt19937_64``) seeded with ``seed``, so the band r.m.s. over
+    the length is exact, ``z`` is periodic and the same seed gives the same profile. Feed
+    it to :meth:`Excitation.from_rail_profile` so that the wheel filters the short
+    wavelengths. No standard limit spectrum is shipped: pass the levels."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
+        raise TypeError(f"seed: must be an integer, got {type(seed).__name__}")
+    if not 0 <= int(seed) < 2**64:
+        raise ValueError(f"seed: must be in [0, 2^64), got {seed}")
+    return _core.roughness_profile(as_float_array(wavelengths, "wavelengths", 1),
+                                   as_float_array(levels_db, "levels_db", 1),
+                                   as_scalar(length, "length"), as_scalar(dx, "dx"), int(seed))
