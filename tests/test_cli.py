@@ -7,6 +7,8 @@ import sys
 import numpy as np
 import pytest
 
+import modalcpp as mc
+
 from modalcpp.__main__ import build_parser, main
 
 
@@ -30,6 +32,14 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
     assert abs(dt["pinned_pinned_peak_hz"] / dt["pinned_pinned_estimate_hz"] - 1) < 0.1
     for line in dt["level_rail_lines"].values():  # spectral resolution 1 / 0.12 s
         assert abs(line["line_hz"] - line["V_over_d_hz"]) <= 1 / 0.12
+    st = s["study"]  # fig11: peak force against speed for three dip angles
+    assert (tmp_path / st["figure"]).stat().st_size > 1000 and st["failed"] == 0
+    peaks = np.array(st["peak_force_N"])
+    assert peaks.shape == (3, 5)
+    assert (np.diff(peaks, axis=0) > 0).all() and (np.diff(peaks, axis=1) > 0).all()
+    direct = mc.ImpactCase(angle_mrad=20.0, speed_kmh=120.0)
+    assert peaks[1, 2] == direct.model().simulate(direct.duration(), dt=4e-6,
+                                                  output_dt=4e-6).peak_force
     fe = s["fe_wheel"]["max_force_error_N"]
     assert fe["modal_equilibrium"] < 1e-6 * 1e5
     assert fe["mass"] < min(fe["least_squares"], fe["rigid_only"])

@@ -43,6 +43,11 @@ def _reproduce(args: argparse.Namespace) -> int:
     else:
         print("FE wheel loaded at the hub, max |f_c - W| by start: " +
               ", ".join(f"{k} {v / 1e3:.3g} kN" for k, v in fe["max_force_error_N"].items()))
+    st = summary["study"]
+    print(f"study: peak force (kN) at {', '.join(f'{v:g}' for v in st['grid']['speed_kmh'])} "
+          "km/h: " + "; ".join(
+              f"{a:g} mrad {', '.join(f'{p / 1e3:.0f}' for p in row)}"
+              for a, row in zip(st["grid"]["angle_mrad"], st["peak_force_N"])))
     print(f"wrote figures and summary.json to {args.out}")
     return 0
 

@@ -8,7 +8,7 @@ import pathlib
 import numpy as np
 
 from . import figures, paper
-from .cases import ImpactCase
+from .cases import PARAMETER_LABELS, ImpactCase
 
 
 def _jsonable(value):
@@ -26,7 +26,9 @@ def reproduce(out: str | pathlib.Path, method: str = "rk4",
     fig8_discrete_track_receptance.png, fig9_sleeper_passing.png (the modal track on
     discrete supports) and, when the FE model folder ``fe_model`` exists (default: the
     shipped disc-wheel MODEL, relative to the working directory),
-    fig10_fe_wheel_quiet_start.png; and summary.json."""
+    fig10_fe_wheel_quiet_start.png; the study figure fig11_study_peak_force.png (peak force
+    against speed for three dip angles on the default case, on two threads); and
+    summary.json."""
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary: dict = {}
@@ -69,6 +71,7 @@ def reproduce(out: str | pathlib.Path, method: str = "rk4",
     }
     summary["discrete_track"] = _discrete_track(out, case)
     summary["fe_wheel"] = _fe_wheel(out, fe_model)
+    summary["study"] = _study(out)
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     return summary
 
@@ -110,6 +113,24 @@ def _discrete_track(out: pathlib.Path, case: ImpactCase) -> dict:
             "level_rail_lines": lines,
             "dipped_joint_peak_force_N": res.peak_force, "dipped_joint_peak_time_s": res.peak_time,
             "figures": ["fig8_discrete_track_receptance.png", "fig9_sleeper_passing.png"]}
+
+
+#: The study of fig11: speeds (km/h) by dip angles (mrad) on the default case; RK4 at
+#: 4 us (about 1e-6 relative peak-force accuracy, docs/accuracy.md).
+STUDY_GRID = {"angle_mrad": [10.0, 20.0, 30.0], "speed_kmh": [60.0, 90.0, 120.0, 150.0, 180.0]}
+
+
+def _study(out: pathlib.Path) -> dict:
+    """Peak force against speed for three dip angles (mc.sweep on two threads)."""
+    from .sweep import sweep
+
+    table = sweep(ImpactCase(), STUDY_GRID, t_end=None, dt=4e-6, executor=2, progress=False)
+    figures.sweep_figure(table, "speed_kmh", "angle_mrad", out / "fig11_study_peak_force.png",
+                         PARAMETER_LABELS)
+    return {"figure": "fig11_study_peak_force.png", "grid": STUDY_GRID, "dt_s": 4e-6,
+            "failed": int((table.status != "ok").sum()),
+            "peak_force_N": table.pivot(index="angle_mrad", columns="speed_kmh",
+                                        values="peak_force").values.tolist()}
 
 
 def _fe_wheel(out: pathlib.Path, folder) -> dict:
