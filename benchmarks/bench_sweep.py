@@ -3,9 +3,9 @@ worker processes (1 thread each), on 16 default-size cases and on 16 cases of ~0
 
     python benchmarks/bench_sweep.py
 
-Cases per second for each executor, the speed-up over serial, and the Dask overhead
-per case: (2 T_dask - T_serial) / n, the time two ideal workers would not need, relative
-to the mean case time. Each table is checked equal to the serial one.
+Best of 3 runs each. Cases per second for each executor, the speed-up over serial, and
+the Dask overhead per case: (2 T_dask - T_serial) / n, the time two ideal workers would
+not need, relative to the mean case time. Each table is checked equal to the serial one.
 """
 
 from __future__ import annotations
@@ -24,10 +24,14 @@ STUDIES = {
 }
 
 
-def timed(executor, options) -> tuple[float, pd.DataFrame]:
-    t0 = time.perf_counter()
-    df = mc.sweep(mc.ImpactCase(), GRID, executor=executor, progress=False, **options)
-    return time.perf_counter() - t0, df
+def timed(executor, options, repeat: int = 3) -> tuple[float, pd.DataFrame]:
+    """Best wall time (s) of ``repeat`` sweeps, and the table."""
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        df = mc.sweep(mc.ImpactCase(), GRID, executor=executor, progress=False, **options)
+        best = min(best, time.perf_counter() - t0)
+    return best, df
 
 
 def main() -> int:
@@ -41,11 +45,10 @@ def main() -> int:
               "Dask 2 workers (cases/s, x serial) | Dask overhead / case |")
         print("|---|---|---|---|---|")
         for name, options in STUDIES.items():
-            timed(None, options)  # warm-up
-            client.run(lambda: None)
+            timed(None, options, 1)  # warm-up
             t_serial, ref = timed(None, options)
             t_threads, df_threads = timed(2, options)
-            timed(client, options)  # warm-up: workers import modalcpp
+            timed(client, options, 1)  # warm-up: workers import modalcpp
             t_dask, df_dask = timed(client, options)
             for df in (df_threads, df_dask):
                 pd.testing.assert_frame_equal(df.drop(columns="wall_time"),

@@ -4,6 +4,7 @@ bad arguments."""
 
 import concurrent.futures
 import dataclasses
+import functools
 import json
 import multiprocessing
 import pathlib
@@ -148,6 +149,12 @@ def test_a_store_of_another_study_is_refused(tmp_path):
         run({"angle_mrad": [10.0, 20.0]}, store=tmp_path,
             metrics={"rail": h.max_rail_displacement})
     assert run({"angle_mrad": [10.0, 20.0]}, store=tmp_path).attrs["computed"] == 0
+    partial = functools.partial(h.lumped_model, 1.5e8)
+    mc.sweep(partial, [{"angle_mrad": 10.0}], t_end=h.T_END, dt=h.DT, store=tmp_path / "p",
+             progress=False)
+    with pytest.raises(ValueError, match=r"^store: .*\(factory differ\)"):
+        mc.sweep(functools.partial(h.lumped_model, 3e8), [{"angle_mrad": 10.0}],
+                 t_end=h.T_END, dt=h.DT, store=tmp_path / "p", progress=False)
     (tmp_path / "manifest.json").write_text("not json")
     with pytest.raises(ValueError, match="^store: .* is not a modalcpp study manifest"):
         run({"angle_mrad": [10.0, 20.0]}, store=tmp_path)

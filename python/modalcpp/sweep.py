@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import dataclasses
+import functools
 import inspect
 import itertools
 import math
@@ -132,11 +133,16 @@ def _cases(grid) -> tuple[list[dict], list[str]]:
 
 
 def _describe(obj):
-    """A stable name of a factory, t_end or metric for the store's manifest."""
+    """A stable name of a factory, t_end or metric for the store's manifest: an
+    ImpactCase by its fields, a functools.partial by its function and arguments, a
+    function or class by its qualified name (its code is not compared)."""
     if isinstance(obj, ImpactCase):
         return {"ImpactCase": jsonable(dataclasses.asdict(obj), "factory")}
     if obj is None or isinstance(obj, (int, float)):
         return obj
+    if isinstance(obj, functools.partial):
+        return {"partial": _describe(obj.func), "args": jsonable(list(obj.args), "factory"),
+                "keywords": jsonable(obj.keywords, "factory")}
     target = obj if hasattr(obj, "__qualname__") else type(obj)
     return f"{getattr(target, '__module__', '?')}.{target.__qualname__}"
 
@@ -267,7 +273,8 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
     store : a directory. Each finished case is written there atomically as it finishes;
         a later call with the same store, factory, grid, t_end, method, options and
         metrics computes only the missing cases (and those whose worker was lost). A
-        store of another study is refused (ValueError).
+        store of another study is refused (ValueError). Functions are known by their
+        qualified names: after changing what a factory does, use a new store.
     progress : a tqdm bar on stderr (done/total, failures, time left); silent if False.
     metrics : ``name -> callable(ImpactResult) -> float``, added to
         :data:`DEFAULT_METRICS` (``peak_force`` N, ``peak_time`` s, ``min_force`` N,
