@@ -1,13 +1,17 @@
-// roughness_profile: a random-phase sum per one-third-octave band (see roughness.hpp).
+// roughness_profile: a random-phase sum per one-third-octave band (see roughness.hpp),
+// summed by one DFT of the profile's length.
 #include "modalcpp/excitation/roughness.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <utility>
 #include <vector>
 
+#include "core/fft.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
@@ -87,6 +91,9 @@ RoughnessProfile roughness_profile(const Eigen::VectorXd& wavelengths,
   RoughnessProfile out;
   out.x = Eigen::VectorXd::LinSpaced(n + 1, 0.0, length);
   out.z = Eigen::VectorXd::Zero(n + 1);
+  // The on-grid components a_j e^{i phi_j} at wavenumbers j / length: z_i = Re sum_j
+  // a_j e^{i (2 pi j i / n + phi_j)} = Re DFT(conj(C))_i, one DFT of size n.
+  std::vector<std::complex<double>> c(static_cast<std::size_t>(n), 0.0);
   const double df = 1.0 / length;
   for (std::size_t b = 0; b < centre.size(); ++b) {
     const double rms = 1e-6 * std::pow(10.0, levels_db[order[b]] / 20.0);
@@ -97,11 +104,14 @@ RoughnessProfile roughness_profile(const Eigen::VectorXd& wavelengths,
     if (j1 > j0) {
       const double a = rms * std::sqrt(2.0 / static_cast<double>(j1 - j0));
       for (Eigen::Index j = j0; j < j1; ++j)
-        add_cosine(out.z, a, static_cast<double>(j) * df, phase(), dx);
+        c[static_cast<std::size_t>(j)] = std::polar(a, -phase());
     } else {
       add_cosine(out.z, rms * std::sqrt(2.0), centre[b], phase(), dx);
     }
   }
+  const std::vector<std::complex<double>> zc = detail::dft(std::move(c));
+  for (Eigen::Index i = 0; i < n; ++i) out.z[i] += zc[static_cast<std::size_t>(i)].real();
+  out.z[n] += zc[0].real();  // periodic
   return out;
 }
 

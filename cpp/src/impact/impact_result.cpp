@@ -1,5 +1,5 @@
-// ImpactResult::spectrum (own radix-2 / Bluestein FFT), the uniform-grid check and the
-// shared recorder helpers.
+// ImpactResult::spectrum (through core/fft.hpp), the uniform-grid check and the shared
+// recorder helpers.
 #include "modalcpp/impact/impact_result.hpp"
 
 #include <algorithm>
@@ -7,8 +7,10 @@
 #include <complex>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "core/fft.hpp"
 #include "impact/integrator_common.hpp"
 #include "impact/uniform_grid.hpp"
 #include "modalcpp/core/validation.hpp"
@@ -19,69 +21,6 @@ namespace {
 
 constexpr double kPi = 3.141592653589793238462643383279502884;
 using cplx = std::complex<double>;
-
-// In-place iterative radix-2 FFT (forward, e^{-i...}); a.size() a power of two.
-void fft_pow2(std::vector<cplx>& a, bool inverse) {
-  const std::size_t n = a.size();
-  for (std::size_t i = 1, j = 0; i < n; ++i) {
-    std::size_t bit = n >> 1;
-    for (; j & bit; bit >>= 1) j ^= bit;
-    j ^= bit;
-    if (i < j) std::swap(a[i], a[j]);
-  }
-  for (std::size_t len = 2; len <= n; len <<= 1) {
-    const double ang = (inverse ? 2.0 : -2.0) * kPi / static_cast<double>(len);
-    const std::size_t half = len / 2;
-    // Twiddles computed directly (no recurrence) for accuracy.
-    std::vector<cplx> w(half);
-    for (std::size_t k = 0; k < half; ++k)
-      w[k] = cplx(std::cos(ang * static_cast<double>(k)), std::sin(ang * static_cast<double>(k)));
-    for (std::size_t i = 0; i < n; i += len) {
-      for (std::size_t k = 0; k < half; ++k) {
-        const cplx u = a[i + k];
-        const cplx v = a[i + k + half] * w[k];
-        a[i + k] = u + v;
-        a[i + k + half] = u - v;
-      }
-    }
-  }
-  if (inverse) {
-    for (auto& x : a) x /= static_cast<double>(n);
-  }
-}
-
-// DFT X_k = sum_n x_n e^{-2 pi i k n / N} for any N (Bluestein when N is not 2^m).
-std::vector<cplx> dft(const std::vector<double>& x) {
-  const std::size_t n = x.size();
-  std::size_t m = 1;
-  while (m < n) m <<= 1;
-  if (m == n) {
-    std::vector<cplx> a(x.begin(), x.end());
-    fft_pow2(a, false);
-    return a;
-  }
-  // Chirp w_k = e^{-i pi k^2 / N}, k^2 taken modulo 2N to keep the angle small.
-  std::vector<cplx> chirp(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const unsigned long long k2 =
-        (static_cast<unsigned long long>(k) * k) % (2ULL * static_cast<unsigned long long>(n));
-    const double ang = kPi * static_cast<double>(k2) / static_cast<double>(n);
-    chirp[k] = cplx(std::cos(ang), -std::sin(ang));
-  }
-  std::size_t l = 1;
-  while (l < 2 * n - 1) l <<= 1;
-  std::vector<cplx> a(l, 0.0), b(l, 0.0);
-  for (std::size_t k = 0; k < n; ++k) a[k] = x[k] * chirp[k];
-  b[0] = std::conj(chirp[0]);
-  for (std::size_t k = 1; k < n; ++k) b[k] = b[l - k] = std::conj(chirp[k]);
-  fft_pow2(a, false);
-  fft_pow2(b, false);
-  for (std::size_t k = 0; k < l; ++k) a[k] *= b[k];
-  fft_pow2(a, true);
-  std::vector<cplx> out(n);
-  for (std::size_t k = 0; k < n; ++k) out[k] = a[k] * chirp[k];
-  return out;
-}
 
 }  // namespace
 
@@ -99,9 +38,9 @@ Spectrum ImpactResult::spectrum(SpectrumWindow window) const {
   }
   double wsum = 0.0;
   for (double v : w) wsum += v;
-  std::vector<double> x(static_cast<std::size_t>(n));
+  std::vector<cplx> x(static_cast<std::size_t>(n));
   for (Eigen::Index i = 0; i < n; ++i) x[i] = (contact_force[i] - mean) * w[i];
-  const std::vector<cplx> X = dft(x);
+  const std::vector<cplx> X = detail::dft(std::move(x));
   const Eigen::Index nh = n / 2 + 1;
   Spectrum sp;
   sp.frequency.resize(nh);

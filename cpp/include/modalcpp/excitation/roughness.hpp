@@ -29,9 +29,8 @@ struct RoughnessProfile {
 // same seed gives the same profile with every standard library). The band's r.m.s. over
 // the length is then exactly a_rms,k. A band too narrow to hold a wavenumber j / length
 // (fewer than about 4 wavelengths in the length) gets one cosine at its centre instead,
-// of r.m.s. a_rms,k (not periodic over the length). Cost O(N x components), measured
-// with bands 0.8 m - 8 mm (1 400 components over 10 m): 0.03 s for 10 m at dx = 1 mm,
-// 0.6 s at dx = 0.1 mm (and ~100 times that for 100 m at 0.1 mm).
+// of r.m.s. a_rms,k (not periodic over the length). The on-grid components are summed
+// by one DFT of size N (radix-2 or Bluestein): O(N log N).
 // InvalidArgument naming wavelengths, levels_db, length, dx when: sizes differ, a value
 // is not finite, wavelengths are not positive and distinct, length or dx not positive,
 // length / dx not whole or below 2, or a band reaches beyond the Nyquist wavenumber
