@@ -1,5 +1,5 @@
 """Throughput of mc.sweep: serial against 2 threads and against a Dask LocalCluster of 2
-worker processes (1 thread each), on 16 default-size cases and on 16 cases of ~0.1 s.
+worker processes (1 thread each), on 16 default-size cases and on 16 cases of ~0.2 s.
 
     python benchmarks/bench_sweep.py
 
@@ -20,7 +20,7 @@ import modalcpp as mc
 GRID = {"speed_kmh": [80.0, 120.0, 160.0, 200.0], "angle_mrad": [5.0, 10.0, 20.0, 30.0]}
 STUDIES = {
     "default size (dt 1e-6, 30 ms)": dict(t_end=None, dt=1e-6),
-    "~0.1 s per case (dt 2.5e-8)": dict(t_end=None, dt=2.5e-8, output_dt=1e-6),
+    "~0.2 s per case (dt 2.5e-8)": dict(t_end=None, dt=2.5e-8, output_dt=1e-6),
 }
 
 
