@@ -1,3 +1,4 @@
+#include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -31,6 +32,24 @@ modalcpp::SpectrumWindow window_from_string(const std::string& s) {
   if (s == "hann") return modalcpp::SpectrumWindow::hann;
   if (s == "none") return modalcpp::SpectrumWindow::none;
   throw modalcpp::InvalidArgument("window: must be 'hann' or 'none', got '" + s + "'");
+}
+// The interrupt callback of long runs: takes the GIL briefly and runs Python's signal
+// handlers; true when one raised (Ctrl-C: KeyboardInterrupt, left set for interruptible).
+bool python_signal_raised() {
+  py::gil_scoped_acquire gil;
+  return PyErr_CheckSignals() != 0;
+}
+// Runs `run` without the GIL; an interrupt raised by a signal handler reaches Python as
+// that handler's exception (KeyboardInterrupt), otherwise as modalcpp.SolverError.
+template <class F>
+modalcpp::ImpactResult interruptible(F&& run) {
+  try {
+    py::gil_scoped_release release;
+    return run();
+  } catch (const modalcpp::Interrupted&) {
+    if (PyErr_Occurred()) throw py::error_already_set();
+    throw;
+  }
 }
 }  // namespace
 
@@ -76,6 +95,18 @@ void register_impact(py::module_& m) {
           },
           "window"_a = "hann");
 
+  using modalcpp::Rk4StabilityLimit;
+  py::class_<Rk4StabilityLimit>(m, "Rk4StabilityLimit")
+      .def_readonly("dt", &Rk4StabilityLimit::dt)
+      .def_readonly("eigenvalue", &Rk4StabilityLimit::eigenvalue)
+      .def_readonly("frequency", &Rk4StabilityLimit::frequency)
+      .def_readonly("wheel_participation", &Rk4StabilityLimit::wheel_participation)
+      .def_readonly("description", &Rk4StabilityLimit::description)
+      .def("__repr__", [](const Rk4StabilityLimit& l) {
+        return "Rk4StabilityLimit(dt=" + py::repr(py::float_(l.dt)).cast<std::string>() +
+               " s, set by " + l.description + ")";
+      });
+
   using modalcpp::ImpactModel;
   py::class_<ImpactModel>(m, "ImpactModel")
       .def(py::init<modalcpp::ModalWheel, const modalcpp::Track&, modalcpp::HertzContact,
@@ -86,18 +117,20 @@ void register_impact(py::module_& m) {
           "simulate_rk4",
           [](const ImpactModel& model, double t_end, double dt, std::optional<double> output_dt,
              bool split_at_breakpoints, const std::string& initial_condition,
-             std::optional<VectorXd> initial_state) {
+             std::optional<VectorXd> initial_state, bool check_stability) {
             modalcpp::Rk4Options o;
             o.dt = dt;
             o.output_dt = output_dt;
             o.split_at_breakpoints = split_at_breakpoints;
             o.initial_condition = initial_from_string(initial_condition);
             o.initial_state = std::move(initial_state);
-            py::gil_scoped_release release;
-            return model.simulate_rk4(t_end, o);
+            o.check_stability = check_stability;
+            o.interrupt = python_signal_raised;
+            return interruptible([&] { return model.simulate_rk4(t_end, o); });
           },
           "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
-          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none())
+          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
+          "check_stability"_a = true)
       .def(
           "simulate_cvode",
           [](const ImpactModel& model, double t_end, const std::string& variant, double rtol,
@@ -113,8 +146,8 @@ void register_impact(py::module_& m) {
             o.max_order = max_order;
             o.initial_condition = initial_from_string(initial_condition);
             o.initial_state = std::move(initial_state);
-            py::gil_scoped_release release;
-            return model.simulate_cvode(t_end, o);
+            o.interrupt = python_signal_raised;
+            return interruptible([&] { return model.simulate_cvode(t_end, o); });
           },
           "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
           "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
@@ -123,6 +156,12 @@ void register_impact(py::module_& m) {
       .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count)
       .def_property_readonly("track_state_count", &ImpactModel::track_state_count)
       .def_property_readonly("static_compression", &ImpactModel::static_compression)
+      .def_property_readonly(
+          "rk4_stability_limit",
+          [](const ImpactModel& model) {
+            py::gil_scoped_release release;  // an eigenvalue problem (once per model)
+            return model.rk4_stability_limit();
+          })
       .def(
           "initial_state",
           [](const ImpactModel& model, const std::string& ic) {

@@ -1,6 +1,7 @@
 """The accuracy studies through the Python API (numerics in C++; see cpp/tests/accuracy/test_accuracy.cpp)."""
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -55,7 +56,19 @@ def test_dipped_case_finest_rk4_matches_the_cvode_reference(dipped_model):
     study = mc.accuracy.convergence_study(dipped_model, 0.02, dts=[4e-6, 2e-6, 1e-6])
     assert study.rows[-1].peak_force_error < 1e-6
     assert study.breakpoints_in_window == 1
-    assert study.verdict  # a sentence, whatever it says
+    # The verdict states the finest run's numbers (3 significant digits) and the outcome
+    # they imply.
+    fin = study.rows[-1]
+    m = re.match(r"^(converged|not converged): at dt = (\S+) s the relative peak-force error "
+                 r"is (\S+) (<=|>) target (\S+) \(max force error (\S+)\), last observed "
+                 r"order (\S+)", study.verdict)
+    assert m, study.verdict
+    assert (m[1] == "converged") == study.converged
+    assert study.converged == (fin.peak_force_error <= study.target and fin.observed_order > 0)
+    for text, value in ((m[2], fin.dt), (m[3], fin.peak_force_error), (m[5], study.target),
+                        (m[6], fin.max_force_error), (m[7], fin.observed_order)):
+        assert float(text) == pytest.approx(value, rel=5e-3), (text, value)
+    assert (m[4] == "<=") == (fin.peak_force_error <= study.target)
 
 
 def test_cvode_error_falls_with_tolerance_on_smooth_case(smooth_model):

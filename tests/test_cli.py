@@ -1,6 +1,7 @@
 """The command line: python -m modalcpp reproduce / impact."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -50,10 +51,27 @@ def test_impact_command_writes_history_and_prints_peak(tmp_path, capsys):
     assert (tmp_path / "impact_force.png").exists()
 
 
-def test_impact_help_gives_units():
-    text = build_parser()._subparsers._group_actions[0].choices["impact"].format_help()
-    for unit in ("km/h", "mrad", "m (", "N (", "s"):
-        assert unit in text
+# The unit each numeric option of `impact` must state in its help (None: dimensionless).
+IMPACT_UNITS = {"--speed-kmh": "km/h", "--angle-mrad": "mrad", "--half-length": "m",
+                "--height-mm": "mm", "--width-mm": "mm", "--flat-length-mm": "mm",
+                "--position": "m", "--load": "N", "--c-h": "N/m^1.5", "--t-end": "s",
+                "--dt": "s", "--output-dt": "s", "--rtol": None}
+
+
+def test_impact_help_gives_the_unit_of_each_option():
+    parser = build_parser()._subparsers._group_actions[0].choices["impact"]
+    numeric = {a.option_strings[-1]: a for a in parser._actions if a.type in (float, int)}
+    # Every numeric option is listed (a new one must say its unit), and no stale entry.
+    assert set(numeric) == set(IMPACT_UNITS)
+    for option, unit in IMPACT_UNITS.items():
+        if unit is None:
+            continue
+        # The unit as its own item of the help text: ", km/h" followed by a space, "(",
+        # "," or the end (so "m" does not match inside "mm" or "mrad").
+        assert re.search(rf", {re.escape(unit)}(?=[ ,(]|$)", numeric[option].help), \
+            (option, unit, numeric[option].help)
+    text = parser.format_help()
+    assert "N/m^1.5" in text and "km/h" in text
 
 
 def test_bad_option_value_is_one_clear_line(tmp_path):

@@ -6,8 +6,8 @@ import sys
 import numpy as np
 import pytest
 
-sp = pytest.importorskip("scipy.sparse")
-sla = pytest.importorskip("scipy.linalg")
+import scipy.linalg as sla
+import scipy.sparse as sp
 
 from modalcpp.__main__ import main  # noqa: E402
 from modalcpp.fe_io import write_dof_map, write_matrix_market  # noqa: E402
@@ -48,7 +48,7 @@ def test_modes_command_prints_band_and_writes_npz_and_receptance(model, capsys):
     # Resonance peaks of the tip receptance at the natural frequencies.
     peak = f[np.argmax(mag)]
     assert np.min(np.abs(peak - f_ref[:8]) / f_ref[:8]) < 0.02
-    pytest.importorskip("matplotlib")
+    # matplotlib is a test dependency: the figure must be there
     assert (out / "receptance.png").stat().st_size > 1000
 
 

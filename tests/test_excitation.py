@@ -112,11 +112,15 @@ def test_sum_and_trajectory():
     assert abs(cub.r(0.55) - np.sin(0.55)) < 1e-4
 
 
-def test_large_profile_is_fast_enough_to_use():
+def test_large_profile_envelope_matches_brute_force_on_a_subset():
+    # 100 001 vertices (0.1 mm apart): a dip with fine roughness. Correctness on a sample
+    # of positions against the brute-force envelope (the speed is in benchmarks/).
+    rng = np.random.default_rng(11)
     x = np.linspace(0.0, 10.0, 100_001)
-    z = -1e-3 * np.exp(-((x - 5) / 0.3) ** 2)
+    z = -1e-3 * np.exp(-((x - 5) / 0.3) ** 2) + 2e-6 * rng.standard_normal(x.size)
     e = mc.Excitation.from_rail_profile(x, z, R)
-    assert np.isfinite(e.r(5.0))
+    xs = np.sort(np.concatenate([rng.uniform(0.5, 9.5, 25), 5.0 + rng.uniform(-0.4, 0.4, 15)]))
+    np.testing.assert_allclose(e.r(xs), brute_envelope(x, z, xs), rtol=0, atol=1e-10)
 
 
 @pytest.mark.parametrize(

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-scipy = pytest.importorskip("scipy")
+import scipy
 import scipy.sparse as sp  # noqa: E402
 import scipy.sparse.linalg as sla  # noqa: E402
 

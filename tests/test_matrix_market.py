@@ -6,8 +6,8 @@ import json
 import numpy as np
 import pytest
 
-sp = pytest.importorskip("scipy.sparse")
-sio = pytest.importorskip("scipy.io")
+import scipy.io as sio
+import scipy.sparse as sp
 
 from modalcpp.fe_io import (  # noqa: E402
     read_dof_map,

@@ -7,9 +7,9 @@ import sys
 import numpy as np
 import pytest
 
-sp = pytest.importorskip("scipy.sparse")
-sla = pytest.importorskip("scipy.linalg")
-spla = pytest.importorskip("scipy.sparse.linalg")
+import scipy.linalg as sla
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
 
 import modalcpp as mc  # noqa: E402
 from modalcpp.sparse_modes import (  # noqa: E402

@@ -93,6 +93,37 @@ class ImpactResult:
                 f"method={self.stats.method!r})")
 
 
+class _Default:
+    """A keyword's default that was not passed (so that ``simulate`` can tell an option
+    given for the other method from one left alone). Behaves as its value."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value) -> None:
+        self.value = value
+
+    def __repr__(self) -> str:
+        return repr(self.value)
+
+
+_RK4_ONLY = ("dt", "split_at_breakpoints", "check_stability")
+_CVODE_ONLY = ("variant", "rtol", "atol", "max_num_steps", "max_order")
+
+
+def _check_method_options(method: str, given: dict) -> None:
+    """TypeError naming the first option passed that belongs to the other method."""
+    other, mine = (_CVODE_ONLY, "rk4") if method == "rk4" else (_RK4_ONLY, "cvode")
+    for name in other:
+        if not isinstance(given[name], _Default):
+            owner = "cvode" if mine == "rk4" else "rk4"
+            raise TypeError(f"{name}: applies to method={owner!r} only, not to "
+                            f"method={mine!r}; drop it or use method={owner!r}")
+
+
+def _value(x):
+    return x.value if isinstance(x, _Default) else x
+
+
 class ImpactModel:
     """A modal wheel on a track through a Hertzian contact, excited by the relative
     displacement r(x) at the wheel position ``x = start + speed * t``.
@@ -137,30 +168,62 @@ class ImpactModel:
     state_size = property(lambda self: self._impl.state_size)
     static_compression = property(lambda self: self._impl.static_compression)
 
+    @property
+    def rk4_stability_limit(self) -> _core.Rk4StabilityLimit:
+        """The RK4 stability limit of the model linearised about its static state
+        (``.dt`` in s, ``.frequency`` in Hz, ``.eigenvalue``, ``.wheel_participation``
+        and ``.description`` of the mode that sets it): the eigenvalues of
+        ``jacobian(0, initial_state())`` (wheel modes, track states and the linearised
+        Hertz stiffness ``contact.linear_stiffness(load)``) against the RK4 stability
+        polynomial. ``simulate(method="rk4")`` refuses a larger ``dt``."""
+        return self._impl.rk4_stability_limit
+
     def simulate(self, t_end: float, method: Literal["rk4", "cvode"] = "rk4", *,
-                 dt: float = 1e-6, output_dt: float | None = None,
-                 variant: Literal["bdf", "adams"] = "bdf", rtol: float = 1e-8, atol=None,
-                 max_num_steps: int = 100_000, max_order: int = 0,
-                 split_at_breakpoints: bool = True,
+                 dt: float = _Default(1e-6), output_dt: float | None = None,
+                 variant: Literal["bdf", "adams"] = _Default("bdf"),
+                 rtol: float = _Default(1e-8), atol=_Default(None),
+                 max_num_steps: int = _Default(100_000), max_order: int = _Default(0),
+                 split_at_breakpoints: bool = _Default(True),
+                 check_stability: bool = _Default(True),
                  initial_condition: str | np.ndarray = "paper_transform",
                  ) -> ImpactResult:
         """Integrate from t = 0 to ``t_end`` (s).
 
-        ``method="rk4"``: classical fixed-step RK4 with step ``dt`` (s); steps are split at
-        the excitation's breakpoints unless ``split_at_breakpoints=False``.
-        ``method="cvode"``: SUNDIALS CVODE (``variant`` "bdf" or "adams") with Newton
-        iterations, a dense linear solver and the analytic Jacobian, roots on the contact
-        compression and stops at breakpoints; ``rtol``, ``atol`` (scalar, per-state vector
-        or None for physical scales) and ``max_num_steps`` (CVODE's limit on steps per
-        output interval) as in CVODE.
-        ``output_dt``: record on a uniform grid (s); default every step. The GIL is
-        released during the integration. Raises ``SolverError`` naming the CVODE flag.
+        ``method="rk4"``: classical fixed-step RK4 with step ``dt`` (s, default 1e-6);
+        steps are split at the excitation's breakpoints unless
+        ``split_at_breakpoints=False``. A ``dt`` beyond ``rk4_stability_limit`` raises
+        ValueError naming the limit and the mode that sets it, unless
+        ``check_stability=False``; either way a run that diverges (non-finite state or a
+        contact force beyond 1000 x the load) raises ``SolverError`` (flag
+        "RK4_DIVERGED").
+        ``method="cvode"``: SUNDIALS CVODE (``variant`` "bdf" (default) or "adams") with
+        Newton iterations, a dense linear solver and the analytic Jacobian, roots on the
+        contact compression and stops at breakpoints; ``rtol`` (default 1e-8), ``atol``
+        (scalar, per-state vector or None (default) for physical scales),
+        ``max_num_steps`` (default 100000, CVODE's limit on steps per output interval)
+        and ``max_order`` (default 0: CVODE's) as in CVODE.
+        An option of the other method (``rtol`` with RK4, ``dt`` with CVODE, ...) raises
+        TypeError naming it.
+        ``output_dt``: record on a uniform grid (s); default every step. Output beyond
+        2 GB (samples x 48 bytes) is refused (ValueError naming output_dt). The GIL is
+        released during the integration; Ctrl-C stops it (KeyboardInterrupt within about
+        0.05 s). Raises ``SolverError`` naming the CVODE flag.
         ``initial_condition``: "paper_transform" (the quiet start: the paper's P^T M
         transform of the static state), "rigid_only" (the paper's simplification: the
         rigid displacement only; the same unless the load acts away from the contact, as
         at the hub of an FE wheel), "zero_modal" (all wheel modal coordinates zero), or a
         full state vector of size ``state_size``.
         """
+        if method not in ("rk4", "cvode"):
+            raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
+        _check_method_options(method, {
+            "dt": dt, "split_at_breakpoints": split_at_breakpoints,
+            "check_stability": check_stability, "variant": variant, "rtol": rtol,
+            "atol": atol, "max_num_steps": max_num_steps, "max_order": max_order})
+        dt, split_at_breakpoints, check_stability = (
+            _value(dt), _value(split_at_breakpoints), _value(check_stability))
+        variant, rtol, atol = _value(variant), _value(rtol), _value(atol)
+        max_num_steps, max_order = _value(max_num_steps), _value(max_order)
         t_end = as_scalar(t_end, "t_end")
         out = None if output_dt is None else as_scalar(output_dt, "output_dt")
         given = None
@@ -171,16 +234,15 @@ class ImpactModel:
             given = as_float_array(initial_condition, "initial_condition", 1)
         if method == "rk4":
             res = self._impl.simulate_rk4(t_end, as_scalar(dt, "dt"), out,
-                                          bool(split_at_breakpoints), ic, given)
-        elif method == "cvode":
+                                          bool(split_at_breakpoints), ic, given,
+                                          bool(check_stability))
+        else:
             if atol is not None:
                 a = as_float_array(atol, "atol", (0, 1))
                 atol = np.full(self.state_size, float(a)) if a.ndim == 0 else a
             res = self._impl.simulate_cvode(t_end, variant, as_scalar(rtol, "rtol"), atol,
                                             as_count(max_num_steps, "max_num_steps"), out,
                                             as_count(max_order, "max_order"), ic, given)
-        else:
-            raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
         return ImpactResult(res)
 
     # building blocks, for integrator studies and tests

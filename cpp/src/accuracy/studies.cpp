@@ -74,7 +74,22 @@ Run run_rk4(const ImpactModel& model, double t_end, double dt, const Rk4Options&
   o.dt = dt;
   o.output_dt.reset();  // every step: peak_force refined on the step grid
   Run r;
-  r.result = model.simulate_rk4(t_end, o);
+  const Rk4StabilityLimit& lim = model.rk4_stability_limit();
+  if (o.check_stability && dt > lim.dt) {
+    r.failed = true;
+    r.failure = "rk4 dt=" + fmt(dt) + " s: beyond the RK4 stability limit " + fmt(lim.dt) +
+                " s set by " + lim.description + " (not run)";
+    return r;
+  }
+  try {
+    r.result = model.simulate_rk4(t_end, o);
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const SolverError& e) {
+    r.failed = true;
+    r.failure = "rk4 dt=" + fmt(dt) + " s: " + e.what();
+    return r;
+  }
   if (!detail::all_finite(r.result)) {
     r.failed = true;
     r.failure = "rk4 dt=" + fmt(dt) + " s: non-finite state (RK4 is unstable at this step)";

@@ -165,6 +165,7 @@ struct Run {
   std::string error_message;  // last error reported by SUNDIALS
   std::exception_ptr exception;
   StructuredNewton* structured = nullptr;  // moving modal track with the structured solver
+  detail::InterruptPoller* poller = nullptr;  // polled from the right-hand side
 };
 
 // The SUNLinearSolver around StructuredNewton (content: the Run).
@@ -207,6 +208,7 @@ int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
   auto* run = static_cast<Run*>(data);
   try {
     run->model->rhs_raw(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), run->cursor);
+    if (run->poller) run->poller->tick(t);  // Interrupted: CVode fails, fail() rethrows
     return 0;
   } catch (...) {
     run->exception = std::current_exception();
@@ -388,6 +390,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
       check::fail("output_dt", s.str());
     }
     n_out = static_cast<long>(std::floor(t_end / odt * (1.0 + 1e-12) + 1e-9));
+    detail::check_output_size(static_cast<double>(n_out) + 1.0, false, t_end);
   }
   auto out_time = [&](long k) {
     const double t = static_cast<double>(k) * odt;
@@ -398,6 +401,8 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   // ------------------------------------------------------------ set up
   Run run;
   run.model = this;
+  detail::InterruptPoller poller(options, "CVODE (" + method + ")");
+  if (poller.active()) run.poller = &poller;
   run.cursor = excitation_.make_cursor();
 
   ContextPtr ctx(detail::sundials::create_context());
@@ -483,8 +488,16 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
 
   // Every-step mode: a root or stop can coincide with the previous sample (e.g. the
   // extremum of delta at a breakpoint); keep the time axis strictly increasing.
+  const std::size_t max_samples = static_cast<std::size_t>(kMaxOutputBytes / kBytesPerSample);
   auto record_step = [&](double tr) {
     if (rec.size() > 0 && !(tr > rec.time().back())) return;
+    if (rec.size() >= max_samples) {
+      std::ostringstream s;
+      s << "CVODE (" << method << ") stopped at t = " << tr << " s: recording every internal "
+        << "step has reached " << rec.size() << " samples x " << kBytesPerSample << " bytes, the "
+        << kMaxOutputBytes << "-byte (2 GB) bound on recorded output; set output_dt";
+      throw SolverError(s.str(), "OUTPUT_TOO_LARGE", tr);
+    }
     rec.record(*this, tr, yd, run.cursor);
   };
 

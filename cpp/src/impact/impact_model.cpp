@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <mutex>
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
@@ -21,6 +22,12 @@ void check_state_size(const char* name, Eigen::Index actual, Eigen::Index expect
 }
 
 }  // namespace
+
+// Lazily computed, then immutable; shared by copies of the model (same data).
+struct ImpactModel::StabilityCache {
+  std::once_flag once;
+  Rk4StabilityLimit limit;
+};
 
 ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact contact,
                          Excitation excitation, double load, double speed, double start)
@@ -71,6 +78,18 @@ ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact cont
   CB_ = track_.C.dot(track_.B);
   delta0_ = contact_.static_compression(load_);
   level_ = excitation_.is_level();
+  stability_ = std::make_shared<StabilityCache>();
+}
+
+const Rk4StabilityLimit& ImpactModel::rk4_stability_limit() const {
+  StabilityCache& c = *stability_;
+  std::call_once(c.once, [&] {
+    const Eigen::Index n = state_size();
+    Eigen::MatrixXd J(n, n);
+    jacobian_given_stiffness(0.0, contact_.linear_stiffness(load_), J.data(), n);
+    c.limit = modalcpp::rk4_stability_limit(J, 2 * n_w_);
+  });
+  return c.limit;
 }
 
 Eigen::Index ImpactModel::state_size() const { return 2 * n_w_ + n_t_; }
@@ -264,6 +283,11 @@ ImpactModel::ContactPoint ImpactModel::contact_point_given_excitation(double t, 
 
 void ImpactModel::jacobian_raw(double t, const double* s, double* jac, Eigen::Index ld,
                                Excitation::Cursor& cursor) const {
+  jacobian_given_stiffness(t, contact_.stiffness(compression_raw(t, s, cursor)), jac, ld);
+}
+
+void ImpactModel::jacobian_given_stiffness(double t, double k, double* jac,
+                                           Eigen::Index ld) const {
   const Eigen::Index nw = n_w_, nt = n_t_, n = state_size();
   for (Eigen::Index j = 0; j < n; ++j) {
     double* col = jac + j * ld;
@@ -298,7 +322,6 @@ void ImpactModel::jacobian_raw(double t, const double* s, double* jac, Eigen::In
       for (Eigen::Index j = 0; j < nt; ++j) J(2 * nw + j, 2 * nw + k) = track_.A(j, k);
   }
   // Contact: f = f(delta), d delta / ds = [phi, 0, -C]; r(t) does not depend on s.
-  const double k = contact_.stiffness(compression_raw(t, s, cursor));
   if (k == 0.0) return;
   // Rows of ydot': -phi_i df/ds. Rows of s': B_i df/ds.
   for (Eigen::Index j = 0; j < nw; ++j) {  // columns y_j: d delta / d y_j = phi_j

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <iomanip>
 #include <sstream>
 #include <vector>
 
@@ -161,6 +162,20 @@ void Recorder::fill(ImpactResult& out, bool refine_peak) const {
     parabola_peak(t_[imax - 1], f_[imax - 1], t_[imax], f_[imax], t_[imax + 1], f_[imax + 1],
                   out.peak_time, out.peak_force);
   }
+}
+
+void check_output_size(double samples, bool every_step, double t_end) {
+  const double bytes = samples * kBytesPerSample;
+  if (bytes <= kMaxOutputBytes) return;
+  const double min_odt = t_end * kBytesPerSample / kMaxOutputBytes;
+  std::ostringstream s;
+  s << std::setprecision(3);
+  if (every_step) s << "not set, so every step is recorded: ";
+  s << "the run would record " << samples << " samples x " << kBytesPerSample
+    << " bytes = " << bytes << " bytes, beyond the " << kMaxOutputBytes
+    << "-byte (2 GB) bound on recorded output; set output_dt >= " << min_odt
+    << " s or shorten t_end";
+  check::fail("output_dt", s.str());
 }
 
 }  // namespace detail

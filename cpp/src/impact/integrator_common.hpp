@@ -3,8 +3,12 @@
 // and CVODE integrators of ImpactModel. Not installed, not part of the API.
 #include <chrono>
 #include <cstddef>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "modalcpp/core/errors.hpp"
 
 #include "modalcpp/impact/impact_model.hpp"
 #include "modalcpp/impact/impact_result.hpp"
@@ -112,5 +116,45 @@ class WallClock {
  private:
   std::chrono::steady_clock::time_point start_;
 };
+
+// Polls InterruptOptions::interrupt: tick() once per step (or right-hand-side call) is a
+// counter increment; every 256 ticks the wall clock is read, and the callback is called
+// when interrupt_period has passed since the last poll. A true return throws
+// Interrupted naming `what` and the time reached.
+class InterruptPoller {
+ public:
+  InterruptPoller(const InterruptOptions& o, std::string what)
+      : cb_(o.interrupt ? &o.interrupt : nullptr), period_(o.interrupt_period),
+        what_(std::move(what)) {}
+  bool active() const { return cb_ != nullptr; }
+  void tick(double t) {
+    if (cb_ == nullptr || (++ticks_ & 255u) != 0) return;
+    poll(t);
+  }
+  long polls() const { return polls_; }
+
+ private:
+  void poll(double t) {
+    if (clock_.seconds() - last_ < period_) return;
+    last_ = clock_.seconds();
+    ++polls_;
+    if ((*cb_)()) {
+      std::ostringstream s;
+      s << what_ << " interrupted at t = " << t << " s (the interrupt callback returned true)";
+      throw Interrupted(s.str(), t);
+    }
+  }
+  const std::function<bool()>* cb_;
+  double period_;
+  std::string what_;
+  unsigned long ticks_ = 0;
+  long polls_ = 0;
+  WallClock clock_;
+  double last_ = 0.0;
+};
+
+// InvalidArgument naming output_dt if `samples` recorded samples exceed kMaxOutputBytes.
+// every_step: output_dt is not set and every step would be recorded.
+void check_output_size(double samples, bool every_step, double t_end);
 
 }  // namespace modalcpp::detail

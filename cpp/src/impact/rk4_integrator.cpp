@@ -27,6 +27,7 @@
 #include <optional>
 #include <cmath>
 #include <cstring>
+#include <iomanip>
 #include <sstream>
 #include <vector>
 
@@ -244,6 +245,27 @@ class FactoredRk4Step {
   bool structured_ = false;
 };
 
+// SolverError RK4_DIVERGED at t: the compression delta is non-finite or beyond the bound,
+// or (state != nullptr) a state is non-finite.
+[[noreturn]] void throw_diverged(const ImpactModel& model, double t, double delta, double dt,
+                                 bool state_nonfinite) {
+  std::ostringstream s;
+  s << "RK4 diverged at t = " << t << " s: ";
+  if (state_nonfinite) {
+    s << "non-finite state";
+  } else if (!std::isfinite(delta)) {
+    s << "non-finite contact compression (" << delta << ")";
+  } else {
+    s << "contact force " << model.contact().force(delta) << " N (compression " << delta
+      << " m) beyond " << kDivergenceLoadFactor << " x the static load " << model.load()
+      << " N";
+  }
+  const Rk4StabilityLimit& lim = model.rk4_stability_limit();
+  s << "; dt = " << dt << " s, the stability limit of the linearised model is " << lim.dt
+    << " s (set by " << lim.description << "); use a smaller dt or method='cvode'";
+  throw SolverError(s.str(), "RK4_DIVERGED", t);
+}
+
 }  // namespace
 
 ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) const {
@@ -289,6 +311,28 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
     every_step = false;
   }
 
+  std::size_t n_records;
+  if (every_step) {
+    n_records = static_cast<std::size_t>(n_steps) + 1;
+  } else {
+    const long last = last_on_grid ? n_steps : n_steps - 1;
+    n_records = static_cast<std::size_t>(last / stride) + 1;
+  }
+  detail::check_output_size(static_cast<double>(n_records), every_step, t_end);
+  if (options.check_stability) {
+    const Rk4StabilityLimit& lim = rk4_stability_limit();
+    if (dt > lim.dt) {
+      // The suggested step: the limit rounded down to 3 significant digits.
+      const double p10 = std::pow(10.0, std::floor(std::log10(lim.dt)) - 2.0);
+      std::ostringstream s;
+      s << dt << " s exceeds the RK4 stability limit " << std::setprecision(4) << lim.dt
+        << " s set by " << lim.description << " of the model linearised about its static "
+        << "state; use dt <= " << std::setprecision(3) << std::floor(lim.dt / p10) * p10
+        << " s (smaller for accuracy) or method='cvode'";
+      check::fail("dt", s.str());
+    }
+  }
+
   const Eigen::Index n = state_size();
   Eigen::VectorXd x = initial_state(options.initial_condition, options.initial_state);
   std::vector<double> work(static_cast<std::size_t>(5 * n));
@@ -305,13 +349,6 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
   long splits = 0;  // steps split at a breakpoint
 
   detail::Recorder rec;
-  std::size_t n_records;
-  if (every_step) {
-    n_records = static_cast<std::size_t>(n_steps) + 1;
-  } else {
-    const long last = last_on_grid ? n_steps : n_steps - 1;
-    n_records = static_cast<std::size_t>(last / stride) + 1;
-  }
   rec.reserve(n_records);
 
   Excitation::Cursor cursor = excitation_.make_cursor();
@@ -377,6 +414,16 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
     h_last = dt;
   };
 
+  // Divergence guard: delta beyond the compression of kDivergenceLoadFactor x W, or NaN
+  // (the comparison is false for NaN); the whole state is checked every 256 steps.
+  const double delta_bound = contact_.static_compression(kDivergenceLoadFactor * load_);
+  detail::InterruptPoller poller(options, "RK4");
+  auto guard = [&](double t, double delta, bool whole_state) {
+    if (!(delta <= delta_bound)) throw_diverged(*this, t, delta, dt, false);
+    if (whole_state && !S.allFinite()) throw_diverged(*this, t, delta, dt, true);
+  };
+  guard(0.0, d_last, true);
+
   long until_record = stride;  // steps to the next output sample
   for (long step = 0; step < n_steps; ++step) {
     const double t0 = static_cast<double>(step) * dt;
@@ -396,6 +443,8 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
       rk4_step(ta, t1);
     }
     const long nn = step + 1;
+    guard(t_last, d_last, (nn & 255) == 0);
+    poller.tick(t1);
     if (every_step) {
       rec.record(t1, contact_point_given_excitation(t1, r_cur, s));
     } else if (--until_record == 0) {
@@ -406,6 +455,7 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
     }
   }
   const double d_end = contact_point_given_excitation(t_end, r_cur, s).compression;
+  guard(t_end, d_end, true);
   tracker.step(t_last, d_last, t_end, d_end);
   tracker.finish(t_end);
   const double wall = clock.seconds();

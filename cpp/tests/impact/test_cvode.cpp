@@ -154,7 +154,12 @@ TEST(Cvode, StraightDipLosesContactAndRootsLocateIt) {
     g.output_dt = 1e-6;
     const ImpactResult r = m.simulate_cvode(0.04, g);
     ASSERT_EQ(r.time.size(), ref.time.size());
-    EXPECT_EQ(r.stats.root_events, 4);
+    // One root per sign change of delta in the fine RK4 reference (dt = 0.1 us, sign
+    // changes located step by step): a loss, and a landing unless still lost at t_end.
+    long sign_changes = 0;
+    for (const auto& iv : ref.contact_loss_intervals) sign_changes += iv.second < 0.04 ? 2 : 1;
+    EXPECT_GE(sign_changes, 2);
+    EXPECT_EQ(r.stats.root_events, sign_changes);
     const double dev = (r.contact_force - ref.contact_force).cwiseAbs().maxCoeff();
     std::printf("[ info ] straight dip on the 1 us grid: max |f - f_rk4| = %.3g N\n", dev);
     EXPECT_LT(dev, 1e-4 * ref.peak_force);

@@ -240,7 +240,23 @@ TEST(MovingContact, ContactPathMustStayOnTheRail) {
   EXPECT_INVALID(ImpactModel(ModalWheel::representative(), mt, HertzContact(), Excitation(), 1e5,
                              30.0, 20.0),
                  "start");  // off the rail altogether: at construction
-  EXPECT_NO_THROW(m.simulate_rk4(0.2, [] { Rk4Options o; o.dt = 1e-4; return o; }()));
+}
+
+// A step beyond the RK4 stability limit (the wheel's 4950 Hz mode stiffened by the
+// contact: omega dt = 3.11 > 2 sqrt 2 at dt = 1e-4 s) is refused, naming dt and the limit,
+// instead of running into a diverged answer.
+TEST(MovingContact, StepBeyondTheStabilityLimitIsRefused) {
+  const ModalTrack& mt = short_modal_track();
+  const ImpactModel m(ModalWheel::representative(), mt, HertzContact(), Excitation(), 1e5, 30.0);
+  const Rk4StabilityLimit& lim = m.rk4_stability_limit();
+  EXPECT_LT(lim.dt, 1e-4);
+  EXPECT_GT(lim.wheel_participation, 0.5);
+  Rk4Options o;
+  o.dt = 1e-4;
+  EXPECT_INVALID(m.simulate_rk4(0.2, o), "dt");
+  o.dt = 0.98 * lim.dt;
+  const ImpactResult r = m.simulate_rk4(0.2, o);
+  EXPECT_LT((r.contact_force.array() - 1e5).abs().maxCoeff(), 0.2e5);  // level rail: near W
 }
 
 }  // namespace

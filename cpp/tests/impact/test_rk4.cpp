@@ -1,5 +1,5 @@
 // ImpactModel::simulate_rk4: quiet start, linearised steady state, order of accuracy,
-// breakpoint splitting, loss of contact, threads, output grid, timing.
+// breakpoint splitting, loss of contact, threads, output grid.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,8 +64,32 @@ TEST(Rk4, QuietStartKeepsTheStaticLoadLumpedTrack) {
   EXPECT_LT(max_relative_deviation(r.contact_force, kW), 1e-9);
   EXPECT_TRUE(r.in_contact.all());
   EXPECT_TRUE(r.contact_loss_intervals.empty());
-  EXPECT_EQ(r.stats.steps, 100000);
-  EXPECT_EQ(r.stats.rhs_evaluations, 400000);
+  EXPECT_EQ(r.stats.steps, 100000);  // t_end / dt
+}
+
+// Step and evaluation counts follow from the grid: ceil(t_end / dt) regular steps, plus
+// one sub-step for every breakpoint strictly inside a step; four evaluations per step.
+TEST(Rk4, StepCountIncludesTheSubStepsAtBreakpoints) {
+  const ImpactModel m(ModalWheel::representative(), lumped_track(), HertzContact(),
+                      Excitation::dipped_joint(0.02, 0.5, 0.51235), kW, kV);
+  Rk4Options o;
+  o.dt = 1e-6;
+  const double t_end = 0.04;
+  const std::vector<double> bps = m.breakpoint_times(t_end);
+  long inside = 0;
+  for (double t : bps) {
+    const double k = t / o.dt;
+    if (std::abs(k - std::round(k)) > 1e-6) ++inside;
+  }
+  ASSERT_GE(inside, 1);
+  const ImpactResult r = m.simulate_rk4(t_end, o);
+  EXPECT_EQ(r.stats.breakpoint_stops, inside);
+  EXPECT_EQ(r.stats.steps, 40000 + inside);
+  EXPECT_EQ(r.stats.rhs_evaluations, 4 * (40000 + inside));
+  o.split_at_breakpoints = false;
+  const ImpactResult plain = m.simulate_rk4(t_end, o);
+  EXPECT_EQ(plain.stats.steps, 40000);
+  EXPECT_EQ(plain.stats.breakpoint_stops, 0);
 }
 
 TEST(Rk4, QuietStartKeepsTheStaticLoadTwoLayerTrack) {
@@ -333,6 +357,7 @@ TEST(Rk4, StepLoopDoesNotAllocate) {
         which == 0 ? ImpactModel(ModalWheel::representative(), default_track(), HertzContact(),
                                  Excitation(), kW, kV)
                    : dip_model(JointShape::parabolic);
+    m.rk4_stability_limit();  // computed once per model (cached), not per step
     for (bool factored : {true, false}) {
       Rk4Options a;
       a.dt = 1e-6;
@@ -371,29 +396,19 @@ TEST(Rk4, TwoThreadsGiveTheSequentialResults) {
   EXPECT_NE(s1.contact_force, s2.contact_force);
 }
 
-TEST(Rk4, TimePerStep) {
-  // The time per step is reported, not asserted (the machine may be shared).
-  for (int which = 0; which < 2; ++which) {
-    const ImpactModel m(ModalWheel::representative(), default_track(), HertzContact(),
-                        which == 0 ? Excitation() : Excitation::dipped_joint(0.02, 0.5, 0.51235),
-                        kW, kV);
-    Rk4Options o;
-    o.dt = 1e-6;
-    o.output_dt = 1e-4;
-    for (bool factored : {true, false}) {
-      o.factored_step = factored;
-      double best = 1e9;
-      for (int rep = 0; rep < 5; ++rep) {
-        const ImpactResult r = m.simulate_rk4(0.1, o);
-        best = std::min(best, r.stats.wall_time / static_cast<double>(r.stats.steps));
-        ASSERT_EQ(r.time.size(), 1001);  // what is asserted: the runs themselves
-        ASSERT_GT(r.stats.wall_time, 0.0);
-      }
-      std::printf("[ info ] RK4 (%s), 30 states (13 wheel modes, two-layer track), %s: "
-                  "%.1f ns/step (best of 5)\n",
-                  factored ? "factored step" : "stage by stage",
-                  which == 0 ? "level rail" : "dipped joint", best * 1e9);
-    }
+// The time per step is measured in benchmarks/bench_rk4_step.py; here only what those
+// runs must satisfy: the output grid and a measured wall time.
+TEST(Rk4, RunsReportTheirGridAndWallTime) {
+  const ImpactModel m(ModalWheel::representative(), default_track(), HertzContact(),
+                      Excitation::dipped_joint(0.02, 0.5, 0.51235), kW, kV);
+  Rk4Options o;
+  o.dt = 1e-6;
+  o.output_dt = 1e-4;
+  for (bool factored : {true, false}) {
+    o.factored_step = factored;
+    const ImpactResult r = m.simulate_rk4(0.1, o);
+    ASSERT_EQ(r.time.size(), 1001);
+    EXPECT_GT(r.stats.wall_time, 0.0);
   }
 }
 

@@ -27,4 +27,12 @@ class SolverError : public std::runtime_error {
   double time_;
 };
 
+// A long run stopped because its interrupt callback (Rk4Options::interrupt,
+// CvodeOptions::interrupt) returned true; flag "INTERRUPTED", time the time reached.
+class Interrupted : public SolverError {
+ public:
+  Interrupted(const std::string& message, double time)
+      : SolverError(message, "INTERRUPTED", time) {}
+};
+
 }  // namespace modalcpp

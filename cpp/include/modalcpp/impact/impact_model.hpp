@@ -32,6 +32,7 @@
 // slopes jump there). Before integrating, [x_c(0), x_c(t_end)] is checked to stay inside
 // the rail less the track's end margin (InvalidArgument naming t_end or start).
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -39,6 +40,7 @@
 #include "modalcpp/contact/hertz_contact.hpp"
 #include "modalcpp/excitation/excitation.hpp"
 #include "modalcpp/impact/impact_result.hpp"
+#include "modalcpp/impact/rk4_stability.hpp"
 #include "modalcpp/track/modal_track.hpp"
 #include "modalcpp/track/state_space.hpp"
 #include "modalcpp/wheel/modal_wheel.hpp"
@@ -46,6 +48,24 @@
 namespace modalcpp {
 
 enum class CvodeVariant { bdf, adams };
+
+// Recorded output is bounded: a run that would record more than kMaxOutputBytes
+// (samples x kBytesPerSample: time, force, wheel and rail displacement, excitation and
+// compression, six doubles per sample) is refused before it starts (InvalidArgument
+// naming output_dt), or, for CVODE recording every internal step (sample count unknown
+// up front), stopped when it gets there (SolverError, flag "OUTPUT_TOO_LARGE").
+inline constexpr double kMaxOutputBytes = 2e9;  // 2 GB
+inline constexpr double kBytesPerSample = 48.0;
+
+// Interrupting a long run (both integrators): `interrupt`, if set, is called at most
+// once every `interrupt_period` seconds of wall time (checked every 256 RK4 steps or
+// CVODE right-hand-side evaluations); when it returns true the run stops with
+// modalcpp::Interrupted (a SolverError with flag "INTERRUPTED" and the time reached).
+// The Python bindings pass one that calls PyErr_CheckSignals, so Ctrl-C stops a run.
+struct InterruptOptions {
+  std::function<bool()> interrupt;
+  double interrupt_period = 0.05;  // s of wall time between polls (0: every check)
+};
 
 // paper_transform: the quiet start described above (default).
 // zero_modal: all wheel modal displacements and velocities zero (track still at its
@@ -55,7 +75,7 @@ enum class CvodeVariant { bdf, adams };
 //   at the contact point; with the load at the hub it leaves the static deformation out.
 enum class InitialCondition { paper_transform, zero_modal, rigid_only };
 
-struct Rk4Options {
+struct Rk4Options : InterruptOptions {
   // s, fixed step (0 < dt <= t_end). Step n ends at (n + 1) dt; the last step is
   // shortened to land on t_end exactly.
   double dt = 1e-6;
@@ -80,9 +100,18 @@ struct Rk4Options {
   // A full initial state (size state_size(), finite) instead of initial_condition, e.g.
   // wheel modal displacements from another transform of an FE static state.
   std::optional<Eigen::VectorXd> initial_state;
+  // true: a dt beyond rk4_stability_limit() is refused (InvalidArgument naming dt, the
+  // limit and the mode that sets it). false: the run is attempted anyway (to study the
+  // instability); the divergence guard below still stops it.
+  // Divergence guard (always on): a non-finite compression or state, or a contact force
+  // beyond kDivergenceLoadFactor times the static load, stops the run with SolverError
+  // (flag "RK4_DIVERGED", "RK4 diverged at t = ... s: ...").
+  bool check_stability = true;
 };
 
-struct CvodeOptions {
+inline constexpr double kDivergenceLoadFactor = 1000.0;
+
+struct CvodeOptions : InterruptOptions {
   CvodeVariant variant = CvodeVariant::bdf;
   double rtol = 1e-8;                 // in [1e-14, 1)
   // Absolute tolerance per state (size state_size(), all > 0); empty: derived from the
@@ -124,6 +153,13 @@ class ImpactModel {
   // `given` if set (checked: size state_size(), finite), else initial_state(ic).
   Eigen::VectorXd initial_state(InitialCondition ic,
                                 const std::optional<Eigen::VectorXd>& given) const;
+  // The RK4 stability limit of the model linearised about its static state: the
+  // eigenvalues of the system matrix of wheel modes, track states (for a moving modal
+  // track its modes, with the shapes at the contact point of t = 0) and the linearised
+  // Hertz spring k_H = contact.linear_stiffness(load) coupling them (= jacobian(0,
+  // initial_state()), the Jacobian at the quiet start), through rk4_stability_limit(J,
+  // 2 * wheel_mode_count()). Computed once per model (thread-safe) and shared by copies.
+  const Rk4StabilityLimit& rk4_stability_limit() const;
   // Shorthand for initial_state(InitialCondition::zero_modal).
   Eigen::VectorXd initial_state_zero_modal() const;
   // Static contact compression (W / c_h)^(2/3) (m).
@@ -196,6 +232,8 @@ class ImpactModel {
   // right-hand side never allocates.
   void jacobian_raw(double t, const double* s, double* jac, Eigen::Index ld,
                     Excitation::Cursor& cursor) const;
+  // The same for a given contact stiffness k (N/m) instead of the one at s.
+  void jacobian_given_stiffness(double t, double k, double* jac, Eigen::Index ld) const;
 
  private:
   ModalWheel wheel_;
@@ -217,6 +255,8 @@ class ImpactModel {
   double x_origin_ = 0.0;                    // x_c(0) (m)
   Eigen::Index m_ = 0;                       // modal track modes (n_t_ = 2 m_)
   Eigen::VectorXd track_w2_, track_c_;       // modal track omega^2, 2 zeta omega
+  struct StabilityCache;                     // rk4_stability_limit(), computed once
+  std::shared_ptr<StabilityCache> stability_;
 };
 
 }  // namespace modalcpp
