@@ -87,10 +87,11 @@ def test_the_issues_case_dt_1e4_is_refused(default_model):
     assert "method='cvode'" in msg
     with pytest.raises(ValueError, match="^dt: 0.0002 s exceeds"):
         default_model.simulate(0.03, dt=2e-4)
-    # With the check bypassed, the 2e-4 s run (5e209 N before) is stopped as diverged.
-    with pytest.raises(mc.SolverError, match="^RK4 diverged at t = ") as e:
-        default_model.simulate(0.03, dt=2e-4, check_stability=False)
-    assert e.value.flag == "RK4_DIVERGED"
+    # With the check bypassed, both runs (1.8 MN and 5e209 N before) stop as diverged.
+    for dt in (1e-4, 2e-4):
+        with pytest.raises(mc.SolverError, match="^RK4 diverged at t = ") as e:
+            default_model.simulate(0.03, dt=dt, check_stability=False)
+        assert e.value.flag == "RK4_DIVERGED" and 0 < e.value.time < 0.03
 
 
 def test_just_below_the_limit_runs_bounded_just_above_is_refused_or_diverges():
@@ -174,3 +175,12 @@ def test_huge_output_is_refused_up_front():
         m.simulate(100.0, dt=1e-8)
     with pytest.raises(ValueError, match=r"^output_dt: .*2 GB"):
         m.simulate(100.0, "cvode", output_dt=1e-9)
+
+
+def test_studies_mark_a_step_beyond_the_limit_as_failed_without_running_it(default_model):
+    wp = mc.accuracy.work_precision(default_model, 0.02, dts=[1e-4, 1e-5], rtols=[1e-6],
+                                    variants=["bdf"])
+    beyond, fine = wp.points[0], wp.points[1]
+    assert beyond.failed and "beyond the RK4 stability limit" in beyond.failure
+    assert beyond.steps == 0  # refused before running
+    assert not fine.failed and fine.peak_force_error < 1e-3

@@ -255,6 +255,9 @@ class FactoredRk4Step {
     s << "non-finite state";
   } else if (!std::isfinite(delta)) {
     s << "non-finite contact compression (" << delta << ")";
+  } else if (delta < 0.0) {
+    s << "the wheel is " << -delta << " m above the rail, beyond " << kDivergenceLoadFactor
+      << " x the static compression " << model.static_compression() << " m";
   } else {
     s << "contact force " << model.contact().force(delta) << " N (compression " << delta
       << " m) beyond " << kDivergenceLoadFactor << " x the static load " << model.load()
@@ -416,10 +419,14 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
 
   // Divergence guard: delta beyond the compression of kDivergenceLoadFactor x W, or NaN
   // (the comparison is false for NaN); the whole state is checked every 256 steps.
+  // A separation (delta < 0) beyond kDivergenceLoadFactor static compressions (~0.1 m for
+  // the default case) is no physical flight either: unstable wheel modes growing out of
+  // contact.
   const double delta_bound = contact_.static_compression(kDivergenceLoadFactor * load_);
+  const double lift_bound = -kDivergenceLoadFactor * delta0_;
   detail::InterruptPoller poller(options, "RK4");
   auto guard = [&](double t, double delta, bool whole_state) {
-    if (!(delta <= delta_bound)) throw_diverged(*this, t, delta, dt, false);
+    if (!(delta <= delta_bound && delta >= lift_bound)) throw_diverged(*this, t, delta, dt, false);
     if (whole_state && !S.allFinite()) throw_diverged(*this, t, delta, dt, true);
   };
   guard(0.0, d_last, true);

@@ -120,6 +120,16 @@ TEST(Rk4Stability, DefaultCaseIsSetByTheTopWheelMode) {
     EXPECT_NE(msg.find("wheel mode"), std::string::npos) << msg;
     EXPECT_NE(msg.find("method='cvode'"), std::string::npos) << msg;
   }
+  // Run anyway: the top wheel mode grows while the wheel is off the rail, and the guard
+  // stops it once the wheel is 1000 static compressions (0.1 m) above the rail.
+  o.check_stability = false;
+  try {
+    m.simulate_rk4(0.03, o);
+    ADD_FAILURE() << "dt = 1e-4 s did not diverge";
+  } catch (const SolverError& e) {
+    EXPECT_EQ(e.flag(), "RK4_DIVERGED");
+    EXPECT_NE(std::string(e.what()).find("above the rail"), std::string::npos) << e.what();
+  }
 }
 
 // The limit is tight: on a level rail started slightly off equilibrium, RK4 at 0.99 of

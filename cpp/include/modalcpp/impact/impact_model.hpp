@@ -103,9 +103,11 @@ struct Rk4Options : InterruptOptions {
   // true: a dt beyond rk4_stability_limit() is refused (InvalidArgument naming dt, the
   // limit and the mode that sets it). false: the run is attempted anyway (to study the
   // instability); the divergence guard below still stops it.
-  // Divergence guard (always on): a non-finite compression or state, or a contact force
-  // beyond kDivergenceLoadFactor times the static load, stops the run with SolverError
-  // (flag "RK4_DIVERGED", "RK4 diverged at t = ... s: ...").
+  // Divergence guard (always on): a non-finite compression or state, a contact force
+  // beyond kDivergenceLoadFactor times the static load, or a separation beyond
+  // kDivergenceLoadFactor times the static compression (wheel modes growing out of
+  // contact), stops the run with SolverError (flag "RK4_DIVERGED", "RK4 diverged at t =
+  // ... s: ...").
   bool check_stability = true;
 };
 
