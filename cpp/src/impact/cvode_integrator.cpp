@@ -9,6 +9,9 @@
 //    g0 = delta, CVodeReInit at each root.
 // A second root function g1 = d delta / dt locates the extrema of delta (force extrema
 // while in contact) exactly; they only feed peak_force, the solver is not restarted.
+// The integrated vector is the deviation e = x - x0 from the initial state (Run::full
+// adds x0 back for every model call), so that rtol and atol act on the dynamics and not on
+// the large static offsets (rigid wheel displacement, static rail deflection).
 // Everything a run needs (cursor, error text, exception) lives in a per-call struct
 // given to CVODE as user data: no globals, runs in several threads are independent.
 //
@@ -166,6 +169,19 @@ struct Run {
   std::exception_ptr exception;
   StructuredNewton* structured = nullptr;  // moving modal track with the structured solver
   detail::InterruptPoller* poller = nullptr;  // polled from the right-hand side
+  // CVODE integrates the deviation e = x - x0 from the initial state x0 (the static
+  // state of the quiet start), so that its tolerances act on the dynamics rather than on
+  // the static offsets. full(e) is x0 + e, in a buffer of the run (one per caller: the
+  // callbacks use `cb`, the main loop `out`).
+  const double* x0 = nullptr;
+  std::vector<double> cb, out;
+  static const double* full(const double* x0, const double* e, std::vector<double>& buf) {
+    const std::size_t n = buf.size();
+    for (std::size_t i = 0; i < n; ++i) buf[i] = x0[i] + e[i];
+    return buf.data();
+  }
+  const double* full_cb(const double* e) { return full(x0, e, cb); }
+  const double* full_out(const double* e) { return full(x0, e, out); }
 };
 
 // The SUNLinearSolver around StructuredNewton (content: the Run).
@@ -207,7 +223,8 @@ void error_handler(int code, const char* /*module*/, const char* function, char*
 int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
   auto* run = static_cast<Run*>(data);
   try {
-    run->model->rhs_raw(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), run->cursor);
+    run->model->rhs_raw(t, run->full_cb(N_VGetArrayPointer(y)), N_VGetArrayPointer(ydot),
+                        run->cursor);
     if (run->poller) run->poller->tick(t);  // Interrupted: CVode fails, fail() rethrows
     return 0;
   } catch (...) {
@@ -219,7 +236,7 @@ int rhs_fn(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
 int root_fn(sunrealtype t, N_Vector y, sunrealtype* g, void* data) {
   auto* run = static_cast<Run*>(data);
   try {
-    const double* s = N_VGetArrayPointer(y);
+    const double* s = run->full_cb(N_VGetArrayPointer(y));
     // Never return an exact zero: CVODE reports CV_ILL_INPUT ("root found at and very
     // near t") when a component is exactly 0 at a root and just after it, which happens
     // for d delta / dt right after a quiet start. delta == 0 counts as out of contact
@@ -242,7 +259,7 @@ int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data, 
            N_Vector, N_Vector) {
   auto* run = static_cast<Run*>(data);
   try {
-    const double* s = N_VGetArrayPointer(y);
+    const double* s = run->full_cb(N_VGetArrayPointer(y));
     run->model->jacobian_raw(t, s, SM_DATA_D(J), SM_ROWS_D(J), run->cursor);
     if (StructuredNewton* sn = run->structured) {
       sn->k = run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
@@ -418,9 +435,12 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   if (!y || !abstol) throw SolverError("CVODE: N_VNew_Serial failed", "N_VNew_Serial", 0.0);
   double* yd = N_VGetArrayPointer(y.get());
   for (Eigen::Index i = 0; i < n; ++i) {
-    yd[i] = x0[i];
+    yd[i] = 0.0;  // the deviation from x0
     N_VGetArrayPointer(abstol.get())[i] = atol[i];
   }
+  run.x0 = x0.data();
+  run.cb.assign(static_cast<std::size_t>(n), 0.0);
+  run.out.assign(static_cast<std::size_t>(n), 0.0);
 
   CvodePtr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx.get()));
   if (!mem) throw SolverError("CVODE: CVodeCreate failed", "CVodeCreate", 0.0);
@@ -483,8 +503,8 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   int rootsfound[2] = {0, 0};
 
   const detail::WallClock clock;
-  tracker.start(0.0, compression_raw(0.0, yd, run.cursor));
-  rec.record(*this, 0.0, yd, run.cursor);
+  tracker.start(0.0, compression_raw(0.0, run.full_out(yd), run.cursor));
+  rec.record(*this, 0.0, run.full_out(yd), run.cursor);
 
   // Every-step mode: a root or stop can coincide with the previous sample (e.g. the
   // extremum of delta at a breakpoint); keep the time axis strictly increasing.
@@ -498,7 +518,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
         << kMaxOutputBytes << "-byte (2 GB) bound on recorded output; set output_dt";
       throw SolverError(s.str(), "OUTPUT_TOO_LARGE", tr);
     }
-    rec.record(*this, tr, yd, run.cursor);
+    rec.record(*this, tr, run.full_out(yd), run.cursor);
   };
 
   auto restart = [&](double t0) {
@@ -528,7 +548,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
 
     if (flag == CV_ROOT_RETURN) {
       if (CVodeGetRootInfo(cv, rootsfound) != CV_SUCCESS) rootsfound[0] = rootsfound[1] = 0;
-      const ImpactModel::ContactPoint p = contact_point_raw(t, yd, run.cursor);
+      const ImpactModel::ContactPoint p = contact_point_raw(t, run.full_out(yd), run.cursor);
       if (rootsfound[1] != 0) {
         ++st.force_extrema;
         if (p.force > peak_f) {
@@ -547,7 +567,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
         // is noise (~1e-17 m) within a few ulps of t around the root and CVODE's
         // direction flag can come out reversed there. A root that does not change the
         // contact state (a repeat of the one just handled) is ignored.
-        const double rate = compression_rate_raw(t, yd, run.cursor);
+        const double rate = compression_rate_raw(t, run.full_out(yd), run.cursor);
         const bool changed = rate > 0.0 ? tracker.regain(t) : rate < 0.0 && tracker.loss(t);
         if (changed) {
           ++st.root_events;
@@ -562,7 +582,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
       if (every_step) {
         record_step(t);
       } else if (k <= n_out && std::abs(out_time(k) - seg_end) <= close_tol) {
-        rec.record(*this, out_time(k), yd, run.cursor);
+        rec.record(*this, out_time(k), run.full_out(yd), run.cursor);
         ++k;
       }
       if (seg_end >= t_end) break;
@@ -584,7 +604,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
         throw SolverError(s.str(), "CV_TOO_MUCH_WORK", t);
       }
     } else if (outputs_left) {
-      rec.record(*this, out_time(k), yd, run.cursor);
+      rec.record(*this, out_time(k), run.full_out(yd), run.cursor);
       ++k;
     }
   }

@@ -432,8 +432,8 @@ Eigen::VectorXd ImpactModel::default_atol(double rtol) const {
     const double by_contact = phi_[i] != 0.0 ? delta0_ / std::abs(phi_[i]) : max_ratio;
     const double disp = std::max(std::abs(x0[i]), by_contact);
     const double vel = disp * std::max(std::sqrt(omega2_[i]), omega_h);
-    atol[i] = rtol * disp;
-    atol[nw + i] = rtol * vel;
+    atol[i] = kDefaultAtolFactor * rtol * disp;
+    atol[nw + i] = kDefaultAtolFactor * rtol * vel;
   }
   // Track: response magnitude of each state to a force of size W at a few frequencies.
   Eigen::VectorXd scale = s0_.cwiseAbs();
@@ -466,7 +466,7 @@ Eigen::VectorXd ImpactModel::default_atol(double rtol) const {
   const double floor = std::max(1e-6 * scale.maxCoeff(), 1e-6 * delta0_);
   for (Eigen::Index j = 0; j < nt; ++j) {
     const double sj = std::isfinite(scale[j]) ? std::max(scale[j], floor) : floor;
-    atol[2 * nw + j] = rtol * sj;
+    atol[2 * nw + j] = kDefaultAtolFactor * rtol * sj;
   }
   return atol;
 }

@@ -305,18 +305,22 @@ TEST(AccuracyStudy, CvodeErrorFallsWithTheTolerance) {
       EXPECT_EQ(r.rtol, expected[i]);
       ASSERT_FALSE(r.failed) << r.failure;
       EXPECT_FALSE(r.comparison.interpolated);
-      // Resolvable against the reference, and within two decades of the tolerance.
+      // Resolvable against the reference, and the tolerance holds (issue 10's goal: peak
+      // within 10 x rtol, force history within 30 x rtol). The peak error of the loosest
+      // runs can be far below rtol by luck (Adams rtol 1e-5: 7e-4 x rtol), so it is
+      // bounded, not required to fall; the history error must fall.
       EXPECT_GT(r.peak_force_error, 100.0 * s.reference.estimated_peak_force_error);
-      EXPECT_LE(r.peak_force_error, 100.0 * r.rtol) << s.method << " rtol " << r.rtol;
+      EXPECT_LE(r.peak_force_error, 10.0 * r.rtol) << s.method << " rtol " << r.rtol;
+      EXPECT_LE(r.max_force_error, 30.0 * r.rtol) << s.method << " rtol " << r.rtol;
       EXPECT_DOUBLE_EQ(r.peak_error_ratio, r.peak_force_error / r.rtol);
       EXPECT_GT(r.rhs_evaluations, 0);
       EXPECT_GT(r.jacobian_evaluations, 0);
       if (i > 0) {
-        EXPECT_LT(r.peak_force_error, s.rows[i - 1].peak_force_error);
+        EXPECT_LT(r.max_force_error, s.rows[i - 1].max_force_error);
       }
     }
-    EXPECT_TRUE(s.peak_error_monotone) << s.verdict;
-    EXPECT_LE(s.worst_peak_error_ratio, 100.0);
+    EXPECT_TRUE(s.max_error_monotone) << s.verdict;
+    EXPECT_LE(s.worst_peak_error_ratio, 10.0);
     EXPECT_FALSE(s.reference_limited);
     EXPECT_GT(s.rows.back().rhs_evaluations, s.rows.front().rhs_evaluations);
 

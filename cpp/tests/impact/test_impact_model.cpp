@@ -189,8 +189,10 @@ TEST(ImpactModel, DefaultAtolIsPositiveAndScalesWithRtol) {
   ASSERT_EQ(a.size(), 30);
   EXPECT_TRUE((a.array() > 0.0).all());
   EXPECT_TRUE(a.isApprox(1e-2 * m.default_atol(1e-6), 1e-14));
-  // Rigid-mode displacement scale: its static value (~1 mm at the contact point).
-  EXPECT_NEAR(a[0], 1e-8 * std::abs(m.initial_state()[0]), 1e-20);
+  // Rigid-mode displacement scale: its static value (~1 mm at the contact point), times
+  // the factor that makes the achieved error track rtol.
+  EXPECT_EQ(kDefaultAtolFactor, 1e-3);
+  EXPECT_NEAR(a[0], 1e-3 * 1e-8 * std::abs(m.initial_state()[0]), 1e-23);
 }
 
 TEST(ImpactModel, RejectsBadConstructorArguments) {

@@ -112,6 +112,7 @@ struct Rk4Options : InterruptOptions {
 };
 
 inline constexpr double kDivergenceLoadFactor = 1000.0;
+inline constexpr double kDefaultAtolFactor = 1e-3;  // see ImpactModel::default_atol
 
 struct CvodeOptions : InterruptOptions {
   CvodeVariant variant = CvodeVariant::bdf;
@@ -187,8 +188,12 @@ class ImpactModel {
   // and, for a moving modal track, the times x_c(t) crosses an element node (sorted;
   // points closer than 1e-12 t_end to each other or to 0 / t_end dropped).
   std::vector<double> breakpoint_times(double t_end) const;
-  // CVODE's default absolute tolerances for relative tolerance rtol: rtol times a
-  // physical scale per state. Wheel mode n: displacement scale max(|y0_n|,
+  // CVODE's default absolute tolerances for relative tolerance rtol:
+  // kDefaultAtolFactor x rtol times a physical scale per state (the factor 1e-3 makes the
+  // achieved error track rtol: on the default dipped joint the peak-force error is
+  // <= 4.2 x rtol and the force history's <= 22 x rtol for rtol 1e-4 ... 1e-8, BDF and
+  // Adams, against 3900 x and 11 000 x with the bare scales; see docs/accuracy.md).
+  // CVODE integrates the deviation from the initial state, so these apply to it. Wheel mode n: displacement scale max(|y0_n|,
   // delta0/|phi_n|) (an error of that size moves the contact point by delta0), velocity
   // scale that times max(omega_n, omega_H), omega_H = sqrt(k_H sum phi^2) the contact
   // frequency of the wheel. Track state j: max over f in {0, 10, 100, 1000, 5000} Hz
