@@ -45,6 +45,33 @@ message(STATUS "modalcpp: SUNDIALS ${SUNDIALS_VERSION} (${SUNDIALS_DIR}, MPI ${M
 # Spectra (header-only) is used inside the library's sources only: consumers of the
 # installed package do not need it.
 find_package(Spectra 1.0 REQUIRED)
+# LAPACK and BLAS (Debian: liblapack-dev, served at run time by OpenBLAS through Debian's
+# alternatives when libopenblas-dev is installed): dense modes through dsygvd/dstebz/dstein
+# and the modal superposition through dgemm. Without them, Eigen does both.
+option(MODALCPP_USE_LAPACK "Use LAPACK/BLAS for dense modes and modal superposition when found" ON)
+set(MODALCPP_LAPACK OFF)    # what this build uses (recorded in the installed package config)
+if(MODALCPP_USE_LAPACK)
+  # The generic liblapack.so/libblas.so first (Debian's alternatives then pick OpenBLAS,
+  # or the reference build, at run time); any vendor when there is none. BLA_VENDOR on
+  # the command line overrides this.
+  if(NOT DEFINED BLA_VENDOR)
+    set(BLA_VENDOR Generic)
+    find_package(LAPACK QUIET)
+    if(NOT LAPACK_FOUND)
+      unset(BLA_VENDOR)
+    endif()
+  endif()
+  if(NOT LAPACK_FOUND)
+    find_package(LAPACK)
+  endif()
+  set(MODALCPP_BLA_VENDOR "${BLA_VENDOR}")  # for the installed package config
+  if(LAPACK_FOUND)
+    set(MODALCPP_LAPACK ON)
+  else()
+    message(STATUS "modalcpp: LAPACK not found, dense modes and superposition through Eigen")
+  endif()
+endif()
+message(STATUS "modalcpp: LAPACK/BLAS ${MODALCPP_LAPACK} (${LAPACK_LIBRARIES})")
 
 # ---------------------------------------------------------------- the library
 # One folder per concept, the same in cpp/src/ and cpp/include/modalcpp/ (docs/architecture.md).
@@ -76,6 +103,19 @@ target_include_directories(modalcpp PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src
 target_link_libraries(modalcpp PUBLIC Eigen3::Eigen
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense
     $<BUILD_INTERFACE:Spectra::Spectra>)
+if(MODALCPP_LAPACK)
+  # MODALCPP_HAVE_LAPACK goes to the sources that include core/lapack.hpp (found here, not
+  # listed by hand) and to no other: the rest compile with the same flags with or without
+  # LAPACK, so ccache shares them between builds. Linked PRIVATE, and found again by the
+  # installed package config for static consumers.
+  foreach(source IN LISTS MODALCPP_SOURCES)
+    file(STRINGS "${source}" _uses_lapack REGEX "^#include \"core/lapack.hpp\"")
+    if(_uses_lapack)
+      set_property(SOURCE "${source}" APPEND PROPERTY COMPILE_DEFINITIONS MODALCPP_HAVE_LAPACK=1)
+    endif()
+  endforeach()
+  target_link_libraries(modalcpp PRIVATE LAPACK::LAPACK ${CMAKE_DL_LIBS})
+endif()
 target_compile_features(modalcpp PUBLIC cxx_std_17)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(modalcpp PRIVATE -Wall -Wextra -Wpedantic)

@@ -42,6 +42,9 @@ def main(argv=None) -> int:
     sizes = [100, 300] if args.quick else [100, 300, 1000, 2000]
     print(f"machine: {machine()}")
     print(f"numpy {np.__version__}, scipy {scipy.__version__}, modalcpp {mc.__version__}")
+    info = mc.build_info()
+    print("modalcpp dense eigensolver: " + info.get("dense_eigensolver", "eigen (no build_info field)")
+          + ", BLAS superposition: " + str(info.get("blas", False)))
     print("\nsolve_modes vs scipy.linalg.eigh(K, M) (all modes, eigenvectors)")
     print(f"{'n':>6} {'modalcpp (s)':>13} {'scipy (s)':>11} {'ratio':>7}")
     for n in sizes:
@@ -50,6 +53,15 @@ def main(argv=None) -> int:
         t_mc = best_time(lambda: mc.solve_modes(M, K), repeat=rep, min_time=0.0)
         t_sp = best_time(lambda: scipy.linalg.eigh(K, M), repeat=rep, min_time=0.0)
         print(f"{n:>6} {t_mc:>13.4f} {t_sp:>11.4f} {t_mc / t_sp:>7.2f}")
+
+    n, m = (300, 20) if args.quick else (2000, 20)
+    M, K = random_pair(n)
+    print(f"\nsolve_modes(count={m}) vs scipy.linalg.eigh(K, M, subset_by_index=[0, {m - 1}])")
+    print(f"{'n':>6} {'modalcpp (s)':>13} {'scipy (s)':>11} {'ratio':>7}")
+    t_mc = best_time(lambda: mc.solve_modes(M, K, count=m), repeat=3, min_time=0.0)
+    t_sp = best_time(lambda: scipy.linalg.eigh(K, M, subset_by_index=[0, m - 1]), repeat=3,
+                     min_time=0.0)
+    print(f"{n:>6} {t_mc:>13.4f} {t_sp:>11.4f} {t_mc / t_sp:>7.2f}")
 
     n, m, nt = (300, 20, 2000) if args.quick else (1000, 50, 10_000)
     M, K = random_pair(n, 1)

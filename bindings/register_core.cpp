@@ -46,10 +46,16 @@ void register_core(py::module_& m) {
         d["eigen_version"] = b.eigen_version;
         d["spectra_version"] = b.spectra_version;
         d["compiler"] = b.compiler;
+        d["lapack"] = b.lapack;
+        d["dense_eigensolver"] = b.dense_eigensolver;
+        d["blas"] = b.blas;
+        d["lapack_library"] = b.lapack_library;
         return d;
       },
       "What this build was compiled with: a dict of library versions (modalcpp, SUNDIALS "
-      "and whether it has MPI, Eigen, Spectra) and the compiler.");
+      "and whether it has MPI, Eigen, Spectra), the compiler, whether LAPACK/BLAS are used "
+      "(lapack, blas), the dense eigensolver solve_modes uses and the library serving "
+      "LAPACK at run time (lapack_library).");
 
   py::module_ ex = m.def_submodule("examples", "Small systems from the paper and for tests.");
   ex.def("spring_chain", &modalcpp::examples::spring_chain, "masses"_a, "springs"_a);

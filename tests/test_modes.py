@@ -39,6 +39,21 @@ def test_matches_scipy_eigh(n):
         assert P[k, j] > 0
 
 
+def test_band_matches_scipy_eigh_subset():
+    # count and max_omega select a band (LAPACK: bisection and inverse iteration).
+    n = 120
+    M, K = random_pair(n, 4)
+    w2, V = scipy.linalg.eigh(K, M, subset_by_index=[0, 10])
+    by_count = mc.solve_modes(M, K, count=10)
+    by_omega = mc.solve_modes(M, K, max_omega=0.5 * (np.sqrt(w2[9]) + np.sqrt(w2[10])))
+    for modes in (by_count, by_omega):
+        assert modes.count == 10
+        np.testing.assert_allclose(modes.omega, np.sqrt(w2[:10]), rtol=1e-10)
+        P = modes.shapes
+        np.testing.assert_allclose(np.abs(np.sum(P * (M @ V[:, :10]), axis=0)), 1.0, atol=1e-8)
+        np.testing.assert_allclose(P.T @ M @ P, np.eye(10), atol=1e-12)
+
+
 def test_shapes_are_reproducible_and_memory_layout_does_not_matter():
     M, K = random_pair(30, 3)
     a = mc.solve_modes(M, K)
@@ -84,6 +99,7 @@ def test_version_matches_cpp_header():
 
 
 def test_build_info_names_the_libraries_behind_the_numerics():
+    import pathlib
     import re
 
     info = mc.build_info()
@@ -95,3 +111,13 @@ def test_build_info_names_the_libraries_behind_the_numerics():
     assert re.fullmatch(r"3\.4\.\d+", info["eigen_version"])
     assert re.fullmatch(r"1\.\d+\.\d+", info["spectra_version"])
     assert info["compiler"] and info["compiler"] != "unknown"
+    # LAPACK/BLAS (MODALCPP_USE_LAPACK, on when found) or Eigen for dense modes and products.
+    assert isinstance(info["lapack"], bool)
+    assert info["blas"] is info["lapack"]
+    if info["lapack"]:
+        assert info["dense_eigensolver"] == "lapack dsygvd, dstebz+dstein for a band"
+        # The file serving LAPACK (Debian: the alternative .../openblas-pthread/liblapack.so.3).
+        assert pathlib.Path(info["lapack_library"]).is_file()
+    else:
+        assert info["dense_eigensolver"] == "eigen"
+        assert info["lapack_library"] == ""

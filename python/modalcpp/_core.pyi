@@ -729,7 +729,7 @@ class QuietStartRow:
         ...
 def build_info() -> dict:
     """
-    What this build was compiled with: a dict of library versions (modalcpp, SUNDIALS and whether it has MPI, Eigen, Spectra) and the compiler.
+    What this build was compiled with: a dict of library versions (modalcpp, SUNDIALS and whether it has MPI, Eigen, Spectra), the compiler, whether LAPACK/BLAS are used (lapack, blas), the dense eigensolver solve_modes uses and the library serving LAPACK at run time (lapack_library).
     """
 def count_eigenvalues_below(M: scipy.sparse.csc_matrix, K: scipy.sparse.csc_matrix, lam: typing.SupportsFloat | typing.SupportsIndex) -> int:
     ...

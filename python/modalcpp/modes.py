@@ -158,11 +158,23 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
         M = M.toarray()
     if is_sparse(K):
         K = K.toarray()
-    Ma = as_float_array(M, "M", ndim=2)
-    Ka = as_float_array(K, "K", ndim=2)
+    Ma = _column_major(as_float_array(M, "M", ndim=2))
+    Ka = _column_major(as_float_array(K, "K", ndim=2))
     c = None if count is None else as_count(count, "count")
     w = None if max_omega is None else as_scalar(max_omega, "max_omega")
     return Modes(_core.solve_modes(Ma, Ka, c, w, as_scalar(rigid_tolerance, "rigid_tolerance")))
+
+
+def _column_major(a: np.ndarray) -> np.ndarray:
+    """A square row-major array as its transpose, a column-major view (no copy on the way in).
+
+    solve_modes only accepts symmetric matrices and symmetrises them, ``(A + A^T) / 2``,
+    which is the same, bit for bit, for ``A^T``; non-square arrays keep their shape for the
+    error message.
+    """
+    if a.ndim == 2 and a.shape[0] == a.shape[1] and a.flags.c_contiguous and not a.flags.f_contiguous:
+        return a.T
+    return a
 
 
 def weighted_distance(W, a, b) -> float:

@@ -6,7 +6,15 @@
 
 #include <string>
 
+#include "core/lapack.hpp"
 #include "modalcpp/core/version.hpp"
+
+#if defined(MODALCPP_HAVE_LAPACK) && defined(__GLIBC__)
+#include <dlfcn.h>
+#include <stdlib.h>
+
+#include <cstdlib>
+#endif
 
 namespace modalcpp {
 
@@ -35,6 +43,22 @@ BuildInfo build_info() {
   b.eigen_version = dotted(EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
   b.spectra_version = dotted(SPECTRA_MAJOR_VERSION, SPECTRA_MINOR_VERSION, SPECTRA_PATCH_VERSION);
   b.compiler = compiler();
+#if defined(MODALCPP_HAVE_LAPACK)
+  b.lapack = true;
+  b.blas = true;
+  b.dense_eigensolver = "lapack dsygvd, dstebz+dstein for a band";
+#if defined(__GLIBC__)
+  Dl_info where{};
+  if (dladdr(reinterpret_cast<void*>(&dsygvd_), &where) != 0 && where.dli_fname != nullptr) {
+    // Through the symbolic links (Debian's alternatives) to the file itself.
+    char* resolved = realpath(where.dli_fname, nullptr);
+    b.lapack_library = resolved != nullptr ? resolved : where.dli_fname;
+    std::free(resolved);
+  }
+#endif
+#else
+  b.dense_eigensolver = "eigen";
+#endif
   return b;
 }
 

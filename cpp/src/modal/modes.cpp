@@ -1,23 +1,25 @@
 #include "modalcpp/modal/modes.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
+#include "core/dense_product.hpp"
+#include "modal/dense_eigensolver.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
 
 Modes::Modes(Eigen::VectorXd omega, Eigen::MatrixXd shapes,
              Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid, Eigen::MatrixXd mass,
-             Eigen::MatrixXd stiffness)
+             Eigen::MatrixXd stiffness, std::string solver)
     : omega_(std::move(omega)),
       shapes_(std::move(shapes)),
       rigid_(std::move(is_rigid)),
       mass_(std::move(mass)),
-      stiffness_(std::move(stiffness)) {
+      stiffness_(std::move(stiffness)),
+      solver_(std::move(solver)) {
   if (shapes_.cols() != omega_.size() || rigid_.size() != omega_.size() ||
       mass_.rows() != shapes_.rows() || stiffness_.rows() != shapes_.rows()) {
     throw InvalidArgument("Modes: omega, shapes, is_rigid, mass and stiffness sizes disagree");
@@ -28,7 +30,7 @@ Eigen::VectorXd Modes::frequency_hz() const { return omega_ / (2.0 * M_PI); }
 
 Eigen::MatrixXd Modes::to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const {
   check::size("y (rows)", y.rows(), count(), "one row per mode");
-  return shapes_ * y;
+  return detail::product(shapes_, y);
 }
 
 namespace {
@@ -76,32 +78,36 @@ Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
   if (selection.max_omega) check::non_negative("max_omega", *selection.max_omega);
   check::positive("rigid_tolerance", selection.rigid_tolerance);
 
-  // Symmetrise exactly: the solver reads one triangle only.
-  const Eigen::MatrixXd Ms = 0.5 * (M + M.transpose());
-  const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
-  Eigen::LLT<Eigen::MatrixXd> llt(Ms);
-  if (llt.info() != Eigen::Success) {
-    check::fail("M", "must be positive definite (its Cholesky factorisation failed); "
-                     "check for zero or negative masses");
+  // Symmetrise exactly: the solvers read one triangle only.
+  Eigen::MatrixXd Ms = 0.5 * (M + M.transpose());
+  Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());
+  if (selection.solver == DenseSolver::lapack && !detail::lapack_available(n)) {
+    check::fail("solver", detail::lapack_unavailable_reason(n));
   }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(Ks, Ms,
-                                                                   Eigen::ComputeEigenvectors);
-  if (solver.info() != Eigen::Success) {
-    throw SolverError("solve_modes: the generalized eigen-solver did not converge",
-                      "EIGEN_NO_CONVERGENCE");
+  const bool lapack = selection.solver != DenseSolver::eigen && detail::lapack_available(n);
+  detail::DenseSpectrum spectrum;
+  // A band through dstein pays off while it is a fraction of the spectrum.
+  const bool band = selection.max_omega || (selection.count && 2 * *selection.count <= n);
+  if (!lapack) {
+    spectrum = detail::eigen_full_spectrum(Ms, Ks);
+  } else if (band) {
+    spectrum = detail::lapack_band(Ms, Ks, {selection.count, selection.max_omega.value_or(0.0),
+                                            selection.rigid_tolerance});
+  } else {
+    spectrum = detail::lapack_full_spectrum(Ms, Ks);
   }
-  const Eigen::VectorXd lambda = solver.eigenvalues();  // ascending
-  const double scale = lambda.cwiseAbs().maxCoeff();
+  const Eigen::VectorXd& lambda = spectrum.lambda;  // ascending
+  const double scale = std::max(std::abs(spectrum.lowest), std::abs(spectrum.largest));
   const double rigid_limit = selection.rigid_tolerance * scale;
-  if (lambda[0] < -rigid_limit) {
+  if (spectrum.lowest < -rigid_limit) {
     std::ostringstream s;
-    s << "must be positive semi-definite, but the eigenvalue omega^2 = " << lambda[0]
+    s << "must be positive semi-definite, but the eigenvalue omega^2 = " << spectrum.lowest
       << " is negative beyond round-off (tolerance " << rigid_limit << ")";
     check::fail("K", s.str());
   }
 
   std::vector<Eigen::Index> keep;
-  for (Eigen::Index j = 0; j < n; ++j) {
+  for (Eigen::Index j = 0; j < lambda.size(); ++j) {
     const double w = lambda[j] <= rigid_limit ? 0.0 : std::sqrt(lambda[j]);
     if (selection.count && j >= *selection.count) break;
     if (selection.max_omega && w > *selection.max_omega) break;
@@ -109,23 +115,29 @@ Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
   }
   if (keep.empty()) {
     std::ostringstream s;
-    s << "selects no mode: the lowest natural frequency is " << std::sqrt(std::max(lambda[0], 0.0))
-      << " rad/s; raise max_omega";
+    s << "selects no mode: the lowest natural frequency is "
+      << std::sqrt(std::max(spectrum.lowest, 0.0)) << " rad/s; raise max_omega";
     check::fail("max_omega", s.str());
   }
 
   const auto m = static_cast<Eigen::Index>(keep.size());
   Eigen::VectorXd omega(m);
-  Eigen::MatrixXd P(n, m);
+  // The solver's vectors are kept in place when every computed mode is kept.
+  Eigen::MatrixXd P;
+  if (m == spectrum.vectors.cols()) {
+    P = std::move(spectrum.vectors);
+  } else {
+    P = spectrum.vectors.leftCols(m);
+  }
   Eigen::Array<bool, Eigen::Dynamic, 1> rigid(m);
   for (Eigen::Index k = 0; k < m; ++k) {
     const Eigen::Index j = keep[static_cast<std::size_t>(k)];
     rigid[k] = lambda[j] <= rigid_limit;
     omega[k] = rigid[k] ? 0.0 : std::sqrt(lambda[j]);
-    P.col(k) = solver.eigenvectors().col(j);
     fix_sign(P.col(k));
   }
-  return Modes(std::move(omega), std::move(P), std::move(rigid), Ms, Ks);
+  return Modes(std::move(omega), std::move(P), std::move(rigid), std::move(Ms), std::move(Ks),
+               std::move(spectrum.solver));
 }
 
 }  // namespace modalcpp

@@ -1,8 +1,11 @@
 #include "modalcpp/modal/response.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "core/dense_product.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
@@ -55,6 +58,38 @@ void check_modal_inputs(const Eigen::Ref<const Eigen::VectorXd>& omega,
 
 }  // namespace
 
+namespace {
+
+// t_k = t_0 + k h for every k, to 8 ulps of the largest |t| (numpy's linspace and arange
+// grids are). Sets h.
+bool uniform_grid(const Eigen::Ref<const Eigen::VectorXd>& t, double& h) {
+  const Eigen::Index nt = t.size();
+  if (nt < 3) return false;
+  h = (t[nt - 1] - t[0]) / static_cast<double>(nt - 1);
+  const double tol =
+      8.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t[0]), std::abs(t[nt - 1]));
+  for (Eigen::Index k = 1; k < nt - 1; ++k) {
+    if (!(std::abs(t[k] - (t[0] + static_cast<double>(k) * h)) <= tol)) return false;
+  }
+  return true;
+}
+
+// The closed form of every mode at column k of h (time tk).
+void closed_form_column(const Eigen::Ref<const Eigen::VectorXd>& omega,
+                        const Eigen::Ref<const Eigen::VectorXd>& zeta,
+                        const Eigen::Ref<const Eigen::VectorXd>& y0,
+                        const Eigen::Ref<const Eigen::VectorXd>& v0, double tk, Eigen::Index k,
+                        History& h) {
+  for (Eigen::Index j = 0; j < omega.size(); ++j) {
+    const double w = omega[j], a = zeta[j] * w;
+    const DecayedBasis b = decayed_basis(w, zeta[j], tk);
+    h.displacement(j, k) = y0[j] * b.c + (v0[j] + a * y0[j]) * b.s;
+    h.velocity(j, k) = v0[j] * b.c - (a * v0[j] + w * w * y0[j]) * b.s;
+  }
+}
+
+}  // namespace
+
 History modal_free_response(const Eigen::Ref<const Eigen::VectorXd>& omega,
                             const Eigen::Ref<const Eigen::VectorXd>& zeta,
                             const Eigen::Ref<const Eigen::VectorXd>& y0,
@@ -64,13 +99,34 @@ History modal_free_response(const Eigen::Ref<const Eigen::VectorXd>& omega,
   check::times("t", t);
   const Eigen::Index m = omega.size(), nt = t.size();
   History h{Eigen::MatrixXd(m, nt), Eigen::MatrixXd(m, nt)};
+  double step = 0.0;
+  if (!uniform_grid(t, step)) {
+    for (Eigen::Index k = 0; k < nt; ++k) closed_form_column(omega, zeta, y0, v0, t[k], k, h);
+    return h;
+  }
+  // Uniform grid: each mode's state z = [y, v] advances by its exact one-step transition,
+  // z_k = Phi(h) z_{k-1} (4 multiply-adds per sample instead of exp, cos and sin), with
+  // Phi = [[c + a s, s], [-w^2 s, c - a s]] from the closed form at h. Every
+  // kFreeResponseAnchor-th sample is the closed form itself, so the recurrence's round-off
+  // (a few ulps of the mode's amplitude per step) cannot accumulate beyond one stretch.
+  Eigen::ArrayXd p11(m), p12(m), p21(m), p22(m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double w = omega[j], a = zeta[j] * w;
+    const DecayedBasis b = decayed_basis(w, zeta[j], step);
+    p11[j] = b.c + a * b.s;
+    p12[j] = b.s;
+    p21[j] = -w * w * b.s;
+    p22[j] = b.c - a * b.s;
+  }
   for (Eigen::Index k = 0; k < nt; ++k) {
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double w = omega[j], a = zeta[j] * w;
-      const DecayedBasis b = decayed_basis(w, zeta[j], t[k]);
-      h.displacement(j, k) = y0[j] * b.c + (v0[j] + a * y0[j]) * b.s;
-      h.velocity(j, k) = v0[j] * b.c - (a * v0[j] + w * w * y0[j]) * b.s;
+    if (k % kFreeResponseAnchor == 0) {
+      closed_form_column(omega, zeta, y0, v0, t[k], k, h);
+      continue;
     }
+    const auto y = h.displacement.col(k - 1).array();
+    const auto v = h.velocity.col(k - 1).array();
+    h.displacement.col(k).array() = p11 * y + p12 * v;
+    h.velocity.col(k).array() = p21 * y + p22 * v;
   }
   return h;
 }
@@ -142,8 +198,8 @@ namespace {
 
 History to_physical(const Modes& modes, const History& modal, Output output) {
   History h;
-  if (output != Output::velocity) h.displacement.noalias() = modes.shapes() * modal.displacement;
-  if (output != Output::displacement) h.velocity.noalias() = modes.shapes() * modal.velocity;
+  if (output != Output::velocity) h.displacement = detail::product(modes.shapes(), modal.displacement);
+  if (output != Output::displacement) h.velocity = detail::product(modes.shapes(), modal.velocity);
   return h;
 }
 
@@ -173,7 +229,7 @@ History forced_response(const Modes& modes, const Eigen::Ref<const Eigen::Vector
   check::finite("force", force);
   const Eigen::VectorXd y0 = to_modal(modes, x0, method);
   const Eigen::VectorXd yd0 = to_modal(modes, v0, method);
-  const Eigen::MatrixXd modal_force = modes.shapes().transpose() * force;
+  const Eigen::MatrixXd modal_force = detail::product(modes.shapes(), force, true);
   return to_physical(modes, modal_forced_response(modes.omega(), zeta, y0, yd0, t, modal_force),
                      output);
 }

@@ -12,6 +12,17 @@ struct BuildInfo {
   std::string eigen_version;     // e.g. "3.4.0"
   std::string spectra_version;   // e.g. "1.0.1"
   std::string compiler;          // e.g. "GCC 12.2.0"
+  // Built with LAPACK and BLAS (CMake option MODALCPP_USE_LAPACK, on when found).
+  bool lapack = false;
+  // What solve_modes uses by default: "lapack dsygvd, dstebz+dstein for a band" or "eigen"
+  // (Modes::solver() says what ran for one result).
+  std::string dense_eigensolver;
+  // The modal superposition x = P y through BLAS dgemm (else Eigen's product).
+  bool blas = false;
+  // The shared library that serves LAPACK's dsygvd at run time, symbolic links resolved,
+  // e.g. Debian's alternative .../openblas-pthread/liblapack.so.3 (empty without LAPACK or
+  // when it is unknown).
+  std::string lapack_library;
 };
 
 BuildInfo build_info();

@@ -2,10 +2,16 @@
 // Normal modes of an undamped structure: K phi = omega^2 M phi (dense, symmetric).
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 
 #include "modalcpp/core/errors.hpp"
 
 namespace modalcpp {
+
+// Which dense eigensolver solve_modes uses. automatic: LAPACK when this build has it
+// (build_info().lapack), else Eigen. lapack: LAPACK or InvalidArgument("solver: ...") when
+// the build has none. eigen: Eigen's GeneralizedSelfAdjointEigenSolver (full spectrum).
+enum class DenseSolver { automatic, lapack, eigen };
 
 // Which modes to keep. At most one of `count` and `max_omega` may be set; with neither,
 // all modes are kept.
@@ -14,6 +20,7 @@ struct ModeSelection {
   std::optional<double> max_omega;    // modes with omega <= max_omega (rad/s)
   // A mode is rigid when |omega^2| <= rigid_tolerance * max |omega^2| of the system.
   double rigid_tolerance = 1e-10;
+  DenseSolver solver = DenseSolver::automatic;
 };
 
 class Modes {
@@ -21,7 +28,7 @@ class Modes {
   // omega: (m) rad/s ascending; shapes: (n, m) mass-normalised; M, K: (n, n).
   Modes(Eigen::VectorXd omega, Eigen::MatrixXd shapes,
         Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid, Eigen::MatrixXd mass,
-        Eigen::MatrixXd stiffness);
+        Eigen::MatrixXd stiffness, std::string solver = "given");
 
   Eigen::Index count() const { return omega_.size(); }     // m, modes kept
   Eigen::Index dof() const { return shapes_.rows(); }      // n, physical DOFs
@@ -32,6 +39,10 @@ class Modes {
   const Eigen::Array<bool, Eigen::Dynamic, 1>& is_rigid() const { return rigid_; }
   const Eigen::MatrixXd& mass() const { return mass_; }
   const Eigen::MatrixXd& stiffness() const { return stiffness_; }
+  // What computed the modes: "lapack dsygvd" (full spectrum), "lapack dstebz+dstein" (a
+  // band: bisection and inverse iteration after the tridiagonal reduction), "eigen", or
+  // the constructor's argument ("given" by default).
+  const std::string& solver() const { return solver_; }
 
   // Physical from modal coordinates: x = P y (y: (m) or (m, k)).
   Eigen::MatrixXd to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const;
@@ -41,9 +52,15 @@ class Modes {
   Eigen::MatrixXd shapes_;
   Eigen::Array<bool, Eigen::Dynamic, 1> rigid_;
   Eigen::MatrixXd mass_, stiffness_;
+  std::string solver_;
 };
 
-// Solves K phi = omega^2 M phi with Eigen's GeneralizedSelfAdjointEigenSolver.
+// Solves K phi = omega^2 M phi. With LAPACK (the default when the build has it): dsygvd
+// for all modes; for a band (count <= n / 2, or max_omega), the steps of dsygvx: Cholesky
+// reduction, tridiagonalisation, the band's eigenvalues by bisection on Sturm counts (no
+// eigenvalue in the band is missed) and their vectors by inverse iteration. Without
+// LAPACK, or with selection.solver = eigen: Eigen's GeneralizedSelfAdjointEigenSolver, all
+// modes, then the selection. Both agree to round-off (cpp/tests/modal/test_modes.cpp).
 // M must be symmetric positive definite and K symmetric positive semi-definite (both to
 // a relative tolerance of 1e-10). Rigid-body modes (omega^2 ~ 0, possibly slightly
 // negative from round-off) are returned with omega = 0 and flagged. Each shape is

@@ -19,8 +19,16 @@ struct History {
 // Which physical quantities to superpose (each costs an n x m x nt product).
 enum class Output { displacement, velocity, both };
 
+// On a uniform time grid the free response advances each mode by its exact one-step
+// transition and takes the closed form every kFreeResponseAnchor-th sample (and at the
+// first): the recurrence's round-off, a few ulps of the mode's amplitude per step, is
+// reset there (relative error below 1e-13 in the tests, 1e5-sample grids).
+constexpr Eigen::Index kFreeResponseAnchor = 64;
+
 // Free response of each mode from y0, v0 at t = 0, at any finite times t (s).
 // omega (rad/s, >= 0), zeta (>= 0), y0, v0: one entry per mode. Returns (m, len(t)).
+// Closed form at every time, or on a uniform grid (t_k = t_0 + k h to 8 ulps of max |t|,
+// as numpy's linspace and arange give) the recurrence above.
 History modal_free_response(const Eigen::Ref<const Eigen::VectorXd>& omega,
                             const Eigen::Ref<const Eigen::VectorXd>& zeta,
                             const Eigen::Ref<const Eigen::VectorXd>& y0,
