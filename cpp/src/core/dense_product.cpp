@@ -1,5 +1,6 @@
 #include "core/dense_product.hpp"
 
+#include "core/huge_pages.hpp"
 #include "core/lapack.hpp"
 #include "modalcpp/core/errors.hpp"
 
@@ -10,7 +11,7 @@ Eigen::MatrixXd product(const Eigen::Ref<const Eigen::MatrixXd>& a,
   const Eigen::Index rows = transpose_a ? a.cols() : a.rows();
   const Eigen::Index inner = transpose_a ? a.rows() : a.cols();
   if (inner != b.rows()) throw InvalidArgument("product: inner dimensions disagree");
-  Eigen::MatrixXd c(rows, b.cols());
+  Eigen::MatrixXd c = fresh_matrix(rows, b.cols());
 #if defined(MODALCPP_HAVE_LAPACK)
   if (rows > 0 && b.cols() > 0 && inner > 0) {
     const int m = static_cast<int>(rows), n = static_cast<int>(b.cols()),

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/huge_pages.hpp"
 #include "core/lapack.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/validation.hpp"
@@ -91,7 +92,10 @@ std::string lapack_unavailable_reason(Eigen::Index n) {
 
 DenseSpectrum lapack_full_spectrum(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K) {
   const int n = as_int(M.rows());
-  Eigen::MatrixXd A = K, B = M;  // overwritten: A by the vectors, B by its Cholesky factor
+  // Overwritten: A by the vectors, B by the Cholesky factor of M.
+  Eigen::MatrixXd A = fresh_matrix(n, n), B = fresh_matrix(n, n);
+  A = K;
+  B = M;
   Eigen::VectorXd w(n);
   const int itype = 1;
   int info = 0, lwork = -1, liwork = -1, iwork_query = 0;
@@ -101,7 +105,7 @@ DenseSpectrum lapack_full_spectrum(const Eigen::MatrixXd& M, const Eigen::Matrix
   if (info != 0) lapack_failure("dsygvd (workspace query)", info);
   lwork = static_cast<int>(work_query);
   liwork = iwork_query;
-  std::vector<double> work(static_cast<std::size_t>(lwork));
+  Eigen::MatrixXd work = fresh_matrix(lwork, 1);  // 2 n^2 doubles: as large as A
   std::vector<int> iwork(static_cast<std::size_t>(liwork));
   dsygvd_(&itype, "V", "L", &n, A.data(), &n, B.data(), &n, w.data(), work.data(), &lwork,
           iwork.data(), &liwork, &info, 1, 1);
@@ -119,11 +123,13 @@ DenseSpectrum lapack_full_spectrum(const Eigen::MatrixXd& M, const Eigen::Matrix
 DenseSpectrum lapack_band(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K, const Band& band) {
   const int n = as_int(M.rows());
   int info = 0;
-  Eigen::MatrixXd B = M;  // -> L, M = L L^T
+  Eigen::MatrixXd B = fresh_matrix(n, n);  // -> L, M = L L^T
+  B = M;
   dpotrf_("L", &n, B.data(), &n, &info, 1);
   if (info > 0) throw_mass_not_positive_definite();
   if (info != 0) lapack_failure("dpotrf", info);
-  Eigen::MatrixXd A = K;  // -> C = L^-1 K L^-T -> Q T Q^T (reflectors below the diagonal)
+  Eigen::MatrixXd A = fresh_matrix(n, n);  // -> C = L^-1 K L^-T -> Q T Q^T (reflectors)
+  A = K;
   const int itype = 1;
   dsygst_(&itype, "L", &n, A.data(), &n, B.data(), &n, &info, 1);
   if (info != 0) lapack_failure("dsygst", info);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/dense_product.hpp"
+#include "core/huge_pages.hpp"
 #include "modal/dense_eigensolver.hpp"
 #include "modalcpp/core/validation.hpp"
 
@@ -56,7 +57,7 @@ void check_matrices(const Eigen::Ref<const Eigen::MatrixXd>& M,
 Eigen::MatrixXd symmetrised(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a) {
   const Eigen::Index n = a.rows();
   constexpr Eigen::Index tile = 32;
-  Eigen::MatrixXd s(n, n);
+  Eigen::MatrixXd s = detail::fresh_matrix(n, n);
   double scale = 0.0, asym = 0.0;
   for (Eigen::Index jb = 0; jb < n; jb += tile) {
     const Eigen::Index jend = std::min(jb + tile, n);
