@@ -3,6 +3,11 @@
     python benchmarks/bench_modes.py [--quick]
 
 Ratio = modalcpp time / baseline time (below 1: modalcpp is faster).
+
+With LAPACK, both sides run the same LAPACK drivers on OpenBLAS (Debian's for modalcpp,
+numpy's bundled one for scipy), each with its own thread pool. On a shared machine the
+two-thread pools are at the mercy of the other load; ``OPENBLAS_NUM_THREADS=1 python
+benchmarks/bench_modes.py`` compares the two single-threaded, like for like.
 """
 
 from __future__ import annotations

@@ -52,8 +52,8 @@ void check_matrices(const Eigen::Ref<const Eigen::MatrixXd>& M,
 
 // (A + A^T) / 2 of a finite square A, after checking that A is symmetric as
 // check::symmetric does (which gives the message). One pass over A in tiles, so that the
-// transposed reads stay in cache: the plain expressions read A^T across whole columns
-// three times, which cost as much as 10% of LAPACK's time at n = 1000.
+// transposed reads stay in cache, where the plain expressions (check, then (A + A^T) / 2)
+// read A^T across whole columns twice.
 Eigen::MatrixXd symmetrised(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a) {
   const Eigen::Index n = a.rows();
   constexpr Eigen::Index tile = 32;
