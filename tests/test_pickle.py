@@ -20,8 +20,10 @@ def roundtrip(obj):
 
 
 def assert_same_run(a, b, **options):
-    ra = a.simulate(T_END, dt=DT, **options)
-    rb = b.simulate(T_END, dt=DT, **options)
+    if options.get("method", "rk4") == "rk4":
+        options.setdefault("dt", DT)
+    ra = a.simulate(T_END, **options)
+    rb = b.simulate(T_END, **options)
     np.testing.assert_array_equal(ra.contact_force, rb.contact_force)
     np.testing.assert_array_equal(ra.time, rb.time)
     np.testing.assert_array_equal(ra.wheel_displacement, rb.wheel_displacement)
@@ -171,7 +173,8 @@ def test_impact_model_roundtrip_simulates_identically_with_both_integrators():
 @pytest.mark.parametrize("method", ["rk4", "cvode"])
 def test_impact_result_roundtrip_keeps_every_field(method):
     model = mc.ImpactModel(excitation=mc.GapJoint(0.04, 0.1))  # loses contact
-    res = model.simulate(T_END, method, dt=DT, output_dt=1e-5)
+    step = {"dt": DT} if method == "rk4" else {}
+    res = model.simulate(T_END, method, output_dt=1e-5, **step)
     assert len(res.contact_loss_intervals) > 0
     r2 = roundtrip(res)
     for f in ("time", "contact_force", "wheel_displacement", "rail_displacement", "excitation",

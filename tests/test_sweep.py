@@ -24,7 +24,9 @@ COLUMNS = ["speed_kmh", "angle_mrad", "peak_force", "peak_time", "min_force",
 def run(grid=GRID, **kw):
     kw.setdefault("progress", False)
     kw.setdefault("t_end", h.T_END)
-    return mc.sweep(h.BASE, grid, dt=h.DT, **kw)
+    if kw.get("method", "rk4") == "rk4":
+        kw.setdefault("dt", h.DT)
+    return mc.sweep(h.BASE, grid, **kw)
 
 
 def same_table(a, b):

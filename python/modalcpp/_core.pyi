@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import scipy.sparse
 import typing
-__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'QuietStartRow', 'RailProperties', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'build_info', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'read_dof_map_csv', 'read_matrix_market', 'roughness_profile', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
+__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'QuietStartRow', 'RailProperties', 'Rk4StabilityLimit', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'build_info', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'read_dof_map_csv', 'read_matrix_market', 'roughness_profile', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
 class SolverError(RuntimeError):
     pass
 class Modes:
@@ -680,6 +680,24 @@ class ImpactResult:
     @property
     def wheel_displacement(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
+class Rk4StabilityLimit:
+    def __repr__(self) -> str:
+        ...
+    @property
+    def description(self) -> str:
+        ...
+    @property
+    def dt(self) -> float:
+        ...
+    @property
+    def eigenvalue(self) -> complex:
+        ...
+    @property
+    def frequency(self) -> float:
+        ...
+    @property
+    def wheel_participation(self) -> float:
+        ...
 class ImpactModel:
     def __init__(self, wheel: ModalWheel, track: Track, contact: HertzContact, excitation: Excitation, load: typing.SupportsFloat | typing.SupportsIndex = 100000.0, speed: typing.SupportsFloat | typing.SupportsIndex = 33.333333333333336, start: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         ...
@@ -697,7 +715,7 @@ class ImpactModel:
         ...
     def simulate_cvode(self, t_end: typing.SupportsFloat | typing.SupportsIndex, variant: str = 'bdf', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-08, atol: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, max_num_steps: typing.SupportsInt | typing.SupportsIndex = 100000, output_dt: typing.SupportsFloat | typing.SupportsIndex | None = None, max_order: typing.SupportsInt | typing.SupportsIndex = 0, initial_condition: str = 'paper_transform', initial_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> ImpactResult:
         ...
-    def simulate_rk4(self, t_end: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex = 1e-06, output_dt: typing.SupportsFloat | typing.SupportsIndex | None = None, split_at_breakpoints: bool = True, initial_condition: str = 'paper_transform', initial_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> ImpactResult:
+    def simulate_rk4(self, t_end: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex = 1e-06, output_dt: typing.SupportsFloat | typing.SupportsIndex | None = None, split_at_breakpoints: bool = True, initial_condition: str = 'paper_transform', initial_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, check_stability: bool = True) -> ImpactResult:
         ...
     @property
     def contact(self) -> HertzContact:
@@ -707,6 +725,9 @@ class ImpactModel:
         ...
     @property
     def load(self) -> float:
+        ...
+    @property
+    def rk4_stability_limit(self) -> Rk4StabilityLimit:
         ...
     @property
     def speed(self) -> float:
