@@ -59,13 +59,15 @@ def test_long_calls_release_the_gil(which):
         call = lambda: mc.solve_modes(M, K)  # noqa: E731
     else:
         model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.3))
-        call = lambda: model.simulate(0.05, dt=1e-7, output_dt=1e-4)  # noqa: E731
+        call = lambda: model.simulate(0.05, dt=2.5e-8, output_dt=1e-4)  # noqa: E731
     spinner = Spinner()
     spinner.thread.start()
     try:
         free, _ = spinner.rate_during(lambda: time.sleep(0.3))
         cpp, t_cpp = spinner.rate_during(call)
-        held, t_held = spinner.rate_during(holds_the_gil(max(t_cpp, 0.2)))
+        # Long enough that the hand-over of the GIL at its start (up to one switch
+        # interval, 5 ms, during which the spinner still counts) is below 2 % of it.
+        held, t_held = spinner.rate_during(holds_the_gil(max(t_cpp, 0.5)))
     finally:
         spinner.stop = True
         spinner.thread.join()
