@@ -1,20 +1,20 @@
-"""mc.sweep on a Dask LocalCluster (2 worker processes on loopback): the serial table,
-and a complete identical table when a worker is killed mid-study. The cluster is closed
-and every worker process is gone at the end."""
+"""mc.sweep on a Dask LocalCluster (mc.local_cluster: 2 worker processes on loopback,
+under mc.DASK_CONFIG): the serial table, and a complete identical table when a worker is
+killed mid-study. The cluster is closed and every worker process is gone at the end."""
 
 import os
 import signal
 import threading
 import time
 
+import dask
+import distributed
 import pandas as pd
 import pytest
 
 import modalcpp as mc
 import sweep_helpers as h
 from modalcpp.__main__ import main
-
-distributed = pytest.importorskip("distributed")
 
 
 def _alive(pid):
@@ -27,22 +27,33 @@ def _alive(pid):
 
 @pytest.fixture(scope="module")
 def client():
-    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                       host="127.0.0.1", dashboard_address=None,
-                                       silence_logs=50)
-    c = distributed.Client(cluster)
     pids = set()
-    try:
+    with mc.local_cluster(2, silence_logs=50) as c:
         c.pids = pids  # every worker pid seen, checked after the cluster is closed
         yield c
         pids.update(c.run(os.getpid).values())
-    finally:
-        c.close()
-        cluster.close()
     deadline = time.monotonic() + 30.0
     while any(_alive(p) for p in pids) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not [p for p in pids if _alive(p)], "worker processes left behind"
+
+
+def test_local_cluster_runs_its_workers_under_the_sweep_configuration(client):
+    assert isinstance(client, distributed.Client)
+    assert len(client.scheduler_info()["workers"]) == 2
+    for key, value in mc.DASK_CONFIG.items():
+        on_workers = client.run(dask.config.get, key)
+        assert on_workers and set(map(repr, on_workers.values())) == {repr(value)}, key
+    assert all(n == 1 for n in client.nthreads().values())
+    # the client's own process is left with Dask's defaults
+    assert dask.config.get("distributed.worker.profile.enabled") is True
+
+
+@pytest.mark.parametrize("n", [0, -1, 1.5, True, "2"])
+def test_local_cluster_refuses_a_bad_number_of_workers(n):
+    with pytest.raises(ValueError, match="n_workers: must be an int >= 1"):
+        with mc.local_cluster(n):
+            pass
 
 
 def same_table(a, b):

@@ -7,6 +7,7 @@ adds figures, file formats and the command line ``python -m modalcpp``.
 
 from . import accuracy, examples
 from .cases import ImpactCase
+from .dask_cluster import DASK_CONFIG, local_cluster
 from ._core import SolverError, __version__, build_info
 from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
 from .fe_wheel import FeWheel, load_fe_model
@@ -36,6 +37,7 @@ from .modes import (
 )
 
 __all__ = [
+    "DASK_CONFIG",
     "DippedJoint",
     "DiscreteSupportTrack",
     "EquivalentTrack",
@@ -65,6 +67,7 @@ __all__ = [
     "examples",
     "infinite_rail_receptance",
     "load_fe_model",
+    "local_cluster",
     "modal_forced_response",
     "modal_free_response",
     "pinned_pinned_frequency_hz",

@@ -23,7 +23,9 @@ class ImpactResult:
     ``in_contact`` (bool), ``peak_force`` (N), ``peak_time`` (s),
     ``contact_loss_intervals`` ((k, 2) array of [t_loss, t_regain] in s), ``stats``
     (solver statistics: steps, rhs_evaluations, jacobian_evaluations, root_events,
-    breakpoint_stops, wall_time, ...). Pickles with every array and statistic.
+    breakpoint_stops, wall_time, ...). The arrays are read-only views of the C++ result
+    (no copy per access; copy with ``np.array(...)`` to modify). Pickles with every array
+    and statistic.
     """
 
     __slots__ = ("_impl",)
@@ -34,12 +36,14 @@ class ImpactResult:
     def __reduce__(self):
         return (ImpactResult, (self._impl,))
 
-    time = property(lambda self: np.array(self._impl.time))
-    contact_force = property(lambda self: np.array(self._impl.contact_force))
-    wheel_displacement = property(lambda self: np.array(self._impl.wheel_displacement))
-    rail_displacement = property(lambda self: np.array(self._impl.rail_displacement))
-    excitation = property(lambda self: np.array(self._impl.excitation))
-    in_contact = property(lambda self: np.array(self._impl.in_contact, dtype=bool))
+    # Read-only views of the C++ result's arrays (no copy on access; each view keeps the
+    # result alive). ``np.array(res.contact_force)`` gives a writable copy.
+    time = property(lambda self: self._impl.time)
+    contact_force = property(lambda self: self._impl.contact_force)
+    wheel_displacement = property(lambda self: self._impl.wheel_displacement)
+    rail_displacement = property(lambda self: self._impl.rail_displacement)
+    excitation = property(lambda self: self._impl.excitation)
+    in_contact = property(lambda self: self._impl.in_contact)
     peak_force = property(lambda self: self._impl.peak_force)
     peak_time = property(lambda self: self._impl.peak_time)
     stats = property(lambda self: self._impl.stats)
