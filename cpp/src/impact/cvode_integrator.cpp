@@ -43,6 +43,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "impact/cvode_dense_lu.hpp"
+#include "impact/cvode_vector_ops.hpp"
 #include "impact/integrator_common.hpp"
 #include "impact/sundials_compat.hpp"
 #include "modalcpp/core/errors.hpp"
@@ -433,6 +435,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   VectorPtr y(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
   VectorPtr abstol(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
   if (!y || !abstol) throw SolverError("CVODE: N_VNew_Serial failed", "N_VNew_Serial", 0.0);
+  if (options.library_vector_ops) detail::use_library_vector_ops(y.get());  // before CVodeInit
   double* yd = N_VGetArrayPointer(y.get());
   for (Eigen::Index i = 0; i < n; ++i) {
     yd[i] = 0.0;  // the deviation from x0
@@ -468,10 +471,12 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
     LS->ops->setup = structured_setup;
     LS->ops->solve = structured_solve;
     LS->ops->free = structured_free;
+  } else if (options.eigen_dense_lu) {
+    LS.reset(detail::make_eigen_dense_solver(ctx.get(), static_cast<long>(n)));
   } else {
     LS.reset(SUNLinSol_Dense(y.get(), A.get(), ctx.get()));
   }
-  if (!LS) throw SolverError("CVODE: SUNLinSol_Dense failed", "SUNLinSol_Dense", 0.0);
+  if (!LS) throw SolverError("CVODE: creating the linear solver failed", "SUNLinSolNew", 0.0);
   check_setup(CVodeSetLinearSolver(cv, LS.get(), A.get()), "CVodeSetLinearSolver", cv, run,
               method);
   check_setup(CVodeSetJacFn(cv, jac_fn), "CVodeSetJacFn", cv, run, method);

@@ -135,6 +135,15 @@ struct CvodeOptions : InterruptOptions {
   // dense LU, O(n^3) per setup (false; kept as the reference). Other tracks always use
   // the dense LU.
   bool structured_linear_solver = true;
+  // CVODE's vector operations: modalcpp's own serial kernels (true, default; the same
+  // floating-point operations in the same order, so the same numbers bit for bit, with
+  // less overhead per call) or the SUNDIALS library's serial vector (false; the
+  // reference).
+  bool library_vector_ops = true;
+  // Every other model (a dense Newton matrix): factored by Eigen's partial-pivoting LU
+  // (true, default; blocked and vectorised) or by SUNDIALS' dense solver (false; the
+  // reference). The two differ in round-off only.
+  bool eigen_dense_lu = true;
   // As Rk4Options::initial_state.
   std::optional<Eigen::VectorXd> initial_state;
 };
