@@ -7,7 +7,9 @@ Per call, best of 5 rounds: ``ImpactModel.simulate`` from Python; the same call 
 C++ binding directly (``model._impl.simulate_rk4``, no Python argument handling); the
 integration alone as the C++ side measures it (``stats.wall_time``); and the five result
 arrays read once, as views (what ImpactResult does) and as copies (what it did before:
-``np.array`` on every access), measured in this process.
+``np.array`` on every access), measured in this process; and building the case's model
+(a sweep builds one per case), with the 20 mrad parabolic dip's exact wheel-profile
+envelope.
 """
 
 from __future__ import annotations
@@ -31,6 +33,8 @@ def main() -> int:
     t_int = min(model.simulate(T_END, dt=DT).stats.wall_time for _ in range(20))
     t_views = best_time(lambda: [getattr(res, a) for a in ARRAYS])
     t_copies = best_time(lambda: [np.array(getattr(res._impl, a)) for a in ARRAYS])
+    t_build = best_time(lambda: mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.6)),
+                        repeat=3)
     print(f"1 ms case ({res.stats.steps} RK4 steps, {len(res.time)} samples):")
     print(f"  ImpactModel.simulate (Python)     {t_py * 1e6:8.1f} us")
     print(f"  C++ binding called directly       {t_core * 1e6:8.1f} us  (Python wrapper: "
@@ -39,6 +43,7 @@ def main() -> int:
           f"result outside it: {(t_core - t_int) * 1e6:.1f} us)")
     print(f"  reading 5 result arrays: views    {t_views * 1e6:8.2f} us, copies "
           f"{t_copies * 1e6:.2f} us ({t_copies / t_views:.1f}x)")
+    print(f"  building the model (DippedJoint)  {t_build * 1e6:8.1f} us")
     return 0
 
 
