@@ -6,11 +6,18 @@ The numpy/scipy side is the independent reference model in tests/reference_impac
 (same physics, same parameters): a numpy RK4 loop at the same dt and scipy's solve_ivp
 (RK45, DOP853, LSODA, BDF at rtol 1e-8, analytic Jacobian for the implicit ones).
 Ratios are scipy time / modalcpp time, measured in this process.
+
+With scikit-sundae installed (``pip install scikit-sundae``, optional: the SUNDIALS
+wrapper a Python user would pick) its CVODE runs the same reference model with a Python
+right-hand side and analytic Jacobian, and the last table compares CVODE runs at equal
+accuracy: the cheapest tolerance of each side whose peak force is within 1e-4.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
+import math
 import pathlib
 import sys
 
@@ -25,6 +32,47 @@ import modalcpp as mc  # noqa: E402
 TRACK = dict(rail_mass=39.8, pad_stiffness=5.81e8, pad_damping=7.35e4, sleeper_mass=362.0,
              ballast_stiffness=1.72e8, ballast_damping=2.33e5)
 T_END = 0.03
+
+
+def sundae_peak(rtol: float, ref_track, t_end: float = T_END) -> tuple[float, int]:
+    """scikit-sundae's CVODE (BDF, dense, analytic Jacobian, the reference model's atol)
+    on the default case, restarted at the excitation's kinks as modalcpp's CVODE is:
+    (refined peak force on a 1 us grid, rhs evaluations)."""
+    from sksundae.cvode import CVODE
+
+    exc = ref.default_excitation()
+    model = ref.assemble(track=ref_track)
+    s0 = ref.initial_state(model, exc)
+    A, cvec, hv, ch = model.A, model.cvec, model.h, model.c_h
+    base = model.g * model.load
+    rs, speed = exc.r_scalar, ref.SPEED_DEFAULT
+
+    def rhs(t, y, yp):
+        d = float(cvec @ y) - rs(speed * t)
+        yp[:] = A @ y + base + hv * (ch * d * math.sqrt(d) if d > 0.0 else 0.0)
+
+    def jac(t, y, yp, JJ):
+        d = float(cvec @ y) - rs(speed * t)
+        JJ[:, :] = A + np.outer(hv, cvec) * (1.5 * ch * math.sqrt(d) if d > 0.0 else 0.0)
+
+    atol = ref._atol_vector(model, rtol)
+    kinks = [x / speed for x in getattr(exc, "kinks", ()) if 0.0 < x / speed < t_end]
+    bounds = [0.0, *kinks, t_end]
+    times, states, nfev, s = [], [], 0, s0
+    for ta, tb in zip(bounds[:-1], bounds[1:]):
+        grid = np.arange(math.ceil(ta / 1e-6 - 1e-9), math.floor(tb / 1e-6 + 1e-9) + 1) * 1e-6
+        tspan = np.unique(np.concatenate([[ta], grid, [tb]]))
+        sol = CVODE(rhs, jacfn=jac, method="BDF", rtol=rtol, atol=atol,
+                    max_num_steps=100000).solve(tspan, s)
+        if not sol.success:
+            raise RuntimeError(f"scikit-sundae CVODE failed: {sol.message}")
+        times.append(sol.t)
+        states.append(sol.y)
+        nfev += int(sol.nfev)
+        s = sol.y[-1].copy()
+    t, y = np.concatenate(times), np.concatenate(states)
+    d = np.maximum(y @ cvec - exc.r(speed * t), 0.0)
+    return float(ref.peak(t, ch * d * np.sqrt(d))[1]), nfev
 
 
 def main(argv=None) -> int:
@@ -104,6 +152,35 @@ def main(argv=None) -> int:
         print(f"  {side:<9} {name:<32} {t:.4f} s  (peak error {err:.1e})")
     if "scipy" in best and "modalcpp" in best:
         print(f"  ratio scipy / modalcpp: {best['scipy'][1] / best['modalcpp'][1]:.0f}x")
+
+    # CVODE against CVODE at equal accuracy (peak within 1e-4).
+    print("\ncheapest CVODE run within 1e-4 of the peak force:")
+    cvode = {}
+    for rtol in (1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 1e-7, 1e-8):
+        for variant in ("bdf", "adams"):
+            r = model.simulate(T_END, "cvode", variant=variant, rtol=rtol)
+            if abs(r.peak_force / truth - 1) < 1e-4:
+                t = best_time(lambda v=variant, x=rtol: model.simulate(T_END, "cvode", variant=v,
+                                                                       rtol=x), repeat=5)
+                if "modalcpp" not in cvode or t < cvode["modalcpp"][1]:
+                    cvode["modalcpp"] = (f"modalcpp CVODE {variant} rtol={rtol:g}", t,
+                                         abs(r.peak_force / truth - 1), r.stats.steps)
+    if importlib.util.find_spec("sksundae") is None:
+        print("  (scikit-sundae not installed: pip install scikit-sundae for its CVODE)")
+    else:
+        for rtol in (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9):
+            peak, _ = sundae_peak(rtol, ref_track)
+            if abs(peak / truth - 1) < 1e-4:
+                t = best_time(lambda x=rtol: sundae_peak(x, ref_track), repeat=3, min_time=0.0)
+                cvode["scikit-sundae"] = (f"scikit-sundae CVODE bdf rtol={rtol:g}", t,
+                                          abs(peak / truth - 1), None)
+                break
+    for side, (name, t, err, steps) in cvode.items():
+        per_step = f", {t / steps * 1e6:.2f} us per step" if steps else ""
+        print(f"  {side:<14} {name:<34} {t * 1e3:8.2f} ms  (peak error {err:.1e}{per_step})")
+    if len(cvode) == 2:
+        print(f"  ratio scikit-sundae / modalcpp: "
+              f"{cvode['scikit-sundae'][1] / cvode['modalcpp'][1]:.0f}x")
     return 0
 
 
