@@ -89,27 +89,42 @@ class FactoredRk4Step {
                   double h)
       : nw_(phi.size()), nt_(track.size()), n_(2 * nw_ + nt_), contact_(contact) {
     const Eigen::Index nw = nw_, nt = nt_, n = n_;
-    Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n),
                     c = Eigen::VectorXd::Zero(n);
     for (Eigen::Index i = 0; i < nw; ++i) {
-      L(i, nw + i) = 1.0;
-      L(nw + i, i) = -omega2[i];
-      L(nw + i, nw + i) = -two_zeta_omega[i];
       u[nw + i] = phi[i] * load + load_offset[i];
       v[nw + i] = phi[i];
       c[i] = phi[i];
     }
-    L.bottomRightCorner(nt, nt) = track.A;
     v.tail(nt) = -track.B;
     c.tail(nt) = -track.C.transpose();
 
-    // Stage recursion on affine forms x_i = M_i s + g_i + sum_j N_ij f_j.
+    // Stage recursion on affine forms x_i = M_i s + g_i + sum_j N_ij f_j, with L the
+    // linear part of the state equation: block diagonal (per wheel mode [[0, 1], [-w^2,
+    // -2 zeta w]] on (y_i, v_i), the track's A on its states), so every M_i and P is too.
+    // apply_L multiplies by L in O(n (1 + nt)) per column instead of a dense O(n^2) (with
+    // dense products the set-up was two thirds of a 1 ms run), summing the nonzero terms
+    // in the order of the dense product.
+    auto apply_L = [&](const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) {
+      const Eigen::Index k = X.cols();
+      for (Eigen::Index col = 0; col < k; ++col) {
+        for (Eigen::Index i = 0; i < nw; ++i) {
+          Y(i, col) = X(nw + i, col);
+          Y(nw + i, col) = -omega2[i] * X(i, col) + -two_zeta_omega[i] * X(nw + i, col);
+        }
+        for (Eigen::Index p = 0; p < nt; ++p) {
+          double acc = 0.0;
+          for (Eigen::Index q = 0; q < nt; ++q) acc += track.A(p, q) * X(2 * nw + q, col);
+          Y(2 * nw + p, col) = acc;
+        }
+      }
+    };
     const double a[4] = {0.0, 0.5 * h, 0.5 * h, h};
     const double b[4] = {h / 6.0, h / 3.0, h / 3.0, h / 6.0};
     const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd M = I, MK(n, n), P = I;
-    Eigen::VectorXd g = Eigen::VectorXd::Zero(n), gk(n), U = Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, 1), gk(n, 1);
+    Eigen::VectorXd U = Eigen::VectorXd::Zero(n);
     Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, 4), NK = Eigen::MatrixXd::Zero(n, 4);
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, 4), W(n, 4);
     for (int i = 0; i < 4; ++i) {
@@ -119,15 +134,15 @@ class FactoredRk4Step {
         N = a[i] * NK;  // columns j < i (the others are zero)
       }
       W.col(i) = M.transpose() * c;
-      gamma_[i] = c.dot(g);
+      gamma_[i] = c.dot(g.col(0));
       for (int j = 0; j < 4; ++j) beta_[i][j] = j < i ? c.dot(N.col(j)) : 0.0;
-      MK.noalias() = L * M;
-      gk.noalias() = L * g;
-      gk += u;
-      NK.noalias() = L * N;
+      apply_L(M, MK);
+      apply_L(g, gk);
+      gk.col(0) += u;
+      apply_L(N, NK);
       NK.col(i) = -v;
       P += b[i] * MK;
-      U += b[i] * gk;
+      U += b[i] * gk.col(0);
       R += b[i] * NK;
     }
     // P is block diagonal: per wheel mode [[Pyy, Pyv], [Pvy, Pvv]], and the track block.
