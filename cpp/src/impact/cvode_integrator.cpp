@@ -26,6 +26,11 @@
 // read from M = I - gamma J as -M(0, n_w) (J(0, n_w) = 1 exactly: y_0' = yd_0), and k,
 // phi(x_c) are those of the last Jacobian evaluation (CVODE reuses a saved J with new
 // gamma, so they stay consistent with it).
+//
+// Every other track (same option): the wheel modes are 2x2 blocks and the track a small
+// dense block, so the same rank-one structure is solved by BlockNewton
+// (block_newton.hpp), and CVODE's "matrix" is only the contact stiffness of its saved
+// Jacobian (cvode_contact_matrix.hpp): no n x n storage or work anywhere.
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_config.h>
@@ -43,6 +48,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "impact/block_newton.hpp"
+#include "impact/cvode_contact_matrix.hpp"
 #include "impact/cvode_dense_lu.hpp"
 #include "impact/cvode_vector_ops.hpp"
 #include "impact/integrator_common.hpp"
@@ -170,6 +177,8 @@ struct Run {
   std::string error_message;  // last error reported by SUNDIALS
   std::exception_ptr exception;
   StructuredNewton* structured = nullptr;  // moving modal track with the structured solver
+  detail::BlockNewton* block = nullptr;    // other tracks with the structured solver
+  void* cvode = nullptr;                   // the CVODE memory (for BlockNewton's setup)
   detail::InterruptPoller* poller = nullptr;  // polled from the right-hand side
   // CVODE integrates the deviation e = x - x0 from the initial state x0 (the static
   // state of the quiet start), so that its tolerances act on the dynamics rather than on
@@ -201,6 +210,23 @@ int structured_setup(SUNLinearSolver S, SUNMatrix A) {
 int structured_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
   auto* run = static_cast<Run*>(S->content);
   run->structured->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+  return detail::sundials::ls_success;
+}
+// The SUNLinearSolver around BlockNewton (content: the Run); its matrix is a contact
+// matrix holding the saved Jacobian's contact stiffness, and gamma is CVODE's current one
+// (the gamma of the I - gamma J it is asked to factor).
+int block_setup(SUNLinearSolver S, SUNMatrix A) {
+  auto* run = static_cast<Run*>(S->content);
+  sunrealtype gamma = 0.0;
+  if (CVodeGetCurrentGamma(run->cvode, &gamma) != CV_SUCCESS || !(gamma > 0.0))
+    return detail::sundials::ls_fail_unrecoverable;
+  return run->block->setup(gamma, detail::contact_matrix_data(A)[0])
+             ? detail::sundials::ls_success
+             : detail::sundials::ls_fail_recoverable;
+}
+int block_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+  auto* run = static_cast<Run*>(S->content);
+  run->block->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
   return detail::sundials::ls_success;
 }
 int structured_free(SUNLinearSolver S) {
@@ -268,6 +294,21 @@ int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data, 
       run->model->modal_track()->shapes_at(run->model->contact_position(t), sn->phi_c.data(),
                                            nullptr);
     }
+    return 0;
+  } catch (...) {
+    run->exception = std::current_exception();
+    return -1;
+  }
+}
+
+// The Jacobian for BlockNewton: the contact stiffness at (t, y).
+int block_jac_fn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
+                 N_Vector, N_Vector) {
+  auto* run = static_cast<Run*>(data);
+  try {
+    const double* s = run->full_cb(N_VGetArrayPointer(y));
+    detail::contact_matrix_data(J)[0] =
+        run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
     return 0;
   } catch (...) {
     run->exception = std::current_exception();
@@ -455,12 +496,27 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   check_setup(CVodeInit(cv, rhs_fn, 0.0, y.get()), "CVodeInit", cv, run, method);
   check_setup(CVodeSetUserData(cv, &run), "CVodeSetUserData", cv, run, method);
   check_setup(CVodeSVtolerances(cv, rtol, abstol.get()), "CVodeSVtolerances", cv, run, method);
-  MatrixPtr A(SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n),
-                             ctx.get()));
-  if (!A) throw SolverError("CVODE: SUNDenseMatrix failed", "SUNDenseMatrix", 0.0);
+  run.cvode = cv;
+  std::unique_ptr<detail::BlockNewton> block;
+  if (!modal_track() && options.structured_linear_solver)
+    block = std::make_unique<detail::BlockNewton>(phi_, omega2_, two_zeta_omega_, track_);
+  MatrixPtr A(block ? detail::make_contact_matrix(ctx.get(), 1)
+                    : SUNDenseMatrix(static_cast<sunindextype>(n),
+                                     static_cast<sunindextype>(n), ctx.get()));
+  if (!A) throw SolverError("CVODE: creating the Jacobian matrix failed", "SUNMatNew", 0.0);
   std::unique_ptr<StructuredNewton> structured;
   SolverPtr LS;
-  if (modal_track() && options.structured_linear_solver) {
+  if (block) {
+    run.block = block.get();
+    LS.reset(SUNLinSolNewEmpty(ctx.get()));
+    if (!LS) throw SolverError("CVODE: SUNLinSolNewEmpty failed", "SUNLinSolNewEmpty", 0.0);
+    LS->content = &run;
+    LS->ops->gettype = structured_type;
+    LS->ops->getid = structured_id;
+    LS->ops->setup = block_setup;
+    LS->ops->solve = block_solve;
+    LS->ops->free = structured_free;
+  } else if (modal_track() && options.structured_linear_solver) {
     structured = std::make_unique<StructuredNewton>(*this);
     run.structured = structured.get();
     LS.reset(SUNLinSolNewEmpty(ctx.get()));
@@ -479,7 +535,8 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   if (!LS) throw SolverError("CVODE: creating the linear solver failed", "SUNLinSolNew", 0.0);
   check_setup(CVodeSetLinearSolver(cv, LS.get(), A.get()), "CVodeSetLinearSolver", cv, run,
               method);
-  check_setup(CVodeSetJacFn(cv, jac_fn), "CVodeSetJacFn", cv, run, method);
+  check_setup(CVodeSetJacFn(cv, block ? block_jac_fn : jac_fn), "CVodeSetJacFn", cv, run,
+              method);
   check_setup(CVodeSetMaxNumSteps(cv, options.max_num_steps), "CVodeSetMaxNumSteps", cv, run,
               method);
   if (options.max_order > 0)

@@ -2,8 +2,9 @@
 // and breakpoints, every step and on a grid:
 //  * CvodeOptions::library_vector_ops: modalcpp's serial vector kernels give the run of
 //    the SUNDIALS library's serial vector bit for bit;
-//  * CvodeOptions::eigen_dense_lu: Eigen's LU for the Newton matrix gives SUNDIALS' dense
-//    solver's run to within the tolerance (the factors differ in round-off only).
+//  * CvodeOptions::eigen_dense_lu (Eigen's LU for the dense Newton matrix) and
+//    structured_linear_solver (block elimination and Sherman-Morrison, no n x n matrix)
+//    give runs as accurate as SUNDIALS' dense solver (the solves differ in round-off).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -82,19 +83,22 @@ TEST(CvodeFastPaths, TheLibraryVectorKernelsGiveTheSundialsRunBitForBit) {
   }
 }
 
-TEST(CvodeFastPaths, EigenLuMeetsTheAccuracyOfTheSundialsDenseSolver) {
+// The reference: SUNDIALS' dense solver. `fast` switches one fast path on.
+void expect_the_accuracy_of_the_sundials_dense_solver(const char* what,
+                                                      void (*fast)(CvodeOptions&)) {
   for (const Case& c : kCases) {
     const ImpactModel m = model(c);
     CvodeOptions o = options(c);
+    o.structured_linear_solver = false;
+    o.eigen_dense_lu = false;
     o.output_dt = 1e-5;  // a common grid
     // An independent reference: RK4 at 1/4 of its default step (error ~ 4e-9 of the peak).
     Rk4Options fine;
     fine.dt = 2.5e-7;
     fine.output_dt = 1e-5;
     const ImpactResult truth = m.simulate_rk4(0.03, fine);
-    o.eigen_dense_lu = false;
     const ImpactResult reference = m.simulate_cvode(0.03, o);
-    o.eigen_dense_lu = true;
+    fast(o);
     const ImpactResult eigen = m.simulate_cvode(0.03, o);
     SCOPED_TRACE(c.angle);
     ASSERT_EQ(eigen.time.size(), truth.time.size());
@@ -107,9 +111,9 @@ TEST(CvodeFastPaths, EigenLuMeetsTheAccuracyOfTheSundialsDenseSolver) {
     // decisions, not in quality: the Eigen run meets the accuracy documented for CVODE's
     // default tolerances (history <= 30 rtol, docs/accuracy.md) wherever SUNDIALS' run
     // does, and its peak is as close.
-    std::printf("[ info ] %s rtol %g: history error / rtol: SUNDIALS LU %.2f, Eigen LU %.2f; "
+    std::printf("[ info ] %s %s rtol %g: history error / rtol: SUNDIALS LU %.2f, fast %.2f; "
                 "steps %ld, %ld\n",
-                c.variant == CvodeVariant::bdf ? "bdf" : "adams", c.rtol,
+                what, c.variant == CvodeVariant::bdf ? "bdf" : "adams", c.rtol,
                 error(reference) / c.rtol, error(eigen) / c.rtol, reference.stats.steps,
                 eigen.stats.steps);
     if (error(reference) <= 30.0 * c.rtol) {
@@ -122,6 +126,16 @@ TEST(CvodeFastPaths, EigenLuMeetsTheAccuracyOfTheSundialsDenseSolver) {
         static_cast<double>(eigen.stats.steps) / static_cast<double>(reference.stats.steps);
     EXPECT_NEAR(steps_ratio, 1.0, 0.2);
   }
+}
+
+TEST(CvodeFastPaths, EigenLuMeetsTheAccuracyOfTheSundialsDenseSolver) {
+  expect_the_accuracy_of_the_sundials_dense_solver(
+      "eigen lu", [](CvodeOptions& o) { o.eigen_dense_lu = true; });
+}
+
+TEST(CvodeFastPaths, TheStructuredSolverMeetsTheAccuracyOfTheSundialsDenseSolver) {
+  expect_the_accuracy_of_the_sundials_dense_solver(
+      "structured", [](CvodeOptions& o) { o.structured_linear_solver = true; });
 }
 
 }  // namespace

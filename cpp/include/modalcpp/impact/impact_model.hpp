@@ -129,11 +129,13 @@ struct CvodeOptions : InterruptOptions {
   std::optional<double> output_dt;
   int max_order = 0;                  // 0: CVODE default (5 BDF, 12 Adams)
   InitialCondition initial_condition = InitialCondition::paper_transform;
-  // Moving modal track only: the Newton matrix I - gamma J is block diagonal (one 2x2
-  // block per wheel and track mode) plus the rank-one contact term, and is solved by
-  // Sherman-Morrison in O(n) per solve and O(n) per setup (true, default) instead of a
-  // dense LU, O(n^3) per setup (false; kept as the reference). Other tracks always use
-  // the dense LU.
+  // The Newton matrix I - gamma J is block diagonal (a 2x2 block per wheel mode, and per
+  // track mode of a moving modal track, or the fixed-point track's own small block) plus
+  // the rank-one contact term, and is solved by Sherman-Morrison (true, default): for a
+  // moving modal track in O(n) per setup and per solve; for every other track as a
+  // matrix-embedded solver without any n x n matrix or Jacobian evaluation (so
+  // stats.jacobian_evaluations stays 0), with the contact stiffness at the current
+  // Newton iterate. false: a dense LU of I - gamma J (below; kept as the reference).
   bool structured_linear_solver = true;
   // CVODE's vector operations: modalcpp's own serial kernels (true, default; the same
   // floating-point operations in the same order, so the same numbers bit for bit, with
