@@ -18,10 +18,10 @@ acc::ReferenceMethod reference_method(const std::string& s) {
   if (s == "rk4") return acc::ReferenceMethod::rk4;
   throw modalcpp::InvalidArgument("reference_method: must be 'cvode' or 'rk4', got '" + s + "'");
 }
-modalcpp::CvodeVariant variant(const std::string& s) {
-  if (s == "bdf") return modalcpp::CvodeVariant::bdf;
-  if (s == "adams") return modalcpp::CvodeVariant::adams;
-  throw modalcpp::InvalidArgument("variant: must be 'bdf' or 'adams', got '" + s + "'");
+acc::TargetMethod target_method(const std::string& s) {
+  if (s == "rk4") return acc::TargetMethod::rk4;
+  if (s == "cvode") return acc::TargetMethod::cvode;
+  throw modalcpp::InvalidArgument("method: must be 'rk4' or 'cvode', got '" + s + "'");
 }
 acc::ReferenceOptions reference_options(const std::string& method, double rtol, double dt) {
   acc::ReferenceOptions o;
@@ -168,7 +168,7 @@ void register_accuracy(py::module_& root) {
         acc::ToleranceOptions o;
         o.output_dt = output_dt;
         o.atol_scale = atol_scale;
-        return acc::tolerance_study(model, t_end, std::move(rtols), variant(var), reference, o);
+        return acc::tolerance_study(model, t_end, std::move(rtols), variant_from_string(var), reference, o);
       },
       "model"_a, "t_end"_a, "rtols"_a, "variant"_a = "bdf", "reference"_a = py::none(),
       "output_dt"_a = py::none(), "atol_scale"_a = 1.0, py::call_guard<py::gil_scoped_release>());
@@ -200,7 +200,7 @@ void register_accuracy(py::module_& root) {
          std::optional<acc::ReferenceRun> reference, std::optional<double> output_dt,
          double atol_scale) {
         std::vector<modalcpp::CvodeVariant> v;
-        for (const auto& s : variants) v.push_back(variant(s));
+        for (const auto& s : variants) v.push_back(variant_from_string(s));
         acc::WorkPrecisionOptions o;
         o.output_dt = output_dt;
         o.atol_scale = atol_scale;
@@ -241,6 +241,56 @@ void register_accuracy(py::module_& root) {
         return acc::recommend(wp, target, c);
       },
       "work_precision"_a, "target"_a, "cost"_a = "rhs_evaluations");
+
+  py::class_<acc::TargetTrial>(m, "TargetTrial")
+      .def_readonly("dt", &acc::TargetTrial::dt)
+      .def_readonly("rtol", &acc::TargetTrial::rtol)
+      .def_readonly("rhs_evaluations", &acc::TargetTrial::rhs_evaluations)
+      .def_readonly("wall_time", &acc::TargetTrial::wall_time);
+  py::class_<acc::TargetRun>(m, "TargetRun")
+      .def_readonly("result", &acc::TargetRun::result)
+      .def_readonly("accuracy", &acc::TargetRun::accuracy)
+      .def_readonly("error_estimate", &acc::TargetRun::error_estimate)
+      .def_readonly("method", &acc::TargetRun::method)
+      .def_readonly("dt", &acc::TargetRun::dt)
+      .def_readonly("rtol", &acc::TargetRun::rtol)
+      .def_readonly("check_rtol", &acc::TargetRun::check_rtol)
+      .def_readonly("observed_order", &acc::TargetRun::observed_order)
+      .def_readonly("output_dt", &acc::TargetRun::output_dt)
+      .def_readonly("estimates", &acc::TargetRun::estimates)
+      .def_readonly("trials", &acc::TargetRun::trials)
+      .def_readonly("rhs_evaluations", &acc::TargetRun::rhs_evaluations)
+      .def_readonly("wall_time", &acc::TargetRun::wall_time)
+      .def_readonly("description", &acc::TargetRun::description);
+  m.def(
+      "run_to_accuracy",
+      [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
+         const std::string& method, std::optional<double> output_dt, const std::string& var,
+         long max_num_steps, int max_order, bool split_at_breakpoints,
+         const std::string& initial_condition, std::optional<Eigen::VectorXd> initial_state,
+         int max_refinements, double max_rhs_evaluations, double safety, double check_factor) {
+        acc::AccuracyTarget t;
+        t.accuracy = accuracy;
+        t.method = target_method(method);
+        t.output_dt = output_dt;
+        t.variant = variant_from_string(var);
+        t.max_num_steps = max_num_steps;
+        t.max_order = max_order;
+        t.split_at_breakpoints = split_at_breakpoints;
+        t.initial_condition = initial_from_string(initial_condition);
+        t.initial_state = std::move(initial_state);
+        t.max_refinements = max_refinements;
+        t.max_rhs_evaluations = max_rhs_evaluations;
+        t.safety = safety;
+        t.check_factor = check_factor;
+        t.interrupt = python_signal_raised;
+        return interruptible([&] { return acc::run_to_accuracy(model, t_end, t); });
+      },
+      "model"_a, "t_end"_a, "accuracy"_a, "method"_a = "rk4", "output_dt"_a = py::none(),
+      "variant"_a = "bdf", "max_num_steps"_a = 100000, "max_order"_a = 0,
+      "split_at_breakpoints"_a = true, "initial_condition"_a = "paper_transform",
+      "initial_state"_a = py::none(), "max_refinements"_a = 2, "max_rhs_evaluations"_a = 5e7,
+      "safety"_a = 0.5, "check_factor"_a = 10.0);
 }
 
 }  // namespace modalcpp_bindings

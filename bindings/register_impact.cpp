@@ -19,7 +19,6 @@ using Eigen::VectorXd;
 
 namespace modalcpp_bindings {
 
-namespace {
 modalcpp::CvodeVariant variant_from_string(const std::string& s) {
   if (s == "bdf") return modalcpp::CvodeVariant::bdf;
   if (s == "adams") return modalcpp::CvodeVariant::adams;
@@ -33,28 +32,11 @@ modalcpp::InitialCondition initial_from_string(const std::string& s) {
       "initial_condition: must be 'paper_transform', 'rigid_only' or 'zero_modal' (or a "
       "state vector), got '" + s + "'");
 }
+namespace {
 modalcpp::SpectrumWindow window_from_string(const std::string& s) {
   if (s == "hann") return modalcpp::SpectrumWindow::hann;
   if (s == "none") return modalcpp::SpectrumWindow::none;
   throw modalcpp::InvalidArgument("window: must be 'hann' or 'none', got '" + s + "'");
-}
-// The interrupt callback of long runs: takes the GIL briefly and runs Python's signal
-// handlers; true when one raised (Ctrl-C: KeyboardInterrupt, left set for interruptible).
-bool python_signal_raised() {
-  py::gil_scoped_acquire gil;
-  return PyErr_CheckSignals() != 0;
-}
-// Runs `run` without the GIL; an interrupt raised by a signal handler reaches Python as
-// that handler's exception (KeyboardInterrupt), otherwise as modalcpp.SolverError.
-template <class F>
-modalcpp::ImpactResult interruptible(F&& run) {
-  try {
-    py::gil_scoped_release release;
-    return run();
-  } catch (const modalcpp::Interrupted&) {
-    if (PyErr_Occurred()) throw py::error_already_set();
-    throw;
-  }
 }
 }  // namespace
 
@@ -112,6 +94,7 @@ void register_impact(py::module_& m) {
       .def_readonly("peak_time", &ImpactResult::peak_time)
       .def_readonly("contact_loss_intervals", &ImpactResult::contact_loss_intervals)
       .def_readonly("stats", &ImpactResult::stats)
+      .def_readonly("error_estimate", &ImpactResult::error_estimate)
       .def(
           "spectrum_arrays",
           [](const ImpactResult& r, const std::string& window) {
@@ -132,10 +115,11 @@ void register_impact(py::module_& m) {
           [](const ImpactResult& r) {
             return py::make_tuple(r.time, r.contact_force, r.wheel_displacement,
                                   r.rail_displacement, r.excitation, r.in_contact, r.peak_force,
-                                  r.peak_time, r.contact_loss_intervals, r.stats);
+                                  r.peak_time, r.contact_loss_intervals, r.stats,
+                                  r.error_estimate);
           },
           [](const py::tuple& t) {
-            if (t.size() != 10) throw std::runtime_error("ImpactResult: invalid pickle state");
+            if (t.size() != 11) throw std::runtime_error("ImpactResult: invalid pickle state");
             ImpactResult r;
             r.time = t[0].cast<VectorXd>();
             r.contact_force = t[1].cast<VectorXd>();
@@ -147,6 +131,7 @@ void register_impact(py::module_& m) {
             r.peak_time = t[7].cast<double>();
             r.contact_loss_intervals = t[8].cast<std::vector<std::pair<double, double>>>();
             r.stats = t[9].cast<modalcpp::SolverStats>();
+            r.error_estimate = t[10].cast<std::optional<double>>();
             return r;
           }));
 

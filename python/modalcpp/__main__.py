@@ -144,8 +144,42 @@ def _accuracy(args: argparse.Namespace) -> int:
     print(conv.verdict)
     rec = accuracy.recommend(wp, args.target)
     print(rec.text)
-    print(f"wrote {', '.join(sorted(paths))}, work_precision.png, convergence.png to {out}")
+    rows = _target_runs(model, t_end, args, reference)
+    accuracy._write_csv(out / "target_runs.csv", rows)
+    print(f"wrote {', '.join(sorted(paths))}, target_runs.csv, work_precision.png, "
+          f"convergence.png to {out}")
     return 0
+
+
+def _target_runs(model, t_end: float, args: argparse.Namespace, reference) -> list[dict]:
+    """simulate(accuracy=--target) with RK4 and each CVODE variant on the study's grid:
+    the chosen setting, the estimate, the error against the study's reference, the cost."""
+    from . import SolverError, accuracy
+
+    print(f"simulate(accuracy={args.target:g}) (force-history target, estimate checked "
+          f"against the reference):")
+    rows = []
+    for method, variant in [("rk4", "bdf")] + [("cvode", v) for v in args.variants]:
+        try:
+            run = accuracy.simulate_to_accuracy(model, t_end, args.target, method,
+                                                output_dt=args.output_dt, variant=variant)
+        except SolverError as e:
+            print(f"  {method} ({variant}): {e}")
+            rows.append({"method": method if method == "rk4" else f"cvode-{variant}",
+                         "reached": False, "dt": None, "rtol": None, "error_estimate": None,
+                         "error_vs_reference": None, "runs": None, "rhs_evaluations": None,
+                         "wall_time": None, "message": str(e)})
+            continue
+        true = accuracy.compare(reference.result, run.result).force.max_rel
+        setting = f"dt={run.dt:.3g} s" if method == "rk4" else f"rtol={run.rtol:.3g}"
+        print(f"  {run.method:>11} {setting:>15}: estimate {run.error_estimate:.2e}, "
+              f"error vs reference {true:.2e}, {run.rhs_evaluations} rhs evaluations in "
+              f"{len(run.trials)} runs, {run.wall_time * 1e3:.1f} ms")
+        rows.append({"method": run.method, "reached": True, "dt": run.dt, "rtol": run.rtol,
+                     "error_estimate": run.error_estimate, "error_vs_reference": true,
+                     "runs": len(run.trials), "rhs_evaluations": run.rhs_evaluations,
+                     "wall_time": run.wall_time, "message": run.description})
+    return rows
 
 
 def _modes(args: argparse.Namespace) -> int:
@@ -345,7 +379,8 @@ def build_parser() -> argparse.ArgumentParser:
                    default=[1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10], help="CVODE tolerances")
     a.add_argument("--variants", nargs="+", choices=("bdf", "adams"), default=["bdf", "adams"])
     a.add_argument("--target", type=float, default=1e-4,
-                   help="requested relative peak-force accuracy for the verdict")
+                   help="requested relative accuracy: of the peak force for the verdict on "
+                        "the studies, of the force history for simulate(accuracy=...) runs")
     a.add_argument("--reference-rtol", type=float, default=1e-12,
                    help="CVODE BDF tolerance of the reference run")
     a.add_argument("--output-dt", type=float, default=1.6e-5,

@@ -5,6 +5,7 @@
     tol = mc.accuracy.tolerance_study(model, t_end, rtols=[1e-5, 1e-6, 1e-7, 1e-8])
     wp = mc.accuracy.work_precision(model, t_end, dts=..., rtols=...)
     mc.accuracy.recommend(wp, target=1e-4).text
+    run = mc.accuracy.simulate_to_accuracy(model, t_end, 1e-4, method="rk4")  # run.result
 
 Errors are relative: force errors are divided by the reference's peak force.
 """
@@ -20,7 +21,7 @@ from typing import Sequence
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, as_scalar
+from ._arrays import as_count, as_float_array, as_scalar
 from .impact import ImpactModel, ImpactResult
 
 _acc = _core.accuracy
@@ -128,6 +129,29 @@ def recommend(wp: _acc.WorkPrecision, target: float, cost: str = "rhs_evaluation
     """The RK4 step and the CVODE tolerance that reach ``target`` relative peak-force
     error at the lowest cost (``"rhs_evaluations"`` or ``"wall_time"``)."""
     return _acc.recommend(wp, as_scalar(target, "target"), cost)
+
+
+def simulate_to_accuracy(model, t_end: float, accuracy: float, method: str = "rk4", *,
+                         output_dt: float | None = None, variant: str = "bdf",
+                         max_refinements: int = 2, max_rhs_evaluations: float = 5e7,
+                         safety: float = 0.5, check_factor: float = 10.0,
+                         split_at_breakpoints: bool = True) -> _acc.TargetRun:
+    """One run that meets ``accuracy`` on the force history (max over the output grid of
+    |F - F_true| / peak), with its error estimate: what ``model.simulate(t_end, method,
+    accuracy=...)`` does (the same C++ function), returning also the chosen setting
+    (``dt`` or ``rtol`` and ``check_rtol``), the observed order (RK4), every run made
+    (``trials``) and the total cost (``rhs_evaluations``, ``wall_time``); ``.result`` is
+    the run (its ``error_estimate`` set). RK4 estimates by Richardson from the steps dt,
+    2 dt, 4 dt; CVODE from rtol against rtol / ``check_factor``. The target is refined
+    up to ``max_refinements`` times, the next setting aiming at ``safety`` x accuracy,
+    within ``max_rhs_evaluations``; otherwise ``SolverError`` says what was reached."""
+    return _acc.run_to_accuracy(
+        _impl(model), as_scalar(t_end, "t_end"), as_scalar(accuracy, "accuracy"), method,
+        None if output_dt is None else as_scalar(output_dt, "output_dt"), variant,
+        split_at_breakpoints=bool(split_at_breakpoints),
+        max_refinements=as_count(max_refinements, "max_refinements"),
+        max_rhs_evaluations=as_scalar(max_rhs_evaluations, "max_rhs_evaluations"),
+        safety=as_scalar(safety, "safety"), check_factor=as_scalar(check_factor, "check_factor"))
 
 
 # ---------------------------------------------------------------------------- output

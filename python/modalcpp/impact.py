@@ -23,7 +23,9 @@ class ImpactResult:
     ``in_contact`` (bool), ``peak_force`` (N), ``peak_time`` (s),
     ``contact_loss_intervals`` ((k, 2) array of [t_loss, t_regain] in s), ``stats``
     (solver statistics: steps, rhs_evaluations, jacobian_evaluations, root_events,
-    breakpoint_stops, wall_time, ...). Pickles with every array and statistic.
+    breakpoint_stops, wall_time, ...), ``error_estimate`` (float: the estimated max over
+    the output grid of |F - F_true| / peak force, for a run made with ``simulate(...,
+    accuracy=...)``; None otherwise). Pickles with every array and statistic.
     """
 
     __slots__ = ("_impl",)
@@ -43,6 +45,7 @@ class ImpactResult:
     peak_force = property(lambda self: self._impl.peak_force)
     peak_time = property(lambda self: self._impl.peak_time)
     stats = property(lambda self: self._impl.stats)
+    error_estimate = property(lambda self: self._impl.error_estimate)
 
     @property
     def contact_loss_intervals(self) -> np.ndarray:
@@ -83,6 +86,7 @@ class ImpactResult:
             "contact_lost": bool(len(self.contact_loss_intervals) > 0),
             "contact_loss_intervals_s": self.contact_loss_intervals.tolist(),
             "samples": int(self.time.size),
+            "error_estimate": self.error_estimate,
             "stats": self.stats_dict(),
         }
 
@@ -124,6 +128,8 @@ class _Default:
 
 _RK4_ONLY = ("dt", "split_at_breakpoints", "check_stability")
 _CVODE_ONLY = ("variant", "rtol", "atol", "max_num_steps", "max_order")
+# Chosen by simulate(accuracy=...), so not to be given with it.
+_NOT_WITH_ACCURACY = ("dt", "rtol", "atol", "check_stability")
 
 
 def _check_method_options(method: str, given: dict) -> None:
@@ -134,6 +140,15 @@ def _check_method_options(method: str, given: dict) -> None:
             owner = "cvode" if mine == "rk4" else "rk4"
             raise TypeError(f"{name}: applies to method={owner!r} only, not to "
                             f"method={mine!r}; drop it or use method={owner!r}")
+
+
+def _check_accuracy_options(given: dict) -> None:
+    """TypeError naming the first option passed that accuracy= chooses itself."""
+    for name in _NOT_WITH_ACCURACY:
+        if not isinstance(given[name], _Default):
+            raise TypeError(f"{name}: cannot be combined with accuracy= (the accuracy target "
+                            f"chooses the step or tolerance and checks it); drop {name} or "
+                            f"accuracy")
 
 
 def _value(x):
@@ -209,6 +224,7 @@ class ImpactModel:
                  split_at_breakpoints: bool = _Default(True),
                  check_stability: bool = _Default(True),
                  initial_condition: str | np.ndarray = "paper_transform",
+                 accuracy: float | None = None,
                  ) -> ImpactResult:
         """Integrate from t = 0 to ``t_end`` (s).
 
@@ -236,6 +252,16 @@ class ImpactModel:
         rigid displacement only; the same unless the load acts away from the contact, as
         at the hub of an FE wheel), "zero_modal" (all wheel modal coordinates zero), or a
         full state vector of size ``state_size``.
+        ``accuracy``: a target for the contact force, the max over the output grid of
+        |F - F_true| divided by the peak force (e.g. 1e-4). The step (RK4) or the
+        tolerance (CVODE, default atol) is chosen to meet it and checked by further runs
+        (RK4: Richardson from the steps dt, 2 dt and 4 dt, returning the run at dt; CVODE:
+        rtol and rtol / 10, returning the tighter run); ``res.error_estimate`` then holds
+        the estimate, <= accuracy, or ``SolverError`` says what was reached (at most two
+        refinements, at most 5e7 right-hand-side evaluations in all; use
+        ``mc.accuracy.simulate_to_accuracy`` to change these or see every run's cost).
+        ``output_dt`` defaults to min(1e-5 s, t_end / 100) then. ``dt``, ``rtol``,
+        ``atol`` and ``check_stability`` cannot be given with it (TypeError).
         """
         if method not in ("rk4", "cvode"):
             raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
@@ -243,6 +269,9 @@ class ImpactModel:
             "dt": dt, "split_at_breakpoints": split_at_breakpoints,
             "check_stability": check_stability, "variant": variant, "rtol": rtol,
             "atol": atol, "max_num_steps": max_num_steps, "max_order": max_order})
+        if accuracy is not None:
+            _check_accuracy_options({"dt": dt, "rtol": rtol, "atol": atol,
+                                     "check_stability": check_stability})
         dt, split_at_breakpoints, check_stability = (
             _value(dt), _value(split_at_breakpoints), _value(check_stability))
         variant, rtol, atol = _value(variant), _value(rtol), _value(atol)
@@ -255,7 +284,13 @@ class ImpactModel:
         else:
             ic = "paper_transform"
             given = as_float_array(initial_condition, "initial_condition", 1)
-        if method == "rk4":
+        if accuracy is not None:
+            run = _core.accuracy.run_to_accuracy(
+                self._impl, t_end, as_scalar(accuracy, "accuracy"), method, out, variant,
+                as_count(max_num_steps, "max_num_steps"), as_count(max_order, "max_order"),
+                bool(split_at_breakpoints), ic, given)
+            res = run.result
+        elif method == "rk4":
             res = self._impl.simulate_rk4(t_end, as_scalar(dt, "dt"), out,
                                           bool(split_at_breakpoints), ic, given,
                                           bool(check_stability))

@@ -8,6 +8,10 @@
 //                            achieved error, error / tolerance ratio, cost
 //   work_precision(...)      both against ONE common reference, as data
 //   recommend(wp, target)    the cheapest RK4 dt / CVODE rtol that reach a target error
+//                            in a work-precision study's data
+//   run_to_accuracy(...)     one run that meets a target on the force history, with an
+//                            error estimate from a second (RK4: third) run
+//                            (simulate_to_accuracy: just the result)
 //
 // Units: time s, force N, displacement m; "relative" force errors are divided by the
 // REFERENCE's peak force (so a force error and a peak-force error are on one scale),
@@ -53,3 +57,4 @@
 #include "modalcpp/accuracy/recommend.hpp"
 #include "modalcpp/accuracy/reference.hpp"
 #include "modalcpp/accuracy/studies.hpp"
+#include "modalcpp/accuracy/target.hpp"

@@ -548,6 +548,9 @@ Recommendation recommend(const WorkPrecision& wp, double target, CostMeasure cos
     s << " [the reference's estimated peak-force error (" << fmt(est)
       << ") is not below target / 10: this recommendation is not reliable]";
   }
+  s << ". These settings come from this study's data; to choose and check a setting for "
+       "one run (with an error estimate of the force history), use simulate_to_accuracy "
+       "(accuracy/target.hpp; Python: model.simulate(t_end, method=..., accuracy=target))";
   rec.text = s.str();
   return rec;
 }

@@ -36,6 +36,8 @@ struct Recommendation {
 // setting of the same method in the data (smaller dt; tighter rtol of the same
 // variant) does too, so that a lucky cancellation at one coarse setting is not
 // recommended. Among qualifying points the cheapest by `cost` wins. target > 0.
+// This reads a study's data; the text points to simulate_to_accuracy
+// (accuracy/target.hpp), which chooses and checks the setting of one run.
 Recommendation recommend(const WorkPrecision& wp, double target,
                          CostMeasure cost = CostMeasure::rhs_evaluations);
 

@@ -1,6 +1,7 @@
 #pragma once
 // What a wheel/rail impact simulation returns. Units: s, N, m.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,6 +50,10 @@ struct ImpactResult {
   // consecutive steps located by linear interpolation; CVODE: roots of delta.
   std::vector<std::pair<double, double>> contact_loss_intervals;
   SolverStats stats;
+  // Estimated error of this run: max over the output grid of |F - F_true| divided by
+  // peak_force. Set only by runs to an accuracy target
+  // (modalcpp::accuracy::simulate_to_accuracy, accuracy/target.hpp); empty otherwise.
+  std::optional<double> error_estimate;
 
   // Amplitude spectrum of the force (requires a uniform time grid: use output_dt).
   // The mean (static load) is removed before windowing. Single-sided amplitude: a
