@@ -1,5 +1,6 @@
 """The accuracy studies through the Python API (numerics in C++; see cpp/tests/accuracy/test_accuracy.cpp)."""
 
+import csv
 import json
 import re
 
@@ -119,3 +120,16 @@ def test_accuracy_command(tmp_path, capsys):
     data = json.loads((tmp_path / "accuracy.json").read_text())
     assert len(data["convergence"]["rows"]) == 3
     np.testing.assert_allclose([r["dt"] for r in data["convergence"]["rows"]], [1.6e-5, 8e-6, 4e-6])
+    # simulate(accuracy=--target) with RK4 and each variant (the same C++ search as
+    # model.simulate(accuracy=...)): setting, estimate <= target, error against the
+    # study's reference within twice the estimate, cost.
+    assert "simulate(accuracy=0.0001)" in out and "use simulate_to_accuracy" in out
+    with (tmp_path / "target_runs.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert [r["method"] for r in rows] == ["rk4", "cvode-adams"]
+    for r in rows:
+        assert r["reached"] == "True"
+        assert float(r["error_estimate"]) <= 1e-4
+        assert float(r["error_vs_reference"]) <= 2 * float(r["error_estimate"])
+        assert int(r["rhs_evaluations"]) > 0
+    assert float(rows[0]["dt"]) == pytest.approx(4e-6)  # first triple on the 1.6e-5 s grid
