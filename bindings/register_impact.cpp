@@ -119,7 +119,9 @@ void register_impact(py::module_& m) {
                                   r.error_estimate);
           },
           [](const py::tuple& t) {
-            if (t.size() != 11) throw std::runtime_error("ImpactResult: invalid pickle state");
+            // 10 entries: pickled before error_estimate existed.
+            if (t.size() != 10 && t.size() != 11)
+              throw std::runtime_error("ImpactResult: invalid pickle state");
             ImpactResult r;
             r.time = t[0].cast<VectorXd>();
             r.contact_force = t[1].cast<VectorXd>();
@@ -131,7 +133,7 @@ void register_impact(py::module_& m) {
             r.peak_time = t[7].cast<double>();
             r.contact_loss_intervals = t[8].cast<std::vector<std::pair<double, double>>>();
             r.stats = t[9].cast<modalcpp::SolverStats>();
-            r.error_estimate = t[10].cast<std::optional<double>>();
+            if (t.size() == 11) r.error_estimate = t[10].cast<std::optional<double>>();
             return r;
           }));
 

@@ -113,3 +113,12 @@ def test_accuracy_function_bad_options():
                         (dict(method="euler"), "^method:")):
         with pytest.raises(ValueError, match=pattern):
             mc.accuracy.simulate_to_accuracy(model, 0.01, 1e-4, **kw)
+
+
+def test_a_result_pickled_before_error_estimate_still_loads():
+    impl = mc.ImpactModel().simulate(0.001)._impl
+    state = impl.__getstate__()
+    assert len(state) == 11 and state[10] is None
+    old = mc._core.ImpactResult.__new__(mc._core.ImpactResult)
+    old.__setstate__(state[:10])
+    assert old.error_estimate is None and old.peak_force == impl.peak_force

@@ -163,6 +163,25 @@ TEST(AccuracyTarget, TheCostCapStopsTheSearch) {
   expect_not_reached([&] { acc::run_to_accuracy(model, kTEnd, t); }, "refinements");
 }
 
+TEST(AccuracyTarget, TheUsersInterruptStopsTheSearch) {
+  const ImpactModel model = dip_model();
+  for (acc::TargetMethod method : {acc::TargetMethod::rk4, acc::TargetMethod::cvode}) {
+    acc::AccuracyTarget t;
+    t.accuracy = 1e-6;
+    t.method = method;
+    t.interrupt_period = 0.0;
+    int polls = 0;
+    t.interrupt = [&polls] { return ++polls == 3; };
+    try {
+      acc::run_to_accuracy(model, kTEnd, t);
+      ADD_FAILURE() << "not interrupted";
+    } catch (const Interrupted& e) {
+      EXPECT_EQ(e.flag(), "INTERRUPTED");
+    }
+    EXPECT_EQ(polls, 3);
+  }
+}
+
 void expect_invalid(const std::function<void()>& f, const std::string& name) {
   try {
     f();
