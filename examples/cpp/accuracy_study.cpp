@@ -7,7 +7,9 @@
 // Prints an RK4 convergence study against a tight CVODE BDF reference, CVODE tolerance
 // studies (BDF and Adams) and work/precision data against one common RK4 reference,
 // which RK4 step / CVODE tolerance reach 1e-3, 1e-4 and 1e-6 relative peak-force
-// accuracy at the lowest cost, and a BDF tolerance study with a 100x tighter atol.
+// accuracy at the lowest cost, a BDF tolerance study with a 100x tighter atol, and
+// runs to accuracy targets 1e-3, 1e-4, 1e-6 (simulate_to_accuracy: the setting chosen,
+// its error estimate, its error against the common reference, the cost).
 // Exit status 0 when the RK4 study converged.
 #include <cmath>
 #include <cstdio>
@@ -115,6 +117,23 @@ int main(int argc, char** argv) {
     std::printf("\n(atol = default_atol(rtol) * 0.01)");
     print_tolerance(acc::tolerance_study(model, t_end, {1e-6, 1e-7, 1e-8, 1e-9}, CvodeVariant::bdf,
                                          wp.reference, tight_atol));
+
+    // 4. One run to a target each, with its error estimate (run_to_accuracy), on the
+    // common reference's grid, against that reference.
+    std::printf("\nruns to an accuracy target (force history, grid %.3g s):\n", wp.output_dt);
+    for (double target : {1e-3, 1e-4, 1e-6}) {
+      for (acc::TargetMethod method : {acc::TargetMethod::rk4, acc::TargetMethod::cvode}) {
+        acc::AccuracyTarget t;
+        t.accuracy = target;
+        t.method = method;
+        t.output_dt = wp.output_dt;
+        const acc::TargetRun run = acc::run_to_accuracy(model, t_end, t);
+        const double err = acc::compare(wp.reference.result, run.result).force.max_rel;
+        std::printf("  target %.0e: %-48s; error vs reference %.2e, %ld rhs in %zu runs\n",
+                    target, run.description.substr(0, run.description.find(" (")).c_str(), err,
+                    run.rhs_evaluations, run.trials.size());
+      }
+    }
     return cs.converged ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "accuracy_study: %s\n", e.what());
