@@ -59,13 +59,24 @@ def test_impact_command_writes_history_and_prints_peak(tmp_path, capsys):
     assert summary["peak_force_N"] == pytest.approx(data["contact_force_N"].max(), rel=1e-3)
     assert (tmp_path / "impact.csv").read_text().startswith("time_s,contact_force_N")
     assert (tmp_path / "impact_force.png").exists()
+    assert summary["error_estimate"] is None
+
+
+@pytest.mark.parametrize("method", ["rk4", "cvode"])
+def test_impact_command_to_an_accuracy_target_reports_the_estimate(tmp_path, capsys, method):
+    assert main(["impact", "--t-end", "0.02", "--method", method, "--accuracy", "1e-4",
+                 "--output-dt", "1e-5", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    summary = json.loads((tmp_path / "impact.json").read_text())
+    assert 0 < summary["error_estimate"] <= 1e-4
+    assert f"estimated force-history error {summary['error_estimate']:.2e}" in out
 
 
 # The unit each numeric option of `impact` must state in its help (None: dimensionless).
 IMPACT_UNITS = {"--speed-kmh": "km/h", "--angle-mrad": "mrad", "--half-length": "m",
                 "--height-mm": "mm", "--width-mm": "mm", "--flat-length-mm": "mm",
                 "--position": "m", "--load": "N", "--c-h": "N/m^1.5", "--t-end": "s",
-                "--dt": "s", "--output-dt": "s", "--rtol": None}
+                "--dt": "s", "--output-dt": "s", "--rtol": None, "--accuracy": None}
 
 
 def test_impact_help_gives_the_unit_of_each_option():

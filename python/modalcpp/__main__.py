@@ -93,7 +93,11 @@ def _impact(args: argparse.Namespace) -> int:
     case = case_from_args(args)
     model = case.model()
     kw = {"output_dt": args.output_dt}
-    if args.method == "rk4":
+    if args.accuracy is not None:  # the step / tolerance is chosen: --dt / --rtol unused
+        kw["accuracy"] = args.accuracy
+        if args.method == "cvode":
+            kw["variant"] = args.variant
+    elif args.method == "rk4":
         kw["dt"] = args.dt
     else:
         kw.update(variant=args.variant, rtol=args.rtol)
@@ -109,6 +113,9 @@ def _impact(args: argparse.Namespace) -> int:
           f"({res.peak_force / case.load:.3f} x static load); "
           f"contact losses: {len(res.contact_loss_intervals)}; {res.stats.method}, "
           f"{res.stats.steps} steps, {res.stats.rhs_evaluations} rhs evaluations")
+    if res.error_estimate is not None:
+        print(f"estimated force-history error {res.error_estimate:.2e} of the peak "
+              f"(target {args.accuracy:g})")
     print(f"wrote {', '.join(p.name for p in paths.values())}, impact_force.png to {out}")
     return 0
 
@@ -366,6 +373,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--variant", choices=("bdf", "adams"), default="bdf", help="CVODE method")
     s.add_argument("--rtol", type=float, default=1e-8, help="CVODE relative tolerance")
     s.add_argument("--output-dt", type=float, default=1e-6, help="output interval, s")
+    s.add_argument("--accuracy", type=float, default=None,
+                   help="target for the force history (max |F - F_true| / peak): chooses "
+                        "and checks the RK4 step or CVODE tolerance (--dt, --rtol unused) "
+                        "and reports the error estimate")
     imp.add_argument("--out", default="out/impact", help="output directory")
     imp.set_defaults(func=_impact)
 

@@ -228,7 +228,8 @@ TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
     }
     if (run.estimates > t.max_refinements) {
       not_reached(t, reached, budget, run.estimates,
-                  "the " + std::to_string(t.max_refinements) + " refinements allowed are used");
+                  "the refinements allowed (max_refinements = " +
+                      std::to_string(t.max_refinements) + ") are used up");
     }
     // h_new = h (safety accuracy / estimate)^(1/p), on the grid (h_new = out / 4 m_new).
     const double factor = std::pow(t.safety * t.accuracy / estimate, 1.0 / p_use);
@@ -308,7 +309,8 @@ TargetRun cvode_to_accuracy(const ImpactModel& model, double t_end, double out,
     }
     if (run.estimates > t.max_refinements) {
       not_reached(t, reached, budget, run.estimates,
-                  "the " + std::to_string(t.max_refinements) + " refinements allowed are used");
+                  "the refinements allowed (max_refinements = " +
+                      std::to_string(t.max_refinements) + ") are used up");
     }
     double next = rtol * t.safety * t.accuracy / estimate;
     // Close to the tight rtol already run: reuse it as the next pair's looser run.
