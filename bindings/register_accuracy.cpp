@@ -18,6 +18,12 @@ acc::ReferenceMethod reference_method(const std::string& s) {
   if (s == "rk4") return acc::ReferenceMethod::rk4;
   throw modalcpp::InvalidArgument("reference_method: must be 'cvode' or 'rk4', got '" + s + "'");
 }
+acc::CostMeasure cost_measure(const std::string& cost) {
+  if (cost == "rhs_evaluations") return acc::CostMeasure::rhs_evaluations;
+  if (cost == "wall_time") return acc::CostMeasure::wall_time;
+  throw modalcpp::InvalidArgument("cost: must be 'rhs_evaluations' or 'wall_time', got '" + cost +
+                                  "'");
+}
 acc::TargetMethod target_method(const std::string& s) {
   if (s == "rk4") return acc::TargetMethod::rk4;
   if (s == "cvode") return acc::TargetMethod::cvode;
@@ -210,38 +216,6 @@ void register_accuracy(py::module_& root) {
       "reference"_a = py::none(), "output_dt"_a = py::none(), "atol_scale"_a = 1.0,
       py::call_guard<py::gil_scoped_release>());
 
-  py::class_<acc::Choice>(m, "Choice")
-      .def_readonly("found", &acc::Choice::found)
-      .def_readonly("label", &acc::Choice::label)
-      .def_readonly("method", &acc::Choice::method)
-      .def_readonly("dt", &acc::Choice::dt)
-      .def_readonly("rtol", &acc::Choice::rtol)
-      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
-      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
-      .def_readonly("wall_time", &acc::Choice::wall_time);
-  py::class_<acc::Recommendation>(m, "Recommendation")
-      .def_readonly("target", &acc::Recommendation::target)
-      .def_readonly("rk4", &acc::Recommendation::rk4)
-      .def_readonly("cvode", &acc::Recommendation::cvode)
-      .def_readonly("best", &acc::Recommendation::best)
-      .def_readonly("reference_resolves_target", &acc::Recommendation::reference_resolves_target)
-      .def_readonly("text", &acc::Recommendation::text);
-  m.def(
-      "recommend",
-      [](const acc::WorkPrecision& wp, double target, const std::string& cost) {
-        acc::CostMeasure c;
-        if (cost == "rhs_evaluations") {
-          c = acc::CostMeasure::rhs_evaluations;
-        } else if (cost == "wall_time") {
-          c = acc::CostMeasure::wall_time;
-        } else {
-          throw modalcpp::InvalidArgument("cost: must be 'rhs_evaluations' or 'wall_time', got '" +
-                                          cost + "'");
-        }
-        return acc::recommend(wp, target, c);
-      },
-      "work_precision"_a, "target"_a, "cost"_a = "rhs_evaluations");
-
   py::class_<acc::TargetTrial>(m, "TargetTrial")
       .def_readonly("dt", &acc::TargetTrial::dt)
       .def_readonly("rtol", &acc::TargetTrial::rtol)
@@ -262,6 +236,32 @@ void register_accuracy(py::module_& root) {
       .def_readonly("rhs_evaluations", &acc::TargetRun::rhs_evaluations)
       .def_readonly("wall_time", &acc::TargetRun::wall_time)
       .def_readonly("description", &acc::TargetRun::description);
+  py::class_<acc::Choice>(m, "Choice")
+      .def_readonly("found", &acc::Choice::found)
+      .def_readonly("label", &acc::Choice::label)
+      .def_readonly("method", &acc::Choice::method)
+      .def_readonly("dt", &acc::Choice::dt)
+      .def_readonly("rtol", &acc::Choice::rtol)
+      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
+      .def_readonly("error_estimate", &acc::Choice::error_estimate)
+      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
+      .def_readonly("wall_time", &acc::Choice::wall_time);
+  py::class_<acc::Recommendation>(m, "Recommendation")
+      .def_readonly("target", &acc::Recommendation::target)
+      .def_readonly("rk4", &acc::Recommendation::rk4)
+      .def_readonly("cvode", &acc::Recommendation::cvode)
+      .def_readonly("best", &acc::Recommendation::best)
+      .def_readonly("reference_resolves_target", &acc::Recommendation::reference_resolves_target)
+      .def_readonly("text", &acc::Recommendation::text)
+      .def_readonly("target_runs", &acc::Recommendation::target_runs)
+      .def_readonly("failures", &acc::Recommendation::failures);
+  m.def(
+      "recommend",
+      [](const acc::WorkPrecision& wp, double target, const std::string& cost) {
+        return acc::recommend(wp, target, cost_measure(cost));
+      },
+      "work_precision"_a, "target"_a, "cost"_a = "rhs_evaluations");
+
   m.def(
       "run_to_accuracy",
       [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
@@ -291,6 +291,22 @@ void register_accuracy(py::module_& root) {
       "split_at_breakpoints"_a = true, "initial_condition"_a = "paper_transform",
       "initial_state"_a = py::none(), "max_refinements"_a = 2, "max_rhs_evaluations"_a = 5e7,
       "safety"_a = 0.5, "check_factor"_a = 10.0);
+  m.def(
+      "recommend_for_target",
+      [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
+         std::optional<double> output_dt, const std::vector<std::string>& variants,
+         const std::string& cost) {
+        acc::AccuracyTarget t;
+        t.accuracy = accuracy;
+        t.output_dt = output_dt;
+        t.interrupt = python_signal_raised;
+        std::vector<modalcpp::CvodeVariant> v;
+        for (const auto& s : variants) v.push_back(variant_from_string(s));
+        const acc::CostMeasure c = cost_measure(cost);
+        return interruptible([&] { return acc::recommend(model, t_end, t, v, c); });
+      },
+      "model"_a, "t_end"_a, "accuracy"_a, "output_dt"_a = py::none(),
+      "variants"_a = std::vector<std::string>{"bdf", "adams"}, "cost"_a = "rhs_evaluations");
 }
 
 }  // namespace modalcpp_bindings

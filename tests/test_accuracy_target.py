@@ -122,3 +122,16 @@ def test_a_result_pickled_before_error_estimate_still_loads():
     old = mc._core.ImpactResult.__new__(mc._core.ImpactResult)
     old.__setstate__(state[:10])
     assert old.error_estimate is None and old.peak_force == impl.peak_force
+
+
+def test_recommend_for_a_model_runs_the_same_machinery():
+    model, t_end, _ = model_and_reference("step down 1 mm")
+    rec = mc.accuracy.recommend(model, 1e-4, t_end=t_end, variants=["adams"])
+    assert [r.method for r in rec.target_runs] == ["rk4", "cvode-adams"] and not rec.failures
+    alone = model.simulate(t_end, "cvode", variant="adams", accuracy=1e-4)
+    assert rec.target_runs[1].error_estimate == alone.error_estimate
+    np.testing.assert_array_equal(rec.target_runs[1].result.contact_force, alone.contact_force)
+    assert rec.best.rhs_evaluations == min(r.rhs_evaluations for r in rec.target_runs)
+    assert "simulate_to_accuracy" in rec.text and rec.best.label in rec.text
+    with pytest.raises(TypeError, match="^t_end:"):
+        mc.accuracy.recommend(model, 1e-4)

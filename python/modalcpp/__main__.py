@@ -159,26 +159,19 @@ def _accuracy(args: argparse.Namespace) -> int:
 
 
 def _target_runs(model, t_end: float, args: argparse.Namespace, reference) -> list[dict]:
-    """simulate(accuracy=--target) with RK4 and each CVODE variant on the study's grid:
-    the chosen setting, the estimate, the error against the study's reference, the cost."""
-    from . import SolverError, accuracy
+    """recommend(model, --target): simulate(accuracy=--target) with RK4 and each CVODE
+    variant on the study's grid; the chosen setting, the estimate, the error against the
+    study's reference, the cost."""
+    from . import accuracy
 
+    rec = accuracy.recommend(model, args.target, t_end=t_end, output_dt=args.output_dt,
+                             variants=args.variants)
     print(f"simulate(accuracy={args.target:g}) (force-history target, estimate checked "
           f"against the reference):")
     rows = []
-    for method, variant in [("rk4", "bdf")] + [("cvode", v) for v in args.variants]:
-        try:
-            run = accuracy.simulate_to_accuracy(model, t_end, args.target, method,
-                                                output_dt=args.output_dt, variant=variant)
-        except SolverError as e:
-            print(f"  {method} ({variant}): {e}")
-            rows.append({"method": method if method == "rk4" else f"cvode-{variant}",
-                         "reached": False, "dt": None, "rtol": None, "error_estimate": None,
-                         "error_vs_reference": None, "runs": None, "rhs_evaluations": None,
-                         "wall_time": None, "message": str(e)})
-            continue
+    for run in rec.target_runs:
         true = accuracy.compare(reference.result, run.result).force.max_rel
-        setting = f"dt={run.dt:.3g} s" if method == "rk4" else f"rtol={run.rtol:.3g}"
+        setting = f"dt={run.dt:.3g} s" if run.method == "rk4" else f"rtol={run.rtol:.3g}"
         print(f"  {run.method:>11} {setting:>15}: estimate {run.error_estimate:.2e}, "
               f"error vs reference {true:.2e}, {run.rhs_evaluations} rhs evaluations in "
               f"{len(run.trials)} runs, {run.wall_time * 1e3:.1f} ms")
@@ -186,6 +179,13 @@ def _target_runs(model, t_end: float, args: argparse.Namespace, reference) -> li
                      "error_estimate": run.error_estimate, "error_vs_reference": true,
                      "runs": len(run.trials), "rhs_evaluations": run.rhs_evaluations,
                      "wall_time": run.wall_time, "message": run.description})
+    for failure in rec.failures:
+        print(f"  {failure}")
+        rows.append({"method": failure.split(":", 1)[0], "reached": False, "dt": None,
+                     "rtol": None, "error_estimate": None, "error_vs_reference": None,
+                     "runs": None, "rhs_evaluations": None, "wall_time": None,
+                     "message": failure})
+    print(rec.text)
     return rows
 
 

@@ -125,9 +125,27 @@ def work_precision(model, t_end: float, dts: Sequence[float] = DEFAULT_DTS,
                                as_scalar(atol_scale, "atol_scale"))
 
 
-def recommend(wp: _acc.WorkPrecision, target: float, cost: str = "rhs_evaluations"):
-    """The RK4 step and the CVODE tolerance that reach ``target`` relative peak-force
-    error at the lowest cost (``"rhs_evaluations"`` or ``"wall_time"``)."""
+def recommend(wp, target: float, cost: str = "rhs_evaluations", *, t_end: float | None = None,
+              output_dt: float | None = None, variants=("bdf", "adams")):
+    """The RK4 step and the CVODE tolerance that reach ``target`` at the lowest cost
+    (``"rhs_evaluations"`` or ``"wall_time"``).
+
+    ``wp`` a work-precision study: read from its data (``target`` on the relative
+    peak-force error). ``wp`` a model (with ``t_end``): runs :func:`simulate_to_accuracy`
+    (the machinery of ``simulate(accuracy=...)``, ``target`` on the force history) with
+    RK4 and each CVODE variant on the grid ``output_dt``; ``.target_runs`` holds the runs
+    that reached it (each with its ``result``, setting, estimate and cost), ``.failures``
+    says why the others did not."""
+    if isinstance(wp, (ImpactModel, _core.ImpactModel)):
+        if t_end is None:
+            raise TypeError("t_end: required when recommending for a model (the runs to the "
+                            "target need the end time)")
+        return _acc.recommend_for_target(
+            _impl(wp), as_scalar(t_end, "t_end"), as_scalar(target, "target"),
+            None if output_dt is None else as_scalar(output_dt, "output_dt"), list(variants),
+            cost)
+    if t_end is not None or output_dt is not None:
+        raise TypeError("t_end: only with a model (a study's recommendation reads its data)")
     return _acc.recommend(wp, as_scalar(target, "target"), cost)
 
 

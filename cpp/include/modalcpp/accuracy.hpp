@@ -8,7 +8,8 @@
 //                            achieved error, error / tolerance ratio, cost
 //   work_precision(...)      both against ONE common reference, as data
 //   recommend(wp, target)    the cheapest RK4 dt / CVODE rtol that reach a target error
-//                            in a work-precision study's data
+//                            in a work-precision study's data;
+//   recommend(model, t_end, target)   the cheapest of the runs to the target below
 //   run_to_accuracy(...)     one run that meets a target on the force history, with an
 //                            error estimate from a second (RK4: third) run
 //                            (simulate_to_accuracy: just the result)

@@ -4,7 +4,9 @@
 // tests/test_accuracy_target.py.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <string>
@@ -180,6 +182,46 @@ TEST(AccuracyTarget, TheUsersInterruptStopsTheSearch) {
     }
     EXPECT_EQ(polls, 3);
   }
+}
+
+TEST(AccuracyTarget, RecommendForAModelIsTheCheapestRunToTheTarget) {
+  const ImpactModel model = dip_model();
+  acc::AccuracyTarget t;
+  t.accuracy = 1e-4;
+  t.output_dt = kOutputDt;
+  const acc::Recommendation rec = acc::recommend(model, kTEnd, t);
+  ASSERT_EQ(rec.target_runs.size(), 3u);  // rk4, cvode-bdf, cvode-adams
+  EXPECT_TRUE(rec.failures.empty());
+  EXPECT_EQ(rec.target_runs[0].method, "rk4");
+  EXPECT_EQ(rec.target_runs[1].method, "cvode-bdf");
+  EXPECT_EQ(rec.target_runs[2].method, "cvode-adams");
+  // Each run is what run_to_accuracy gives on its own (the same machinery).
+  t.method = acc::TargetMethod::cvode;
+  t.variant = CvodeVariant::adams;
+  const acc::TargetRun alone = acc::run_to_accuracy(model, kTEnd, t);
+  EXPECT_EQ(alone.error_estimate, rec.target_runs[2].error_estimate);
+  EXPECT_EQ(alone.rhs_evaluations, rec.target_runs[2].rhs_evaluations);
+  ASSERT_TRUE(rec.rk4.found && rec.cvode.found && rec.best.found);
+  EXPECT_EQ(rec.rk4.rhs_evaluations, rec.target_runs[0].rhs_evaluations);
+  EXPECT_EQ(rec.cvode.rhs_evaluations, std::min(rec.target_runs[1].rhs_evaluations,
+                                                rec.target_runs[2].rhs_evaluations));
+  EXPECT_EQ(rec.best.rhs_evaluations,
+            std::min(rec.rk4.rhs_evaluations, rec.cvode.rhs_evaluations));
+  for (const acc::Choice* c : {&rec.rk4, &rec.cvode}) EXPECT_LE(c->error_estimate, 1e-4);
+  EXPECT_NE(rec.text.find("simulate_to_accuracy"), std::string::npos) << rec.text;
+  EXPECT_NE(rec.text.find("cheapest by rhs evaluations: " + rec.best.label), std::string::npos)
+      << rec.text;
+  std::printf("[ info ] %s\n", rec.text.c_str());
+
+  t.accuracy = 1e-14;
+  t.max_rhs_evaluations = 1e5;
+  const acc::Recommendation none = acc::recommend(model, kTEnd, t, {CvodeVariant::adams});
+  EXPECT_TRUE(none.target_runs.empty());
+  ASSERT_EQ(none.failures.size(), 2u);
+  EXPECT_EQ(none.failures[0].rfind("rk4: accuracy target 1e-14 not reached", 0), 0u);
+  EXPECT_EQ(none.failures[1].rfind("cvode-adams: accuracy target", 0), 0u);
+  EXPECT_FALSE(none.best.found);
+  EXPECT_NE(none.text.find("none reaches it"), std::string::npos) << none.text;
 }
 
 void expect_invalid(const std::function<void()>& f, const std::string& name) {

@@ -1,10 +1,12 @@
 #pragma once
 // Accuracy checks: the cheapest RK4 step or CVODE tolerance that reaches a target, from a
-// work-precision study (modalcpp/accuracy.hpp has the overview).
+// work-precision study, or from runs to the target (simulate_to_accuracy) on the model
+// (modalcpp/accuracy.hpp has the overview).
 #include <string>
 #include <vector>
 
 #include "modalcpp/accuracy/studies.hpp"
+#include "modalcpp/accuracy/target.hpp"
 
 namespace modalcpp::accuracy {
 
@@ -16,8 +18,9 @@ struct Choice {
   std::string method;
   double dt = kNaN;                 // s (RK4)
   double rtol = kNaN;               // (CVODE)
-  double peak_force_error = kNaN;
-  long rhs_evaluations = 0;
+  double peak_force_error = kNaN;  // from a study (NaN from runs to a target)
+  double error_estimate = kNaN;    // from runs to a target: TargetRun::error_estimate
+  long rhs_evaluations = 0;         // of the run; from runs to a target: of the whole search
   double wall_time = 0.0;           // s
 };
 
@@ -30,6 +33,10 @@ struct Recommendation {
   // The reference's estimated peak-force error is <= target / 10 (false when unknown).
   bool reference_resolves_target = false;
   std::string text;
+  // recommend(model, ...) only: the runs that reached the target (RK4 first, then one per
+  // CVODE variant), and "<method>: <message>" for each that did not.
+  std::vector<TargetRun> target_runs;
+  std::vector<std::string> failures;
 };
 
 // A point qualifies when its peak_force_error <= target AND every more accurate
@@ -39,6 +46,18 @@ struct Recommendation {
 // This reads a study's data; the text points to simulate_to_accuracy
 // (accuracy/target.hpp), which chooses and checks the setting of one run.
 Recommendation recommend(const WorkPrecision& wp, double target,
+                         CostMeasure cost = CostMeasure::rhs_evaluations);
+
+// The same machinery as simulate_to_accuracy: runs run_to_accuracy(model, t_end, target)
+// with RK4 and with CVODE for each of `variants` (target.method and target.variant are
+// set per run; its other fields apply to all), and recommends the cheapest by `cost`
+// (the whole search's rhs evaluations or wall time) among those that reached the target
+// (the target here is on the force history, TargetRun's definition). A method that does
+// not reach it (SolverError ACCURACY_NOT_REACHED) is listed in `failures`; other errors
+// propagate. reference_resolves_target is false (no reference is involved).
+Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyTarget& target,
+                         const std::vector<CvodeVariant>& variants = {CvodeVariant::bdf,
+                                                                      CvodeVariant::adams},
                          CostMeasure cost = CostMeasure::rhs_evaluations);
 
 }  // namespace modalcpp::accuracy
