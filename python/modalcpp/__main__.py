@@ -93,7 +93,11 @@ def _impact(args: argparse.Namespace) -> int:
     case = case_from_args(args)
     model = case.model()
     kw = {"output_dt": args.output_dt}
-    if args.method == "rk4":
+    if args.accuracy is not None:  # the step / tolerance is chosen: --dt / --rtol unused
+        kw["accuracy"] = args.accuracy
+        if args.method == "cvode":
+            kw["variant"] = args.variant
+    elif args.method == "rk4":
         kw["dt"] = args.dt
     else:
         kw.update(variant=args.variant, rtol=args.rtol)
@@ -109,6 +113,9 @@ def _impact(args: argparse.Namespace) -> int:
           f"({res.peak_force / case.load:.3f} x static load); "
           f"contact losses: {len(res.contact_loss_intervals)}; {res.stats.method}, "
           f"{res.stats.steps} steps, {res.stats.rhs_evaluations} rhs evaluations")
+    if res.error_estimate is not None:
+        print(f"estimated force-history error {res.error_estimate:.2e} of the peak "
+              f"(target {args.accuracy:g})")
     print(f"wrote {', '.join(p.name for p in paths.values())}, impact_force.png to {out}")
     return 0
 
@@ -144,8 +151,42 @@ def _accuracy(args: argparse.Namespace) -> int:
     print(conv.verdict)
     rec = accuracy.recommend(wp, args.target)
     print(rec.text)
-    print(f"wrote {', '.join(sorted(paths))}, work_precision.png, convergence.png to {out}")
+    rows = _target_runs(model, t_end, args, reference)
+    accuracy._write_csv(out / "target_runs.csv", rows)
+    print(f"wrote {', '.join(sorted(paths))}, target_runs.csv, work_precision.png, "
+          f"convergence.png to {out}")
     return 0
+
+
+def _target_runs(model, t_end: float, args: argparse.Namespace, reference) -> list[dict]:
+    """recommend(model, --target): simulate(accuracy=--target) with RK4 and each CVODE
+    variant on the study's grid; the chosen setting, the estimate, the error against the
+    study's reference, the cost."""
+    from . import accuracy
+
+    rec = accuracy.recommend(model, args.target, t_end=t_end, output_dt=args.output_dt,
+                             variants=args.variants)
+    print(f"simulate(accuracy={args.target:g}) (force-history target, estimate checked "
+          f"against the reference):")
+    rows = []
+    for run in rec.target_runs:
+        true = accuracy.compare(reference.result, run.result).force.max_rel
+        setting = f"dt={run.dt:.3g} s" if run.method == "rk4" else f"rtol={run.rtol:.3g}"
+        print(f"  {run.method:>11} {setting:>15}: estimate {run.error_estimate:.2e}, "
+              f"error vs reference {true:.2e}, {run.rhs_evaluations} rhs evaluations in "
+              f"{len(run.trials)} runs, {run.wall_time * 1e3:.1f} ms")
+        rows.append({"method": run.method, "reached": True, "dt": run.dt, "rtol": run.rtol,
+                     "error_estimate": run.error_estimate, "error_vs_reference": true,
+                     "runs": len(run.trials), "rhs_evaluations": run.rhs_evaluations,
+                     "wall_time": run.wall_time, "message": run.description})
+    for failure in rec.failures:
+        print(f"  {failure}")
+        rows.append({"method": failure.split(":", 1)[0], "reached": False, "dt": None,
+                     "rtol": None, "error_estimate": None, "error_vs_reference": None,
+                     "runs": None, "rhs_evaluations": None, "wall_time": None,
+                     "message": failure})
+    print(rec.text)
+    return rows
 
 
 def _modes(args: argparse.Namespace) -> int:
@@ -332,6 +373,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--variant", choices=("bdf", "adams"), default="bdf", help="CVODE method")
     s.add_argument("--rtol", type=float, default=1e-8, help="CVODE relative tolerance")
     s.add_argument("--output-dt", type=float, default=1e-6, help="output interval, s")
+    s.add_argument("--accuracy", type=float, default=None,
+                   help="target for the force history (max |F - F_true| / peak): chooses "
+                        "and checks the RK4 step or CVODE tolerance (--dt, --rtol unused) "
+                        "and reports the error estimate")
     imp.add_argument("--out", default="out/impact", help="output directory")
     imp.set_defaults(func=_impact)
 
@@ -345,7 +390,8 @@ def build_parser() -> argparse.ArgumentParser:
                    default=[1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10], help="CVODE tolerances")
     a.add_argument("--variants", nargs="+", choices=("bdf", "adams"), default=["bdf", "adams"])
     a.add_argument("--target", type=float, default=1e-4,
-                   help="requested relative peak-force accuracy for the verdict")
+                   help="requested relative accuracy: of the peak force for the verdict on "
+                        "the studies, of the force history for simulate(accuracy=...) runs")
     a.add_argument("--reference-rtol", type=float, default=1e-12,
                    help="CVODE BDF tolerance of the reference run")
     a.add_argument("--output-dt", type=float, default=1.6e-5,
