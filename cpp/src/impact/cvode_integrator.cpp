@@ -22,10 +22,9 @@
 // -phi_w, 0, phi(x_c)] and k the Hertz stiffness. The Newton matrix I - gamma J = D -
 // gamma k b c^T is solved by Sherman-Morrison with the 2x2 inverses of D: O(n) per
 // setup and per solve instead of an O(n^3) dense LU (a 500-state run: minutes -> well
-// under a second of linear algebra). CVODE still fills the dense J (O(n^2)); gamma is
-// read from M = I - gamma J as -M(0, n_w) (J(0, n_w) = 1 exactly: y_0' = yd_0), and k,
-// phi(x_c) are those of the last Jacobian evaluation (CVODE reuses a saved J with new
-// gamma, so they stay consistent with it).
+// under a second of linear algebra). CVODE's matrix is a contact matrix
+// (cvode_contact_matrix.hpp) holding k and phi(x_c) of its saved Jacobian, so nothing is
+// O(n^2) either; the setup takes gamma from CVODE.
 //
 // Every other track (same option): the wheel modes are 2x2 blocks and the track a small
 // dense block, so the same rank-one structure is solved by BlockNewton
@@ -200,9 +199,16 @@ SUNLinearSolver_Type structured_type(SUNLinearSolver) { return SUNLINEARSOLVER_D
 SUNLinearSolver_ID structured_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
 int structured_setup(SUNLinearSolver S, SUNMatrix A) {
   auto* run = static_cast<Run*>(S->content);
-  const double gamma = -SM_ELEMENT_D(A, 0, run->structured->nw);
-  if (!(gamma > 0.0) || !std::isfinite(gamma)) return detail::sundials::ls_fail_unrecoverable;
-  run->structured->setup(gamma);
+  sunrealtype gamma = 0.0;
+  if (CVodeGetCurrentGamma(run->cvode, &gamma) != CV_SUCCESS || !(gamma > 0.0) ||
+      !std::isfinite(gamma))
+    return detail::sundials::ls_fail_unrecoverable;
+  // The saved Jacobian's parameters: [k, phi(x_c)].
+  StructuredNewton& sn = *run->structured;
+  const std::vector<double>& saved = detail::contact_matrix_data(A);
+  sn.k = saved[0];
+  for (Eigen::Index j = 0; j < sn.m; ++j) sn.phi_c[j] = saved[1 + static_cast<std::size_t>(j)];
+  sn.setup(gamma);
   return std::isfinite(run->structured->denom) && run->structured->denom != 0.0
              ? detail::sundials::ls_success
              : detail::sundials::ls_fail_recoverable;
@@ -289,11 +295,23 @@ int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data, 
   try {
     const double* s = run->full_cb(N_VGetArrayPointer(y));
     run->model->jacobian_raw(t, s, SM_DATA_D(J), SM_ROWS_D(J), run->cursor);
-    if (StructuredNewton* sn = run->structured) {
-      sn->k = run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
-      run->model->modal_track()->shapes_at(run->model->contact_position(t), sn->phi_c.data(),
-                                           nullptr);
-    }
+    return 0;
+  } catch (...) {
+    run->exception = std::current_exception();
+    return -1;
+  }
+}
+
+// The Jacobian for StructuredNewton: [k, phi(x_c)] at (t, y).
+int structured_jac_fn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N_Vector,
+                      N_Vector, N_Vector) {
+  auto* run = static_cast<Run*>(data);
+  try {
+    const double* s = run->full_cb(N_VGetArrayPointer(y));
+    std::vector<double>& saved = detail::contact_matrix_data(J);
+    saved[0] = run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
+    run->model->modal_track()->shapes_at(run->model->contact_position(t), saved.data() + 1,
+                                         nullptr);
     return 0;
   } catch (...) {
     run->exception = std::current_exception();
@@ -500,9 +518,12 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   std::unique_ptr<detail::BlockNewton> block;
   if (!modal_track() && options.structured_linear_solver)
     block = std::make_unique<detail::BlockNewton>(phi_, omega2_, two_zeta_omega_, track_);
-  MatrixPtr A(block ? detail::make_contact_matrix(ctx.get(), 1)
-                    : SUNDenseMatrix(static_cast<sunindextype>(n),
-                                     static_cast<sunindextype>(n), ctx.get()));
+  const bool structured_modal = modal_track() && options.structured_linear_solver;
+  MatrixPtr A(block              ? detail::make_contact_matrix(ctx.get(), 1)
+              : structured_modal ? detail::make_contact_matrix(
+                                       ctx.get(), 1 + static_cast<std::size_t>(m_))
+                                 : SUNDenseMatrix(static_cast<sunindextype>(n),
+                                                  static_cast<sunindextype>(n), ctx.get()));
   if (!A) throw SolverError("CVODE: creating the Jacobian matrix failed", "SUNMatNew", 0.0);
   std::unique_ptr<StructuredNewton> structured;
   SolverPtr LS;
@@ -516,7 +537,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
     LS->ops->setup = block_setup;
     LS->ops->solve = block_solve;
     LS->ops->free = structured_free;
-  } else if (modal_track() && options.structured_linear_solver) {
+  } else if (structured_modal) {
     structured = std::make_unique<StructuredNewton>(*this);
     run.structured = structured.get();
     LS.reset(SUNLinSolNewEmpty(ctx.get()));
@@ -535,8 +556,10 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   if (!LS) throw SolverError("CVODE: creating the linear solver failed", "SUNLinSolNew", 0.0);
   check_setup(CVodeSetLinearSolver(cv, LS.get(), A.get()), "CVodeSetLinearSolver", cv, run,
               method);
-  check_setup(CVodeSetJacFn(cv, block ? block_jac_fn : jac_fn), "CVodeSetJacFn", cv, run,
-              method);
+  check_setup(CVodeSetJacFn(cv, block              ? block_jac_fn
+                               : structured_modal ? structured_jac_fn
+                                                  : jac_fn),
+              "CVodeSetJacFn", cv, run, method);
   check_setup(CVodeSetMaxNumSteps(cv, options.max_num_steps), "CVodeSetMaxNumSteps", cv, run,
               method);
   if (options.max_order > 0)
