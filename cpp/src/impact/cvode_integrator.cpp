@@ -2,9 +2,11 @@
 // the analytic Jacobian) for ImpactModel.
 //
 // Discontinuities are never stepped across:
-//  * excitation breakpoints (kinks of r) and, for a moving modal track, the element-node
-//    crossings of the contact point (breakpoint_times): CVodeSetStopTime at each,
-//    CVodeReInit there;
+//  * excitation breakpoints (kinks of r): CVodeSetStopTime at each, CVodeReInit there.
+//    A moving modal track's element-node crossings (in breakpoint_times, where RK4
+//    splits its steps) are not stops: the cubic shape functions are C1 there, so the
+//    right-hand side is C1 in t and CVODE's error control steps across without losing
+//    its order (a restart at each crossing cost a first-order start every few mm);
 //  * contact loss/regain (the Hertz law is only C1 at delta = 0): root function
 //    g0 = delta, CVodeReInit at each root.
 // A second root function g1 = d delta / dt locates the extrema of delta (force extrema
@@ -334,6 +336,21 @@ int block_jac_fn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N
   }
 }
 
+// Where CVODE stops and restarts: the times in (0, t_end) at which the wheel passes a
+// kink of the excitation (see the file comment).
+std::vector<double> cvode_stop_times(const ImpactModel& m, double t_end) {
+  std::vector<double> out;
+  if (m.excitation().is_level()) return out;
+  const double tol = 1e-12 * t_end;
+  for (double x : m.excitation().breakpoints(m.start(), m.start() + m.speed() * t_end)) {
+    const double t = (x - m.start()) / m.speed();
+    if (!(t > tol && t < t_end - tol)) continue;
+    if (!out.empty() && t - out.back() <= tol) continue;
+    out.push_back(t);
+  }
+  return out;
+}
+
 // Stats of the current CVODE segment (counters restart at every CVodeReInit).
 void add_segment_stats(void* mem, SolverStats& st) {
   long nsteps = 0, nfevals = 0, nlinsetups = 0, netfails = 0;
@@ -567,7 +584,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   check_setup(CVodeRootInit(cv, 2, root_fn), "CVodeRootInit", cv, run, method);
 
   // ------------------------------------------------------------ integrate
-  const std::vector<double> bps = breakpoint_times(t_end);
+  const std::vector<double> bps = cvode_stop_times(*this, t_end);
   std::size_t ib = 0;
   double seg_end = ib < bps.size() ? bps[ib] : t_end;
   check_setup(CVodeSetStopTime(cv, seg_end), "CVodeSetStopTime", cv, run, method);

@@ -132,8 +132,13 @@ TEST(MovingContact, Rk4AndCvodeAgreeOnADippedJoint) {
   EXPECT_GT(a.peak_force, 1.5e5);
   EXPECT_LT(rel_peak, 1e-5);
   EXPECT_LT(rel_hist, 1e-5);
-  // Node crossings are breakpoints: 0.05 m elements at 33.3 m/s, one every 1.5 ms.
-  EXPECT_GE(b.stats.breakpoint_stops, 19);
+  // Node crossings (0.05 m elements at 33.3 m/s: one every 1.5 ms) are where RK4 splits
+  // its steps, but CVODE steps across them (the shapes are C1 there): it stops only at
+  // the excitation's kinks in the run, here the bottom of the dip.
+  EXPECT_GE(m.breakpoint_times(0.03).size(), 19u);
+  const std::vector<double> kinks = m.excitation().breakpoints(0.0, 0.03 * 120.0 / 3.6);
+  EXPECT_EQ(b.stats.breakpoint_stops, static_cast<long>(kinks.size()));
+  EXPECT_EQ(b.stats.breakpoint_stops, 1);
 }
 
 // The structured Newton solver (Sherman-Morrison on block diagonal + rank one) against
