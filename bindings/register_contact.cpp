@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "modalcpp/contact/hertz_contact.hpp"
+#include "modalcpp/core/validation.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -24,6 +25,17 @@ void register_contact(py::module_& m) {
            py::overload_cast<const Eigen::Ref<const Eigen::VectorXd>&>(
                &HertzContact::stiffness, py::const_),
            "delta"_a)
+      .def(
+          "series_force_scalar",
+          [](const HertzContact& h, double u, double c) {
+            modalcpp::check::finite("c", c);
+            modalcpp::check::non_negative("c", c);
+            double delta = 0.0;
+            const double f = h.series_force(u, c, &delta);
+            return py::make_tuple(f, delta);
+          },
+          "u"_a, "c"_a)
+      .def("series_stiffness_scalar", &HertzContact::series_stiffness, "delta"_a, "c"_a)
       .def("static_compression", &HertzContact::static_compression, "load"_a)
       .def("linear_stiffness", &HertzContact::linear_stiffness, "load"_a);
 }

@@ -211,6 +211,8 @@ void register_impact(py::module_& m) {
       .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count)
       .def_property_readonly("track_state_count", &ImpactModel::track_state_count)
       .def_property_readonly("static_compression", &ImpactModel::static_compression)
+      .def_property_readonly("has_residual_flexibility", &ImpactModel::has_residual_flexibility)
+      .def("residual_flexibility", &ImpactModel::residual_flexibility, "t"_a = 0.0)
       .def_property_readonly(
           "rk4_stability_limit",
           [](const ImpactModel& model) {

@@ -154,9 +154,9 @@ void register_track(py::module_& m) {
   using modalcpp::Track;
   using release = py::call_guard<py::gil_scoped_release>;
   py::class_<ModalTrack, Track>(m, "ModalTrack")
-      .def(py::init<VectorXd, VectorXd, MatrixXd, double, double, double, double>(), "omega"_a,
-           "damping"_a, "rail_shapes"_a, "element_length"_a, "shear_parameter"_a,
-           "excitation_origin"_a, "end_margin"_a = 0.0)
+      .def(py::init<VectorXd, VectorXd, MatrixXd, double, double, double, double, MatrixXd>(),
+           "omega"_a, "damping"_a, "rail_shapes"_a, "element_length"_a, "shear_parameter"_a,
+           "excitation_origin"_a, "end_margin"_a = 0.0, "residual_band"_a = MatrixXd())
       .def(py::init<const ModalTrack&>(), "other"_a)
       .def_property_readonly("mode_count", &ModalTrack::mode_count)
       .def_property_readonly("omega", &ModalTrack::omega)
@@ -174,16 +174,22 @@ void register_track(py::module_& m) {
       .def("state_space_at", &ModalTrack::state_space_at, "x"_a)
       .def("receptance_at_array", &ModalTrack::receptance_at, "x"_a, "f_hz"_a, release())
       .def("static_state_at", &ModalTrack::static_state_at, "x"_a, "load"_a)
+      .def_property_readonly("has_residual_flexibility", &ModalTrack::has_residual_flexibility)
+      .def_property_readonly("residual_band", &ModalTrack::residual_band)
+      .def(
+          "residual_at_scalar", [](const ModalTrack& t, double x) { return t.residual_at(x); },
+          "x"_a)
       .def(py::pickle(
           [](const ModalTrack& t) {
             return py::make_tuple(t.omega(), t.damping(), t.rail_shapes(), t.element_length(),
-                                  t.shear_parameter(), t.excitation_origin(), t.end_margin());
+                                  t.shear_parameter(), t.excitation_origin(), t.end_margin(),
+                                  t.residual_band());
           },
           [](const py::tuple& t) {
-            if (t.size() != 7) throw std::runtime_error("ModalTrack: invalid pickle state");
+            if (t.size() != 8) throw std::runtime_error("ModalTrack: invalid pickle state");
             return ModalTrack(t[0].cast<VectorXd>(), t[1].cast<VectorXd>(),
                               t[2].cast<MatrixXd>(), t[3].cast<double>(), t[4].cast<double>(),
-                              t[5].cast<double>(), t[6].cast<double>());
+                              t[5].cast<double>(), t[6].cast<double>(), t[7].cast<MatrixXd>());
           }));
 
   using modalcpp::DiscreteSupportTrack;
@@ -214,8 +220,13 @@ void register_track(py::module_& m) {
            release())
       .def("receptance_array", &DiscreteSupportTrack::receptance, "x"_a, "f_hz"_a, release())
       .def("modal_track",
-           py::overload_cast<double, double>(&DiscreteSupportTrack::modal_track, py::const_),
-           "max_frequency_hz"_a, "excitation_origin"_a, release())
+           py::overload_cast<double, double, bool>(&DiscreteSupportTrack::modal_track,
+                                                   py::const_),
+           "max_frequency_hz"_a, "excitation_origin"_a, "residual_flexibility"_a = true,
+           release())
+      .def("residual_band", &DiscreteSupportTrack::residual_band, "omega"_a, "shapes"_a,
+           release())
+      .def("static_flexibility", &DiscreteSupportTrack::static_flexibility, "x"_a, release())
       .def("modal_track",
            py::overload_cast<double>(&DiscreteSupportTrack::modal_track, py::const_),
            "max_frequency_hz"_a, release())

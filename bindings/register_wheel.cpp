@@ -41,7 +41,15 @@ void register_wheel(py::module_& m) {
       .def("quiet_start_modal", &ModalWheel::quiet_start_modal, "x_w0"_a, "load"_a)
       .def_property_readonly("is_rigid", &ModalWheel::is_rigid)
       .def("receptance_array", &ModalWheel::receptance, "f_hz"_a)
-      .def("rigid_displacement_modal", &ModalWheel::rigid_displacement_modal, "x_w0"_a);
+      .def("rigid_displacement_modal", &ModalWheel::rigid_displacement_modal, "x_w0"_a)
+      .def("with_residual_flexibility", &ModalWheel::with_residual_flexibility, "contact"_a,
+           "load"_a)
+      .def_property_readonly("residual_flexibility", &ModalWheel::residual_flexibility)
+      .def_property_readonly("load_residual_flexibility",
+                             &ModalWheel::load_residual_flexibility)
+      .def_property_readonly("has_residual_flexibility",
+                             &ModalWheel::has_residual_flexibility)
+      .def("residual_displacement", &ModalWheel::residual_displacement, "load"_a, "force"_a);
 
   using modalcpp::FeStaticSolution;
   using modalcpp::FeWheel;
@@ -53,11 +61,21 @@ void register_wheel(py::module_& m) {
       .def_readonly("balance", &FeStaticSolution::balance)
       .def_readonly("refinements", &FeStaticSolution::refinements);
 
+  py::class_<FeWheel::ResidualFlexibility>(m, "FeResidualFlexibility")
+      .def_readonly("contact", &FeWheel::ResidualFlexibility::contact)
+      .def_readonly("load", &FeWheel::ResidualFlexibility::load)
+      .def_readonly("static_contact", &FeWheel::ResidualFlexibility::static_contact);
+
   py::class_<FeWheel>(m, "FeWheel")
       .def(py::init<const SparseMatrix&, const SparseMatrix&, Index, std::vector<Index>,
-                    VectorXd, double, const VectorXd&>(),
+                    VectorXd, double, const VectorXd&, bool>(),
            "mass"_a, "stiffness"_a, "contact_dof"_a, "load_dofs"_a, "load_weights"_a,
-           "max_frequency_hz"_a, "damping"_a, py::call_guard<py::gil_scoped_release>())
+           "max_frequency_hz"_a, "damping"_a, "residual_flexibility"_a = true,
+           py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("residual_flexibility",
+                             py::overload_cast<>(&FeWheel::residual_flexibility, py::const_))
+      .def("residual_flexibility_of", &FeWheel::residual_flexibility_of,
+           py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("dof", &FeWheel::dof)
       .def_property_readonly("contact_dof", &FeWheel::contact_dof)
       .def_property_readonly("load_dofs", &FeWheel::load_dofs)

@@ -114,8 +114,11 @@ def test_ptm_of_the_static_deformation_is_the_modal_static_deformation(model, wh
                                rtol=1e-8, atol=1e-12 * np.abs(ls).max())
 
 
-def test_quiet_start_comparison_on_the_shipped_model(model, wheel):
-    M, _, dofs = model
+def test_quiet_start_comparison_on_the_shipped_model(model):
+    # Without the residual flexibility (the band's modes only): what P^T M misses.
+    M, K, dofs = model
+    wheel = FeWheel(M, K, dofs["contact"][0], dofs["hub"], max_frequency_hz=5000.0,
+                    damping=1e-3, residual_flexibility=False)
     rows = {r.method: r for r in quiet_start_comparison(wheel, load=W, t_end=0.02)}
     assert list(rows) == list(METHODS)
     assert rows["modal_equilibrium"].max_force_error < 1e-6 * W
@@ -130,6 +133,7 @@ def test_quiet_start_comparison_on_the_shipped_model(model, wheel):
     missing = (wheel.shapes @ (wheel.shapes.T @ (M @ x)))[c] - x[c]
     assert rows["mass"].initial_compression_error == pytest.approx(missing, rel=1e-8)
     assert missing > 1e-6
+    assert rows["mass"].max_force_error == pytest.approx(14.6e3, abs=50.0)
     table = comparison_table(list(rows.values()))
     assert table.count("\n") == 5 and "rigid_only" in table
 

@@ -134,8 +134,12 @@ def test_modal_track_roundtrip(discrete):
     mt = discrete.modal_track(2000.0, excitation_origin=4.1)
     mt2 = roundtrip(mt)
     for f in ("omega", "damping", "rail_shapes", "element_length", "shear_parameter",
-              "excitation_origin", "end_margin", "length", "mode_count"):
+              "excitation_origin", "end_margin", "length", "mode_count", "residual_band",
+              "has_residual_flexibility"):
         np.testing.assert_array_equal(getattr(mt2, f), getattr(mt, f))
+    assert mt.has_residual_flexibility  # the default of modal_track
+    off = roundtrip(discrete.modal_track(2000.0, residual_flexibility=False))
+    assert not off.has_residual_flexibility and off.residual_band.size == 0
     bare = roundtrip(_core.DiscreteSupportTrack.modal_track(discrete, 2000.0))
     assert isinstance(bare, _core.ModalTrack) and bare.mode_count == mt.mode_count
     e = mc.DippedJoint(0.02, 0.1, 0.15)
@@ -147,9 +151,13 @@ def test_wheels_and_contact_roundtrip():
     omega = np.array([0.0, 2 * np.pi * 1200.0, 2 * np.pi * 2600.0])
     phi = np.array([1 / np.sqrt(600.0), 0.06, -0.04])
     hub = mc.ModalWheel.from_modes(omega, phi, [0.0, 1e-3, 2e-4], load_shapes=[phi[0], 0.01, 0.02])
-    for wheel in (rep, mc.ModalWheel(500.0, [1000.0, 3000.0], [200.0, 100.0], 1e-3), hub):
+    residual = hub.with_residual_flexibility(1.1e-10, 0.3e-10)
+    for wheel in (rep, mc.ModalWheel(500.0, [1000.0, 3000.0], [200.0, 100.0], 1e-3), hub,
+                  residual):
         w2 = roundtrip(wheel)
-        for f in ("omega", "contact_shapes", "damping", "load_shapes", "load_at_contact"):
+        for f in ("omega", "contact_shapes", "damping", "load_shapes", "load_at_contact",
+                  "residual_flexibility", "load_residual_flexibility",
+                  "has_residual_flexibility"):
             np.testing.assert_array_equal(getattr(w2, f), getattr(wheel, f))
         assert_same_run(mc.ImpactModel(wheel=wheel, excitation=mc.StepJoint(2e-4, 0.1)),
                         mc.ImpactModel(wheel=w2, excitation=mc.StepJoint(2e-4, 0.1)))

@@ -39,7 +39,7 @@ def dof_list(value, name: str, dofs: dict | None) -> list[int]:
 
 
 def fe_wheel_impl(M, K, contact_dof, load_dof, load_weights, max_frequency_hz, damping,
-                  dofs: dict | None) -> _core.FeWheel:
+                  dofs: dict | None, residual_flexibility: bool = True) -> _core.FeWheel:
     """The compiled FeWheel from Python arguments (see :class:`modalcpp.FeWheel`)."""
     m = as_sparse(M, "M")
     k = as_sparse(K, "K")
@@ -52,5 +52,9 @@ def fe_wheel_impl(M, K, contact_dof, load_dof, load_weights, max_frequency_hz, d
     weights = (np.zeros(0) if load_weights is None
                else as_float_array(load_weights, "load_weights", 1))
     z = np.atleast_1d(as_float_array(damping, "damping", (0, 1)))
+    if not isinstance(residual_flexibility, (bool, np.bool_)):
+        raise TypeError("residual_flexibility: expected True or False, got "
+                        f"{type(residual_flexibility).__name__}")
     return _core.FeWheel(m, k, contact[0], loads, weights,
-                         as_scalar(max_frequency_hz, "max_frequency_hz"), z)
+                         as_scalar(max_frequency_hz, "max_frequency_hz"), z,
+                         bool(residual_flexibility))

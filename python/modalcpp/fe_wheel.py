@@ -37,12 +37,17 @@ class FeWheel:
     default equal shares). The band: modes up to ``max_frequency_hz`` (Hz), by sparse
     shift-invert Lanczos with a Sturm-sequence check. ``damping``: modal damping ratio
     (scalar, or one per mode of the band, rigid modes included).
+    ``residual_flexibility`` (default True): the modal wheel carries the residual static
+    flexibility of the modes above the band at the contact point
+    (:meth:`residual_flexibility_of`), in series with the Hertz spring in
+    :class:`modalcpp.ImpactModel`; False: the band's modes only.
     """
 
     def __init__(self, M, K, contact_dof, load_dof=None, load_weights=None,
-                 max_frequency_hz: float = 5000.0, damping=1e-3, dofs: dict | None = None) -> None:
+                 max_frequency_hz: float = 5000.0, damping=1e-3, dofs: dict | None = None,
+                 residual_flexibility: bool = True) -> None:
         self._impl = fe_wheel_impl(M, K, contact_dof, load_dof, load_weights,
-                                   max_frequency_hz, damping, dofs)
+                                   max_frequency_hz, damping, dofs, residual_flexibility)
 
     dof = property(lambda self: self._impl.dof, doc="number of DOFs n")
     contact_dof = property(lambda self: self._impl.contact_dof)
@@ -54,6 +59,15 @@ class FeWheel:
     is_rigid = property(lambda self: np.array(self._impl.is_rigid, dtype=bool))
     residuals = property(lambda self: np.array(self._impl.residuals))
     sturm_count = property(lambda self: self._impl.sturm_count)
+    residual_flexibility = property(lambda self: self._impl.residual_flexibility,
+                                    doc="whether the modal wheel carries the residual flexibility")
+
+    def residual_flexibility_of(self):
+        """The residual static flexibility at the contact point, inertia-relief style (the
+        free-free body's elastic flexibility, its rigid-body inertia balancing the load):
+        ``contact`` r_cc and ``load`` r_cl (m/N; the full model's static flexibility less
+        the band's flexible modes), ``static_contact`` (m/N, the full model's)."""
+        return self._impl.residual_flexibility_of()
     solve_log = property(lambda self: self._impl.solve_log)
 
     @property

@@ -190,6 +190,14 @@ class ImpactModel:
     start = property(lambda self: self._impl.start)
     state_size = property(lambda self: self._impl.state_size)
     static_compression = property(lambda self: self._impl.static_compression)
+    has_residual_flexibility = property(
+        lambda self: self._impl.has_residual_flexibility,
+        doc="whether a residual flexibility (wheel or track) acts in series with the contact")
+
+    def residual_flexibility(self, t: float = 0.0) -> float:
+        """The series flexibility (m/N) at time ``t`` (s): the wheel's r_cc plus the modal
+        track's residual at the contact point x_c(t); 0 without residual flexibilities."""
+        return self._impl.residual_flexibility(as_scalar(t, "t"))
 
     @property
     def rk4_stability_limit(self) -> _core.Rk4StabilityLimit:
@@ -280,6 +288,11 @@ class ImpactModel:
     def jacobian(self, t: float, state) -> np.ndarray:
         """Analytic Jacobian df/dstate (the one CVODE uses)."""
         return self._impl.jacobian(as_scalar(t, "t"), as_float_array(state, "state", 1))
+
+    def compression(self, t: float, state) -> float:
+        """The Hertz compression delta (m) at time ``t`` of ``state`` (with a residual
+        flexibility: the solution of the series equation)."""
+        return self._impl.compression(as_scalar(t, "t"), as_float_array(state, "state", 1))
 
     def breakpoint_times(self, t_end: float) -> np.ndarray:
         """Times (s) in (0, t_end) at which the wheel passes an excitation breakpoint."""

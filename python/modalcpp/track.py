@@ -143,19 +143,29 @@ class ModalTrack(_core.ModalTrack):
     mass-normalised; ``element_length`` (m); ``shear_parameter`` Phi = 12 EI / (kappa G A
     L^2) of the elements (0: Euler-Bernoulli); ``excitation_origin`` (m, the rail
     position of the excitation's x = 0); ``end_margin`` (m, how close to a rail end the
-    contact point may come). Usually built by :meth:`DiscreteSupportTrack.modal_track`.
-    Pickles through the compiled class (its modes, shapes and excitation origin).
+    contact point may come); ``residual_band`` (None, or (2 nodes, 4): the residual static
+    flexibility of the modes above the band, see :meth:`residual_at`). Usually built by
+    :meth:`DiscreteSupportTrack.modal_track`. Pickles through the compiled class (its
+    modes, shapes, excitation origin and residual band).
     """
 
     def __init__(self, omega, damping, rail_shapes, element_length: float, shear_parameter: float,
-                 excitation_origin: float, end_margin: float = 0.0) -> None:
+                 excitation_origin: float, end_margin: float = 0.0, residual_band=None) -> None:
         w = as_float_array(omega, "omega", 1)
         shapes = as_float_array(rail_shapes, "rail_shapes", 2)
+        band = (np.zeros((0, 0)) if residual_band is None
+                else as_float_array(residual_band, "residual_band", 2))
         super().__init__(w, per_mode(damping, w.shape[0]), shapes,
                          as_scalar(element_length, "element_length"),
                          as_scalar(shear_parameter, "shear_parameter"),
                          as_scalar(excitation_origin, "excitation_origin"),
-                         as_scalar(end_margin, "end_margin"))
+                         as_scalar(end_margin, "end_margin"), band)
+
+    def residual_at(self, x: float) -> float:
+        """The residual static flexibility (m/N) of the contact point at rail position
+        ``x`` (m): N(x)^T (K^-1 - P Omega^-2 P^T) N(x), exact per element; 0 without a
+        residual band."""
+        return self.residual_at_scalar(as_scalar(x, "x"))
 
     @classmethod
     def _wrap(cls, t: _core.ModalTrack) -> ModalTrack:
@@ -168,11 +178,14 @@ class ModalTrack(_core.ModalTrack):
         return self.shapes_at_scalar(as_scalar(x, "x"))
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Modal point receptance (m/N) at the excitation origin, at ``f_hz`` (Hz)."""
-        return _receptance(self, f_hz)
+        """Modal point receptance (m/N) at the excitation origin, at ``f_hz`` (Hz), residual
+        flexibility included (:meth:`receptance_at` there)."""
+        return self.receptance_at(self.excitation_origin, f_hz)
 
     def receptance_at(self, x: float, f_hz) -> np.ndarray:
-        """Modal point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz)."""
+        """Modal point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz), plus
+        the residual flexibility :meth:`residual_at` when the track carries one (then its
+        0 Hz value is the FE model's static flexibility)."""
         return self.receptance_at_array(as_scalar(x, "x"),
                                         np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
 
@@ -214,15 +227,24 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
                                      np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
 
     def modal_track(self, max_frequency_hz: float = 5000.0,
-                    excitation_origin: float | None = None) -> ModalTrack:
+                    excitation_origin: float | None = None,
+                    residual_flexibility: bool = True) -> ModalTrack:
         """The modes up to ``max_frequency_hz`` (Hz) as a :class:`ModalTrack`; the default
-        ``excitation_origin`` is mid-span of bay ``bays // 4`` (m)."""
+        ``excitation_origin`` is mid-span of bay ``bays // 4`` (m).
+        ``residual_flexibility`` (default True): the track carries the residual static
+        flexibility of the modes above the band, exact per element, so that its static
+        receptance is the FE model's anywhere (:meth:`ModalTrack.residual_at`)."""
         fmax = as_scalar(max_frequency_hz, "max_frequency_hz")
-        if excitation_origin is None:
-            t = super().modal_track(fmax)
-        else:
-            t = super().modal_track(fmax, as_scalar(excitation_origin, "excitation_origin"))
-        return ModalTrack._wrap(t)
+        if not isinstance(residual_flexibility, (bool, np.bool_)):
+            raise TypeError("residual_flexibility: expected True or False, got "
+                            f"{type(residual_flexibility).__name__}")
+        origin = (self.default_excitation_origin if excitation_origin is None
+                  else as_scalar(excitation_origin, "excitation_origin"))
+        return ModalTrack._wrap(super().modal_track(fmax, origin, bool(residual_flexibility)))
+
+    def static_flexibility(self, x: float) -> float:
+        """The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at ``x`` (m)."""
+        return super().static_flexibility(as_scalar(x, "x"))
 
     def __reduce__(self):
         return (DiscreteSupportTrack, (self.rail, self.support, self.bays, self.elements_per_bay))

@@ -42,33 +42,59 @@ class ModalWheel(_core.ModalWheel):
         return obj
 
     @classmethod
-    def from_modes(cls, omega, contact_shapes, damping, load_shapes=None) -> ModalWheel:
+    def from_modes(cls, omega, contact_shapes, damping, load_shapes=None,
+                   residual_flexibility: float = 0.0,
+                   load_residual_flexibility: float | None = None) -> ModalWheel:
         """Modes solved elsewhere (e.g. :func:`modalcpp.solve_modes` on an FE model, read
         at the contact DOF): ``omega`` (rad/s; at least one exactly 0, the rigid mode),
         ``contact_shapes`` (mass-normalised shape at the contact point), ``damping``
         (scalar or one per mode). ``load_shapes``: the shapes where the static load acts,
         when not at the contact point (e.g. the hub); W at the load and at the contact
-        must balance on the rigid modes."""
+        must balance on the rigid modes. ``residual_flexibility`` (m/N, >= 0) and
+        ``load_residual_flexibility`` (m/N; None: equal to ``residual_flexibility``, a
+        load at the contact point): the static flexibility of the modes above the band,
+        see :meth:`with_residual_flexibility`."""
         om = as_float_array(omega, "omega", 1)
         z = as_float_array(damping, "damping", (0, 1))
         z = np.full(om.size, float(z)) if z.ndim == 0 else z
         phi = as_float_array(contact_shapes, "contact_shapes", 1)
         if load_shapes is None:
-            return cls._wrap(_core.ModalWheel.from_modes(om, phi, z))
-        psi = as_float_array(load_shapes, "load_shapes", 1)
-        return cls._wrap(_core.ModalWheel.from_modes(om, phi, z, psi))
+            impl = _core.ModalWheel.from_modes(om, phi, z)
+        else:
+            psi = as_float_array(load_shapes, "load_shapes", 1)
+            impl = _core.ModalWheel.from_modes(om, phi, z, psi)
+        rc = as_scalar(residual_flexibility, "residual_flexibility")
+        rl = rc if load_residual_flexibility is None else as_scalar(
+            load_residual_flexibility, "load_residual_flexibility")
+        if rc != 0.0 or rl != 0.0:
+            impl = impl.with_residual_flexibility(rc, rl)
+        return cls._wrap(impl)
+
+    def with_residual_flexibility(self, contact: float, load: float | None = None) -> ModalWheel:
+        """A copy with the residual static flexibility of the modes above the band:
+        ``contact`` r_cc (m/N, >= 0, the contact point's displacement per unit contact
+        force) and ``load`` r_cl (m/N, per unit load at the load DOFs; None: equal to
+        ``contact``, a load at the contact point). In :class:`ImpactModel` it acts in
+        series with the Hertz spring; :meth:`receptance` includes r_cc."""
+        c = as_scalar(contact, "contact")
+        cl = c if load is None else as_scalar(load, "load")
+        return ModalWheel._wrap(_core.ModalWheel.with_residual_flexibility(self, c, cl))
 
     @classmethod
     def from_fe(cls, M, K, contact_dof, load_dof=None, max_frequency_hz: float = 5000.0,
-                damping=1e-3, dofs: dict | None = None) -> ModalWheel:
+                damping=1e-3, dofs: dict | None = None,
+                residual_flexibility: bool = True) -> ModalWheel:
         """The modal wheel of a free-free FE model: mass ``M`` (kg) and stiffness ``K``
         (N/m), scipy.sparse or dense; ``contact_dof`` the vertical DOF of the contact
         point; ``load_dof`` where the static load acts (int, sequence of ints shared
         equally, e.g. the hub nodes, or None: at the contact); either may be a name in
         ``dofs``; the band of modes up to ``max_frequency_hz`` (Hz); ``damping`` ratio
-        (scalar or one per mode). :class:`modalcpp.FeWheel` keeps the FE model for the
-        static deformation and the transforms."""
-        impl = fe_wheel_impl(M, K, contact_dof, load_dof, None, max_frequency_hz, damping, dofs)
+        (scalar or one per mode). ``residual_flexibility`` (default True): the wheel carries
+        the residual static flexibility of the modes above the band (inertia-relief, see
+        :meth:`modalcpp.FeWheel.residual_flexibility_of`). :class:`modalcpp.FeWheel` keeps
+        the FE model for the static deformation and the transforms."""
+        impl = fe_wheel_impl(M, K, contact_dof, load_dof, None, max_frequency_hz, damping, dofs,
+                             residual_flexibility)
         return cls._wrap(impl.modal_wheel)
 
     @classmethod
@@ -80,13 +106,15 @@ class ModalWheel(_core.ModalWheel):
 
     def receptance(self, f_hz) -> np.ndarray:
         """Complex radial point receptance at the contact point (m/N), Eq. 26, rigid mode
-        included, at frequencies ``f_hz`` (Hz, > 0)."""
+        included, plus the residual flexibility (if any), at frequencies ``f_hz`` (Hz, > 0)."""
         return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
 
     def __reduce__(self):
         # from_modes stores omega, phi, zeta and psi as given: the same wheel bit for bit.
         psi = None if self.load_at_contact else self.load_shapes
-        return (ModalWheel.from_modes, (self.omega, self.contact_shapes, self.damping, psi))
+        return (ModalWheel.from_modes, (self.omega, self.contact_shapes, self.damping, psi,
+                                        self.residual_flexibility,
+                                        self.load_residual_flexibility))
 
     def __repr__(self) -> str:
         return f"ModalWheel(modes={self.mode_count}, rigid={int(np.sum(self.is_rigid))})"
@@ -118,6 +146,19 @@ class HertzContact(_core.HertzContact):
         d = as_float_array(delta, "delta", (0, 1))
         out = self.stiffness_array(np.atleast_1d(d))
         return float(out[0]) if d.ndim == 0 else out
+
+    def series_force(self, u: float, c: float) -> tuple[float, float]:
+        """The Hertz spring in series with a flexibility ``c`` (m/N, >= 0): given the free
+        compression ``u`` (m), the force f (N) solving ``f = c_h (u - c f)^1.5`` (0 for
+        ``u <= 0``) and the Hertz compression ``delta = u - c f`` (m), as ``(f, delta)``.
+        This is the equation :class:`ImpactModel` solves per right-hand side with residual
+        flexibilities (safeguarded Newton)."""
+        return self.series_force_scalar(as_scalar(u, "u"), as_scalar(c, "c"))
+
+    def series_stiffness(self, delta: float, c: float) -> float:
+        """df/du of :meth:`series_force` at its Hertz compression ``delta`` (m):
+        ``k / (1 + k c)`` with ``k`` the Hertz tangent (N/m)."""
+        return self.series_stiffness_scalar(as_scalar(delta, "delta"), as_scalar(c, "c"))
 
     def __reduce__(self):
         return (HertzContact, (self.c_h,))

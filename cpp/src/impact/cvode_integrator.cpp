@@ -262,7 +262,7 @@ int jac_fn(sunrealtype t, N_Vector y, N_Vector /*fy*/, SUNMatrix J, void* data, 
     const double* s = run->full_cb(N_VGetArrayPointer(y));
     run->model->jacobian_raw(t, s, SM_DATA_D(J), SM_ROWS_D(J), run->cursor);
     if (StructuredNewton* sn = run->structured) {
-      sn->k = run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
+      sn->k = run->model->contact_stiffness_raw(t, s, run->cursor);
       run->model->modal_track()->shapes_at(run->model->contact_position(t), sn->phi_c.data(),
                                            nullptr);
     }

@@ -78,6 +78,9 @@ ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact cont
   CB_ = track_.C.dot(track_.B);
   delta0_ = contact_.static_compression(load_);
   level_ = excitation_.is_level();
+  wheel_c_ = wheel_.residual_flexibility();
+  wheel_offset_ = load_ * wheel_.load_residual_flexibility();
+  series_ = wheel_.has_residual_flexibility() || (modal_ && modal_->has_residual_flexibility());
   stability_ = std::make_shared<StabilityCache>();
 }
 
@@ -86,13 +89,34 @@ const Rk4StabilityLimit& ImpactModel::rk4_stability_limit() const {
   std::call_once(c.once, [&] {
     const Eigen::Index n = state_size();
     Eigen::MatrixXd J(n, n);
-    jacobian_given_stiffness(0.0, contact_.linear_stiffness(load_), J.data(), n);
+    // The linearised contact: the Hertz tangent at W, or in series with the residual
+    // flexibility at the contact point of t = 0.
+    const double k = series_ ? contact_.series_stiffness(delta0_, residual_flexibility(0.0))
+                             : contact_.linear_stiffness(load_);
+    jacobian_given_stiffness(0.0, k, J.data(), n);
     c.limit = modalcpp::rk4_stability_limit(J, 2 * n_w_);
   });
   return c.limit;
 }
 
 Eigen::Index ImpactModel::state_size() const { return 2 * n_w_ + n_t_; }
+
+double ImpactModel::residual_flexibility(double t) const {
+  if (modal_ && modal_->has_residual_flexibility())
+    return wheel_c_ + modal_->residual_at(contact_position(t));
+  return wheel_c_;
+}
+
+double ImpactModel::series_force(double t, double u, double* delta) const {
+  return contact_.series_force(u + wheel_offset_, residual_flexibility(t), delta);
+}
+
+double ImpactModel::contact_stiffness_raw(double t, const double* s,
+                                          Excitation::Cursor& cursor) const {
+  const double delta = compression_raw(t, s, cursor);
+  return series_ ? contact_.series_stiffness(delta, residual_flexibility(t))
+                 : contact_.stiffness(delta);
+}
 
 double ImpactModel::excitation_raw(double t, Excitation::Cursor& cursor, double& slope) const {
   if (level_) {
@@ -109,7 +133,9 @@ Eigen::VectorXd ImpactModel::initial_state(InitialCondition ic) const {
   Excitation::Cursor cursor = excitation_.make_cursor();
   double slope = 0.0;
   const double r0 = excitation_raw(0.0, cursor, slope);
-  const double x_r0 = rail_displacement(x, 0.0);
+  double x_r0 = rail_displacement(x, 0.0);
+  if (modal_ && modal_->has_residual_flexibility())
+    x_r0 += modal_->residual_at(x_origin_) * load_;  // the rail's residual deflection
   const double x_w0 = x_r0 + r0 + delta0_;
   x.head(n_w_) = ic == InitialCondition::rigid_only ? wheel_.rigid_displacement_modal(x_w0)
                                                      : wheel_.quiet_start_modal(x_w0, load_);
@@ -183,8 +209,13 @@ double ImpactModel::rhs_given_excitation(double t, double r, const double* __res
   } else {
     for (Eigen::Index j = 0; j < nt; ++j) x_r += C[j] * st[j];
   }
-  const double delta = (xa + xb) - x_r - r;
-  const double f = contact_.force(delta);
+  double delta = (xa + xb) - x_r - r;
+  double f;
+  if (series_) {
+    f = series_force(t, delta, &delta);
+  } else {
+    f = contact_.force(delta);
+  }
   const double g = load_ - f;
 
   double* __restrict dy = ds;
@@ -228,7 +259,9 @@ double ImpactModel::compression_raw(double t, const double* s,
   }
   double slope;
   const double r = excitation_raw(t, cursor, slope);
-  return x_w - x_r - r;
+  double delta = x_w - x_r - r;
+  if (series_) series_force(t, delta, &delta);
+  return delta;
 }
 
 double ImpactModel::compression_rate_raw(double t, const double* s,
@@ -244,9 +277,16 @@ double ImpactModel::compression_rate_raw(double t, const double* s,
     // Rail displacement rate under the moving contact: phi . qd + V phi' . q.
     double v_r = 0.0;
     const double* q = s + 2 * nw;
-    modal_->displacement_at(contact_position(t), q, q + m_, speed_, &v_r);
-    excitation_raw(t, cursor, slope);
-    return v_w - v_r - speed_ * slope;
+    const double x_r = modal_->displacement_at(contact_position(t), q, q + m_, speed_, &v_r);
+    const double r = excitation_raw(t, cursor, slope);
+    const double u_rate = v_w - v_r - speed_ * slope;
+    if (!series_) return u_rate;
+    // delta + c c_h delta^1.5 = u: d delta/dt = (du/dt - (dc/dt) f) / (1 + c k).
+    double delta;
+    const double f = series_force(t, x_w - x_r - r, &delta);
+    double dc_dx = 0.0;
+    const double c = wheel_c_ + modal_->residual_at(contact_position(t), &dc_dx);
+    return (u_rate - speed_ * dc_dx * f) / (1.0 + c * contact_.stiffness(delta));
   }
   double x_r = 0.0, ca_s = 0.0;
   for (Eigen::Index j = 0; j < nt; ++j) {
@@ -254,8 +294,14 @@ double ImpactModel::compression_rate_raw(double t, const double* s,
     ca_s += CA_[j] * s[2 * nw + j];
   }
   const double r = excitation_raw(t, cursor, slope);
-  const double f = contact_.force(x_w - x_r - r);
-  return v_w - (ca_s + CB_ * f) - speed_ * slope;
+  if (!series_) {
+    const double f = contact_.force(x_w - x_r - r);
+    return v_w - (ca_s + CB_ * f) - speed_ * slope;
+  }
+  double delta;
+  const double f = series_force(t, x_w - x_r - r, &delta);
+  const double u_rate = v_w - (ca_s + CB_ * f) - speed_ * slope;
+  return u_rate / (1.0 + wheel_c_ * contact_.stiffness(delta));
 }
 
 ImpactModel::ContactPoint ImpactModel::contact_point_raw(double t, const double* s,
@@ -277,13 +323,22 @@ ImpactModel::ContactPoint ImpactModel::contact_point_given_excitation(double t, 
   }
   p.excitation = r;
   p.compression = p.wheel_displacement - p.rail_displacement - p.excitation;
-  p.force = contact_.force(p.compression);
+  if (!series_) {
+    p.force = contact_.force(p.compression);
+    return p;
+  }
+  // The contact point's displacements with their residual parts: the wheel's
+  // W r_cl - f r_cc, the rail's c_r(x) f; their difference less r is the Hertz delta.
+  p.force = series_force(t, p.compression, &p.compression);
+  p.wheel_displacement += wheel_.residual_displacement(load_, p.force);
+  if (modal_ && modal_->has_residual_flexibility())
+    p.rail_displacement += modal_->residual_at(contact_position(t)) * p.force;
   return p;
 }
 
 void ImpactModel::jacobian_raw(double t, const double* s, double* jac, Eigen::Index ld,
                                Excitation::Cursor& cursor) const {
-  jacobian_given_stiffness(t, contact_.stiffness(compression_raw(t, s, cursor)), jac, ld);
+  jacobian_given_stiffness(t, contact_stiffness_raw(t, s, cursor), jac, ld);
 }
 
 void ImpactModel::jacobian_given_stiffness(double t, double k, double* jac,

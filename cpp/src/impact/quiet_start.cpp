@@ -20,7 +20,11 @@ std::vector<QuietStartRow> quiet_start_comparison(const FeWheel& wheel, const Tr
   const ImpactModel model(wheel.modal_wheel(), track, contact, Excitation(), W, options.speed);
   const Eigen::VectorXd base = model.initial_state(InitialCondition::paper_transform);
   const Eigen::Index nw = model.wheel_mode_count();
-  const double x_w0 = model.wheel_displacement(base);
+  // The contact point's displacement: phi . y, plus the residual W (r_cl - r_cc) when the
+  // wheel carries a residual flexibility (the FE static state's contact DOF is there).
+  const ModalWheel& mw = wheel.modal_wheel();
+  const double res0 = mw.has_residual_flexibility() ? mw.residual_displacement(W, W) : 0.0;
+  const double x_w0 = model.wheel_displacement(base) + res0;
 
   std::vector<QuietStartRow> rows;
   rows.reserve(options.methods.size());
@@ -34,7 +38,7 @@ std::vector<QuietStartRow> quiet_start_comparison(const FeWheel& wheel, const Tr
     const ImpactResult res = model.simulate_rk4(options.t_end, rk);
     QuietStartRow row;
     row.method = method;
-    row.initial_compression_error = model.wheel_displacement(state) - x_w0;
+    row.initial_compression_error = model.wheel_displacement(state) + res0 - x_w0;
     row.time = res.time;
     row.force_error = res.contact_force.array() - W;
     row.max_force_error = row.force_error.cwiseAbs().maxCoeff();

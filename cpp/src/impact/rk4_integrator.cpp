@@ -86,8 +86,14 @@ class FactoredRk4Step {
   FactoredRk4Step(const Eigen::VectorXd& phi, const Eigen::VectorXd& omega2,
                   const Eigen::VectorXd& two_zeta_omega, const TrackStateSpace& track,
                   double load, const Eigen::VectorXd& load_offset, const HertzContact& contact,
-                  double h)
-      : nw_(phi.size()), nt_(track.size()), n_(2 * nw_ + nt_), contact_(contact) {
+                  double h, double series_c = 0.0, double series_offset = 0.0)
+      : nw_(phi.size()),
+        nt_(track.size()),
+        n_(2 * nw_ + nt_),
+        contact_(contact),
+        series_(series_c != 0.0 || series_offset != 0.0),
+        series_c_(series_c),
+        series_offset_(series_offset) {
     const Eigen::Index nw = nw_, nt = nt_, n = n_;
     Eigen::MatrixXd L = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n),
@@ -203,15 +209,20 @@ class FactoredRk4Step {
       }
     }
     double f[4];
-    const double d1 = d[0] + gamma_[0] - r_a;
-    f[0] = contact_.force(d1);
+    double d1 = d[0] + gamma_[0] - r_a;
+    // With a residual flexibility the d_j are free compressions, f_j the series force.
+    if (series_) {
+      f[0] = contact_.series_force(d1 + series_offset_, series_c_, &d1);
+    } else {
+      f[0] = contact_.force(d1);
+    }
     const double d2 = d[1] + gamma_[1] + beta_[1][0] * f[0] - r_m;
-    f[1] = contact_.force(d2);
+    f[1] = series_ ? contact_.series_force(d2 + series_offset_, series_c_) : contact_.force(d2);
     const double d3 = d[2] + gamma_[2] + beta_[2][0] * f[0] + beta_[2][1] * f[1] - r_m;
-    f[2] = contact_.force(d3);
+    f[2] = series_ ? contact_.series_force(d3 + series_offset_, series_c_) : contact_.force(d3);
     const double d4 =
         d[3] + gamma_[3] + beta_[3][0] * f[0] + beta_[3][1] * f[1] + beta_[3][2] * f[2] - r_b;
-    f[3] = contact_.force(d4);
+    f[3] = series_ ? contact_.series_force(d4 + series_offset_, series_c_) : contact_.force(d4);
 
     // s_new = P s + U + R f into next_, then back into s.
     double* __restrict out = next_.data();
@@ -239,6 +250,8 @@ class FactoredRk4Step {
  private:
   Eigen::Index nw_, nt_, n_;
   HertzContact contact_;
+  bool series_ = false;  // residual flexibility c in series with the contact
+  double series_c_ = 0.0, series_offset_ = 0.0;
   std::vector<double> pd_, po_, ptt_, u_, r_, w_, next_;
   double gamma_[4] = {0, 0, 0, 0};
   double beta_[4][4] = {};
@@ -400,7 +413,8 @@ ImpactResult ImpactModel::simulate_rk4(double t_end, const Rk4Options& options) 
   // The factored form of the same step for the regular length dt.
   std::optional<FactoredRk4Step> factored;
   if (options.factored_step && !modal_) {
-    factored.emplace(phi_, omega2_, two_zeta_omega_, track_, load_, load_offset_, contact_, dt);
+    factored.emplace(phi_, omega2_, two_zeta_omega_, track_, load_, load_offset_, contact_, dt,
+                     series_ ? residual_flexibility(0.0) : 0.0, series_ ? wheel_offset_ : 0.0);
     if (!factored->structured()) factored.reset();
   }
   auto regular_step = [&](double ta, double tb) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <optional>
@@ -202,8 +203,49 @@ Eigen::VectorXcd DiscreteSupportTrack::receptance(double x, const Eigen::VectorX
   return h;
 }
 
-ModalTrack DiscreteSupportTrack::modal_track(double max_frequency_hz,
-                                             double excitation_origin) const {
+double DiscreteSupportTrack::static_flexibility(double x) const {
+  const Eigen::VectorXd nx = load_vector(x);
+  return nx.dot(static_deflection(x, 1.0));
+}
+
+Eigen::MatrixXd DiscreteSupportTrack::residual_band(const Eigen::VectorXd& omega,
+                                                    const Eigen::MatrixXd& shapes) const {
+  const Eigen::Index n = dof_count(), nodes = node_count(), rows = 2 * nodes;
+  check::size("shapes", shapes.rows(), n, "dof_count() rows");
+  check::size("omega", omega.size(), shapes.cols(), "one per column of shapes");
+  for (Eigen::Index k = 0; k < omega.size(); ++k)
+    if (!(omega[k] > 0.0)) check::fail("omega", "must be > 0 (the track has no rigid modes)");
+  Eigen::SimplicialLDLT<SparseMatrix> ldlt(stiffness());
+  if (ldlt.info() != Eigen::Success)
+    throw SolverError("DiscreteSupportTrack: LDL^T factorisation of K failed", "ldlt", 0.0);
+  // Columns of K^-1 for the rail DOFs, a block of nodes at a time: column 2 i + a gives
+  // G(2 i + b, 2 i + a) for b = 0..3 (node i and node i + 1), i.e. band(2 i + a, b) by
+  // symmetry.
+  Eigen::MatrixXd band = Eigen::MatrixXd::Zero(rows, 4);
+  const Eigen::Index block = 64;  // nodes per batch of right-hand sides
+  for (Eigen::Index i0 = 0; i0 < nodes; i0 += block) {
+    const Eigen::Index cnt = std::min(block, nodes - i0);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2 * cnt);
+    for (Eigen::Index c = 0; c < 2 * cnt; ++c) rhs(2 * i0 + c, c) = 1.0;
+    const Eigen::MatrixXd x = ldlt.solve(rhs);
+    for (Eigen::Index c = 0; c < 2 * cnt; ++c) {
+      const Eigen::Index r = 2 * i0 + c, base = r - r % 2;
+      for (Eigen::Index b = 0; b < 4 && base + b < rows; ++b) band(r, b) = x(base + b, c);
+    }
+  }
+  // Minus the modal part sum_k P(r, k) P(c, k) / omega_k^2.
+  const Eigen::MatrixXd ps = shapes.topRows(rows) *
+                             omega.array().square().inverse().matrix().asDiagonal();
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const Eigen::Index base = r - r % 2;
+    for (Eigen::Index b = 0; b < 4 && base + b < rows; ++b)
+      band(r, b) -= ps.row(r).dot(shapes.row(base + b));
+  }
+  return band;
+}
+
+ModalTrack DiscreteSupportTrack::modal_track(double max_frequency_hz, double excitation_origin,
+                                             bool residual_flexibility) const {
   check::positive("max_frequency_hz", max_frequency_hz);
   check::finite("excitation_origin", excitation_origin);
   const std::optional<SparseModes> band =
@@ -228,8 +270,10 @@ ModalTrack DiscreteSupportTrack::modal_track(double max_frequency_hz,
     zeta[k] = e / (2.0 * w2);
   }
   const Eigen::Index rail_rows = 2 * node_count();
+  Eigen::MatrixXd residual;
+  if (residual_flexibility) residual = residual_band(modes.omega(), p);
   return ModalTrack(modes.omega(), zeta, p.topRows(rail_rows), element_length(),
-                    shear_parameter(), excitation_origin, 3.0 * spacing());
+                    shear_parameter(), excitation_origin, 3.0 * spacing(), std::move(residual));
 }
 
 std::string DiscreteSupportTrack::describe() const {

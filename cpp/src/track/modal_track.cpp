@@ -18,13 +18,15 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
                        Eigen::MatrixXd rail_shapes, double element_length,
-                       double shear_parameter, double excitation_origin, double end_margin)
+                       double shear_parameter, double excitation_origin, double end_margin,
+                       Eigen::MatrixXd residual_band)
     : omega_(std::move(omega)),
       zeta_(std::move(damping)),
       shapes_(std::move(rail_shapes)),
       le_(element_length),
       shear_(shear_parameter),
-      margin_(end_margin) {
+      margin_(end_margin),
+      residual_(std::move(residual_band)) {
   const Eigen::Index m = omega_.size();
   if (m == 0) check::fail("omega", "is empty: give at least one mode");
   check::finite("omega", omega_);
@@ -44,6 +46,14 @@ ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
   check::non_negative("end_margin", margin_);
   elements_ = shapes_.rows() / 2 - 1;
   rows_ = shapes_.transpose();
+  if (residual_.size() != 0) {
+    if (residual_.rows() != shapes_.rows() || residual_.cols() != 4)
+      check::fail("residual_band", "must have the rows of rail_shapes (" +
+                                       std::to_string(shapes_.rows()) + ") and 4 columns, got " +
+                                       std::to_string(residual_.rows()) + " x " +
+                                       std::to_string(residual_.cols()) + " (or be empty)");
+    check::finite("residual_band", residual_);
+  }
   set_excitation_origin(excitation_origin);
 }
 
@@ -166,6 +176,35 @@ std::vector<double> ModalTrack::kinks(double x0, double x1) const {
   return out;
 }
 
+double ModalTrack::residual_at(double x, double* slope) const {
+  if (residual_.size() == 0) {
+    if (slope != nullptr) *slope = 0.0;
+    return 0.0;
+  }
+  double xi;
+  const Eigen::Index e = locate(x, xi);
+  double n[4], dn[4];
+  timoshenko_displacement_shapes(xi, le_, shear_, n, slope ? dn : nullptr);
+  // The element's 4x4 block G[a][b] = G_res(2e + a, 2e + b) from the band storage.
+  const Eigen::Index r = 2 * e;
+  double g[4][4];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 4; ++b) g[a][b] = residual_(r + a, b);
+  for (int a = 2; a < 4; ++a) {
+    for (int b = 0; b < 2; ++b) g[a][b] = g[b][a];
+    for (int b = 2; b < 4; ++b) g[a][b] = residual_(r + a, b - 2);
+  }
+  double c = 0.0, dc = 0.0;
+  for (int a = 0; a < 4; ++a) {
+    double gn = 0.0;
+    for (int b = 0; b < 4; ++b) gn += g[a][b] * n[b];
+    c += n[a] * gn;
+    if (slope != nullptr) dc += 2.0 * dn[a] * gn;
+  }
+  if (slope != nullptr) *slope = dc;
+  return c;
+}
+
 TrackStateSpace ModalTrack::state_space_at(double x) const {
   check::finite("x", x);
   const Eigen::Index m = mode_count();
@@ -194,7 +233,7 @@ Eigen::VectorXcd ModalTrack::receptance_at(double x, const Eigen::VectorXd& f_hz
     for (Eigen::Index k = 0; k < mode_count(); ++k)
       acc += phi[k] * phi[k] /
              std::complex<double>(omega_[k] * omega_[k] - w * w, 2.0 * zeta_[k] * omega_[k] * w);
-    h[i] = acc;
+    h[i] = acc + residual_at(x);
   }
   return h;
 }
@@ -212,7 +251,8 @@ std::string ModalTrack::describe() const {
   std::ostringstream s;
   s << "ModalTrack(" << mode_count() << " modes, " << omega_[0] / kTwoPi << "-"
     << omega_[mode_count() - 1] / kTwoPi << " Hz, rail " << length() << " m in "
-    << elements_ << " elements of " << le_ << " m, excitation origin " << origin_ << " m)";
+    << elements_ << " elements of " << le_ << " m, excitation origin " << origin_ << " m"
+    << (residual_.size() != 0 ? ", residual flexibility" : "") << ")";
   return s.str();
 }
 

@@ -160,18 +160,51 @@ std::string to_string(FeInitialMethod method) {
 
 FeWheel::FeWheel(const SparseMatrix& mass, const SparseMatrix& stiffness, Index contact_dof,
                  std::vector<Index> load_dofs, VectorXd load_weights, double max_frequency_hz,
-                 const VectorXd& damping)
+                 const VectorXd& damping, bool residual_flexibility)
     : FeWheel(solve_checked(mass, stiffness, contact_dof, load_dofs, max_frequency_hz),
-              contact_dof, std::move(load_dofs), std::move(load_weights), damping) {}
+              contact_dof, std::move(load_dofs), std::move(load_weights), damping,
+              residual_flexibility) {}
 
 FeWheel::FeWheel(SparseModes modes, Index contact_dof, std::vector<Index> load_dofs,
-                 VectorXd load_weights, const VectorXd& damping)
+                 VectorXd load_weights, const VectorXd& damping, bool residual_flexibility)
     : modes_(std::move(modes)),
       contact_(checked_dof("contact_dof", contact_dof, modes_.dof())),
       load_dofs_(checked_load_dofs(std::move(load_dofs), contact_, modes_.dof())),
       load_weights_(checked_weights(load_weights, load_dofs_.size())),
       damping_(checked_damping(damping, modes_.count())),
-      wheel_(wheel_of(modes_, contact_, load_dofs_, load_weights_, damping_)) {}
+      wheel_(wheel_of(modes_, contact_, load_dofs_, load_weights_, damping_)),
+      residual_on_(residual_flexibility) {
+  if (residual_on_) {
+    const ResidualFlexibility r = residual_flexibility_of();
+    wheel_ = wheel_.with_residual_flexibility(std::max(0.0, r.contact), r.load);
+  }
+}
+
+FeWheel::ResidualFlexibility FeWheel::residual_flexibility_of() const {
+  const MatrixXd R = rigid_shapes(modes_);
+  VectorXd F = VectorXd::Zero(dof());
+  F[contact_] = 1.0;
+  // Balance the unit force by the rigid-body inertia: F - M R (R^T F) (R^T M R = I).
+  F -= modes_.mass() * (R * R.row(contact_).transpose());
+  const VectorXd x = solve_balanced(F, "contact_dof").displacement;
+  ResidualFlexibility out;
+  out.static_contact = x[contact_];
+  double load_total = 0.0;
+  for (std::size_t k = 0; k < load_dofs_.size(); ++k)
+    load_total += load_weights_[static_cast<Index>(k)] * x[load_dofs_[k]];
+  double modal_cc = 0.0, modal_cl = 0.0;
+  const VectorXd& phi = wheel_.contact_shapes();
+  const VectorXd& psi = wheel_.load_shapes();
+  for (Index i = 0; i < modes_.count(); ++i) {
+    if (modes_.is_rigid()[i]) continue;
+    const double w2 = modes_.omega()[i] * modes_.omega()[i];
+    modal_cc += phi[i] * phi[i] / w2;
+    modal_cl += phi[i] * psi[i] / w2;
+  }
+  out.contact = out.static_contact - modal_cc;
+  out.load = load_total - modal_cl;
+  return out;
+}
 
 VectorXd FeWheel::load_vector(double load) const {
   check::finite("load", load);
@@ -184,13 +217,16 @@ VectorXd FeWheel::load_vector(double load) const {
 }
 
 FeStaticSolution FeWheel::solve_static(double load) const {
-  const VectorXd F = load_vector(load);
-  FeStaticSolution out;
+  FeStaticSolution out = solve_balanced(load_vector(load), "load");
   out.balance = rigid_imbalance(modes_, wheel_.contact_shapes(), wheel_.load_shapes(), nullptr);
+  return out;
+}
+
+FeStaticSolution FeWheel::solve_balanced(const VectorXd& F, const char* name) const {
+  FeStaticSolution out;
   out.displacement = VectorXd::Zero(dof());
   const double fnorm = F.norm();
   if (fnorm == 0.0) return out;  // W = 0, or the load at the contact DOF: no deformation
-
   const SparseMatrix& M = modes_.mass();
   const SparseMatrix& K = modes_.stiffness();
   // Shift: a hundredth of the lowest flexible eigenvalue of the band (refinement then
@@ -234,7 +270,7 @@ FeStaticSolution FeWheel::solve_static(double load) const {
   out.residual = (K * x - F).norm() / fnorm;
   if (!(out.residual <= 1e-10)) {
     std::ostringstream s;
-    s << "FeWheel::solve_static: iterative refinement stopped at a relative residual "
+    s << "FeWheel::solve_static (" << name << "): iterative refinement stopped at a relative residual "
       << out.residual << " after " << out.refinements
       << " steps (wanted <= 1e-10); K may not be positive semi-definite or the load may "
          "not balance";

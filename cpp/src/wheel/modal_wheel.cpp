@@ -152,7 +152,7 @@ Eigen::VectorXcd ModalWheel::receptance(const Eigen::VectorXd& f_hz) const {
       const std::complex<double> den(wn * wn - w * w, 2.0 * zeta_[n] * wn * w);
       sum += phi_[n] * phi_[n] / den;
     }
-    h[k] = sum;
+    h[k] = sum + r_cc_;
   }
   return h;
 }
@@ -183,7 +183,19 @@ Eigen::VectorXd ModalWheel::static_deformation_modal(double load) const {
 Eigen::VectorXd ModalWheel::quiet_start_modal(double x_w0, double load) const {
   check::finite("x_w0", x_w0);
   Eigen::VectorXd y = static_deformation_modal(load);
-  return y + rigid_displacement_modal(x_w0 - phi_.dot(y));
+  const double target = has_residual_flexibility() ? x_w0 - residual_displacement(load, load)
+                                                   : x_w0;
+  return y + rigid_displacement_modal(target - phi_.dot(y));
+}
+
+ModalWheel ModalWheel::with_residual_flexibility(double contact, double load) const {
+  check::finite("contact", contact);
+  check::non_negative("contact", contact);
+  check::finite("load", load);
+  ModalWheel w = *this;
+  w.r_cc_ = contact;
+  w.r_cl_ = load;
+  return w;
 }
 
 }  // namespace modalcpp

@@ -72,3 +72,69 @@ TEST(HertzContact, VectorOverloadsAreElementWise) {
 
 
 }  // namespace
+
+namespace modalcpp {
+namespace {
+
+// The series solve against plain bisection on f - c_h (u - c f)^1.5 (monotone in f on
+// [0, u / c]), written without the Newton solver's variable change.
+double series_by_bisection(double c_h, double u, double c) {
+  double lo = 0.0, hi = u / c;
+  for (int i = 0; i < 200; ++i) {
+    const double f = 0.5 * (lo + hi);
+    const double d = u - c * f;
+    const double g = f - (d > 0.0 ? c_h * d * std::sqrt(d) : 0.0);
+    (g > 0.0 ? hi : lo) = f;
+  }
+  return 0.5 * (lo + hi);
+}
+
+TEST(HertzSeries, MatchesBisectionOverWideRanges) {
+  const HertzContact h(9.41e10);
+  for (double c : {1e-13, 1e-11, 1e-10, 1e-9, 1e-7}) {
+    for (double u : {1e-9, 1e-7, 1e-5, 1e-4, 3e-4, 1e-2}) {
+      double delta = -1.0;
+      const double f = h.series_force(u, c, &delta);
+      const double ref = series_by_bisection(h.c_h(), u, c);
+      EXPECT_NEAR(f, ref, 1e-13 * ref + 1e-300) << "u " << u << " c " << c;
+      EXPECT_NEAR(delta, u - c * f, 1e-14 * u);
+      EXPECT_NEAR(f, h.force(delta), 1e-13 * f);
+    }
+  }
+}
+
+TEST(HertzSeries, NoFlexibilityIsTheHertzLawBitForBit) {
+  const HertzContact h;
+  for (double u : {-1e-4, 0.0, 1e-7, 1.04e-4, 2e-3}) {
+    double delta = 0.0;
+    EXPECT_EQ(h.series_force(u, 0.0, &delta), h.force(u));
+    EXPECT_EQ(delta, u);
+    EXPECT_EQ(h.series_stiffness(u, 0.0), h.stiffness(u));
+  }
+}
+
+TEST(HertzSeries, LossOfContactAndNaN) {
+  const HertzContact h;
+  double delta = 1.0;
+  EXPECT_EQ(h.series_force(-1e-5, 1e-10, &delta), 0.0);
+  EXPECT_EQ(delta, -1e-5);
+  EXPECT_EQ(h.series_force(0.0, 1e-10), 0.0);
+  EXPECT_TRUE(std::isnan(h.series_force(std::nan(""), 1e-10)));
+}
+
+TEST(HertzSeries, TangentIsKOverOnePlusKcAndMatchesFiniteDifferences) {
+  const HertzContact h;
+  const double c = 1e-10;
+  for (double u : {2e-5, 1.2e-4, 5e-4}) {
+    double delta;
+    h.series_force(u, c, &delta);
+    const double k = h.series_stiffness(delta, c);
+    EXPECT_NEAR(k, h.stiffness(delta) / (1.0 + h.stiffness(delta) * c), 1e-15 * k);
+    const double e = 1e-6 * u;
+    const double fd = (h.series_force(u + e, c) - h.series_force(u - e, c)) / (2.0 * e);
+    EXPECT_NEAR(fd, k, 1e-7 * k);
+  }
+}
+
+}  // namespace
+}  // namespace modalcpp

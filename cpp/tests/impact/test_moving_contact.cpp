@@ -27,6 +27,15 @@ const ModalTrack& short_modal_track() {
   return mt;
 }
 
+// The same without the residual flexibility: what the time-invariant state-space view
+// (state_space_at, modes only) represents.
+const ModalTrack& short_modal_track_band_only() {
+  static const ModalTrack mt =
+      DiscreteSupportTrack(RailProperties::uic60(), SupportProperties::medium_pads(), 20, 12)
+          .modal_track(3000.0, 3.3, false);
+  return mt;
+}
+
 // The state-space view of a modal track at a fixed rail position, as a time-invariant
 // Track (as_modal() == nullptr): what the moving model must reduce to when V -> 0.
 class FixedTrack : public Track {
@@ -59,7 +68,7 @@ TEST(MovingContact, QuietStartIsAnEquilibriumAtTimeZero) {
 }
 
 TEST(MovingContact, SlowContactPointEqualsStationaryTrack) {
-  const ModalTrack& mt = short_modal_track();
+  const ModalTrack& mt = short_modal_track_band_only();
   const double V = 1e-6, f0 = 700.0;  // contact point moves 10 nm in 10 ms
   const Excitation exc = Excitation::harmonic(2e-5, V / f0);
   const ImpactModel moving(ModalWheel::representative(), mt, HertzContact(), exc, 1e5, V, 0.0);

@@ -183,6 +183,56 @@ TEST(DiscreteTrack, ModalStaticStateIsTheMassWeightedTransform) {
   }
 }
 
+// The residual flexibility of the modes above the band, exact per element: the modal
+// track's static receptance at the contact point equals the FE model's N^T K^-1 N
+// (independently: one sparse static solve per position) anywhere along a bay; without
+// it the band alone is 0.8 % short. The goal is 0.05 %.
+TEST(DiscreteTrack, ResidualFlexibilityMakesTheStaticReceptanceTheFeOne) {
+  const DiscreteSupportTrack t;  // the default 60-bay track
+  const ModalTrack on = t.modal_track(5000.0, t.default_excitation_origin(), true);
+  const ModalTrack off = t.modal_track(5000.0, t.default_excitation_origin(), false);
+  EXPECT_TRUE(on.has_residual_flexibility());
+  EXPECT_FALSE(off.has_residual_flexibility());
+  const Eigen::VectorXd f0 = Eigen::VectorXd::Zero(1);
+  double worst_on = 0.0, worst_off = 0.0, best_off = 1.0;
+  const double x0 = 15.0 * t.spacing();  // bay 15, sleeper to sleeper, 97 positions
+  for (int i = 0; i <= 96; ++i) {
+    const double x = x0 + t.spacing() * i / 96.0;
+    const double fe = t.static_flexibility(x);
+    const double e_on = std::abs(on.receptance_at(x, f0)[0].real() / fe - 1.0);
+    const double e_off = std::abs(off.receptance_at(x, f0)[0].real() / fe - 1.0);
+    worst_on = std::max(worst_on, e_on);
+    worst_off = std::max(worst_off, e_off);
+    best_off = std::min(best_off, e_off);
+    EXPECT_EQ(on.receptance_at(x, f0)[0].imag(), 0.0);
+  }
+  std::cout << "static receptance error along a bay: with residual " << worst_on
+            << ", band only " << best_off << " - " << worst_off << "\n";
+  RecordProperty("static_receptance_error_with_residual", std::to_string(worst_on));
+  RecordProperty("static_receptance_error_band_only", std::to_string(worst_off));
+  EXPECT_LT(worst_on, 5e-4);
+  EXPECT_LT(worst_on, 1e-9);  // exact per element: round-off only
+  EXPECT_GT(best_off, 3e-3);
+  // The slope of residual_at against central differences, inside an element.
+  const double x = x0 + 0.013, h = 1e-6;
+  double slope = 0.0;
+  const double c = on.residual_at(x, &slope);
+  EXPECT_GT(c, 0.0);
+  EXPECT_NEAR(slope, (on.residual_at(x + h) - on.residual_at(x - h)) / (2.0 * h),
+              1e-5 * std::abs(c) / t.element_length());
+  EXPECT_EQ(off.residual_at(x), 0.0);
+  // At dynamic frequencies the residual adds the same real constant to the modal sum.
+  const Eigen::VectorXd fz = Eigen::VectorXd::LinSpaced(3, 100.0, 2000.0);
+  const Eigen::VectorXcd h_on = on.receptance_at(x, fz), h_off = off.receptance_at(x, fz);
+  for (Eigen::Index i = 0; i < fz.size(); ++i) {
+    EXPECT_NEAR((h_on[i] - h_off[i]).real(), c, 1e-12 * std::abs(h_off[i]));
+    EXPECT_EQ(h_on[i].imag(), h_off[i].imag());
+  }
+  EXPECT_INVALID(ModalTrack(on.omega(), on.damping(), on.rail_shapes(), on.element_length(),
+                            on.shear_parameter(), 9.0, 0.0, Eigen::MatrixXd::Zero(4, 4)),
+                 "residual_band");
+}
+
 TEST(DiscreteTrack, ModalTrackShapesAndKernels) {
   const DiscreteSupportTrack t = short_track(8);
   const ModalTrack mt = t.modal_track(3000.0);
@@ -216,7 +266,9 @@ TEST(DiscreteTrack, ModalTrackShapesAndKernels) {
   EXPECT_EQ(ss.size(), 2 * m);
   ModalTrack copy = mt;
   copy.set_excitation_origin(x);
-  const Eigen::VectorXcd b = copy.receptance(f);
+  // (The state-space view carries the modes only, no feedthrough: receptance_at adds
+  // the residual flexibility on top.)
+  const Eigen::VectorXcd b = copy.receptance(f).array() + mt.residual_at(x);
   EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * a.cwiseAbs().maxCoeff());
   EXPECT_NE(copy.as_modal(), nullptr);
 }

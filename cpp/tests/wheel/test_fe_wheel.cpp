@@ -151,9 +151,53 @@ TEST(FeWheelLattice, PtMOfTheStaticDeformationIsStaticDeformationModal) {
   // ...and differ in the rigid part by the residual (truncated) contact displacement.
   const VectorXd& phi = f.wheel.modal_wheel().contact_shapes();
   const double truncated = X_el[f.L.contact] - phi.dot(expected);
-  EXPECT_NEAR(phi.dot(eq), x_w0, 1e-15);
+  // The modal equilibrium puts the contact point, residual deflection included, at x_w0.
+  const double res = f.wheel.modal_wheel().residual_displacement(W, W);
+  EXPECT_NEAR(phi.dot(eq) + res, x_w0, 1e-15);
   EXPECT_NEAR(phi.dot(y0), x_w0 - truncated, 1e-12 * x_w0);
   EXPECT_GT(std::abs(truncated), 1e-3 * std::abs(X_el[f.L.contact]));
+  // The truncated part is the residual deflection W (r_cl - r_cc): with it, P^T M of the
+  // full static state is the modal equilibrium too.
+  EXPECT_NEAR(truncated, res, 1e-8 * std::abs(truncated));
+  EXPECT_NEAR(phi.dot(y0) + res, x_w0, 1e-12 * x_w0);
+}
+
+// The residual flexibility against an independent truth: the sum over the dense
+// solver's flexible modes ABOVE the band (the complete mode set of the lattice), which
+// is what the static solve less the band's modes must equal.
+TEST(FeWheelLattice, ResidualFlexibilityIsTheModeSumAboveTheBand) {
+  const Fixture& f = fixture();
+  const FeWheel::ResidualFlexibility r = f.wheel.residual_flexibility_of();
+  const MatrixXd& P = f.dense.shapes();
+  double cc = 0.0, cl = 0.0, all_cc = 0.0;
+  for (Index k = 3; k < P.cols(); ++k) {
+    const double w2 = f.dense.omega()[k] * f.dense.omega()[k];
+    double psi = 0.0;
+    for (Index h : f.L.hub) psi += P(h, k) / static_cast<double>(f.L.hub.size());
+    all_cc += P(f.L.contact, k) * P(f.L.contact, k) / w2;
+    if (k < 15) continue;  // in the band
+    cc += P(f.L.contact, k) * P(f.L.contact, k) / w2;
+    cl += P(f.L.contact, k) * psi / w2;
+  }
+  EXPECT_NEAR(r.static_contact, all_cc, 1e-9 * all_cc);
+  EXPECT_NEAR(r.contact, cc, 1e-8 * all_cc);
+  EXPECT_NEAR(r.load, cl, 1e-8 * all_cc);
+  EXPECT_GT(r.contact, 1e-3 * all_cc);
+  // The modal wheel carries them (default on), its receptance includes r_cc, and a wheel
+  // built without them has none.
+  const ModalWheel& mw = f.wheel.modal_wheel();
+  EXPECT_EQ(mw.residual_flexibility(), r.contact);
+  EXPECT_EQ(mw.load_residual_flexibility(), r.load);
+  const FeWheel off(f.wheel.modes(), f.L.contact, f.L.hub, {}, VectorXd::Constant(1, 1e-3),
+                    false);
+  EXPECT_FALSE(off.modal_wheel().has_residual_flexibility());
+  EXPECT_FALSE(off.residual_flexibility());
+  const VectorXd fz = VectorXd::LinSpaced(5, 10.0, 4000.0);
+  const Eigen::VectorXcd h_on = mw.receptance(fz), h_off = off.modal_wheel().receptance(fz);
+  for (Index i = 0; i < fz.size(); ++i) {
+    EXPECT_NEAR((h_on[i] - h_off[i]).real(), r.contact, 1e-12 * std::abs(h_off[i]));
+    EXPECT_EQ(h_on[i].imag(), h_off[i].imag());
+  }
 }
 
 TEST(FeWheelLattice, LoadAtTheContactHasNoDeformationAndAllMethodsAgree) {
@@ -190,8 +234,10 @@ TEST(FeWheelLattice, QuietStartComparisonOrdering) {
   // The modal equilibrium is exact: nothing moves (round-off only).
   EXPECT_LT(std::abs(eq.initial_compression_error), 1e-15);
   EXPECT_LT(eq.max_force_error, 1e-6 * W);
-  // rigid_only starts at the right compression but with the flexible modes undeformed.
-  EXPECT_LT(std::abs(out.at(FeInitialMethod::rigid_only).initial_compression_error), 1e-15);
+  // rigid_only starts with the flexible modes undeformed and the modal contact point at
+  // x_w0: off by the residual deflection W (r_cl - r_cc) of the wheel (0 without it).
+  EXPECT_NEAR(out.at(FeInitialMethod::rigid_only).initial_compression_error,
+              f.wheel.modal_wheel().residual_displacement(W, W), 1e-15);
   // The paper's P^T M disturbs less than rigid-only and least squares.
   const double mass = out.at(FeInitialMethod::mass).max_force_error;
   EXPECT_LT(mass, out.at(FeInitialMethod::rigid_only).max_force_error);
@@ -253,6 +299,15 @@ TEST(FeWheelDiscModel, ShippedModelGivesTheDocumentedBandAndOrdering) {
   EXPECT_LT(out.at(FeInitialMethod::modal_equilibrium).max_force_error, 1e-6 * 1e5);
   EXPECT_LT(mass, out.at(FeInitialMethod::least_squares).max_force_error);
   EXPECT_LT(mass, out.at(FeInitialMethod::rigid_only).max_force_error);
+  // The goal: with the residual flexibility (default) the paper's P^T M of the
+  // full FE static state disturbs the level-rail force by < 0.5 kN; without it 14.6 kN.
+  EXPECT_LT(mass, 500.0);
+  RecordProperty("mass_max_force_error_with_residual_N", std::to_string(mass));
+  const FeWheel off(w.modes(), dofs.at("contact")[0], dofs.at("hub"), {},
+                    VectorXd::Constant(1, 1e-3), false);
+  const double mass_off = quiet_starts(off).at(FeInitialMethod::mass).max_force_error;
+  EXPECT_NEAR(mass_off, 14.6e3, 0.05e3);
+  RecordProperty("mass_max_force_error_without_residual_N", std::to_string(mass_off));
 }
 
 TEST(FeWheelLattice, BadInputIsRefused) {

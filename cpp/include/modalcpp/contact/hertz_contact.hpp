@@ -26,12 +26,33 @@ class HertzContact {
   // Element-wise force(delta) and stiffness(delta) of a vector of compressions.
   Eigen::VectorXd force(const Eigen::Ref<const Eigen::VectorXd>& delta) const;
   Eigen::VectorXd stiffness(const Eigen::Ref<const Eigen::VectorXd>& delta) const;
+  // The Hertz spring in series with a (residual) flexibility c (m/N, >= 0): given the
+  // free compression u (m; the compression the spring would have with c = 0), the force
+  // f >= 0 solving f = c_h (u - c f)^1.5, i.e. delta = u - c f with f = force(delta).
+  // 0 for u <= 0, NaN for a NaN u; c == 0 gives force(u) exactly. Solved by safeguarded
+  // Newton on the monotone convex h(s) = s^2 + c c_h s^3 - u in s = sqrt(delta), started
+  // above the root (so the iterates decrease monotonically) and kept in the bracket.
+  // `delta` (if not null) receives the Hertz compression u - c f.
+  double series_force(double u, double c, double* delta = nullptr) const {
+    if (c == 0.0) {
+      if (delta != nullptr) *delta = u;
+      return force(u);
+    }
+    return series_force_solve(u, c, delta);
+  }
+  // df/du of series_force: k / (1 + k c) with k = stiffness(delta) the Hertz tangent at
+  // the Hertz compression delta (m) of that solution.
+  double series_stiffness(double delta, double c) const {
+    const double k = stiffness(delta);
+    return c == 0.0 ? k : k / (1.0 + k * c);
+  }
   // Static compression under load W (N): (W / c_h)^(2/3).
   double static_compression(double load) const;
   // Linearised stiffness at load W: 1.5 c_h^(2/3) W^(1/3).
   double linear_stiffness(double load) const;
 
  private:
+  double series_force_solve(double u, double c, double* delta) const;
   double c_h_;
 };
 

@@ -29,7 +29,22 @@
 // of the FE static deflection). track() is then the time-invariant view at the
 // excitation origin (state_space_at) and is not what the integrators use.
 // Breakpoints include the times the contact point crosses element nodes (the shapes'
-// slopes jump there). Before integrating, [x_c(0), x_c(t_end)] is checked to stay inside
+// slopes jump there).
+//
+// Residual flexibility (ModalWheel::has_residual_flexibility(), ModalTrack::
+// has_residual_flexibility(); FE-built bodies carry it by default): the static
+// flexibility of the modes above the band acts in series with the Hertz spring,
+//   u = phi . y + W r_cl - x_r - r  (the free compression, x_r = the track's modal
+//       rail displacement),  delta = u - (r_cc + c_r(x_c(t))) f,  f = c_h delta^1.5,
+// r_cc, r_cl the wheel's (ModalWheel::residual_flexibility, load_residual_flexibility),
+// c_r(x) the track's (ModalTrack::residual_at). Every right-hand side solves this scalar
+// equation (HertzContact::series_force: safeguarded Newton, f = 0 for u <= 0), the
+// Jacobian uses the series tangent k_H / (1 + k_H c), the RK4 stability limit the
+// linearisation with it, and the quiet start includes the residual deflections (the
+// rail at x_r + c_r W, the wheel's contact point at phi . y + W (r_cl - r_cc)). Recorded
+// wheel and rail displacements are the contact point's, residual parts included, and
+// the compression is the Hertz one (delta). Without residual flexibility every formula
+// reduces to the one above, bit for bit. Before integrating, [x_c(0), x_c(t_end)] is checked to stay inside
 // the rail less the track's end margin (InvalidArgument naming t_end or start).
 #include <Eigen/Core>
 #include <functional>
@@ -167,6 +182,13 @@ class ImpactModel {
   Eigen::VectorXd initial_state_zero_modal() const;
   // Static contact compression (W / c_h)^(2/3) (m).
   double static_compression() const { return delta0_; }
+  // Whether a residual flexibility is in series with the contact (see the file comment),
+  // and the series flexibility r_cc + c_r(x_c(t)) (m/N) at time t.
+  bool has_residual_flexibility() const { return series_; }
+  double residual_flexibility(double t) const;
+  // The contact stiffness seen by the state at (t, s): the Hertz tangent, or with a
+  // residual flexibility the series tangent k_H / (1 + k_H c) (N/m).
+  double contact_stiffness_raw(double t, const double* s, Excitation::Cursor& cursor) const;
   // ds = f(t, s). Allocation-free given `cursor` from excitation().make_cursor().
   void rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> ds,
            Excitation::Cursor& cursor) const;
@@ -182,6 +204,7 @@ class ImpactModel {
   double compression(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
   // Wheel and rail displacement at the contact point (m, positive down); for a moving
   // modal track the rail displacement is taken at the contact point of time t (s).
+  // These are the modal parts (phi . y, C s), without residual deflections.
   double wheel_displacement(const Eigen::Ref<const Eigen::VectorXd>& s) const;
   double rail_displacement(const Eigen::Ref<const Eigen::VectorXd>& s, double t = 0.0) const;
   // Breakpoint times in (0, t_end): excitation breakpoints mapped by x = start + V t
@@ -258,6 +281,12 @@ class ImpactModel {
   double CB_ = 0.0;       // C B
   double delta0_ = 0.0;
   bool level_ = true;
+  bool series_ = false;          // a residual flexibility in series with the contact
+  double wheel_c_ = 0.0;         // wheel r_cc (m/N)
+  double wheel_offset_ = 0.0;    // W r_cl (m), added to the free compression
+  // The free compression u (m) given phi . y, the modal rail displacement and r, and the
+  // force and Hertz compression from it at time t.
+  double series_force(double t, double u, double* delta) const;
   std::shared_ptr<const ModalTrack> modal_;  // non-null for a moving modal track
   double x_origin_ = 0.0;                    // x_c(0) (m)
   Eigen::Index m_ = 0;                       // modal track modes (n_t_ = 2 m_)

@@ -92,10 +92,22 @@ class DiscreteSupportTrack {
   // modal damping by strain energy (above), as a ModalTrack with excitation_origin (m;
   // default default_excitation_origin()) and an end margin of 3 bays (the contact point
   // must stay that far from the rail ends in ImpactModel).
-  ModalTrack modal_track(double max_frequency_hz, double excitation_origin) const;
+  // residual_flexibility (default true): the track carries the residual static
+  // flexibility of the modes above the band, K^-1 - P Omega^-2 P^T, exactly per element
+  // (ModalTrack's residual band, from residual_band() below), so that its static
+  // receptance at any rail position is the FE model's N(x)^T K^-1 N(x); false: the
+  // band's modes only.
+  ModalTrack modal_track(double max_frequency_hz, double excitation_origin,
+                         bool residual_flexibility = true) const;
   ModalTrack modal_track(double max_frequency_hz) const {
     return modal_track(max_frequency_hz, default_excitation_origin());
   }
+  // The residual band (ModalTrack's residual_band layout) of the modes with natural
+  // frequencies omega (rad/s, > 0) and mass-normalised shapes (n x m, all DOFs): the
+  // 2x2 node blocks and node-to-next-node blocks of K^-1 - P Omega^-2 P^T on the rail.
+  Eigen::MatrixXd residual_band(const Eigen::VectorXd& omega, const Eigen::MatrixXd& shapes) const;
+  // The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at rail position x.
+  double static_flexibility(double x) const;
 
   std::string describe() const;
 

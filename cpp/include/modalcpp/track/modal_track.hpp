@@ -30,9 +30,16 @@ class ModalTrack : public Track {
   // point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
   // point near a free rail end would see the end, not a track).
   // rail_shapes needs at least 2 nodes (4 rows); every input finite.
+  // residual_band (optional; empty: none): the residual static flexibility of the modes
+  // above the band, G_res = K^-1 - P Omega^-2 P^T restricted to the rail DOFs, in band
+  // storage, same rows as rail_shapes, 4 columns: residual_band(r, j) = G_res(r, 2 i + j)
+  // for the rows r = 2 i, 2 i + 1 of node i (its own 2x2 block, then the block coupling it
+  // to node i + 1; zero for the last node). That is all an element needs: the contact
+  // point's residual flexibility at x in element e is N(x)^T G_res[e] N(x), exact for the
+  // FE model (no tabulation). DiscreteSupportTrack::modal_track computes it.
   ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping, Eigen::MatrixXd rail_shapes,
              double element_length, double shear_parameter, double excitation_origin,
-             double end_margin = 0.0);
+             double end_margin = 0.0, Eigen::MatrixXd residual_band = {});
 
   Eigen::Index mode_count() const { return omega_.size(); }
   const Eigen::VectorXd& omega() const { return omega_; }
@@ -68,9 +75,17 @@ class ModalTrack : public Track {
   // rail).
   Eigen::Index locate(double x, double& xi) const;
 
+  // The residual flexibility (m/N) of the contact point at rail position x (0 without a
+  // residual band), and its slope d/dx (m/N/m) if slope != null. No allocation.
+  bool has_residual_flexibility() const { return residual_.size() != 0; }
+  const Eigen::MatrixXd& residual_band() const { return residual_; }
+  double residual_at(double x, double* slope = nullptr) const;
+
   // Time-invariant views at a fixed rail position x (a stationary load):
   TrackStateSpace state_space_at(double x) const;
-  Eigen::VectorXcd receptance_at(double x, const Eigen::VectorXd& f_hz) const;  // modal sum
+  // The modal sum, plus residual_at(x) when the track has a residual band (then its 0 Hz
+  // value is the FE model's static flexibility).
+  Eigen::VectorXcd receptance_at(double x, const Eigen::VectorXd& f_hz) const;
   // Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
   // (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
   Eigen::VectorXd static_state_at(double x, double load) const;
@@ -84,6 +99,7 @@ class ModalTrack : public Track {
   Eigen::VectorXd omega_, zeta_;
   Eigen::MatrixXd shapes_;  // (2 nodes) x m, column-major as given
   Eigen::MatrixXd rows_;    // m x (2 nodes): shape rows transposed, contiguous per DOF
+  Eigen::MatrixXd residual_;  // (2 nodes) x 4 band of G_res, or empty
   double le_ = 0.0, shear_ = 0.0, origin_ = 0.0, margin_ = 0.0;
   Eigen::Index elements_ = 0;
 };

@@ -47,14 +47,19 @@ class FeWheel {
   // max_frequency_hz: the band, modes with f <= max_frequency_hz (Hz, > 0).
   // damping: modal damping ratio (-, >= 0), one value for every mode or one per mode of
   //   the band (rigid modes included, their value is unused).
+  // residual_flexibility: give the modal wheel the residual static flexibility of the
+  //   modes above the band (ModalWheel::with_residual_flexibility, computed by
+  //   residual_flexibility_of below; true by default); false: the band's modes only.
   FeWheel(const SparseMatrix& mass, const SparseMatrix& stiffness, Eigen::Index contact_dof,
           std::vector<Eigen::Index> load_dofs = {}, Eigen::VectorXd load_weights = {},
           double max_frequency_hz = 5000.0,
-          const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3));
+          const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3),
+          bool residual_flexibility = true);
   // The same with the modes already solved (they carry M and K).
   FeWheel(SparseModes modes, Eigen::Index contact_dof, std::vector<Eigen::Index> load_dofs = {},
           Eigen::VectorXd load_weights = {},
-          const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3));
+          const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3),
+          bool residual_flexibility = true);
 
   const SparseModes& modes() const { return modes_; }
   // The modal wheel: omega, phi = P(contact, :), psi = sum_k w_k P(load_k, :), damping.
@@ -80,6 +85,23 @@ class FeWheel {
   // Modal displacements y0 (one per mode of modes()) of the static state by `method`.
   Eigen::VectorXd initial_modal(FeInitialMethod method, double x_w0, double load) const;
 
+  // The residual static flexibility at the contact point (inertia-relief style, rigid
+  // modes removed): x = G_el e_c, the free-free body's elastic response to a unit force
+  // at the contact DOF balanced by its rigid-body inertia (K x = e_c - M R R^T e_c, x
+  // M-orthogonal to the rigid modes R), then
+  //   contact = e_c^T x - sum_flexible phi_n^2 / omega_n^2,
+  //   load    = w^T x   - sum_flexible phi_n psi_n / omega_n^2   (w: the load shares),
+  // the parts of the full model's static flexibility the band's modes do not carry
+  // (G_el is symmetric, so w^T G_el e_c = e_c^T G_el w). Computed whether or not the
+  // modal wheel uses them. SolverError if the static solve does not converge.
+  struct ResidualFlexibility {
+    double contact = 0.0;  // m/N, r_cc
+    double load = 0.0;     // m/N, r_cl
+    double static_contact = 0.0;  // m/N, e_c^T G_el e_c (the full model's)
+  };
+  ResidualFlexibility residual_flexibility_of() const;
+  bool residual_flexibility() const { return residual_on_; }
+
  private:
   SparseModes modes_;
   Eigen::Index contact_ = 0;
@@ -87,6 +109,10 @@ class FeWheel {
   Eigen::VectorXd load_weights_;
   Eigen::VectorXd damping_;
   ModalWheel wheel_;
+  bool residual_on_ = true;
+  // Solves K x = F for a rigid-balanced F (LDL^T of K - sigma M, iterative refinement),
+  // x M-orthogonal to the rigid modes; `name` for the error message.
+  FeStaticSolution solve_balanced(const Eigen::VectorXd& F, const char* name) const;
 };
 
 }  // namespace modalcpp

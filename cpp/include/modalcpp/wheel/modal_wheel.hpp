@@ -51,8 +51,30 @@ class ModalWheel {
   bool load_at_contact() const { return psi_ == phi_; }
   Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid() const { return omega_.array() == 0.0; }
 
+  // The residual (static) flexibility of the modes left out of the band (mode-
+  // acceleration / residual-flexibility correction, off by default: the paper's model):
+  //   contact: r_cc = e_c^T G_res e_c (m/N, >= 0), the contact point's quasi-static
+  //     displacement per unit force at the contact point;
+  //   load: r_cl = e_c^T G_res w (m/N), its displacement per unit load at the load DOFs
+  //     (equal to r_cc when the load acts at the contact point),
+  // with G_res = G_el - P_f Omega_f^-2 P_f^T the part of the free-free body's elastic
+  // (inertia-relief) flexibility G_el that the flexible modes of the band do not carry.
+  // In ImpactModel the contact point then moves by residual_displacement(W, f) =
+  // W r_cl - f r_cc on top of phi . y (see impact_model.hpp). FeWheel computes them.
+  // Returns a copy with these values; InvalidArgument unless contact >= 0 and both finite.
+  ModalWheel with_residual_flexibility(double contact, double load) const;
+  double residual_flexibility() const { return r_cc_; }        // m/N
+  double load_residual_flexibility() const { return r_cl_; }   // m/N
+  bool has_residual_flexibility() const { return r_cc_ != 0.0 || r_cl_ != 0.0; }
+  // W r_cl - f r_cc (m): the contact point's quasi-static displacement from the modes
+  // above the band under the load W and the contact force f (N).
+  double residual_displacement(double load, double force) const {
+    return load * r_cl_ - force * r_cc_;
+  }
+
   // Complex point receptance at the contact point (m/N), Eq. 26, rigid modes included
-  // (-phi^2 / omega^2 for a free mass). f_hz must be > 0 where rigid modes exist.
+  // (-phi^2 / omega^2 for a free mass), plus residual_flexibility() (0 unless set).
+  // f_hz must be > 0 where rigid modes exist.
   Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
 
   // Modal displacements of the quiet start: the wheel displaced rigidly by x_w0 (m) at
@@ -69,12 +91,15 @@ class ModalWheel {
   Eigen::VectorXd static_deformation_modal(double load) const;
   // The quiet start (ImpactModel's paper_transform): static_deformation_modal(load) plus
   // the rigid displacement (shared as in rigid_displacement_modal) that puts the contact
-  // point at x_w0. An exact equilibrium of the modal wheel with f_c = W.
+  // point at x_w0. An exact equilibrium of the modal wheel with f_c = W. With a residual
+  // flexibility the contact point is phi . y + residual_displacement(W, W): the rigid part
+  // puts that at x_w0 (phi . y = x_w0 + W (r_cc - r_cl)).
   Eigen::VectorXd quiet_start_modal(double x_w0, double load) const;
 
  private:
   ModalWheel() = default;
   Eigen::VectorXd omega_, phi_, zeta_, psi_;
+  double r_cc_ = 0.0, r_cl_ = 0.0;
 };
 
 }  // namespace modalcpp
