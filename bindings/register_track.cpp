@@ -195,7 +195,10 @@ void register_track(py::module_& m) {
   using modalcpp::DiscreteSupportTrack;
   py::class_<DiscreteSupportTrack>(m, "DiscreteSupportTrack")
       .def(py::init<modalcpp::RailProperties, modalcpp::SupportProperties, int, int>(), "rail"_a,
-           "support"_a, "bays"_a = 60, "elements_per_bay"_a = 12)
+           "support"_a, "bays"_a = 60, "elements_per_bay"_a = 48)
+      .def_static("elements_per_bay_for", &DiscreteSupportTrack::elements_per_bay_for,
+                  "max_frequency_hz"_a, "rail"_a = modalcpp::RailProperties::uic60(),
+                  "spacing"_a = 0.6)
       .def_property_readonly("rail", &DiscreteSupportTrack::rail)
       .def_property_readonly("support", &DiscreteSupportTrack::support)
       .def_property_readonly("bays", &DiscreteSupportTrack::bays)

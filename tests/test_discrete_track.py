@@ -190,3 +190,14 @@ def test_modal_static_state_is_ptm_of_the_fe_static_deflection(small):
         # Truncation: the modal deflection misses only the (positive) high-mode terms.
         modal, exact = mt.shapes_at(x) @ q, nx @ X0
         assert 0.9 * exact < modal < exact
+
+
+def test_mesh_default_and_the_automatic_choice():
+    assert DiscreteSupportTrack.elements_per_bay_for(5000.0) == 48
+    assert DiscreteSupportTrack.elements_per_bay_for(3000.0) == 29
+    assert DiscreteSupportTrack.elements_per_bay_for(50.0) == 12
+    t = DiscreteSupportTrack(bays=6, elements_per_bay=None, max_frequency_hz=3000.0)
+    assert t.elements_per_bay == 29
+    assert DiscreteSupportTrack(bays=6).elements_per_bay == 48
+    with pytest.raises(ValueError, match="^max_frequency_hz"):
+        DiscreteSupportTrack.elements_per_bay_for(0.0)

@@ -200,7 +200,10 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
     ``bays + 1`` discrete supports (pad spring, sleeper mass, ballast spring; per rail
     seat) at the spacing ``support.sleeper_spacing``, rail from 0 to ``bays * d`` with
     free ends over the first and last support. Defaults: UIC60 on medium pads (350 MN/m,
-    162 kg, 50 MN/m, d = 0.6 m), 60 bays, 12 elements per bay.
+    162 kg, 50 MN/m, d = 0.6 m), 60 bays, 48 elements per bay (12.5 mm elements: the
+    track's modes up to 5 kHz within 0.2 % of a converged mesh's). ``elements_per_bay=None``
+    chooses it from ``max_frequency_hz`` (Hz, the band you will ask :meth:`modal_track`
+    for) by :meth:`elements_per_bay_for`.
 
     DOFs: rail node i has w at 2 i and theta at 2 i + 1, then one DOF per sleeper.
     ``mass``/``stiffness`` (and the parts ``rail_stiffness``, ``pad_stiffness``,
@@ -211,15 +214,28 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
 
     def __init__(self, rail: _core.RailProperties | None = None,
                  support: _core.SupportProperties | None = None, bays: int = 60,
-                 elements_per_bay: int = 12) -> None:
+                 elements_per_bay: int | None = 48, max_frequency_hz: float = 5000.0) -> None:
         rail = _core.RailProperties.uic60() if rail is None else rail
         support = _core.SupportProperties.medium_pads() if support is None else support
         if not isinstance(rail, _core.RailProperties):
             raise TypeError(f"rail: expected RailProperties, got {type(rail).__name__}")
         if not isinstance(support, _core.SupportProperties):
             raise TypeError(f"support: expected SupportProperties, got {type(support).__name__}")
+        if elements_per_bay is None:
+            elements_per_bay = self.elements_per_bay_for(max_frequency_hz, rail,
+                                                         support.sleeper_spacing)
         super().__init__(rail, support, as_count(bays, "bays"),
                          as_count(elements_per_bay, "elements_per_bay"))
+
+    @staticmethod
+    def elements_per_bay_for(max_frequency_hz: float, rail: _core.RailProperties | None = None,
+                             spacing: float = 0.6) -> int:
+        """Elements per bay for a band up to ``max_frequency_hz`` (Hz): 32 per shear
+        wavelength of the rail at the band's top, at least 12 (48 for UIC60 at 5 kHz),
+        so that the modes up to there are within 0.2 % of a converged mesh's."""
+        rail = _core.RailProperties.uic60() if rail is None else rail
+        return _core.DiscreteSupportTrack.elements_per_bay_for(
+            as_scalar(max_frequency_hz, "max_frequency_hz"), rail, as_scalar(spacing, "spacing"))
 
     def receptance(self, x: float, f_hz) -> np.ndarray:
         """Direct point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz >= 0)."""

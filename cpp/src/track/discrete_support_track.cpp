@@ -111,6 +111,17 @@ DiscreteSupportTrack::DiscreteSupportTrack(RailProperties rail, SupportPropertie
   k_ballast_ = from_triplets(n, tb);
 }
 
+int DiscreteSupportTrack::elements_per_bay_for(double max_frequency_hz,
+                                               const RailProperties& rail, double spacing) {
+  check::positive("max_frequency_hz", max_frequency_hz);
+  check::positive("spacing", spacing);
+  rail.validate();
+  const double c_s = std::sqrt(rail.shear_coefficient * rail.shear_modulus / rail.density);
+  const double n = std::ceil(32.0 * max_frequency_hz * spacing / c_s - 1e-9);
+  if (!(n <= 1e6)) check::fail("max_frequency_hz", "asks for more than 1e6 elements per bay");
+  return std::max(12, static_cast<int>(n));
+}
+
 double DiscreteSupportTrack::length() const { return bays_ * spacing(); }
 double DiscreteSupportTrack::element_length() const { return spacing() / epb_; }
 double DiscreteSupportTrack::shear_parameter() const {

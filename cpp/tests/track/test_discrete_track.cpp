@@ -233,6 +233,49 @@ TEST(DiscreteTrack, ResidualFlexibilityMakesTheStaticReceptanceTheFeOne) {
                  "residual_band");
 }
 
+// Mesh convergence: the track's natural frequencies up to the band's top against a
+// converged mesh (192 elements per bay, 4x finer than the default): the default 48
+// (= elements_per_bay_for(5 kHz)) holds them within 0.2 %, elements_per_bay_for(3 kHz)
+// does the same for a 3 kHz band, the old default 12 did not (2 %), and the error falls
+// as h^2.
+Eigen::VectorXd track_frequencies_hz(int epb, double fmax) {
+  const DiscreteSupportTrack t(RailProperties::uic60(), SupportProperties::medium_pads(), 20,
+                               epb);
+  return t.modal_track(1.05 * fmax, t.default_excitation_origin(), false).omega() /
+         (2.0 * 3.14159265358979323846);
+}
+
+double worst_relative_error(const Eigen::VectorXd& f, const Eigen::VectorXd& ref, double fmax) {
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < f.size() && f[k] <= fmax; ++k)
+    worst = std::max(worst, std::abs(f[k] / ref[k] - 1.0));
+  return worst;
+}
+
+TEST(DiscreteTrack, DefaultMeshHoldsTheModesToTheBandsTop) {
+  EXPECT_EQ(DiscreteSupportTrack().elements_per_bay(), 48);
+  EXPECT_EQ(DiscreteSupportTrack::elements_per_bay_for(5000.0), 48);
+  EXPECT_EQ(DiscreteSupportTrack::elements_per_bay_for(100.0), 12);
+  const int epb3 = DiscreteSupportTrack::elements_per_bay_for(3000.0);
+  EXPECT_EQ(epb3, 29);
+  const Eigen::VectorXd ref = track_frequencies_hz(192, 5000.0);
+  const double e12 = worst_relative_error(track_frequencies_hz(12, 5000.0), ref, 5000.0);
+  const double e24 = worst_relative_error(track_frequencies_hz(24, 5000.0), ref, 5000.0);
+  const double e48 = worst_relative_error(track_frequencies_hz(48, 5000.0), ref, 5000.0);
+  const double e3k = worst_relative_error(track_frequencies_hz(epb3, 5000.0), ref, 3000.0);
+  std::cout << "track modes up to 5 kHz against 192 elements per bay: 12 -> " << e12
+            << ", 24 -> " << e24 << ", 48 -> " << e48 << "; up to 3 kHz with " << epb3
+            << " -> " << e3k << "\n";
+  RecordProperty("mode_error_5kHz_epb48", std::to_string(e48));
+  RecordProperty("mode_error_5kHz_epb12", std::to_string(e12));
+  EXPECT_LT(e48, 2e-3);
+  EXPECT_LT(e3k, 2e-3);
+  EXPECT_GT(e12, 1e-2);
+  EXPECT_GT(e24 / e48, 3.0);  // second order in the element length
+  EXPECT_LT(e24 / e48, 5.0);
+  EXPECT_INVALID(DiscreteSupportTrack::elements_per_bay_for(-1.0), "max_frequency_hz");
+}
+
 TEST(DiscreteTrack, ModalTrackShapesAndKernels) {
   const DiscreteSupportTrack t = short_track(8);
   const ModalTrack mt = t.modal_track(3000.0);

@@ -43,16 +43,26 @@ namespace modalcpp {
 class DiscreteSupportTrack {
  public:
   // rail, support: UIC60 on medium pads by default (shared/reference/wheel-rail.md, d =
-  // support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 12
-  // (0.05 m elements): a moving contact point interpolated inside elements adds a
-  // spurious parametric excitation at the element-passing frequency V / element_length
-  // (the interpolated point compliance dips between nodes; a Timoshenko point load's
-  // shear kink is not in the cubic). With 6 elements per bay (0.1 m) it gave a 0.8 kN
-  // force line at 300 Hz for 30 m/s on level rail, comparable to the 1.6 kN sleeper-
-  // passing line; with 12 the spectrum below 800 Hz is the same as with 24.
+  // support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 48
+  // (12.5 mm elements) = elements_per_bay_for(5000 Hz): the mesh on which the track's
+  // modes up to 5 kHz are within 0.2 % of a converged mesh's (measured: 0.14 % at the top
+  // of the band against 192 elements per bay; the frequencies converge as h^2, and the old
+  // default of 12 was 2.1 % high at 4.9 kHz, 0.8 % at 3 kHz). A coarser mesh is also
+  // worse for a moving contact point: interpolation inside elements adds a spurious
+  // parametric excitation at V / element_length (6 elements per bay gave a 0.8 kN line at
+  // 300 Hz for 30 m/s on level rail).
   explicit DiscreteSupportTrack(RailProperties rail = RailProperties::uic60(),
                                 SupportProperties support = SupportProperties::medium_pads(),
-                                int bays = 60, int elements_per_bay = 12);
+                                int bays = 60, int elements_per_bay = 48);
+
+  // The elements per bay for a band up to max_frequency_hz (Hz, > 0): 32 elements per
+  // shear wavelength c_s / f (c_s = sqrt(kappa G / rho) of the rail, 2032 m/s for UIC60)
+  // at the band's top, at least 12: max(12, ceil(32 f d / c_s)). 48 for UIC60, d = 0.6 m,
+  // 5 kHz; the modes up to f are then within 0.2 % of a converged mesh's (h^2
+  // convergence, calibrated on UIC60 and tested at 3 and 5 kHz).
+  static int elements_per_bay_for(double max_frequency_hz,
+                                  const RailProperties& rail = RailProperties::uic60(),
+                                  double spacing = 0.6);
 
   const RailProperties& rail() const { return rail_; }
   const SupportProperties& support() const { return support_; }
