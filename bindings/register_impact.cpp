@@ -11,6 +11,7 @@
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/impact/impact_model.hpp"
+#include "modalcpp/impact/multi_wheel_model.hpp"
 #include "modalcpp/impact/quiet_start.hpp"
 
 namespace py = pybind11;
@@ -278,6 +279,45 @@ void register_impact(py::module_& m) {
         return modalcpp::quiet_start_comparison(wheel, track, contact, o);
       },
       "wheel"_a, "track"_a, "contact"_a, "load"_a, "t_end"_a, "dt"_a, "speed"_a, "methods"_a);
+
+  using modalcpp::MultiWheelModel;
+  using modalcpp::MultiWheelResult;
+  py::class_<MultiWheelResult>(m, "MultiWheelResult")
+      .def_readonly("wheels", &MultiWheelResult::wheels)
+      .def_readonly("stats", &MultiWheelResult::stats);
+  py::class_<MultiWheelModel>(m, "MultiWheelModel")
+      .def(py::init<std::vector<modalcpp::ModalWheel>, const modalcpp::Track&,
+                    modalcpp::HertzContact, std::vector<modalcpp::Excitation>,
+                    std::vector<double>, std::vector<double>, double, double>(),
+           "wheels"_a, "track"_a, "contact"_a, "excitations"_a, "loads"_a, "offsets"_a,
+           "speed"_a, "start"_a = 0.0)
+      .def_property_readonly("wheel_count", &MultiWheelModel::wheel_count)
+      .def_property_readonly("state_size", &MultiWheelModel::state_size)
+      .def_property_readonly("loads", &MultiWheelModel::loads)
+      .def_property_readonly("offsets", &MultiWheelModel::offsets)
+      .def_property_readonly("speed", &MultiWheelModel::speed)
+      .def_property_readonly("start", &MultiWheelModel::start)
+      .def("contact_position", &MultiWheelModel::contact_position, "k"_a, "t"_a)
+      .def("initial_state", &MultiWheelModel::initial_state)
+      .def("rhs",
+           py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(&MultiWheelModel::rhs,
+                                                                        py::const_),
+           "t"_a, "state"_a)
+      .def("contact_forces", &MultiWheelModel::contact_forces, "t"_a, "state"_a)
+      .def(
+          "simulate_rk4",
+          [](const MultiWheelModel& model, double t_end, double dt,
+             std::optional<double> output_dt, bool split_at_breakpoints, bool check_stability) {
+            modalcpp::Rk4Options o;
+            o.dt = dt;
+            o.output_dt = output_dt;
+            o.split_at_breakpoints = split_at_breakpoints;
+            o.check_stability = check_stability;
+            py::gil_scoped_release release;
+            return model.simulate_rk4(t_end, o);
+          },
+          "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
+          "check_stability"_a = true);
 }
 
 }  // namespace modalcpp_bindings

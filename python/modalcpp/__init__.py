@@ -11,7 +11,7 @@ from ._core import SolverError, __version__, build_info
 from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
 from .fe_wheel import FeWheel, load_fe_model
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat, roughness_profile
-from .impact import ImpactModel, ImpactResult
+from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
 from .quiet_start import quiet_start_comparison
 from .sweep import sweep
 from .sparse_modes import SolveReport, SparseModes, count_eigenvalues_below
@@ -45,6 +45,8 @@ __all__ = [
     "HertzContact",
     "ImpactCase",
     "ImpactModel",
+    "MultiWheelImpactModel",
+    "MultiWheelResult",
     "ImpactResult",
     "LumpedTrack",
     "ModalTrack",

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import scipy.sparse
 import typing
-__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeResidualFlexibility', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'QuietStartRow', 'RailProperties', 'Rk4StabilityLimit', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'build_info', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'read_dof_map_csv', 'read_matrix_market', 'roughness_profile', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
+__all__: list[str] = ['DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeResidualFlexibility', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'ImpactModel', 'ImpactResult', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'MultiWheelModel', 'MultiWheelResult', 'QuietStartRow', 'RailProperties', 'Rk4StabilityLimit', 'SolverError', 'SolverStats', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'accuracy', 'build_info', 'count_eigenvalues_below', 'examples', 'forced_response', 'free_response', 'infinite_rail_receptance', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'read_dof_map_csv', 'read_matrix_market', 'roughness_profile', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
 class SolverError(RuntimeError):
     pass
 class Modes:
@@ -823,6 +823,44 @@ class QuietStartRow:
         ...
     @property
     def time(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+class MultiWheelResult:
+    @property
+    def stats(self) -> SolverStats:
+        ...
+    @property
+    def wheels(self) -> list[ImpactResult]:
+        ...
+class MultiWheelModel:
+    def __init__(self, wheels: collections.abc.Sequence[ModalWheel], track: Track, contact: HertzContact, excitations: collections.abc.Sequence[Excitation], loads: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], offsets: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], speed: typing.SupportsFloat | typing.SupportsIndex, start: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def contact_forces(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def contact_position(self, k: typing.SupportsInt | typing.SupportsIndex, t: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        ...
+    def initial_state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def rhs(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def simulate_rk4(self, t_end: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex = 1e-06, output_dt: typing.SupportsFloat | typing.SupportsIndex | None = None, split_at_breakpoints: bool = True, check_stability: bool = True) -> MultiWheelResult:
+        ...
+    @property
+    def loads(self) -> list[float]:
+        ...
+    @property
+    def offsets(self) -> list[float]:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+    @property
+    def start(self) -> float:
+        ...
+    @property
+    def state_size(self) -> int:
+        ...
+    @property
+    def wheel_count(self) -> int:
         ...
 def build_info() -> dict:
     """

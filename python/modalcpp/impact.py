@@ -122,6 +122,135 @@ class _Default:
         return repr(self.value)
 
 
+class MultiWheelResult:
+    """Time histories of a run with several wheels: ``time`` (s), ``contact_force``,
+    ``wheel_displacement``, ``rail_displacement``, ``excitation`` (each (n_wheels, nt)),
+    ``peak_force``, ``peak_time`` (per wheel), ``contact_loss_intervals`` (a list of
+    (k, 2) arrays, one per wheel), ``stats``; :meth:`wheel` is one wheel's
+    :class:`ImpactResult` (its spectrum, low-pass force, summary)."""
+
+    __slots__ = ("_impl",)
+
+    def __init__(self, impl: _core.MultiWheelResult) -> None:
+        self._impl = impl
+
+    def wheel(self, k: int) -> ImpactResult:
+        return ImpactResult(self._impl.wheels[as_count(k, "k")])
+
+    @property
+    def wheel_count(self) -> int:
+        return len(self._impl.wheels)
+
+    def _stack(self, name: str) -> np.ndarray:
+        return np.vstack([np.asarray(getattr(w, name)) for w in self._impl.wheels])
+
+    time = property(lambda self: np.array(self._impl.wheels[0].time))
+    contact_force = property(lambda self: self._stack("contact_force"))
+    wheel_displacement = property(lambda self: self._stack("wheel_displacement"))
+    rail_displacement = property(lambda self: self._stack("rail_displacement"))
+    excitation = property(lambda self: self._stack("excitation"))
+    in_contact = property(lambda self: self._stack("in_contact").astype(bool))
+    peak_force = property(lambda self: np.array([w.peak_force for w in self._impl.wheels]))
+    peak_time = property(lambda self: np.array([w.peak_time for w in self._impl.wheels]))
+    stats = property(lambda self: self._impl.stats)
+
+    @property
+    def contact_loss_intervals(self) -> list[np.ndarray]:
+        return [self.wheel(k).contact_loss_intervals for k in range(self.wheel_count)]
+
+    def spectrum(self, window: Literal["hann", "none"] = "hann") -> tuple[np.ndarray, np.ndarray]:
+        """Frequencies (Hz) and the force amplitude spectrum of every wheel (n_wheels, nf)."""
+        parts = [self.wheel(k).spectrum(window) for k in range(self.wheel_count)]
+        return parts[0][0], np.vstack([a for _, a in parts])
+
+    def low_pass_peak(self, cutoff_hz: float = 100.0) -> np.ndarray:
+        return np.array([self.wheel(k).low_pass_peak(cutoff_hz) for k in range(self.wheel_count)])
+
+    def summary(self) -> dict:
+        return {"wheels": [self.wheel(k).summary() for k in range(self.wheel_count)]}
+
+    def __repr__(self) -> str:
+        return (f"MultiWheelResult(wheels={self.wheel_count}, samples={self.time.size}, "
+                f"peak_force={np.array2string(self.peak_force, precision=6)} N)")
+
+
+class MultiWheelImpactModel:
+    """Several wheels on one moving modal track (:class:`ImpactModel` with lists builds
+    it): wheel k at rail position ``excitation_origin + start + offsets[k] + speed t``
+    with its own Hertz contact, load and excitation (seen at its own position), the
+    wheels coupled through the rail's modes; quiet start under all the loads together.
+    RK4 only (``simulate(method="cvode")`` raises ValueError): the CVODE path with a
+    rank-n_wheels update is not implemented."""
+
+    def __init__(self, wheel=None, track=None, contact=None, excitation=None, load=1e5,
+                 speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
+        wheels = _as_list(ModalWheel.representative() if wheel is None else wheel)
+        n = _wheel_count(wheel, load, offsets, excitation)
+        if len(wheels) == 1:
+            wheels = wheels * n
+        loads = [as_scalar(w, "load") for w in _as_list(load)]
+        if len(loads) == 1:
+            loads = loads * n
+        exc = _as_list(Excitation() if excitation is None else excitation)
+        if offsets is None:
+            raise ValueError("offsets: give each wheel's position relative to the first (m), "
+                             "e.g. [0.0, -2.5] for a bogie")
+        offs = [as_scalar(o, "offsets") for o in _as_list(offsets)]
+        for name, seq, kind in (("wheel", wheels, _core.ModalWheel),
+                                ("excitation", exc, _core.Excitation)):
+            for v in seq:
+                if not isinstance(v, kind):
+                    raise TypeError(f"{name}: expected a modalcpp {kind.__name__} (or a list "
+                                    f"of them), got {type(v).__name__}")
+        self.wheels, self.loads, self.offsets, self.excitations = wheels, loads, offs, exc
+        self.track = track
+        self.contact = HertzContact() if contact is None else contact
+        if not isinstance(track, _core.ModalTrack):
+            raise TypeError("track: several wheels need a moving modal track (e.g. "
+                            "DiscreteSupportTrack().modal_track()), got "
+                            f"{type(track).__name__}")
+        self._impl = _core.MultiWheelModel(wheels, track, self.contact, exc, loads, offs,
+                                           as_scalar(speed, "speed"), as_scalar(start, "start"))
+
+    speed = property(lambda self: self._impl.speed)
+    start = property(lambda self: self._impl.start)
+    wheel_count = property(lambda self: self._impl.wheel_count)
+    state_size = property(lambda self: self._impl.state_size)
+
+    def __reduce__(self):
+        return (ImpactModel, (self.wheels, self.track, self.contact, self.excitations,
+                              self.loads, self.speed, self.start, self.offsets))
+
+    def simulate(self, t_end: float, method: Literal["rk4", "cvode"] = "rk4", *,
+                 dt: float = 1e-6, output_dt: float | None = None,
+                 split_at_breakpoints: bool = True,
+                 check_stability: bool = True) -> MultiWheelResult:
+        """RK4 (stage by stage, split at every wheel's node crossings and excitation
+        breakpoints) from the quiet start to ``t_end`` (s); options as
+        :meth:`ImpactModel.simulate`."""
+        if method != "rk4":
+            raise ValueError(f"method: several wheels run with 'rk4' only (CVODE is not "
+                             f"implemented for several wheels), got {method!r}")
+        out = None if output_dt is None else as_scalar(output_dt, "output_dt")
+        return MultiWheelResult(self._impl.simulate_rk4(
+            as_scalar(t_end, "t_end"), as_scalar(dt, "dt"), out, bool(split_at_breakpoints),
+            bool(check_stability)))
+
+    def initial_state(self) -> np.ndarray:
+        return self._impl.initial_state()
+
+    def rhs(self, t: float, state) -> np.ndarray:
+        return self._impl.rhs(as_scalar(t, "t"), as_float_array(state, "state", 1))
+
+    def contact_forces(self, t: float, state) -> np.ndarray:
+        """Each wheel's contact force (N) at (t, state)."""
+        return self._impl.contact_forces(as_scalar(t, "t"), as_float_array(state, "state", 1))
+
+    def __repr__(self) -> str:
+        return (f"MultiWheelImpactModel(wheels={self.wheel_count}, offsets={self.offsets}, "
+                f"loads={self.loads}, speed={self.speed:.4g} m/s)")
+
+
 _RK4_ONLY = ("dt", "split_at_breakpoints", "check_stability")
 _CVODE_ONLY = ("variant", "rtol", "atol", "max_num_steps", "max_order")
 
@@ -138,6 +267,29 @@ def _check_method_options(method: str, given: dict) -> None:
 
 def _value(x):
     return x.value if isinstance(x, _Default) else x
+
+
+def _as_list(value) -> list:
+    return list(value) if isinstance(value, (list, tuple)) else [value]
+
+
+def _wheel_count(wheel, load, offsets, excitation) -> int:
+    n = 1
+    for v in (wheel, load, offsets):
+        if isinstance(v, (list, tuple, np.ndarray)):
+            n = max(n, len(v))
+    if isinstance(excitation, (list, tuple)):
+        n = max(n, len(excitation))
+    return n
+
+
+def _single(value, name: str):
+    """The element of a list of one (a single wheel given as lists)."""
+    if isinstance(value, (list, tuple, np.ndarray)):
+        if len(value) != 1:
+            raise ValueError(f"{name}: give one per wheel, got {len(value)}")
+        return value[0]
+    return value
 
 
 class ImpactModel:
@@ -160,12 +312,34 @@ class ImpactModel:
 
     Pickles as its parts (wheel, track, contact, excitation, load, speed, start), so an
     unpickled model simulates bit for bit the same.
+
+    Several wheels on one moving modal track: ``wheel=[w1, w2, ...]``,
+    ``load=[W1, W2, ...]`` (or one for all), ``offsets=[0.0, -2.5, ...]`` (m, each wheel's
+    position relative to the first along the direction of travel, trailing wheels
+    negative) and ``excitation`` one for all (each wheel sees it at its own position) or
+    one per wheel (a wheel flat belongs to one wheel) give a
+    :class:`MultiWheelImpactModel`. A single wheel given as lists of one is this model.
     """
+
+    def __new__(cls, wheel=None, track=None, contact=None, excitation=None, load=1e5,
+                speed=120 / 3.6, start=0.0, offsets=None):
+        # Several wheels (lists of more than one wheel, load or offset): the multi-wheel
+        # model on a moving modal track.
+        if cls is ImpactModel and _wheel_count(wheel, load, offsets, excitation) > 1:
+            return MultiWheelImpactModel(wheel, track, contact, excitation, load, speed, start,
+                                         offsets)
+        return super().__new__(cls)
 
     def __init__(self, wheel: _core.ModalWheel | None = None, track: _core.Track | None = None,
                  contact: _core.HertzContact | None = None,
                  excitation: _core.Excitation | None = None, load: float = 1e5,
-                 speed: float = 120 / 3.6, start: float = 0.0) -> None:
+                 speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
+        # A single wheel given as lists of one is exactly the single-wheel model.
+        wheel, load, excitation = (_single(wheel, "wheel"), _single(load, "load"),
+                                   _single(excitation, "excitation"))
+        if offsets is not None and [float(o) for o in _as_list(offsets)] != [0.0]:
+            raise ValueError("offsets: must be [0.0] for a single wheel (the offsets are the "
+                             f"wheels' positions relative to the first), got {offsets!r}")
         self.wheel = ModalWheel.representative() if wheel is None else wheel
         self.track = TwoLayerTrack.uic60_medium() if track is None else track
         self.contact = HertzContact() if contact is None else contact

@@ -1,0 +1,331 @@
+// MultiWheelModel: several wheels on one moving modal track, RK4 (multi_wheel_model.hpp).
+#include "modalcpp/impact/multi_wheel_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "impact/integrator_common.hpp"
+#include "modalcpp/core/validation.hpp"
+
+namespace modalcpp {
+
+MultiWheelModel::MultiWheelModel(std::vector<ModalWheel> wheels, const Track& track,
+                                 HertzContact contact, std::vector<Excitation> excitations,
+                                 std::vector<double> loads, std::vector<double> offsets,
+                                 double speed, double start)
+    : wheels_(std::move(wheels)),
+      contact_(contact),
+      excitations_(std::move(excitations)),
+      loads_(std::move(loads)),
+      offsets_(std::move(offsets)),
+      speed_(speed),
+      start_(start) {
+  const std::size_t nw = wheels_.size();
+  if (nw == 0) check::fail("wheel", "must hold at least one wheel");
+  const ModalTrack* mt = track.as_modal();
+  if (mt == nullptr)
+    check::fail("track", "must be a moving modal track (e.g. DiscreteSupportTrack.modal_track()) "
+                         "for several wheels: the wheels couple through its modes");
+  track_ = std::make_shared<const ModalTrack>(*mt);
+  if (excitations_.size() == 1 && nw > 1) excitations_.assign(nw, excitations_[0]);
+  if (excitations_.size() != nw)
+    check::size("excitation", static_cast<Eigen::Index>(excitations_.size()),
+                static_cast<Eigen::Index>(nw), "one per wheel (or one shared by all)");
+  check::size("load", static_cast<Eigen::Index>(loads_.size()), static_cast<Eigen::Index>(nw),
+              "one per wheel");
+  check::size("offsets", static_cast<Eigen::Index>(offsets_.size()),
+              static_cast<Eigen::Index>(nw), "one per wheel");
+  for (double w : loads_) check::positive("load", w);
+  for (double o : offsets_) check::finite("offsets", o);
+  if (offsets_[0] != 0.0)
+    check::fail("offsets", "offsets[0] must be 0 (the offsets are the wheels' positions "
+                           "relative to the first), got " + std::to_string(offsets_[0]));
+  check::positive("speed", speed_);
+  check::finite("start", start_);
+  m_ = track_->mode_count();
+  w2_ = track_->omega().array().square().matrix();
+  c_ = (2.0 * track_->damping().array() * track_->omega().array()).matrix();
+  Eigen::Index o = 0;
+  for (std::size_t k = 0; k < nw; ++k) {
+    offset_of_.push_back(o);
+    o += 2 * wheels_[k].mode_count();
+    const double x = track_->excitation_origin() + start_ + offsets_[k];
+    if (!(x >= 0.0 && x <= track_->length())) {
+      std::ostringstream msg;
+      msg << "put wheel " << k << " at rail position " << x << " m, off the "
+          << track_->length() << " m rail; change offsets, start or the track's "
+          << "excitation_origin";
+      check::fail("offsets", msg.str());
+    }
+    x0_.push_back(x);
+  }
+  offset_of_.push_back(o);
+  n_ = o + 2 * m_;
+}
+
+MultiWheelModel::Point MultiWheelModel::contact_point(Eigen::Index k, double t, const double* s,
+                                                      const double* phi_r,
+                                                      Excitation::Cursor& cursor) const {
+  const std::size_t kk = static_cast<std::size_t>(k);
+  const ModalWheel& w = wheels_[kk];
+  const double* y = s + offset_of_[kk];
+  const Eigen::VectorXd& phi = w.contact_shapes();
+  Point p{};
+  for (Eigen::Index i = 0; i < w.mode_count(); ++i) p.wheel += phi[i] * y[i];
+  const double* q = s + offset_of_.back();
+  for (Eigen::Index i = 0; i < m_; ++i) p.rail += phi_r[i] * q[i];
+  double slope;
+  const Excitation& e = excitations_[kk];
+  p.excitation = e.is_level() ? 0.0 : e.evaluate(start_ + offsets_[kk] + speed_ * t, cursor, slope);
+  p.compression = p.wheel - p.rail - p.excitation;
+  const double x = contact_position(k, t);
+  const bool track_res = track_->has_residual_flexibility();
+  if (!w.has_residual_flexibility() && !track_res) {
+    p.force = contact_.force(p.compression);
+    return p;
+  }
+  const double c_r = track_res ? track_->residual_at(x) : 0.0;
+  const double W = loads_[kk];
+  p.force = contact_.series_force(p.compression + W * w.load_residual_flexibility(),
+                                  w.residual_flexibility() + c_r, &p.compression);
+  p.wheel += w.residual_displacement(W, p.force);
+  p.rail += c_r * p.force;
+  return p;
+}
+
+void MultiWheelModel::rhs(double t, const double* s, double* ds, std::vector<double>& work) const {
+  const std::size_t nw = wheels_.size();
+  const Eigen::Index m = m_;
+  if (work.size() < nw * static_cast<std::size_t>(m)) work.resize(nw * static_cast<std::size_t>(m));
+  const double* q = s + offset_of_.back();
+  const double* qd = q + m;
+  double* dq = ds + offset_of_.back();
+  double* dqd = dq + m;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    dq[i] = qd[i];
+    dqd[i] = -w2_[i] * q[i] - c_[i] * qd[i];
+  }
+  for (std::size_t k = 0; k < nw; ++k) {
+    double* phi_r = work.data() + k * static_cast<std::size_t>(m);
+    track_->shapes_at(contact_position(static_cast<Eigen::Index>(k), t), phi_r, nullptr);
+    // The excitation is evaluated with a fresh cursor (a cursor only speeds up monotone
+    // sweeps; RK4's stage times are not monotone across wheels).
+    Excitation::Cursor cursor = excitations_[k].make_cursor();
+    const Point p = contact_point(static_cast<Eigen::Index>(k), t, s, phi_r, cursor);
+    const ModalWheel& w = wheels_[k];
+    const Eigen::Index o = offset_of_[k], nm = w.mode_count();
+    const double* y = s + o;
+    const double* yd = y + nm;
+    double* dy = ds + o;
+    double* dyd = dy + nm;
+    const Eigen::VectorXd& phi = w.contact_shapes();
+    const Eigen::VectorXd& psi = w.load_shapes();
+    const Eigen::VectorXd& om = w.omega();
+    const Eigen::VectorXd& z = w.damping();
+    const double W = loads_[k];
+    for (Eigen::Index i = 0; i < nm; ++i) {
+      dy[i] = yd[i];
+      dyd[i] = (phi[i] * (W - p.force) + W * (psi[i] - phi[i])) - 2.0 * z[i] * om[i] * yd[i] -
+               om[i] * om[i] * y[i];
+    }
+    for (Eigen::Index i = 0; i < m; ++i) dqd[i] += p.force * phi_r[i];
+  }
+}
+
+Eigen::VectorXd MultiWheelModel::rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  check::size("s", s.size(), n_, "state_size()");
+  Eigen::VectorXd ds(n_);
+  const Eigen::VectorXd sc = s;
+  std::vector<double> work;
+  rhs(t, sc.data(), ds.data(), work);
+  return ds;
+}
+
+Eigen::VectorXd MultiWheelModel::contact_forces(double t,
+                                                const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  check::size("s", s.size(), n_, "state_size()");
+  const Eigen::VectorXd sc = s;
+  Eigen::VectorXd f(wheel_count());
+  for (Eigen::Index k = 0; k < wheel_count(); ++k) {
+    const Eigen::VectorXd phi_r = track_->shapes_at(contact_position(k, t));
+    Excitation::Cursor cursor = excitations_[static_cast<std::size_t>(k)].make_cursor();
+    f[k] = contact_point(k, t, sc.data(), phi_r.data(), cursor).force;
+  }
+  return f;
+}
+
+Eigen::VectorXd MultiWheelModel::initial_state() const {
+  const std::size_t nw = wheels_.size();
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(n_);
+  Eigen::Ref<Eigen::VectorXd> q = s.segment(offset_of_.back(), m_);
+  for (std::size_t k = 0; k < nw; ++k)
+    q += track_->static_state_at(x0_[k], loads_[k]).head(m_);
+  for (std::size_t k = 0; k < nw; ++k) {
+    const ModalWheel& w = wheels_[k];
+    const double W = loads_[k];
+    double x_r = track_->shapes_at(x0_[k]).dot(q);
+    if (track_->has_residual_flexibility()) x_r += track_->residual_at(x0_[k]) * W;
+    double slope = 0.0, r0 = 0.0;
+    const Excitation& e = excitations_[k];
+    if (!e.is_level()) {
+      Excitation::Cursor cursor = e.make_cursor();
+      r0 = e.evaluate(start_ + offsets_[k], cursor, slope);
+    }
+    const double x_w0 = x_r + r0 + contact_.static_compression(W);
+    const Eigen::Index o = offset_of_[k], nm = w.mode_count();
+    s.segment(o, nm) = w.quiet_start_modal(x_w0, W);
+    s.segment(o + nm, nm) = w.rigid_displacement_modal(speed_ * slope);
+  }
+  return s;
+}
+
+std::vector<double> MultiWheelModel::breakpoint_times(double t_end) const {
+  std::vector<double> ts;
+  for (std::size_t k = 0; k < wheels_.size(); ++k) {
+    const Excitation& e = excitations_[k];
+    const double a = start_ + offsets_[k];
+    if (!e.is_level())
+      for (double x : e.breakpoints(a, a + speed_ * t_end)) ts.push_back((x - a) / speed_);
+    for (double x : track_->kinks(x0_[k], x0_[k] + speed_ * t_end))
+      ts.push_back((x - x0_[k]) / speed_);
+  }
+  std::sort(ts.begin(), ts.end());
+  std::vector<double> out;
+  const double tol = 1e-12 * t_end;
+  for (double t : ts) {
+    if (!(t > tol && t < t_end - tol)) continue;
+    if (!out.empty() && t - out.back() <= tol) continue;
+    out.push_back(t);
+  }
+  return out;
+}
+
+MultiWheelResult MultiWheelModel::simulate_rk4(double t_end, const Rk4Options& options) const {
+  check::positive("t_end", t_end);
+  const std::size_t nw = wheels_.size();
+  for (std::size_t k = 0; k < nw; ++k) {
+    const double lo = track_->end_margin(), hi = track_->length() - track_->end_margin();
+    const double a = x0_[k], b = x0_[k] + speed_ * t_end;
+    track_->check_contact_path(a, b, (a >= lo && a <= hi) ? "t_end" : "offsets");
+  }
+  const double dt = options.dt;
+  check::positive("dt", dt);
+  if (dt > t_end) check::fail("dt", "must be <= t_end (" + std::to_string(t_end) + " s)");
+  const long n_steps = std::max(1L, static_cast<long>(std::ceil(t_end / dt - 1e-9)));
+  const bool last_on_grid = std::abs(static_cast<double>(n_steps) * dt - t_end) <= 1e-9 * dt;
+  long stride = 1;
+  bool every_step = true;
+  if (options.output_dt) {
+    const double q = *options.output_dt / dt;
+    const double mm = std::round(q);
+    if (!(*options.output_dt > 0.0) || mm < 1.0 || std::abs(q - mm) > 1e-9 * q)
+      check::fail("output_dt", "must be a positive integer multiple of dt");
+    stride = static_cast<long>(mm);
+    every_step = false;
+  }
+  if (options.check_stability) {
+    for (std::size_t k = 0; k < nw; ++k) {
+      const ImpactModel single(wheels_[k], *track_, contact_, excitations_[k], loads_[k], speed_,
+                               start_ + offsets_[k]);
+      const Rk4StabilityLimit& lim = single.rk4_stability_limit();
+      if (dt > lim.dt) {
+        std::ostringstream s;
+        s << dt << " s exceeds the RK4 stability limit " << std::setprecision(4) << lim.dt
+          << " s of wheel " << k << " (set by " << lim.description << "); use a smaller dt";
+        check::fail("dt", s.str());
+      }
+    }
+  }
+  const detail::WallClock clock;
+  Eigen::VectorXd x = initial_state();
+  const Eigen::Index n = n_;
+  Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), tmp(n);
+  std::vector<double> work(nw * static_cast<std::size_t>(m_));
+  std::vector<double> bps = options.split_at_breakpoints ? breakpoint_times(t_end)
+                                                         : std::vector<double>{};
+  std::vector<detail::Recorder> rec(nw);
+  std::vector<detail::ContactTracker> trackers(nw);
+  std::vector<double> d_last(nw);
+  std::vector<Excitation::Cursor> cursors;
+  for (std::size_t k = 0; k < nw; ++k) cursors.push_back(excitations_[k].make_cursor());
+  const long n_rec = every_step ? n_steps + 1 : (last_on_grid ? n_steps : n_steps - 1) / stride + 1;
+  detail::check_output_size(static_cast<double>(n_rec) * static_cast<double>(nw), every_step,
+                            t_end);
+  auto record = [&](double t, bool track_only) {
+    for (std::size_t k = 0; k < nw; ++k) {
+      double* phi_r = work.data() + k * static_cast<std::size_t>(m_);
+      track_->shapes_at(contact_position(static_cast<Eigen::Index>(k), t), phi_r, nullptr);
+      const Point p = contact_point(static_cast<Eigen::Index>(k), t, x.data(), phi_r, cursors[k]);
+      if (!track_only)
+        rec[k].record(t, ImpactModel::ContactPoint{p.wheel, p.rail, p.excitation, p.compression,
+                                                   p.force});
+      d_last[k] = p.compression;
+    }
+  };
+  for (std::size_t k = 0; k < nw; ++k) rec[k].reserve(static_cast<std::size_t>(n_rec));
+  record(0.0, false);
+  for (std::size_t k = 0; k < nw; ++k) trackers[k].start(0.0, d_last[k]);
+  std::size_t ib = 0;
+  long steps = 0, splits = 0;
+  double t_prev = 0.0;
+  auto rk4_step = [&](double ta, double tb) {
+    const double h = tb - ta;
+    rhs(ta, x.data(), k1.data(), work);
+    tmp = x + 0.5 * h * k1;
+    rhs(ta + 0.5 * h, tmp.data(), k2.data(), work);
+    tmp = x + 0.5 * h * k2;
+    rhs(ta + 0.5 * h, tmp.data(), k3.data(), work);
+    tmp = x + h * k3;
+    rhs(tb, tmp.data(), k4.data(), work);
+    x += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+    ++steps;
+    // Contact tracking per wheel at every step end.
+    std::vector<double> before = d_last;
+    record(tb, true);
+    for (std::size_t k = 0; k < nw; ++k) trackers[k].step(t_prev, before[k], tb, d_last[k]);
+    t_prev = tb;
+  };
+  long until = stride;
+  for (long step = 0; step < n_steps; ++step) {
+    const double t0 = static_cast<double>(step) * dt;
+    const double t1 = (step + 1 == n_steps) ? t_end : static_cast<double>(step + 1) * dt;
+    double ta = t0;
+    const double tiny = 1e-9 * (t1 - t0);
+    while (ib < bps.size() && bps[ib] <= ta + tiny) ++ib;
+    while (ib < bps.size() && bps[ib] < t1 - tiny) {
+      rk4_step(ta, bps[ib]);
+      ta = bps[ib];
+      ++ib;
+      ++splits;
+    }
+    rk4_step(ta, t1);
+    if (!x.allFinite()) throw SolverError("RK4 diverged (several wheels): non-finite state",
+                                          "RK4_DIVERGED", t1);
+    const long nn = step + 1;
+    if (every_step) {
+      record(t1, false);
+    } else if (--until == 0) {
+      until = stride;
+      if (nn < n_steps || last_on_grid) record(static_cast<double>(nn) * dt, false);
+    }
+  }
+  MultiWheelResult out;
+  out.wheels.resize(nw);
+  for (std::size_t k = 0; k < nw; ++k) {
+    rec[k].fill(out.wheels[k], /*refine_peak=*/true);
+    trackers[k].finish(t_end);
+    out.wheels[k].contact_loss_intervals = trackers[k].take();
+  }
+  out.stats.method = "rk4";
+  out.stats.steps = steps;
+  out.stats.rhs_evaluations = 4 * steps;
+  out.stats.last_order = 4;
+  out.stats.breakpoint_stops = splits;
+  out.stats.wall_time = clock.seconds();
+  for (std::size_t k = 0; k < nw; ++k) out.wheels[k].stats = out.stats;
+  return out;
+}
+
+}  // namespace modalcpp

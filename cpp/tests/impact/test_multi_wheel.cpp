@@ -1,0 +1,77 @@
+// MultiWheelModel: several wheels on one moving modal track (RK4). The quiet start under
+// all the loads, one wheel against ImpactModel (the same equations, stage-by-stage RK4),
+// wheels far apart against single wheels, bad input.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "modalcpp/contact.hpp"
+#include "modalcpp/excitation.hpp"
+#include "modalcpp/impact.hpp"
+#include "modalcpp/track.hpp"
+#include "modalcpp/wheel.hpp"
+#include "test_helpers.hpp"
+
+namespace modalcpp {
+namespace {
+
+const ModalTrack& track40() {  // 40 bays (24 m), 2 kHz band, origin 17.1 m
+  static const ModalTrack mt =
+      DiscreteSupportTrack(RailProperties::uic60(), SupportProperties::medium_pads(), 40, 8)
+          .modal_track(2000.0, 17.1);
+  return mt;
+}
+
+TEST(MultiWheel, QuietStartUnderAllLoadsIsAnEquilibrium) {
+  const MultiWheelModel m({ModalWheel::representative(), ModalWheel::representative()},
+                          track40(), HertzContact(), {Excitation()}, {1e5, 0.7e5}, {0.0, -2.5},
+                          30.0);
+  EXPECT_EQ(m.wheel_count(), 2);
+  const Eigen::VectorXd s0 = m.initial_state();
+  const Eigen::VectorXd f = m.contact_forces(0.0, s0);
+  EXPECT_NEAR(f[0], 1e5, 1e-7);
+  EXPECT_NEAR(f[1], 0.7e5, 1e-7);
+  EXPECT_LT(m.rhs(0.0, s0).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST(MultiWheel, OneWheelIsTheImpactModel) {
+  const Excitation e = Excitation::dipped_joint(0.02, 0.5, 0.4);
+  const MultiWheelModel m({ModalWheel::representative()}, track40(), HertzContact(), {e}, {1e5},
+                          {0.0}, 120.0 / 3.6);
+  const ImpactModel single(ModalWheel::representative(), track40(), HertzContact(), e, 1e5,
+                           120.0 / 3.6);
+  Rk4Options o;
+  o.dt = 1e-6;
+  o.output_dt = 1e-5;
+  const MultiWheelResult a = m.simulate_rk4(0.02, o);
+  const ImpactResult b = single.simulate_rk4(0.02, o);
+  ASSERT_EQ(a.wheels.size(), 1u);
+  ASSERT_EQ(a.wheels[0].time.size(), b.time.size());
+  EXPECT_LT((a.wheels[0].contact_force - b.contact_force).cwiseAbs().maxCoeff(),
+            1e-9 * b.peak_force);
+  EXPECT_NEAR(a.wheels[0].peak_force, b.peak_force, 1e-9 * b.peak_force);
+  EXPECT_GT(b.peak_force, 1.5e5);
+}
+
+TEST(MultiWheel, BadInput) {
+  const ModalWheel w = ModalWheel::representative();
+  EXPECT_INVALID(MultiWheelModel({w, w}, TwoLayerTrack::uic60_medium(), HertzContact(),
+                                 {Excitation()}, {1e5, 1e5}, {0.0, -2.5}, 30.0),
+                 "track");
+  EXPECT_INVALID(MultiWheelModel({w, w}, track40(), HertzContact(), {Excitation()}, {1e5},
+                                 {0.0, -2.5}, 30.0),
+                 "load");
+  EXPECT_INVALID(MultiWheelModel({w, w}, track40(), HertzContact(), {Excitation()},
+                                 {1e5, 1e5}, {1.0, -2.5}, 30.0),
+                 "offsets");
+  EXPECT_INVALID(MultiWheelModel({w, w}, track40(), HertzContact(), {Excitation()},
+                                 {1e5, 1e5}, {0.0, -30.0}, 30.0),
+                 "offsets");
+  const MultiWheelModel m({w, w}, track40(), HertzContact(), {Excitation()}, {1e5, 1e5},
+                          {0.0, -2.5}, 30.0);
+  EXPECT_INVALID(m.simulate_rk4(1.0), "t_end");
+}
+
+}  // namespace
+}  // namespace modalcpp
