@@ -33,6 +33,10 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
     assert abs(dt["pinned_pinned_peak_hz"] / dt["pinned_pinned_estimate_hz"] - 1) < 0.1
     for line in dt["level_rail_lines"].values():  # spectral resolution 1 / 0.12 s
         assert abs(line["line_hz"] - line["V_over_d_hz"]) <= 1 / 0.12
+    bogie = dt["bogie_2_5_m"]  # fig12: two wheels 2.5 m apart over the joint
+    assert (tmp_path / bogie["figure"]).stat().st_size > 1000
+    assert bogie["trailing_peak_force_N"] > 1.5e5 and bogie["leading_peak_force_N"] > 1.5e5
+    assert 0 < bogie["trailing_max_abs_difference_N"] < 0.2 * bogie["trailing_alone_peak_force_N"]
     st = s["study"]  # fig11: peak force against speed for three dip angles
     assert (tmp_path / st["figure"]).stat().st_size > 1000 and st["failed"] == 0
     peaks = np.array(st["peak_force_N"])

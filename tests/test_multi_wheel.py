@@ -116,3 +116,22 @@ def test_bad_input(track):
         mc.ImpactModel(w, track, offsets=[1.0])
     with pytest.raises(ValueError, match="^t_end"):
         m.simulate(5.0, dt=1e-5)
+
+
+def _pair(spacing):
+    track = mc.DiscreteSupportTrack(bays=30, elements_per_bay=8).modal_track(2000.0)
+    w = mc.ModalWheel.representative()
+    return mc.ImpactModel([w, w], track, excitation=mc.DippedJoint(0.02, 0.5, 0.6),
+                          load=[W, 0.9 * W], offsets=[0.0, -spacing], speed=V)
+
+
+def test_sweep_reports_the_maximum_over_the_wheels_and_which_wheel():
+    table = mc.sweep(_pair, {"spacing": [2.5]}, t_end=0.012, executor=None, progress=False,
+                     dt=2e-6, output_dt=2e-6)
+    row = table.iloc[0]
+    assert row["status"] == "ok", row["error"]
+    res = _pair(2.5).simulate(0.012, dt=2e-6, output_dt=2e-6)
+    k = int(np.argmax(res.peak_force))
+    assert row["peak_force"] == res.peak_force[k] and row["peak_wheel"] == k
+    assert row["min_force"] == res.contact_force.min()
+    assert row["p2_force"] == max(res.low_pass_peak(100.0))

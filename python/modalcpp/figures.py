@@ -164,6 +164,30 @@ def sleeper_passing_figure(runs: dict, spacing: float, path) -> pathlib.Path:
     return save(fig, path)
 
 
+def bogie_figure(pair, single, spacing: float, path) -> pathlib.Path:
+    """Two wheels ``spacing`` (m) apart on the discrete track over a dipped joint: the
+    contact force of the leading and the trailing wheel (``pair``, a MultiWheelResult)
+    and of the trailing wheel alone (``single``, an ImpactResult on the same rail
+    positions), and the trailing wheel's difference from it."""
+    plt = _pyplot()
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
+    t = pair.time * 1e3
+    a1.plot(t, pair.contact_force[0] / 1e3, color="C0", lw=0.8, label="leading wheel")
+    a1.plot(t, pair.contact_force[1] / 1e3, color="C3", lw=0.8, label="trailing wheel")
+    a1.plot(single.time * 1e3, single.contact_force / 1e3, color="k", lw=0.6, ls="--",
+            label="trailing wheel alone")
+    a1.set_ylabel("contact force (kN)")
+    a1.set_title(f"Bogie, wheels {spacing:g} m apart, dipped joint on the discrete track",
+                 fontsize=10)
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3)
+    a2.plot(t, (pair.contact_force[1] - single.contact_force) / 1e3, color="C3", lw=0.8)
+    a2.set_xlabel("time (ms)")
+    a2.set_ylabel("trailing - alone (kN)")
+    a2.grid(alpha=0.3)
+    return save(fig, path)
+
+
 def sweep_figure(table, x: str, by: str | None, path, labels: dict[str, str]) -> pathlib.Path:
     """Peak contact force of a study (a :func:`modalcpp.sweep` table) against parameter
     ``x``, one line per value of ``by`` (or one line if None); with more swept parameters

@@ -107,12 +107,45 @@ def _discrete_track(out: pathlib.Path, case: ImpactCase) -> dict:
     dipped = ImpactModel(ModalWheel.representative(), modal, HertzContact(case.c_h),
                          case.excitation(), load=case.load, speed=case.speed)
     res = dipped.simulate(case.duration(), "rk4", dt=1e-6, output_dt=1e-6)
+    bogie = _bogie(out, case, modal)
     return {"dofs": int(track.dof_count), "modes_up_to_5kHz": int(modal.mode_count),
+            "bogie_2_5_m": bogie,
             "pinned_pinned_peak_hz": float(f[int(np.argmax(mid))]),
             "pinned_pinned_estimate_hz": pinned_pinned_frequency_hz(spacing=track.spacing),
             "level_rail_lines": lines,
             "dipped_joint_peak_force_N": res.peak_force, "dipped_joint_peak_time_s": res.peak_time,
-            "figures": ["fig8_discrete_track_receptance.png", "fig9_sleeper_passing.png"]}
+            "figures": ["fig8_discrete_track_receptance.png", "fig9_sleeper_passing.png",
+                        "fig12_bogie.png"]}
+
+
+#: The bogie of fig12: wheel spacing (m).
+BOGIE_SPACING = 2.5
+
+
+def _bogie(out: pathlib.Path, case: ImpactCase, modal) -> dict:
+    """Two representative wheels BOGIE_SPACING apart over the default dipped joint on the
+    discrete modal track (RK4), against the trailing wheel alone on the same rail
+    positions: the leading wheel's effect on the trailing wheel's impact."""
+    from .impact import ImpactModel
+    from .wheel import HertzContact, ModalWheel
+
+    d = BOGIE_SPACING
+    t_end = case.duration() + d / case.speed
+    w = ModalWheel.representative()
+    pair = ImpactModel([w, w], modal, HertzContact(case.c_h), case.excitation(),
+                       load=[case.load, case.load], offsets=[0.0, -d], speed=case.speed)
+    p = pair.simulate(t_end, dt=1e-6, output_dt=1e-6)
+    alone = ImpactModel(w, modal, HertzContact(case.c_h), case.excitation(), load=case.load,
+                        speed=case.speed, start=-d).simulate(t_end, dt=1e-6, output_dt=1e-6)
+    figures.bogie_figure(p, alone, d, out / "fig12_bogie.png")
+    diff = p.contact_force[1] - alone.contact_force
+    return {"spacing_m": d, "figure": "fig12_bogie.png",
+            "leading_peak_force_N": float(p.peak_force[0]),
+            "trailing_peak_force_N": float(p.peak_force[1]),
+            "trailing_alone_peak_force_N": float(alone.peak_force),
+            "trailing_max_abs_difference_N": float(np.abs(diff).max()),
+            "trailing_p2_force_N": float(p.wheel(1).low_pass_peak(100.0)),
+            "trailing_alone_p2_force_N": float(alone.low_pass_peak(100.0))}
 
 
 #: The study of fig11: speeds (km/h) by dip angles (mrad) on the default case; RK4 at

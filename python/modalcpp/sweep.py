@@ -20,7 +20,7 @@ import numpy as np
 
 from . import _core
 from .cases import ImpactCase
-from .impact import ImpactModel, ImpactResult
+from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
 from .study_store import StudyStore, jsonable
 
 #: Cut-off (Hz) of the low-pass filter behind the ``p2_force`` metric.
@@ -36,6 +36,13 @@ DEFAULT_METRICS = {
                 "backward) 2nd-order Butterworth filter (ImpactResult.low_pass_peak)",
 }
 
+#: Added for several wheels on one track (MultiWheelResult): the metrics above are then
+#: the maximum over the wheels (min_force the minimum), and these say which wheel.
+MULTI_WHEEL_METRICS = {
+    "peak_wheel": "index of the wheel that reached peak_force (0: the first)",
+    "p2_wheel": "index of the wheel that reached p2_force",
+}
+
 #: How often Dask runs a case again after its task failed (e.g. the worker died).
 DASK_RETRIES = 2
 
@@ -44,8 +51,18 @@ _SIMULATE_OPTIONS = tuple(p for p in inspect.signature(ImpactModel.simulate).par
                           if p not in ("self", "t_end", "method"))
 
 
-def default_metrics(result: ImpactResult) -> dict[str, float]:
-    """The :data:`DEFAULT_METRICS` of one result (``p2_force`` needs a uniform grid)."""
+def default_metrics(result: ImpactResult | MultiWheelResult) -> dict[str, float]:
+    """The :data:`DEFAULT_METRICS` of one result (``p2_force`` needs a uniform grid); for
+    several wheels the maximum over the wheels plus :data:`MULTI_WHEEL_METRICS`."""
+    if isinstance(result, MultiWheelResult):
+        per = [default_metrics(result.wheel(k)) for k in range(result.wheel_count)]
+        kp = int(np.argmax([m["peak_force"] for m in per]))
+        k2 = int(np.argmax([m["p2_force"] for m in per]))
+        return {"peak_force": per[kp]["peak_force"], "peak_time": per[kp]["peak_time"],
+                "min_force": min(m["min_force"] for m in per),
+                "contact_loss_time": max(m["contact_loss_time"] for m in per),
+                "p2_force": per[k2]["p2_force"], "peak_wheel": float(kp),
+                "p2_wheel": float(k2)}
     loss = result.contact_loss_intervals
     return {
         "peak_force": float(result.peak_force),
@@ -74,7 +91,7 @@ class _Study:
         else:
             model = self.factory(**params)
             end = self.t_end
-        if not isinstance(model, ImpactModel):
+        if not isinstance(model, (ImpactModel, MultiWheelImpactModel)):
             raise TypeError(f"factory: returned a {type(model).__name__}, not an ImpactModel")
         return model, (end(**params) if callable(end) else end)
 
@@ -174,7 +191,7 @@ def _check(factory, params: list[str], t_end, method: str, metrics, options: dic
         raise TypeError(f"simulate_options: unknown option {', '.join(map(repr, unknown))}; "
                         f"ImpactModel.simulate takes {', '.join(_SIMULATE_OPTIONS)}")
     metrics = {} if metrics is None else dict(metrics)
-    reserved = set(DEFAULT_METRICS) | set(_RESULT_COLUMNS) | set(params)
+    reserved = set(DEFAULT_METRICS) | set(MULTI_WHEEL_METRICS) | set(_RESULT_COLUMNS) | set(params)
     for name, fn in metrics.items():
         if not isinstance(name, str) or name in reserved:
             raise ValueError(f"metrics: {name!r} is already a column (a default metric, a "
@@ -334,7 +351,9 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
     finally:
         bar.close()
 
-    names = [*DEFAULT_METRICS, *metrics]
+    multi = [m for m in MULTI_WHEEL_METRICS
+             if any(m in r.get("metrics", {}) for r in records.values())]
+    names = [*DEFAULT_METRICS, *multi, *metrics]
     rows = []
     for i, c in enumerate(cases):
         r = records[i]
