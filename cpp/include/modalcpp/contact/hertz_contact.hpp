@@ -31,7 +31,7 @@ class HertzContact {
   // f >= 0 solving f = c_h (u - c f)^1.5, i.e. delta = u - c f with f = force(delta).
   // 0 for u <= 0, NaN for a NaN u; c == 0 gives force(u) exactly. Solved by safeguarded
   // Newton on the monotone convex h(s) = s^2 + c c_h s^3 - u in s = sqrt(delta), started
-  // above the root (so the iterates decrease monotonically) and kept in the bracket.
+  // from the linearised series spring and kept in a bracket (bisection otherwise).
   // `delta` (if not null) receives the Hertz compression u - c f.
   double series_force(double u, double c, double* delta = nullptr) const {
     if (c == 0.0) {
