@@ -178,3 +178,17 @@ def test_modal_wheel_from_modes_with_residual():
     assert (w2.residual_flexibility, w2.load_residual_flexibility) == (2e-10, 0.5e-10)
     with pytest.raises(ValueError, match="^contact"):
         rep.with_residual_flexibility(-1e-10)
+
+
+def test_fe_wheel_pickles_with_its_option(model):
+    import pickle
+
+    M, K, dofs = model
+    for flag in (True, False):
+        w = FeWheel(M, K, "contact", "hub", dofs=dofs, residual_flexibility=flag)
+        w2 = pickle.loads(pickle.dumps(w))
+        assert w2.residual_flexibility == flag
+        a, b = w.modal_wheel(), w2.modal_wheel()
+        np.testing.assert_array_equal(a.omega, b.omega)
+        assert a.residual_flexibility == b.residual_flexibility
+        assert a.load_residual_flexibility == b.load_residual_flexibility

@@ -48,6 +48,13 @@ class FeWheel:
                  residual_flexibility: bool = True) -> None:
         self._impl = fe_wheel_impl(M, K, contact_dof, load_dof, load_weights,
                                    max_frequency_hz, damping, dofs, residual_flexibility)
+        self._args = (M, K, contact_dof, load_dof, load_weights, max_frequency_hz, damping,
+                      dofs, residual_flexibility)
+
+    def __reduce__(self):
+        # From the constructor's arguments (the band is solved again, deterministically),
+        # residual_flexibility included.
+        return (FeWheel, self._args)
 
     dof = property(lambda self: self._impl.dof, doc="number of DOFs n")
     contact_dof = property(lambda self: self._impl.contact_dof)
