@@ -317,7 +317,28 @@ void register_impact(py::module_& m) {
             return model.simulate_rk4(t_end, o);
           },
           "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
-          "check_stability"_a = true);
+          "check_stability"_a = true)
+      .def(
+          "simulate_cvode",
+          [](const MultiWheelModel& model, double t_end, const std::string& variant, double rtol,
+             std::optional<VectorXd> atol, long max_num_steps, std::optional<double> output_dt,
+             int max_order) {
+            modalcpp::CvodeOptions o;
+            o.variant = variant_from_string(variant);
+            o.rtol = rtol;
+            o.atol = std::move(atol);
+            o.max_num_steps = max_num_steps;
+            o.output_dt = output_dt;
+            o.max_order = max_order;
+            py::gil_scoped_release release;
+            return model.simulate_cvode(t_end, o);
+          },
+          "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
+          "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0)
+      .def("jacobian",
+           py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(
+               &MultiWheelModel::jacobian, py::const_),
+           "t"_a, "state"_a);
 }
 
 }  // namespace modalcpp_bindings

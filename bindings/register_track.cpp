@@ -197,7 +197,8 @@ void register_track(py::module_& m) {
       .def(py::init<modalcpp::RailProperties, modalcpp::SupportProperties, int, int>(), "rail"_a,
            "support"_a, "bays"_a = 60, "elements_per_bay"_a = 48)
       .def_static("elements_per_bay_for", &DiscreteSupportTrack::elements_per_bay_for,
-                  "max_frequency_hz"_a, "rail"_a = modalcpp::RailProperties::uic60(),
+                  "max_frequency_hz"_a,
+                  py::arg_v("rail", modalcpp::RailProperties::uic60(), "RailProperties.uic60()"),
                   "spacing"_a = 0.6)
       .def_property_readonly("rail", &DiscreteSupportTrack::rail)
       .def_property_readonly("support", &DiscreteSupportTrack::support)

@@ -110,8 +110,12 @@ def test_bad_input(track):
     with pytest.raises(ValueError, match="^load"):
         mc.ImpactModel([w, w, w], track, load=[W, W], offsets=[0.0, -2.5, -5.0])
     m = mc.ImpactModel([w, w], track, offsets=[0.0, -2.5])
-    with pytest.raises(ValueError, match="^method"):
+    with pytest.raises(ValueError, match="^output_dt"):
         m.simulate(0.01, "cvode")
+    with pytest.raises(TypeError, match="dt"):
+        m.simulate(0.01, "cvode", dt=1e-6, output_dt=1e-5)
+    with pytest.raises(ValueError, match="^method"):
+        m.simulate(0.01, "euler")
     with pytest.raises(ValueError, match="^offsets"):
         mc.ImpactModel(w, track, offsets=[1.0])
     with pytest.raises(ValueError, match="^t_end"):
@@ -135,3 +139,24 @@ def test_sweep_reports_the_maximum_over_the_wheels_and_which_wheel():
     assert row["peak_force"] == res.peak_force[k] and row["peak_wheel"] == k
     assert row["min_force"] == res.contact_force.min()
     assert row["p2_force"] == max(res.low_pass_peak(100.0))
+
+
+def test_cvode_agrees_with_rk4_and_its_jacobian_with_finite_differences():
+    m = _pair(2.5)
+    r = m.simulate(0.012, dt=1e-6, output_dt=1e-5)
+    c = m.simulate(0.012, "cvode", rtol=1e-9, output_dt=1e-5)
+    assert c.contact_force.shape == r.contact_force.shape
+    assert np.abs(c.contact_force - r.contact_force).max() < 1e-5 * r.peak_force.max()
+    np.testing.assert_allclose(c.peak_force, r.peak_force, rtol=1e-5)
+    assert c.stats.breakpoint_stops > 0
+    # The Jacobian (CVODE's) against central differences of the right-hand side.
+    s = m.initial_state() * (1 + 1e-6 * np.sin(np.arange(m.state_size)))
+    t = 0.0031
+    J = m.jacobian(t, s)
+    h = np.maximum(1e-7 * np.abs(s), 1e-12)
+    for j in range(0, m.state_size, 7):
+        e = np.zeros(m.state_size)
+        e[j] = h[j]
+        col = (m.rhs(t, s + e) - m.rhs(t, s - e)) / (2 * h[j])
+        scale = np.maximum(np.abs(J).max(axis=1), 1.0)
+        assert np.all(np.abs(J[:, j] - col) < 1e-5 * scale), j

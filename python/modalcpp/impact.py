@@ -179,8 +179,7 @@ class MultiWheelImpactModel:
     it): wheel k at rail position ``excitation_origin + start + offsets[k] + speed t``
     with its own Hertz contact, load and excitation (seen at its own position), the
     wheels coupled through the rail's modes; quiet start under all the loads together.
-    RK4 only (``simulate(method="cvode")`` raises ValueError): the CVODE path with a
-    rank-n_wheels update is not implemented."""
+    RK4 and CVODE (a rank-n_wheels Woodbury update in the Newton solve)."""
 
     def __init__(self, wheel=None, track=None, contact=None, excitation=None, load=1e5,
                  speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
@@ -222,19 +221,42 @@ class MultiWheelImpactModel:
                               self.loads, self.speed, self.start, self.offsets))
 
     def simulate(self, t_end: float, method: Literal["rk4", "cvode"] = "rk4", *,
-                 dt: float = 1e-6, output_dt: float | None = None,
-                 split_at_breakpoints: bool = True,
-                 check_stability: bool = True) -> MultiWheelResult:
-        """RK4 (stage by stage, split at every wheel's node crossings and excitation
-        breakpoints) from the quiet start to ``t_end`` (s); options as
-        :meth:`ImpactModel.simulate`."""
-        if method != "rk4":
-            raise ValueError(f"method: several wheels run with 'rk4' only (CVODE is not "
-                             f"implemented for several wheels), got {method!r}")
+                 dt: float = _Default(1e-6), output_dt: float | None = None,
+                 split_at_breakpoints: bool = _Default(True),
+                 check_stability: bool = _Default(True),
+                 variant: Literal["bdf", "adams"] = _Default("bdf"),
+                 rtol: float = _Default(1e-8), atol=_Default(None),
+                 max_num_steps: int = _Default(100_000),
+                 max_order: int = _Default(0)) -> MultiWheelResult:
+        """From the quiet start to ``t_end`` (s). ``method="rk4"``: stage by stage, split
+        at every wheel's node crossings and excitation breakpoints (options as
+        :meth:`ImpactModel.simulate`). ``method="cvode"``: CVODE with the Newton systems
+        solved by a rank-n_wheels Woodbury update (O(n) per solve), stops at breakpoints
+        and at each wheel's contact roots; ``output_dt`` is required."""
+        if method not in ("rk4", "cvode"):
+            raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
+        _check_method_options(method, {
+            "dt": dt, "split_at_breakpoints": split_at_breakpoints,
+            "check_stability": check_stability, "variant": variant, "rtol": rtol,
+            "atol": atol, "max_num_steps": max_num_steps, "max_order": max_order})
         out = None if output_dt is None else as_scalar(output_dt, "output_dt")
-        return MultiWheelResult(self._impl.simulate_rk4(
-            as_scalar(t_end, "t_end"), as_scalar(dt, "dt"), out, bool(split_at_breakpoints),
-            bool(check_stability)))
+        t_end = as_scalar(t_end, "t_end")
+        if method == "rk4":
+            return MultiWheelResult(self._impl.simulate_rk4(
+                t_end, as_scalar(_value(dt), "dt"), out, bool(_value(split_at_breakpoints)),
+                bool(_value(check_stability))))
+        a = _value(atol)
+        if a is not None:
+            a = as_float_array(a, "atol", (0, 1))
+            a = np.full(self.state_size, float(a)) if a.ndim == 0 else a
+        return MultiWheelResult(self._impl.simulate_cvode(
+            t_end, _value(variant), as_scalar(_value(rtol), "rtol"), a,
+            as_count(_value(max_num_steps), "max_num_steps"), out,
+            as_count(_value(max_order), "max_order")))
+
+    def jacobian(self, t: float, state) -> np.ndarray:
+        """Analytic Jacobian df/dstate (the one CVODE uses)."""
+        return self._impl.jacobian(as_scalar(t, "t"), as_float_array(state, "state", 1))
 
     def initial_state(self) -> np.ndarray:
         return self._impl.initial_state()

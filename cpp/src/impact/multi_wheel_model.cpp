@@ -156,6 +156,69 @@ Eigen::VectorXd MultiWheelModel::contact_forces(double t,
   return f;
 }
 
+double MultiWheelModel::compression(Eigen::Index k, double t, const double* s) const {
+  const Eigen::VectorXd phi_r = track_->shapes_at(contact_position(k, t));
+  Excitation::Cursor cursor = excitations_[static_cast<std::size_t>(k)].make_cursor();
+  return contact_point(k, t, s, phi_r.data(), cursor).compression;
+}
+
+void MultiWheelModel::jacobian(double t, const double* s, double* jac, Eigen::Index ld,
+                               double* ks, double* phis) const {
+  const Eigen::Index n = n_, m = m_, qo = offset_of_.back();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) jac[i + j * ld] = 0.0;
+  auto J = [&](Eigen::Index i, Eigen::Index j) -> double& { return jac[i + j * ld]; };
+  for (Eigen::Index i = 0; i < m; ++i) {
+    J(qo + i, qo + m + i) = 1.0;
+    J(qo + m + i, qo + i) = -w2_[i];
+    J(qo + m + i, qo + m + i) = -c_[i];
+  }
+  Eigen::VectorXd phi_r(m);
+  for (std::size_t k = 0; k < wheels_.size(); ++k) {
+    const ModalWheel& w = wheels_[k];
+    const Eigen::Index o = offset_of_[k], nm = w.mode_count();
+    for (Eigen::Index i = 0; i < nm; ++i) {
+      J(o + i, o + nm + i) = 1.0;
+      J(o + nm + i, o + i) = -w.omega()[i] * w.omega()[i];
+      J(o + nm + i, o + nm + i) = -2.0 * w.damping()[i] * w.omega()[i];
+    }
+    const double x = contact_position(static_cast<Eigen::Index>(k), t);
+    track_->shapes_at(x, phi_r.data(), nullptr);
+    Excitation::Cursor cursor = excitations_[k].make_cursor();
+    const Point p = contact_point(static_cast<Eigen::Index>(k), t, s, phi_r.data(), cursor);
+    double kc = contact_.stiffness(p.compression);
+    if (w.has_residual_flexibility() || track_->has_residual_flexibility())
+      kc = contact_.series_stiffness(p.compression,
+                                     w.residual_flexibility() + track_->residual_at(x));
+    if (ks != nullptr) ks[k] = kc;
+    if (phis != nullptr)
+      for (Eigen::Index i = 0; i < m; ++i) phis[k * static_cast<std::size_t>(m) + i] = phi_r[i];
+    if (kc == 0.0) continue;
+    // f_k = f(delta_k), d delta_k / ds = [phi_w at wheel k's y, -phi_r at q];
+    // f_k enters wheel k's velocity rows with -phi_w, the track's with +phi_r.
+    const Eigen::VectorXd& phi = w.contact_shapes();
+    for (Eigen::Index j = 0; j < nm; ++j) {
+      const double kp = kc * phi[j];
+      for (Eigen::Index i = 0; i < nm; ++i) J(o + nm + i, o + j) -= phi[i] * kp;
+      for (Eigen::Index i = 0; i < m; ++i) J(qo + m + i, o + j) += phi_r[i] * kp;
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double kq = kc * phi_r[j];
+      if (kq == 0.0) continue;
+      for (Eigen::Index i = 0; i < nm; ++i) J(o + nm + i, qo + j) += phi[i] * kq;
+      for (Eigen::Index i = 0; i < m; ++i) J(qo + m + i, qo + j) -= phi_r[i] * kq;
+    }
+  }
+}
+
+Eigen::MatrixXd MultiWheelModel::jacobian(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  check::size("s", s.size(), n_, "state_size()");
+  const Eigen::VectorXd sc = s;
+  Eigen::MatrixXd jac(n_, n_);
+  jacobian(t, sc.data(), jac.data(), n_, nullptr, nullptr);
+  return jac;
+}
+
 Eigen::VectorXd MultiWheelModel::initial_state() const {
   const std::size_t nw = wheels_.size();
   Eigen::VectorXd s = Eigen::VectorXd::Zero(n_);

@@ -75,3 +75,34 @@ TEST(MultiWheel, BadInput) {
 
 }  // namespace
 }  // namespace modalcpp
+
+namespace modalcpp {
+namespace {
+
+// CVODE (Woodbury rank-2 Newton solve) against RK4 on two wheels 2.5 m apart over a joint.
+TEST(MultiWheel, CvodeAgreesWithRk4) {
+  const Excitation e = Excitation::dipped_joint(0.02, 0.5, 0.4);
+  const MultiWheelModel m({ModalWheel::representative(), ModalWheel::representative()},
+                          track40(), HertzContact(), {e}, {1e5, 0.9e5}, {0.0, -2.5},
+                          120.0 / 3.6, 0.0);
+  Rk4Options o;
+  o.dt = 1e-6;
+  o.output_dt = 1e-5;
+  CvodeOptions c;
+  c.rtol = 1e-9;
+  c.output_dt = 1e-5;
+  const MultiWheelResult a = m.simulate_rk4(0.015, o), b = m.simulate_cvode(0.015, c);
+  ASSERT_EQ(b.wheels.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    ASSERT_EQ(a.wheels[k].time.size(), b.wheels[k].time.size());
+    EXPECT_LT((a.wheels[k].contact_force - b.wheels[k].contact_force).cwiseAbs().maxCoeff(),
+              1e-5 * a.wheels[k].peak_force);
+  }
+  EXPECT_GT(b.stats.breakpoint_stops, 0);
+  CvodeOptions bad = c;
+  bad.output_dt.reset();
+  EXPECT_INVALID(m.simulate_cvode(0.015, bad), "output_dt");
+}
+
+}  // namespace
+}  // namespace modalcpp

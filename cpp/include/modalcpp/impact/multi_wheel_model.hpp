@@ -72,6 +72,22 @@ class MultiWheelModel {
   // its own load) as in ImpactModel::simulate_rk4; factored_step, initial_condition and
   // initial_state are not used.
   MultiWheelResult simulate_rk4(double t_end, const Rk4Options& options = {}) const;
+  // CVODE (BDF or Adams: variant, rtol, atol (empty: the scales of each wheel's
+  // single-wheel ImpactModel::default_atol, the track's the largest over the wheels),
+  // max_num_steps, max_order; output_dt is required: several wheels record on a uniform
+  // grid). Integrates the deviation from the quiet start, stops at every breakpoint and
+  // at every root of a wheel's compression (restart). The Newton matrix is block diagonal
+  // (one 2x2 block per wheel mode and track mode) plus the contact terms, one rank-one
+  // term per wheel: solved by the Woodbury identity in O(n n_wheels) per solve.
+  MultiWheelResult simulate_cvode(double t_end, const CvodeOptions& options) const;
+  // Dense Jacobian df/ds (column-major, leading dimension ld, every entry written) at
+  // (t, s); per wheel the contact stiffness (the Hertz or series tangent) into ks
+  // (n_wheels) and the rail shapes at x_k(t) into phis (n_wheels x modes) when not null.
+  void jacobian(double t, const double* s, double* jac, Eigen::Index ld, double* ks,
+                double* phis) const;
+  Eigen::MatrixXd jacobian(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
+  // Wheel k's Hertz compression (m) at (t, s).
+  double compression(Eigen::Index k, double t, const double* s) const;
 
  private:
   struct Point {
