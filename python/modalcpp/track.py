@@ -143,19 +143,29 @@ class ModalTrack(_core.ModalTrack):
     mass-normalised; ``element_length`` (m); ``shear_parameter`` Phi = 12 EI / (kappa G A
     L^2) of the elements (0: Euler-Bernoulli); ``excitation_origin`` (m, the rail
     position of the excitation's x = 0); ``end_margin`` (m, how close to a rail end the
-    contact point may come). Usually built by :meth:`DiscreteSupportTrack.modal_track`.
-    Pickles through the compiled class (its modes, shapes and excitation origin).
+    contact point may come); ``residual_band`` (None, or (2 nodes, 4): the residual static
+    flexibility of the modes above the band, see :meth:`residual_at`). Usually built by
+    :meth:`DiscreteSupportTrack.modal_track`. Pickles through the compiled class (its
+    modes, shapes, excitation origin and residual band).
     """
 
     def __init__(self, omega, damping, rail_shapes, element_length: float, shear_parameter: float,
-                 excitation_origin: float, end_margin: float = 0.0) -> None:
+                 excitation_origin: float, end_margin: float = 0.0, residual_band=None) -> None:
         w = as_float_array(omega, "omega", 1)
         shapes = as_float_array(rail_shapes, "rail_shapes", 2)
+        band = (np.zeros((0, 0)) if residual_band is None
+                else as_float_array(residual_band, "residual_band", 2))
         super().__init__(w, per_mode(damping, w.shape[0]), shapes,
                          as_scalar(element_length, "element_length"),
                          as_scalar(shear_parameter, "shear_parameter"),
                          as_scalar(excitation_origin, "excitation_origin"),
-                         as_scalar(end_margin, "end_margin"))
+                         as_scalar(end_margin, "end_margin"), band)
+
+    def residual_at(self, x: float) -> float:
+        """The residual static flexibility (m/N) of the contact point at rail position
+        ``x`` (m): N(x)^T (K^-1 - P Omega^-2 P^T) N(x), exact per element; 0 without a
+        residual band."""
+        return self.residual_at_scalar(as_scalar(x, "x"))
 
     @classmethod
     def _wrap(cls, t: _core.ModalTrack) -> ModalTrack:
@@ -168,11 +178,14 @@ class ModalTrack(_core.ModalTrack):
         return self.shapes_at_scalar(as_scalar(x, "x"))
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Modal point receptance (m/N) at the excitation origin, at ``f_hz`` (Hz)."""
-        return _receptance(self, f_hz)
+        """Modal point receptance (m/N) at the excitation origin, at ``f_hz`` (Hz), residual
+        flexibility included (:meth:`receptance_at` there)."""
+        return self.receptance_at(self.excitation_origin, f_hz)
 
     def receptance_at(self, x: float, f_hz) -> np.ndarray:
-        """Modal point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz)."""
+        """Modal point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz), plus
+        the residual flexibility :meth:`residual_at` when the track carries one (then its
+        0 Hz value is the FE model's static flexibility)."""
         return self.receptance_at_array(as_scalar(x, "x"),
                                         np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
 
@@ -187,7 +200,10 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
     ``bays + 1`` discrete supports (pad spring, sleeper mass, ballast spring; per rail
     seat) at the spacing ``support.sleeper_spacing``, rail from 0 to ``bays * d`` with
     free ends over the first and last support. Defaults: UIC60 on medium pads (350 MN/m,
-    162 kg, 50 MN/m, d = 0.6 m), 60 bays, 12 elements per bay.
+    162 kg, 50 MN/m, d = 0.6 m), 60 bays, 48 elements per bay (12.5 mm elements: the
+    track's modes up to 5 kHz within 0.2 % of a converged mesh's). ``elements_per_bay=None``
+    chooses it from ``max_frequency_hz`` (Hz, the band you will ask :meth:`modal_track`
+    for) by :meth:`elements_per_bay_for`.
 
     DOFs: rail node i has w at 2 i and theta at 2 i + 1, then one DOF per sleeper.
     ``mass``/``stiffness`` (and the parts ``rail_stiffness``, ``pad_stiffness``,
@@ -198,15 +214,28 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
 
     def __init__(self, rail: _core.RailProperties | None = None,
                  support: _core.SupportProperties | None = None, bays: int = 60,
-                 elements_per_bay: int = 12) -> None:
+                 elements_per_bay: int | None = 48, max_frequency_hz: float = 5000.0) -> None:
         rail = _core.RailProperties.uic60() if rail is None else rail
         support = _core.SupportProperties.medium_pads() if support is None else support
         if not isinstance(rail, _core.RailProperties):
             raise TypeError(f"rail: expected RailProperties, got {type(rail).__name__}")
         if not isinstance(support, _core.SupportProperties):
             raise TypeError(f"support: expected SupportProperties, got {type(support).__name__}")
+        if elements_per_bay is None:
+            elements_per_bay = self.elements_per_bay_for(max_frequency_hz, rail,
+                                                         support.sleeper_spacing)
         super().__init__(rail, support, as_count(bays, "bays"),
                          as_count(elements_per_bay, "elements_per_bay"))
+
+    @staticmethod
+    def elements_per_bay_for(max_frequency_hz: float, rail: _core.RailProperties | None = None,
+                             spacing: float = 0.6) -> int:
+        """Elements per bay for a band up to ``max_frequency_hz`` (Hz): 32 per shear
+        wavelength of the rail at the band's top, at least 12 (48 for UIC60 at 5 kHz),
+        so that the modes up to there are within 0.2 % of a converged mesh's."""
+        rail = _core.RailProperties.uic60() if rail is None else rail
+        return _core.DiscreteSupportTrack.elements_per_bay_for(
+            as_scalar(max_frequency_hz, "max_frequency_hz"), rail, as_scalar(spacing, "spacing"))
 
     def receptance(self, x: float, f_hz) -> np.ndarray:
         """Direct point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz >= 0)."""
@@ -214,15 +243,24 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
                                      np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
 
     def modal_track(self, max_frequency_hz: float = 5000.0,
-                    excitation_origin: float | None = None) -> ModalTrack:
+                    excitation_origin: float | None = None,
+                    residual_flexibility: bool = True) -> ModalTrack:
         """The modes up to ``max_frequency_hz`` (Hz) as a :class:`ModalTrack`; the default
-        ``excitation_origin`` is mid-span of bay ``bays // 4`` (m)."""
+        ``excitation_origin`` is mid-span of bay ``bays // 4`` (m).
+        ``residual_flexibility`` (default True): the track carries the residual static
+        flexibility of the modes above the band, exact per element, so that its static
+        receptance is the FE model's anywhere (:meth:`ModalTrack.residual_at`)."""
         fmax = as_scalar(max_frequency_hz, "max_frequency_hz")
-        if excitation_origin is None:
-            t = super().modal_track(fmax)
-        else:
-            t = super().modal_track(fmax, as_scalar(excitation_origin, "excitation_origin"))
-        return ModalTrack._wrap(t)
+        if not isinstance(residual_flexibility, (bool, np.bool_)):
+            raise TypeError("residual_flexibility: expected True or False, got "
+                            f"{type(residual_flexibility).__name__}")
+        origin = (self.default_excitation_origin if excitation_origin is None
+                  else as_scalar(excitation_origin, "excitation_origin"))
+        return ModalTrack._wrap(super().modal_track(fmax, origin, bool(residual_flexibility)))
+
+    def static_flexibility(self, x: float) -> float:
+        """The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at ``x`` (m)."""
+        return super().static_flexibility(as_scalar(x, "x"))
 
     def __reduce__(self):
         return (DiscreteSupportTrack, (self.rail, self.support, self.bays, self.elements_per_bay))

@@ -311,7 +311,7 @@ int structured_jac_fn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* da
   try {
     const double* s = run->full_cb(N_VGetArrayPointer(y));
     std::vector<double>& saved = detail::contact_matrix_data(J);
-    saved[0] = run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
+    saved[0] = run->model->contact_stiffness_raw(t, s, run->cursor);
     run->model->modal_track()->shapes_at(run->model->contact_position(t), saved.data() + 1,
                                          nullptr);
     return 0;
@@ -328,7 +328,7 @@ int block_jac_fn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N
   try {
     const double* s = run->full_cb(N_VGetArrayPointer(y));
     detail::contact_matrix_data(J)[0] =
-        run->model->contact().stiffness(run->model->compression_raw(t, s, run->cursor));
+        run->model->contact_stiffness_raw(t, s, run->cursor);
     return 0;
   } catch (...) {
     run->exception = std::current_exception();

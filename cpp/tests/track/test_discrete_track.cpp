@@ -183,6 +183,99 @@ TEST(DiscreteTrack, ModalStaticStateIsTheMassWeightedTransform) {
   }
 }
 
+// The residual flexibility of the modes above the band, exact per element: the modal
+// track's static receptance at the contact point equals the FE model's N^T K^-1 N
+// (independently: one sparse static solve per position) anywhere along a bay; without
+// it the band alone is 0.8 % short. The goal is 0.05 %.
+TEST(DiscreteTrack, ResidualFlexibilityMakesTheStaticReceptanceTheFeOne) {
+  const DiscreteSupportTrack t;  // the default 60-bay track
+  const ModalTrack on = t.modal_track(5000.0, t.default_excitation_origin(), true);
+  const ModalTrack off = t.modal_track(5000.0, t.default_excitation_origin(), false);
+  EXPECT_TRUE(on.has_residual_flexibility());
+  EXPECT_FALSE(off.has_residual_flexibility());
+  const Eigen::VectorXd f0 = Eigen::VectorXd::Zero(1);
+  double worst_on = 0.0, worst_off = 0.0, best_off = 1.0;
+  const double x0 = 15.0 * t.spacing();  // bay 15, sleeper to sleeper, 97 positions
+  for (int i = 0; i <= 96; ++i) {
+    const double x = x0 + t.spacing() * i / 96.0;
+    const double fe = t.static_flexibility(x);
+    const double e_on = std::abs(on.receptance_at(x, f0)[0].real() / fe - 1.0);
+    const double e_off = std::abs(off.receptance_at(x, f0)[0].real() / fe - 1.0);
+    worst_on = std::max(worst_on, e_on);
+    worst_off = std::max(worst_off, e_off);
+    best_off = std::min(best_off, e_off);
+    EXPECT_EQ(on.receptance_at(x, f0)[0].imag(), 0.0);
+  }
+  std::cout << "static receptance error along a bay: with residual " << worst_on
+            << ", band only " << best_off << " - " << worst_off << "\n";
+  RecordProperty("static_receptance_error_with_residual", std::to_string(worst_on));
+  RecordProperty("static_receptance_error_band_only", std::to_string(worst_off));
+  EXPECT_LT(worst_on, 5e-4);
+  EXPECT_LT(worst_on, 1e-9);  // exact per element: round-off only
+  EXPECT_GT(best_off, 3e-3);
+  // The slope of residual_at against central differences, inside an element.
+  const double x = x0 + 0.013, h = 1e-6;
+  double slope = 0.0;
+  const double c = on.residual_at(x, &slope);
+  EXPECT_GT(c, 0.0);
+  EXPECT_NEAR(slope, (on.residual_at(x + h) - on.residual_at(x - h)) / (2.0 * h),
+              1e-5 * std::abs(c) / t.element_length());
+  EXPECT_EQ(off.residual_at(x), 0.0);
+  // At dynamic frequencies the residual adds the same real constant to the modal sum.
+  const Eigen::VectorXd fz = Eigen::VectorXd::LinSpaced(3, 100.0, 2000.0);
+  const Eigen::VectorXcd h_on = on.receptance_at(x, fz), h_off = off.receptance_at(x, fz);
+  for (Eigen::Index i = 0; i < fz.size(); ++i) {
+    EXPECT_NEAR((h_on[i] - h_off[i]).real(), c, 1e-12 * std::abs(h_off[i]));
+    EXPECT_EQ(h_on[i].imag(), h_off[i].imag());
+  }
+  EXPECT_INVALID(ModalTrack(on.omega(), on.damping(), on.rail_shapes(), on.element_length(),
+                            on.shear_parameter(), 9.0, 0.0, Eigen::MatrixXd::Zero(4, 4)),
+                 "residual_band");
+}
+
+// Mesh convergence: the track's natural frequencies up to the band's top against a
+// converged mesh (192 elements per bay, 4x finer than the default): the default 48
+// (= elements_per_bay_for(5 kHz)) holds them within 0.2 %, elements_per_bay_for(3 kHz)
+// does the same for a 3 kHz band, the old default 12 did not (2 %), and the error falls
+// as h^2.
+Eigen::VectorXd track_frequencies_hz(int epb, double fmax) {
+  const DiscreteSupportTrack t(RailProperties::uic60(), SupportProperties::medium_pads(), 20,
+                               epb);
+  return t.modal_track(1.05 * fmax, t.default_excitation_origin(), false).omega() /
+         (2.0 * 3.14159265358979323846);
+}
+
+double worst_relative_error(const Eigen::VectorXd& f, const Eigen::VectorXd& ref, double fmax) {
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < f.size() && f[k] <= fmax; ++k)
+    worst = std::max(worst, std::abs(f[k] / ref[k] - 1.0));
+  return worst;
+}
+
+TEST(DiscreteTrack, DefaultMeshHoldsTheModesToTheBandsTop) {
+  EXPECT_EQ(DiscreteSupportTrack().elements_per_bay(), 48);
+  EXPECT_EQ(DiscreteSupportTrack::elements_per_bay_for(5000.0), 48);
+  EXPECT_EQ(DiscreteSupportTrack::elements_per_bay_for(100.0), 12);
+  const int epb3 = DiscreteSupportTrack::elements_per_bay_for(3000.0);
+  EXPECT_EQ(epb3, 29);
+  const Eigen::VectorXd ref = track_frequencies_hz(192, 5000.0);
+  const double e12 = worst_relative_error(track_frequencies_hz(12, 5000.0), ref, 5000.0);
+  const double e24 = worst_relative_error(track_frequencies_hz(24, 5000.0), ref, 5000.0);
+  const double e48 = worst_relative_error(track_frequencies_hz(48, 5000.0), ref, 5000.0);
+  const double e3k = worst_relative_error(track_frequencies_hz(epb3, 5000.0), ref, 3000.0);
+  std::cout << "track modes up to 5 kHz against 192 elements per bay: 12 -> " << e12
+            << ", 24 -> " << e24 << ", 48 -> " << e48 << "; up to 3 kHz with " << epb3
+            << " -> " << e3k << "\n";
+  RecordProperty("mode_error_5kHz_epb48", std::to_string(e48));
+  RecordProperty("mode_error_5kHz_epb12", std::to_string(e12));
+  EXPECT_LT(e48, 2e-3);
+  EXPECT_LT(e3k, 2e-3);
+  EXPECT_GT(e12, 1e-2);
+  EXPECT_GT(e24 / e48, 3.0);  // second order in the element length
+  EXPECT_LT(e24 / e48, 5.0);
+  EXPECT_INVALID(DiscreteSupportTrack::elements_per_bay_for(-1.0), "max_frequency_hz");
+}
+
 TEST(DiscreteTrack, ModalTrackShapesAndKernels) {
   const DiscreteSupportTrack t = short_track(8);
   const ModalTrack mt = t.modal_track(3000.0);
@@ -216,7 +309,9 @@ TEST(DiscreteTrack, ModalTrackShapesAndKernels) {
   EXPECT_EQ(ss.size(), 2 * m);
   ModalTrack copy = mt;
   copy.set_excitation_origin(x);
-  const Eigen::VectorXcd b = copy.receptance(f);
+  // (The state-space view carries the modes only, no feedthrough: receptance_at adds
+  // the residual flexibility on top.)
+  const Eigen::VectorXcd b = copy.receptance(f).array() + mt.residual_at(x);
   EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * a.cwiseAbs().maxCoeff());
   EXPECT_NE(copy.as_modal(), nullptr);
 }
