@@ -1,5 +1,5 @@
 // CVODE for MultiWheelModel (multi_wheel_model.hpp): the deviation from the quiet start,
-// stops at breakpoints and at the roots of each wheel's compression, and the Newton
+// stops at the excitations' kinks and at the roots of each wheel's compression, and the Newton
 // systems solved by the Woodbury identity: I - gamma J = D + U V^T with D block diagonal
 // (2x2 per wheel mode and track mode), U = -gamma [k_1 b_1, ..., k_p b_p] and
 // V = [c_1, ..., c_p] (b_k: where wheel k's force enters, c_k: d delta_k / ds), so
@@ -351,7 +351,26 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
   if (options.max_order > 0) mw_check(CVodeSetMaxOrd(cv, options.max_order), "CVodeSetMaxOrd", cv, run);
   mw_check(CVodeRootInit(cv, static_cast<int>(nw), root_cb), "CVodeRootInit", cv, run);
 
-  const std::vector<double> bps = breakpoint_times(t_end);
+  // Stops only at the wheels' excitation kinks: node crossings of the cubic (C1) track
+  // shapes are stepped across, as in cvode_integrator.cpp (breakpoint_times keeps them
+  // for RK4's step splitting).
+  std::vector<double> bps;
+  {
+    std::vector<double> ts;
+    for (std::size_t w = 0; w < excitations_.size(); ++w) {
+      const Excitation& e = excitations_[w];
+      const double a = start_ + offsets_[w];
+      if (!e.is_level())
+        for (double x : e.breakpoints(a, a + speed_ * t_end)) ts.push_back((x - a) / speed_);
+    }
+    std::sort(ts.begin(), ts.end());
+    const double tol = 1e-12 * t_end;
+    for (double t : ts) {
+      if (!(t > tol && t < t_end - tol)) continue;
+      if (!bps.empty() && t - bps.back() <= tol) continue;
+      bps.push_back(t);
+    }
+  }
   std::size_t ib = 0;
   double seg_end = ib < bps.size() ? bps[ib] : t_end;
   mw_check(CVodeSetStopTime(cv, seg_end), "CVodeSetStopTime", cv, run);
