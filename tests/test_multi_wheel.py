@@ -148,7 +148,9 @@ def test_cvode_agrees_with_rk4_and_its_jacobian_with_finite_differences():
     assert c.contact_force.shape == r.contact_force.shape
     assert np.abs(c.contact_force - r.contact_force).max() < 1e-5 * r.peak_force.max()
     np.testing.assert_allclose(c.peak_force, r.peak_force, rtol=1e-5)
-    assert c.stats.breakpoint_stops > 0
+    # CVODE stops only at the excitation's kinks (the dip's bottom at 0.6 m is not reached
+    # in 12 ms); the node crossings of the track's C1 shapes are stepped across.
+    assert c.stats.breakpoint_stops == 0
     # The Jacobian (CVODE's) against central differences of the right-hand side.
     s = m.initial_state() * (1 + 1e-6 * np.sin(np.arange(m.state_size)))
     t = 0.0031
