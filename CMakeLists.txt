@@ -72,6 +72,23 @@ if(MODALCPP_USE_LAPACK)
   endif()
 endif()
 message(STATUS "modalcpp: LAPACK/BLAS ${MODALCPP_LAPACK} (${LAPACK_LIBRARIES})")
+# CHOLMOD (Debian: libsuitesparse-dev): the supernodal LL^T of K - sigma M for sparse band
+# modes. Without it, Eigen's SimplicialLDLT does all sparse factorisations. Licence: the
+# Supernodal module is GPL-2.0-or-later, so a build with it is GPL-bound (README); OFF keeps
+# modalcpp's own BSD-3-Clause terms.
+option(MODALCPP_USE_CHOLMOD "Use CHOLMOD (SuiteSparse, GPL) for sparse band modes when found" ON)
+set(MODALCPP_CHOLMOD OFF)   # what this build uses (recorded in the installed package config)
+if(MODALCPP_USE_CHOLMOD)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/modalcppCholmod.cmake")
+  if(modalcpp_CHOLMOD_FOUND)
+    set(MODALCPP_CHOLMOD ON)
+    message(STATUS "modalcpp: CHOLMOD ${modalcpp_CHOLMOD_VERSION} (${modalcpp_CHOLMOD_WHERE})")
+  else()
+    message(STATUS "modalcpp: CHOLMOD not found (libsuitesparse-dev), sparse modes through Eigen's SimplicialLDLT")
+  endif()
+else()
+  message(STATUS "modalcpp: CHOLMOD off (MODALCPP_USE_CHOLMOD=OFF)")
+endif()
 
 # ---------------------------------------------------------------- the library
 # One folder per concept, the same in cpp/src/ and cpp/include/modalcpp/ (docs/architecture.md).
@@ -115,6 +132,17 @@ if(MODALCPP_LAPACK)
     endif()
   endforeach()
   target_link_libraries(modalcpp PRIVATE LAPACK::LAPACK ${CMAKE_DL_LIBS})
+endif()
+if(MODALCPP_CHOLMOD)
+  # The same for CHOLMOD: MODALCPP_HAVE_CHOLMOD only for the sources that include
+  # core/cholmod.hpp; linked PRIVATE and found again by the package config.
+  foreach(source IN LISTS MODALCPP_SOURCES)
+    file(STRINGS "${source}" _uses_cholmod REGEX "^#include \"core/cholmod.hpp\"")
+    if(_uses_cholmod)
+      set_property(SOURCE "${source}" APPEND PROPERTY COMPILE_DEFINITIONS MODALCPP_HAVE_CHOLMOD=1)
+    endif()
+  endforeach()
+  target_link_libraries(modalcpp PRIVATE modalcpp::cholmod)
 endif()
 target_compile_features(modalcpp PUBLIC cxx_std_17)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -164,5 +192,6 @@ if(MODALCPP_INSTALL)
     VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
   install(FILES "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfig.cmake"
                 "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfigVersion.cmake"
+                "${CMAKE_CURRENT_SOURCE_DIR}/cmake/modalcppCholmod.cmake"
           DESTINATION ${MODALCPP_CMAKE_DIR})
 endif()

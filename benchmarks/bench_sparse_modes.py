@@ -1,16 +1,26 @@
-"""Sparse band modes: modalcpp (Spectra shift-invert Lanczos on an LDL^T factorisation,
-with a Sturm count) against scipy.sparse.linalg.eigsh(M=..., sigma=..., which="LM")
-(ARPACK on a SuperLU factorisation) on the same matrices, as ratios.
+"""Sparse band modes: modalcpp (Spectra shift-invert Lanczos with a Sturm count) against
+scipy.sparse.linalg.eigsh(M=..., sigma=..., which="LM") (ARPACK on a SuperLU factorisation)
+on the same matrices, as ratios; modalcpp both with CHOLMOD's supernodal LL^T (when the
+build has it, build_info()["cholmod"]) and with Eigen's SimplicialLDLT (the fallback,
+factorization="simplicial"), so before and after are measured in the same run.
 
-    python benchmarks/bench_sparse_modes.py [--sizes 1e4 1e5 [1e6]] [--quick]
+    python benchmarks/bench_sparse_modes.py [--sizes 1e4 1e5 1e6] [--skip-1e6]
+        [--models plate membrane] [--factorizations auto simplicial] [--quick]
 
-The model: a clamped square steel plate in plane stress (1 m x 1 m, 10 mm), bilinear
-quadrilaterals with consistent mass, assembled with vectorised numpy/scipy.sparse. The
-geometry is fixed and the mesh refined, so a fixed cut-off keeps about the same band
-(about 100 modes) at every size. Each solver runs in its own subprocess on matrices saved
-once to disk: its wall time, and its peak resident memory above the baseline after loading
-(ru_maxrss; C++ allocations included). Both use one thread. Ratio = modalcpp / scipy
-(below 1: modalcpp is faster or smaller). The frequencies found by both must agree.
+Models (the geometry fixed and the mesh refined, so a fixed cut-off keeps about the same
+band, about 100 modes, at every size):
+- plate: a square steel plate in plane stress (1 m x 1 m, 10 mm) clamped on one edge,
+  bilinear quadrilaterals with consistent mass (2 DOFs per node, 18 entries per row);
+- membrane: a scalar clamped square membrane (1 m x 1 m, tension 1e4 N/m, 10 kg/m^2), the
+  5-point Laplacian with lumped (diagonal) mass: 5 entries per row, a different fill-in.
+Assembled with vectorised numpy/scipy.sparse. Each solver runs in its own subprocess on
+matrices saved once to disk: its wall time, and its peak resident memory above the
+baseline after loading (ru_maxrss; C++ allocations included). All use one thread
+(OMP/OPENBLAS/MKL_NUM_THREADS=1). Ratio = modalcpp / eigsh (below 1: modalcpp is faster or
+smaller); on a shared machine the CPU-time ratio (user + system time of each process, one
+thread each) is the steadier one. The frequencies found by all must agree. modalcpp's time is split into the
+factorisation at the shift, the Lanczos iterations (its solves) and the Sturm count, from
+its solver log. The 10^6-DOF cases take several minutes each (their time is printed).
 """
 
 from __future__ import annotations
@@ -25,7 +35,8 @@ import tempfile
 
 import numpy as np
 
-F_CUT_HZ = 14_500.0  # about 100 in-plane modes of the plate below it
+F_CUT_HZ = {"plate": 14_500.0,  # about 100 in-plane modes of the plate below it
+            "membrane": 200.0}  # about 100 modes of the membrane
 
 
 def plate(n_dof_target: float, E=210e9, nu=0.3, rho=7850.0, t=0.01, L=1.0):
@@ -76,32 +87,65 @@ def plate(n_dof_target: float, E=210e9, nu=0.3, rho=7850.0, t=0.01, L=1.0):
     return M.tocsc(), K.tocsc()
 
 
+def membrane(n_dof_target: float, tension=1e4, rho=10.0, L=1.0):
+    """Clamped square membrane, 5-point Laplacian on m x m interior nodes (m^2 ~ n_dof_target),
+    lumped mass: K = tension (D2 x I + I x D2), M = rho h^2 I."""
+    import scipy.sparse as sp
+
+    m = max(2, int(round(np.sqrt(n_dof_target))))
+    h = L / (m + 1)
+    e = np.ones(m)
+    D2 = sp.diags([-e[:-1], 2 * e, -e[:-1]], [-1, 0, 1], format="csc")
+    eye = sp.identity(m, format="csc")
+    K = (tension * (sp.kron(eye, D2) + sp.kron(D2, eye))).tocsc()
+    M = sp.diags(np.full(m * m, rho * h * h), format="csc")
+    return M, K
+
+
+MODELS = {"plate": plate, "membrane": membrane}
+
+
 CHILD = r"""
 import json, resource, sys, time
 import numpy as np, scipy.sparse as sp
+import re
 which, mfile, kfile, w_cut, n_band, out = sys.argv[1:7]
 M = sp.load_npz(mfile).tocsc(); K = sp.load_npz(kfile).tocsc()
 w_cut = float(w_cut); n_band = int(n_band)
 base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-if which == "modalcpp":
+def cpu():
+    u = resource.getrusage(resource.RUSAGE_SELF)
+    return u.ru_utime + u.ru_stime
+if which.startswith("modalcpp"):
     from modalcpp.sparse_modes import solve_sparse_modes
-    t0 = time.perf_counter()
-    modes = solve_sparse_modes(M, K, max_omega=w_cut)
-    dt = time.perf_counter() - t0
+    t0, c0 = time.perf_counter(), cpu()
+    modes = solve_sparse_modes(M, K, max_omega=w_cut, factorization=which.split(":")[1])
+    dt, dc = time.perf_counter() - t0, cpu() - c0
     lam = modes.omega ** 2
-    extra = {"attempts": modes.report.attempts, "factorizations": modes.report.factorizations,
-             "sturm_count": modes.report.sturm_count, "max_residual": modes.report.max_residual,
-             "max_orthogonality_error": modes.report.max_orthogonality_error}
+    r = modes.report
+    log = r.log
+    # The profile, from the log: the factorisation at the first shift, the Lanczos solves,
+    # the Sturm count at the cut-off.
+    shift = re.search(r"^shift [^:]*: [^,]*, ([0-9.e+-]+) s", log, re.M)
+    lanczos = re.findall(r"([0-9]+) solves, ([0-9.e+-]+) s", log)
+    sturm = re.search(r"simplicial LDL\^T, ([0-9.e+-]+) s\)", log)
+    extra = {"attempts": r.attempts, "factorizations": r.factorizations,
+             "factorization": r.factorization, "sturm_count": r.sturm_count,
+             "max_residual": r.max_residual, "max_orthogonality_error": r.max_orthogonality_error,
+             "t_shift": float(shift.group(1)) if shift else float("nan"),
+             "solves": sum(int(a) for a, _ in lanczos),
+             "t_lanczos": sum(float(b) for _, b in lanczos),
+             "t_sturm": float(sturm.group(1)) if sturm else float("nan")}
 else:
     import scipy.sparse.linalg as spla
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), cpu()
     vals, vecs = spla.eigsh(K, k=n_band, M=M, sigma=-1e-3 * w_cut ** 2, which="LM")
-    dt = time.perf_counter() - t0
+    dt, dc = time.perf_counter() - t0, cpu() - c0
     lam = np.sort(vals)
     extra = {}
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 np.save(out, lam)
-print(json.dumps({"time_s": dt, "peak_kb": peak, "base_kb": base, **extra}))
+print(json.dumps({"time_s": dt, "cpu_s": dc, "peak_kb": peak, "base_kb": base, **extra}))
 """
 
 
@@ -115,6 +159,8 @@ def run_child(which, mfile, kfile, w_cut, n_band, out):
 
 
 def main(argv=None) -> int:
+    import time
+
     import scipy
     import scipy.sparse as sp
     from _timing import machine
@@ -123,42 +169,70 @@ def main(argv=None) -> int:
 
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--sizes", type=float, nargs="+", default=[1e4, 1e5],
-                    help="target numbers of DOFs (default: 1e4 1e5; 1e6 takes long)")
-    ap.add_argument("--f-cut-hz", type=float, default=F_CUT_HZ, help="cut-off frequency, Hz")
-    ap.add_argument("--quick", action="store_true", help="a 2e3-DOF smoke run")
+    ap.add_argument("--sizes", type=float, nargs="+", default=[1e4, 1e5, 1e6],
+                    help="target numbers of DOFs (default: 1e4 1e5 1e6)")
+    ap.add_argument("--skip-1e6", action="store_true",
+                    help="leave out sizes above 2e5 DOFs (the 1e6 cases take minutes each)")
+    ap.add_argument("--models", nargs="+", choices=sorted(MODELS), default=["plate", "membrane"])
+    ap.add_argument("--factorizations", nargs="+", choices=["auto", "cholmod", "simplicial"],
+                    default=["auto", "simplicial"],
+                    help="modalcpp runs (factorization=...); default: auto and simplicial")
+    ap.add_argument("--quick", action="store_true", help="2e3-DOF smoke runs")
     args = ap.parse_args(argv)
-    sizes = [2e3] if args.quick else args.sizes
-    w_cut = 2 * np.pi * args.f_cut_hz
-    print(f"machine: {machine()}")
-    print(f"numpy {np.__version__}, scipy {scipy.__version__}, modalcpp {mc.__version__}; "
-          "one thread each")
-    print(f"band: all modes up to {args.f_cut_hz:g} Hz of a clamped 1 m x 1 m plate (plane stress)")
-    print(f"{'DOFs':>9} {'modes':>6} {'modalcpp (s)':>13} {'eigsh (s)':>10} {'t ratio':>8} "
-          f"{'modalcpp MB':>12} {'eigsh MB':>9} {'mem ratio':>10} {'max rel df':>11} {'attempts':>9}")
+    sizes = [2e3] if args.quick else [s for s in args.sizes if not (args.skip_1e6 and s > 2e5)]
+    info = mc.build_info()
+    print(f"machine: {machine()}; load average {os.getloadavg()[0]:.1f} at the start")
+    print(f"numpy {np.__version__}, scipy {scipy.__version__}, modalcpp {mc.__version__} "
+          f"(CHOLMOD {info['cholmod_version'] or 'absent'}, default sparse factorisation: "
+          f"{info['sparse_factorization']}); one thread each")
+    print(f"{'model':>8} {'DOFs':>9} {'modes':>6} {'run':>18} {'time (s)':>9} {'t ratio':>8} "
+          f"{'cpu (s)':>8} {'cpu ratio':>9} "
+          f"{'MB':>6} {'mem ratio':>10} {'max rel df':>11} {'shift s':>8} {'solves':>7} "
+          f"{'Lanczos s':>10} {'Sturm s':>8}")
+    runs = [f"modalcpp:{f}" for f in args.factorizations]
     with tempfile.TemporaryDirectory() as tmp:
-        for size in sizes:
-            M, K = plate(size)
-            n = M.shape[0]
-            mfile, kfile = os.path.join(tmp, "M.npz"), os.path.join(tmp, "K.npz")
-            sp.save_npz(mfile, M)
-            sp.save_npz(kfile, K)
-            del M, K
-            # eigsh needs k: give it the band size (from modalcpp's Sturm count, below).
-            ours = run_child("modalcpp", mfile, kfile, w_cut, 0, os.path.join(tmp, "a.npy"))
-            n_band = ours["sturm_count"]
-            theirs = run_child("eigsh", mfile, kfile, w_cut, n_band, os.path.join(tmp, "b.npy"))
-            la = np.load(os.path.join(tmp, "a.npy"))
-            lb = np.load(os.path.join(tmp, "b.npy"))
-            df = np.max(np.abs(np.sqrt(la) - np.sqrt(lb)) / np.sqrt(lb)) if la.size == lb.size else np.inf
-            mem_a = (ours["peak_kb"] - ours["base_kb"]) / 1024
-            mem_b = (theirs["peak_kb"] - theirs["base_kb"]) / 1024
-            print(f"{n:>9d} {la.size:>6d} {ours['time_s']:>13.2f} {theirs['time_s']:>10.2f} "
-                  f"{ours['time_s'] / theirs['time_s']:>8.2f} {mem_a:>12.0f} {mem_b:>9.0f} "
-                  f"{mem_a / mem_b:>10.2f} {df:>11.1e} {ours['attempts']:>9d}", flush=True)
-            print(f"{'':>9} modalcpp: {ours['factorizations']} factorisations, max residual "
-                  f"{ours['max_residual']:.1e}, max |P^T M P - I| {ours['max_orthogonality_error']:.1e}",
-                  flush=True)
+        for model in args.models:
+            w_cut = 2 * np.pi * F_CUT_HZ[model]
+            for size in sizes:
+                started = time.perf_counter()
+                M, K = MODELS[model](size)
+                n = M.shape[0]
+                mfile, kfile = os.path.join(tmp, "M.npz"), os.path.join(tmp, "K.npz")
+                sp.save_npz(mfile, M)
+                sp.save_npz(kfile, K)
+                del M, K
+                results = {}
+                for run in runs:
+                    results[run] = run_child(run, mfile, kfile, w_cut, 0,
+                                             os.path.join(tmp, f"{len(results)}.npy"))
+                    results[run]["lam"] = np.load(os.path.join(tmp, f"{len(results) - 1}.npy"))
+                # eigsh needs k: give it the band size (from modalcpp's Sturm count).
+                n_band = results[runs[0]]["sturm_count"]
+                theirs = run_child("eigsh", mfile, kfile, w_cut, n_band, os.path.join(tmp, "b.npy"))
+                lb = np.load(os.path.join(tmp, "b.npy"))
+                mem_b = (theirs["peak_kb"] - theirs["base_kb"]) / 1024
+                print(f"{model:>8} {n:>9d} {lb.size:>6d} {'eigsh':>18} {theirs['time_s']:>9.2f} "
+                      f"{1.0:>8.2f} {theirs['cpu_s']:>8.2f} {1.0:>9.2f} {mem_b:>6.0f} "
+                      f"{1.0:>10.2f}", flush=True)
+                for run in runs:
+                    r = results[run]
+                    la = r["lam"]
+                    df = (np.max(np.abs(np.sqrt(la) - np.sqrt(lb)) / np.sqrt(lb))
+                          if la.size == lb.size else np.inf)
+                    mem_a = (r["peak_kb"] - r["base_kb"]) / 1024
+                    name = run.split(":")[1]
+                    print(f"{'':>8} {'':>9} {la.size:>6d} {name:>18} {r['time_s']:>9.2f} "
+                          f"{r['time_s'] / theirs['time_s']:>8.2f} {r['cpu_s']:>8.2f} "
+                          f"{r['cpu_s'] / theirs['cpu_s']:>9.2f} {mem_a:>6.0f} "
+                          f"{mem_a / mem_b:>10.2f} {df:>11.1e} {r['t_shift']:>8.2f} "
+                          f"{r['solves']:>7d} {r['t_lanczos']:>10.2f} {r['t_sturm']:>8.2f}",
+                          flush=True)
+                    print(f"{'':>27} {r['factorization']}; {r['attempts']} attempt(s), "
+                          f"{r['factorizations']} factorisations, max residual "
+                          f"{r['max_residual']:.1e}, max |P^T M P - I| "
+                          f"{r['max_orthogonality_error']:.1e}", flush=True)
+                print(f"{'':>27} ({model} at {n} DOFs: {time.perf_counter() - started:.0f} s "
+                      f"in all; load average {os.getloadavg()[0]:.1f})", flush=True)
     return 0
 
 

@@ -50,12 +50,17 @@ void register_core(py::module_& m) {
         d["dense_eigensolver"] = b.dense_eigensolver;
         d["blas"] = b.blas;
         d["lapack_library"] = b.lapack_library;
+        d["cholmod"] = b.cholmod;
+        d["cholmod_version"] = b.cholmod_version;
+        d["sparse_factorization"] = b.sparse_factorization;
         return d;
       },
       "What this build was compiled with: a dict of library versions (modalcpp, SUNDIALS "
       "and whether it has MPI, Eigen, Spectra), the compiler, whether LAPACK/BLAS are used "
       "(lapack, blas), the dense eigensolver solve_modes uses and the library serving "
-      "LAPACK at run time (lapack_library).");
+      "LAPACK at run time (lapack_library), whether CHOLMOD is used (cholmod, cholmod_version; "
+      "a build with it is GPL-bound) and what factors sparse band modes by default "
+      "(sparse_factorization).");
 
   py::module_ ex = m.def_submodule("examples", "Small systems from the paper and for tests.");
   ex.def("spring_chain", &modalcpp::examples::spring_chain, "masses"_a, "springs"_a);

@@ -140,6 +140,7 @@ void register_modal(py::module_& m) {
       .def_readonly("ncv", &SparseSolveReport::ncv)
       .def_readonly("shifts", &SparseSolveReport::shifts)
       .def_readonly("factorizations", &SparseSolveReport::factorizations)
+      .def_readonly("factorization", &SparseSolveReport::factorization)
       .def_readonly("max_residual", &SparseSolveReport::max_residual)
       .def_readonly("max_orthogonality_error", &SparseSolveReport::max_orthogonality_error)
       .def_readonly("log", &SparseSolveReport::log);
@@ -171,7 +172,8 @@ void register_modal(py::module_& m) {
       [](const SparseMatrix& M, const SparseMatrix& K, std::optional<Eigen::Index> count,
          std::optional<double> max_omega, Eigen::Index ncv, double tolerance,
          int max_iterations, int max_attempts, std::optional<double> shift,
-         double rigid_tolerance, std::optional<Eigen::VectorXd> start_vector, int slices) {
+         double rigid_tolerance, std::optional<Eigen::VectorXd> start_vector, int slices,
+         const std::string& factorization) {
         modalcpp::SparseModeOptions o;
         o.count = count;
         o.max_omega = max_omega;
@@ -183,12 +185,13 @@ void register_modal(py::module_& m) {
         o.rigid_tolerance = rigid_tolerance;
         o.start_vector = std::move(start_vector);
         o.slices = slices;
+        o.factorization = modalcpp::sparse_factorization_from_string(factorization);
         return modalcpp::solve_band_modes(M, K, o);
       },
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(), "ncv"_a = 0,
       "tolerance"_a = 1e-12, "max_iterations"_a = 1000, "max_attempts"_a = 4,
       "shift"_a = py::none(), "rigid_tolerance"_a = 1e-10, "start_vector"_a = py::none(),
-      "slices"_a = 0, py::call_guard<py::gil_scoped_release>());
+      "slices"_a = 0, "factorization"_a = "auto", py::call_guard<py::gil_scoped_release>());
   m.def("count_eigenvalues_below", &modalcpp::count_eigenvalues_below, "M"_a, "K"_a,
         "lam"_a, py::call_guard<py::gil_scoped_release>());
 

@@ -245,3 +245,92 @@ def test_package_imports_and_solves_dense_without_scipy():
     assert proc.returncode == 0, proc.stderr
     lines = proc.stdout.splitlines()
     assert lines[0] == "2" and lines[1].startswith("ImportError") and "pip install scipy" in lines[1]
+
+
+def membrane(m):
+    """Clamped square membrane, m x m interior nodes, 5-point Laplacian, lumped mass (unit
+    tension and density): eigenvalues 4 / h^2 (sin^2(i pi h / 2) + sin^2(j pi h / 2))."""
+    h = 1.0 / (m + 1)
+    D2 = sp.diags([-np.ones(m - 1), 2 * np.ones(m), -np.ones(m - 1)], [-1, 0, 1])
+    eye = sp.identity(m)
+    return (sp.identity(m * m) * h * h).tocsc(), (sp.kron(eye, D2) + sp.kron(D2, eye)).tocsc()
+
+
+def membrane_eigenvalues(m):
+    h = 1.0 / (m + 1)
+    s = np.sin(np.arange(1, m + 1) * np.pi * h / 2) ** 2
+    return np.sort((4 / h**2 * (s[:, None] + s[None, :])).ravel())
+
+
+CHOLMOD = "cholmod supernodal LL^T"
+SIMPLICIAL = "eigen simplicial LDL^T"
+
+
+@pytest.mark.parametrize("model, options", [
+    ("membrane", {"max_omega": 35.0}),
+    ("lattice", {"count": 25}),           # free-free: near-singular default shift
+    ("bar", {"max_omega": 40.0}),         # consistent mass
+    ("membrane", {"max_omega": 35.0, "shift": 400.0}),  # a shift inside the spectrum
+])
+def test_cholmod_path_agrees_with_the_simplicial_ldlt(model, options):
+    M, K = {"membrane": lambda: membrane(36), "lattice": lambda: lattice(13, 10),
+            "bar": lambda: bar(400)}[model]()
+    info = mc.build_info()
+    ref = solve_sparse_modes(M, K, factorization="simplicial", **options)
+    fast = solve_sparse_modes(M, K, **options)  # factorization="auto"
+    assert ref.report.factorization == SIMPLICIAL
+    inside = "shift" in options  # K - sigma M indefinite: the LDL^T serves the solves
+    assert fast.report.factorization == (CHOLMOD if info["cholmod"] and not inside else SIMPLICIAL)
+    assert fast.report.sturm_count == ref.report.sturm_count
+    assert fast.count == ref.count > 5
+    scale = ref.omega.max()
+    np.testing.assert_allclose(fast.omega, ref.omega, rtol=0, atol=1e-12 * scale)
+    # Shapes: the same sign convention; the membrane's degenerate pairs as subspaces.
+    Md = M.toarray()
+    lam = ref.omega ** 2
+    start = 0
+    while start < ref.count:
+        end = start + 1
+        while end < ref.count and lam[end] - lam[end - 1] <= 1e-6 * lam.max():
+            end += 1
+        A, B = fast.shapes[:, start:end], ref.shapes[:, start:end]
+        if end - start == 1 and ref.omega[start] > 0:
+            np.testing.assert_allclose(A, B, rtol=0, atol=1e-8 * np.abs(B).max())
+        else:
+            s = np.linalg.svd(A.T @ Md @ B, compute_uv=False)
+            assert np.sqrt(max(0.0, 1 - s.min() ** 2)) < 1e-7, (start, end)
+        start = end
+    if model == "membrane":  # independent truth: the closed-form grid eigenvalues
+        np.testing.assert_allclose(fast.omega ** 2, membrane_eigenvalues(36)[:fast.count],
+                                   rtol=1e-11)
+
+
+def test_factorization_option_and_build_info():
+    info = mc.build_info()
+    assert isinstance(info["cholmod"], bool)
+    assert bool(info["cholmod_version"]) is info["cholmod"]
+    assert info["sparse_factorization"] == (CHOLMOD if info["cholmod"] else SIMPLICIAL)
+    M, K = membrane(12)
+    if info["cholmod"]:
+        assert solve_sparse_modes(M, K, count=4, factorization="cholmod").report.factorization == CHOLMOD
+    else:
+        with pytest.raises(ValueError, match='^factorization: "cholmod" needs a build with CHOLMOD'):
+            solve_sparse_modes(M, K, count=4, factorization="cholmod")
+    assert mc.solve_modes(M, K, count=4, factorization="simplicial").report.factorization == SIMPLICIAL
+    with pytest.raises(ValueError, match='^factorization: must be "auto", "cholmod" or "simplicial"'):
+        solve_sparse_modes(M, K, count=4, factorization="supernodal")
+    with pytest.raises(TypeError, match="^factorization: must be a string"):
+        solve_sparse_modes(M, K, count=4, factorization=1)
+
+
+@pytest.mark.parametrize("factorization", ["auto", "simplicial"])
+def test_bad_input_errors_do_not_depend_on_the_factorization(factorization):
+    M, K = bar(50)
+    Mb = M.tolil()
+    Mb[5, 5] = -0.2
+    with pytest.raises(ValueError, match=r"^M: must be positive definite \(its LDL\^T "
+                                         "factorisation has 1 negative pivots"):
+        solve_sparse_modes(Mb.tocsc(), K, count=3, factorization=factorization)
+    Mr, Kr = ring(40, 10.0)
+    with pytest.raises(ValueError, match="^K: must be positive semi-definite"):
+        solve_sparse_modes(Mr, Kr - 30.0 * Mr, count=3, factorization=factorization)

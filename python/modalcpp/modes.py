@@ -126,8 +126,8 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
     count so that no mode of the band is missed; exactly one of ``count``, ``max_omega``
     and ``max_frequency_hz`` is then required, and ``sparse_options`` (``ncv``,
     ``tolerance``, ``max_iterations``, ``max_attempts``, ``shift``, ``start_vector``,
-    ``slices``) tune the solve (see ``solve_sparse_modes``). ``sparse=False`` solves sparse
-    input densely. ``max_frequency_hz`` is ``max_omega / (2 pi)`` in Hz.
+    ``slices``, ``factorization``) tune the solve (see ``solve_sparse_modes``).
+    ``sparse=False`` solves sparse input densely. ``max_frequency_hz`` is ``max_omega / (2 pi)`` in Hz.
 
     Parameters
     ----------

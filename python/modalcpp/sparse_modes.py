@@ -56,7 +56,10 @@ class SolveReport:
     sturm_count: eigenvalues below the cut-off by the inertia of ``K - lambda_c M``;
     found: modes returned; attempts: Lanczos solves (retries when the count disagreed);
     ncv: basis size of the last attempt; shifts: its shifts (rad^2/s^2);
-    factorizations: LDL^T factorisations in all; max_residual: the largest relative
+    factorizations: numerical factorisations in all; factorization: what factored the
+    shift-invert solves ("cholmod supernodal LL^T", "eigen simplicial LDL^T", both joined by
+    " + " when a shift was not below the spectrum, "dense", or "" when no solve was needed;
+    Sturm counts always use Eigen's LDL^T); max_residual: the largest relative
     residual ``||K p - w^2 M p|| / (||K p|| + w^2 ||M p||)``; max_orthogonality_error:
     ``max |P^T M P - I|``; log: one line per attempt saying what was done and why.
     """
@@ -67,6 +70,7 @@ class SolveReport:
     ncv: int
     shifts: tuple[float, ...]
     factorizations: int
+    factorization: str
     max_residual: float
     max_orthogonality_error: float
     log: str
@@ -75,7 +79,7 @@ class SolveReport:
     def _from_core(cls, r) -> "SolveReport":
         return cls(int(r.sturm_count), int(r.found), int(r.attempts), int(r.ncv),
                    tuple(float(s) for s in r.shifts), int(r.factorizations),
-                   float(r.max_residual), float(r.max_orthogonality_error), str(r.log))
+                   str(r.factorization), float(r.max_residual), float(r.max_orthogonality_error), str(r.log))
 
     def as_dict(self) -> dict:
         d = dataclasses.asdict(self)
@@ -142,7 +146,8 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
                        rigid_tolerance: float = 1e-10, *, ncv: int = 0,
                        tolerance: float = 1e-12, max_iterations: int = 1000,
                        max_attempts: int = 4, shift: float | None = None,
-                       start_vector=None, slices: int = 0) -> SparseModes:
+                       start_vector=None, slices: int = 0,
+                       factorization: str = "auto") -> SparseModes:
     """Band of modes of sparse (scipy.sparse) M (positive definite) and K (semi-definite).
 
     Exactly one of ``count`` (the lowest modes) and ``max_omega`` (rad/s, all modes up to
@@ -150,7 +155,15 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
     automatic), ``tolerance``, ``max_iterations`` restarts, ``max_attempts`` solves before
     giving up while the Sturm count disagrees, ``shift`` (rad^2/s^2; default a small
     negative value below the band), ``start_vector`` (n,), ``slices`` (spectrum slicing).
+    ``factorization`` picks what factors ``K - sigma M`` for the solves: ``"auto"`` (CHOLMOD's
+    supernodal LL^T when this build has it, ``build_info()["cholmod"]``, and the shift lies
+    below the spectrum; else Eigen's SimplicialLDLT), ``"cholmod"`` (the same, ValueError
+    without CHOLMOD) or ``"simplicial"`` (Eigen's SimplicialLDLT throughout, the reference);
+    ``report.factorization`` says what ran.
     """
+    if not isinstance(factorization, str):
+        raise TypeError("factorization: must be a string, \"auto\", \"cholmod\" or "
+                        f"\"simplicial\", got {type(factorization).__name__}")
     Ms, Ks = as_csc(M, "M"), as_csc(K, "K")
     c = None if count is None else as_count(count, "count")
     w = None if max_omega is None else as_scalar(max_omega, "max_omega")
@@ -159,7 +172,8 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
         Ms, Ks, c, w, as_count(ncv, "ncv"), as_scalar(tolerance, "tolerance"),
         as_count(max_iterations, "max_iterations"), as_count(max_attempts, "max_attempts"),
         None if shift is None else as_scalar(shift, "shift"),
-        as_scalar(rigid_tolerance, "rigid_tolerance"), sv, as_count(slices, "slices"))
+        as_scalar(rigid_tolerance, "rigid_tolerance"), sv, as_count(slices, "slices"),
+        factorization)
     return SparseModes(impl)
 
 

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "core/cholmod.hpp"
 #include "core/lapack.hpp"
 #include "modalcpp/core/version.hpp"
 
@@ -58,6 +59,15 @@ BuildInfo build_info() {
 #endif
 #else
   b.dense_eigensolver = "eigen";
+#endif
+#if defined(MODALCPP_HAVE_CHOLMOD)
+  b.cholmod = true;
+  int v[3] = {0, 0, 0};
+  cholmod_version(v);
+  b.cholmod_version = dotted(v[0], v[1], v[2]);
+  b.sparse_factorization = "cholmod supernodal LL^T";
+#else
+  b.sparse_factorization = "eigen simplicial LDL^T";
 #endif
   return b;
 }

@@ -1,20 +1,61 @@
 #pragma once
-// Internal: the symmetric LDL^T factorisation of K - sigma M (Eigen's SimplicialLDLT with
-// AMD ordering) used by the sparse band-mode solver for shift-invert solves and for Sturm
-// counts (the inertia: number of negative pivots = eigenvalues of K phi = lambda M phi
-// below sigma). sigma in rad^2/s^2.
+// Internal: the factorisations of K - sigma M used by the sparse band-mode solver for
+// shift-invert solves and for Sturm counts (the inertia: number of negative pivots =
+// eigenvalues of K phi = lambda M phi below sigma). sigma in rad^2/s^2.
+//
+// Two kinds:
+//  - Eigen's SimplicialLDLT (AMD ordering): any symmetric non-singular K - sigma M, and its
+//    inertia. The reference path, and the only one without CHOLMOD.
+//  - CHOLMOD's supernodal LL^T (builds with CHOLMOD): only for a positive definite
+//    K - sigma M (a shift below the spectrum), but several times faster to factor and to
+//    solve with on large models. CHOLMOD's LDL^T is simplicial only and, measured, slower
+//    than Eigen's (docs/large_models.md), so Sturm counts inside the spectrum use Eigen.
 #include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
 #include <memory>
+#include <string>
 
 #include "modalcpp/modal/sparse_modes.hpp"
 
 namespace modalcpp::detail {
 
+class CholmodAnalysis;  // modal/cholmod_factor.hpp
+class CholmodFactor;
+
+// One per solve: M and K, whether CHOLMOD factors the solves, and (with CHOLMOD, made on the
+// first use) the symbolic analysis of the pattern of K - sigma M that all its factors share.
+class ShiftedFactorizer {
+ public:
+  // use_cholmod: true only in builds with CHOLMOD (cholmod_available()).
+  ShiftedFactorizer(const SparseMatrix& mass, const SparseMatrix& stiffness, bool use_cholmod);
+  ~ShiftedFactorizer();
+  ShiftedFactorizer(const ShiftedFactorizer&) = delete;
+  ShiftedFactorizer& operator=(const ShiftedFactorizer&) = delete;
+
+  const SparseMatrix& mass() const { return mass_; }
+  const SparseMatrix& stiffness() const { return stiffness_; }
+  bool uses_cholmod() const { return use_cholmod_; }
+  CholmodAnalysis& cholmod_analysis();  // only when uses_cholmod()
+
+ private:
+  const SparseMatrix& mass_;
+  const SparseMatrix& stiffness_;
+  bool use_cholmod_;
+  std::unique_ptr<CholmodAnalysis> analysis_;
+};
+
 class ShiftedFactor {
  public:
-  // Factors K - sigma M (full storage of both triangles; the lower one is read).
+  enum class Use {
+    solves,   // CHOLMOD's supernodal LL^T when the factorizer uses it and K - sigma M is
+              // positive definite (then no negative pivot), else Eigen's LDL^T
+    inertia,  // Eigen's LDL^T always (the Sturm count)
+  };
+  // Factors K - sigma M (alpha = 1) or, alpha = 0, M alone (the positive-definiteness check
+  // of a consistent mass; sigma is then -1, so that M = K - sigma M with K read as 0).
+  ShiftedFactor(ShiftedFactorizer& from, double sigma, Use use, double alpha = 1.0);
+  // Eigen's LDL^T of K - sigma M without a factorizer (count_eigenvalues_below).
   ShiftedFactor(const SparseMatrix& mass, const SparseMatrix& stiffness, double sigma);
+  ~ShiftedFactor();
 
   double sigma() const { return sigma_; }
   Eigen::Index rows() const { return n_; }
@@ -22,16 +63,28 @@ class ShiftedFactor {
   // eigenvalue; move it.
   bool singular() const { return singular_; }
   Eigen::Index negative_pivots() const { return negative_; }
+  // Which factorisation this is: "cholmod supernodal LL^T" or "eigen simplicial LDL^T".
+  const char* method() const;
+  // Numerical factorisations done: 1, or 2 when a supernodal LL^T found K - sigma M not
+  // positive definite and Eigen's LDL^T factored it again.
+  int factorizations() const { return factorizations_; }
   // y = (K - sigma M)^-1 x; x and y of length rows(), may not alias.
   void solve(const double* x, double* y) const;
 
  private:
+  void factor_ldlt(const SparseMatrix& A, double scale);
+
   using Ldlt = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>;
   std::unique_ptr<Ldlt> ldlt_;
+  std::unique_ptr<CholmodFactor> cholmod_;
   double sigma_;
   Eigen::Index n_;
   bool singular_ = false;
   Eigen::Index negative_ = 0;
+  int factorizations_ = 1;
 };
+
+// True when this build has CHOLMOD (MODALCPP_HAVE_CHOLMOD).
+bool cholmod_available();
 
 }  // namespace modalcpp::detail

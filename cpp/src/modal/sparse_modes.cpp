@@ -20,6 +20,7 @@
 namespace modalcpp {
 
 using detail::ShiftedFactor;
+using detail::ShiftedFactorizer;
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -140,6 +141,12 @@ void check_inputs(const SparseMatrix& M, const SparseMatrix& K, const SparseMode
   if (o.slices < 0 || o.slices > 1024) check::fail("slices", "must lie in 0..1024");
   if (o.shift) check::finite("shift", *o.shift);
   check::positive("rigid_tolerance", o.rigid_tolerance);
+  if (o.factorization == SparseFactorization::cholmod && !detail::cholmod_available()) {
+    check::fail("factorization",
+                "\"cholmod\" needs a build with CHOLMOD (SuiteSparse; CMake option "
+                "MODALCPP_USE_CHOLMOD), and this one has none (build_info().cholmod is false); "
+                "use \"auto\" or \"simplicial\"");
+  }
   if (o.start_vector) {
     check::size("start_vector", o.start_vector->size(), n, "one entry per DOF");
     check::finite("start_vector", *o.start_vector);
@@ -321,11 +328,10 @@ void fix_sign(Eigen::Ref<VectorXd> v) {
 }
 
 // Sturm count with a singular (eigenvalue-hitting) lambda moved up slightly.
-Index sturm(const SparseMatrix& M, const SparseMatrix& K, double& lambda, double scale,
-            int& factorizations) {
+Index sturm(ShiftedFactorizer& fz, double& lambda, double scale, int& factorizations) {
   for (int k = 0; k < 8; ++k) {
-    ShiftedFactor f(M, K, lambda);
-    ++factorizations;
+    ShiftedFactor f(fz, lambda, ShiftedFactor::Use::inertia);
+    factorizations += f.factorizations();
     if (!f.singular()) return f.negative_pivots();
     lambda += std::max(std::abs(lambda), scale) * 1e-9 * std::pow(10.0, k);
   }
@@ -334,7 +340,28 @@ Index sturm(const SparseMatrix& M, const SparseMatrix& K, double& lambda, double
                     "SINGULAR_SHIFT");
 }
 
+// The factorisations that served the shift-invert solves, in order of first use.
+struct MethodsUsed {
+  std::vector<std::string> names;
+  void add(const std::string& name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  std::string joined() const {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : " + ") + n;
+    return out;
+  }
+};
+
 }  // namespace
+
+SparseFactorization sparse_factorization_from_string(const std::string& name) {
+  if (name == "auto") return SparseFactorization::automatic;
+  if (name == "cholmod") return SparseFactorization::cholmod;
+  if (name == "simplicial") return SparseFactorization::simplicial;
+  check::fail("factorization", "must be \"auto\", \"cholmod\" or \"simplicial\", got \"" +
+                                   name + "\"");
+}
 
 Index count_eigenvalues_below(const SparseMatrix& mass, const SparseMatrix& stiffness,
                               double lambda) {
@@ -358,6 +385,10 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   const Index n = M.rows();
   SparseSolveReport rep;
   std::ostringstream log;
+  ShiftedFactorizer fz(M, K,
+                       o.factorization != SparseFactorization::simplicial &&
+                           detail::cholmod_available());
+  MethodsUsed methods;
 
   bool diagonal_mass = true;  // lumped: positive definite iff every diagonal entry > 0
   for (Index k = 0; k < M.outerSize() && diagonal_mass; ++k) {
@@ -374,8 +405,8 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
       }
     }
   } else {  // M positive definite: all pivots of its LDL^T positive.
-    ShiftedFactor fm(SparseMatrix(n, n), M, 0.0);
-    ++rep.factorizations;
+    ShiftedFactor fm(fz, -1.0, ShiftedFactor::Use::solves, 0.0);  // M itself
+    rep.factorizations += fm.factorizations();
     if (fm.singular() || fm.negative_pivots() > 0) {
       check::fail("M", "must be positive definite (its LDL^T factorisation has " +
                               std::to_string(fm.negative_pivots()) +
@@ -396,8 +427,13 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   double sigma = sigma0;
   std::unique_ptr<ShiftedFactor> f0;
   for (int k = 0; k < 8; ++k) {
-    f0 = std::make_unique<ShiftedFactor>(M, K, sigma);
-    ++rep.factorizations;
+    const auto t_factor = std::chrono::steady_clock::now();
+    f0 = std::make_unique<ShiftedFactor>(fz, sigma, ShiftedFactor::Use::solves);
+    rep.factorizations += f0->factorizations();
+    log << "shift " << fmt(sigma) << ": " << f0->method() << ", "
+        << fmt(seconds_since(t_factor)) << " s"
+        << (f0->factorizations() > 1 ? " (not positive definite for CHOLMOD's LL^T)" : "")
+        << "\n";
     if (!f0->singular()) break;
     log << "shift " << fmt(sigma) << " is (numerically) an eigenvalue; moved it\n";
     sigma -= std::max(std::abs(sigma), rigid_limit) * 0.37;
@@ -410,7 +446,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   {
     double check_at = std::min(sigma, -rigid_limit);
     Index below = f0->negative_pivots();
-    if (check_at != sigma) below = sturm(M, K, check_at, dmax, rep.factorizations);
+    if (check_at != sigma) below = sturm(fz, check_at, dmax, rep.factorizations);
     if (below > 0) {
       check::fail("K", "must be positive semi-definite, but " + std::to_string(below) +
                                    " eigenvalues of K phi = lambda M phi lie below " +
@@ -422,10 +458,12 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   Index target = 0;  // modes below `cutoff` (once known)
   bool band_known = band_mode;
   if (band_mode) {
-    target = sturm(M, K, cutoff, dmax, rep.factorizations);
+    const auto t_sturm = std::chrono::steady_clock::now();
+    target = sturm(fz, cutoff, dmax, rep.factorizations);
     rep.sturm_count = target;
     log << "Sturm count: " << target << " eigenvalues below omega^2 = " << fmt(cutoff)
-        << " (max_omega " << fmt(*o.max_omega) << " rad/s)";
+        << " (max_omega " << fmt(*o.max_omega) << " rad/s; eigen simplicial LDL^T, "
+        << fmt(seconds_since(t_sturm)) << " s)";
   }
   log << (band_mode ? "; " : "") << "checks and " << rep.factorizations
       << " factorisations took " << fmt(seconds_since(t_start)) << " s\n";
@@ -456,6 +494,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
       found = FoundSet{};
       found.add_block(M, r.vectors, r.lambda);
       shifts.push_back(0.0);
+      methods.add("dense");
       log << r.note << " (the band is too large a part of the spectrum for Lanczos)";
     } else if (!band_known || attempt == 2 || (attempt == 1 && o.slices <= 1)) {
       // A plain shift-invert solve at sigma, deflated against what was found.
@@ -467,6 +506,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
       VectorXd start = (attempt == 1 && o.start_vector) ? *o.start_vector
                                                         : seeded_vector(n, attempt);
       LanczosResult r = run_lanczos(*f0, M, found.X, nev, ncv, start, o);
+      methods.add(f0->method());
       found.add_block(M, r.vectors, r.lambda);
       ncv_last = ncv;
       shifts.push_back(sigma);
@@ -485,7 +525,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
       counts[0] = 0;
       for (Index p = 1; p <= pieces; ++p) {
         edges[p] = p == pieces ? cutoff : sigma + (cutoff - sigma) * double(p) / double(pieces);
-        counts[p] = p == pieces ? target : sturm(M, K, edges[p], dmax, rep.factorizations);
+        counts[p] = p == pieces ? target : sturm(fz, edges[p], dmax, rep.factorizations);
       }
       log << "spectrum slicing into " << pieces << " intervals";
       for (Index p = 0; p < pieces; ++p) {
@@ -495,9 +535,10 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
         });
         if (inside <= have) continue;
         double mid = 0.5 * (edges[p] + edges[p + 1]);
-        ShiftedFactor f(M, K, mid);
-        ++rep.factorizations;
+        ShiftedFactor f(fz, mid, ShiftedFactor::Use::solves);
+        rep.factorizations += f.factorizations();
         if (f.singular()) continue;
+        methods.add(f.method());
         const Index margin = std::min<Index>(inside - have, 5);
         const Index nev = std::min(inside - have + margin, n - found.size() - 2);
         const Index ncv = std::min(2 * std::max(ncv_last, auto_ncv(nev)), n - found.size());
@@ -523,7 +564,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
       std::sort(sorted.begin(), sorted.end());
       const double top = sorted[static_cast<std::size_t>(*o.count - 1)];
       cutoff = top <= rigid_limit ? 10.0 * rigid_limit : top + 1e-8 * std::abs(top);
-      target = sturm(M, K, cutoff, dmax, rep.factorizations);
+      target = sturm(fz, cutoff, dmax, rep.factorizations);
       rep.sturm_count = target;
       band_known = true;
       log << "; Sturm count " << target << " below omega^2 = " << fmt(cutoff)
@@ -558,9 +599,10 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   // -1e-3 cutoff then cleans most of it (1 factorisation, m solves; residuals ~1e-11).
   if (Q.cols() > 0 && !band_mode && !o.shift && std::abs(sigma) < 1e-4 * cutoff) {
     double refine = -1e-3 * cutoff;
-    ShiftedFactor fr(M, K, refine);
-    ++rep.factorizations;
+    ShiftedFactor fr(fz, refine, ShiftedFactor::Use::solves);
+    rep.factorizations += fr.factorizations();
     if (!fr.singular()) {
+      methods.add(fr.method());
       const MatrixXd MQ = M * Q;
       MatrixXd Y(n, Q.cols());
       for (Index j = 0; j < Q.cols(); ++j) {
@@ -610,6 +652,7 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   }
   rep.found = m;
   rep.attempts = attempt;
+  rep.factorization = methods.joined();
   rep.max_residual = m > 0 ? residuals.maxCoeff() : 0.0;
   rep.max_orthogonality_error =
       m > 0 ? (P.transpose() * (M * P) - MatrixXd::Identity(m, m)).cwiseAbs().maxCoeff() : 0.0;

@@ -6,102 +6,21 @@
 #include "modalcpp/modal/initial_conditions.hpp"
 #include "modalcpp/modal/modes.hpp"
 #include "modalcpp/modal/sparse_modes.hpp"
+#include "modal/sparse_models.hpp"
 #include "test_helpers.hpp"
 
 using modalcpp::SparseMatrix;
 using modalcpp::SparseModeOptions;
+using sparse_models::Model;
+using sparse_models::fixed_bar;
+using sparse_models::free_lattice;
+using sparse_models::from_triplets;
+using sparse_models::ring;
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-
-struct Model {
-  SparseMatrix M, K;
-};
-
-void add_spring(std::vector<Eigen::Triplet<double>>& t, Index a, Index b, double k) {
-  t.emplace_back(a, a, k);
-  t.emplace_back(b, b, k);
-  t.emplace_back(a, b, -k);
-  t.emplace_back(b, a, -k);
-}
-
-SparseMatrix from_triplets(Index n, const std::vector<Eigen::Triplet<double>>& t) {
-  SparseMatrix A(n, n);
-  A.setFromTriplets(t.begin(), t.end());
-  return A;
-}
-
-// Free-free 2-D truss lattice (nx x ny nodes, 2 DOFs each; axial bars along the edges and
-// both diagonals of every cell) with unequal masses: 3 rigid modes (2 translations, 1
-// rotation), the rest flexible and generically distinct.
-Model free_lattice(int nx, int ny) {
-  const Index n = 2 * Index(nx) * ny;
-  std::vector<Eigen::Triplet<double>> kt, mt;
-  auto node = [&](int i, int j) { return Index(j) * nx + i; };
-  auto bar = [&](int i0, int j0, int i1, int j1, double k) {
-    const double dx = i1 - i0, dy = j1 - j0, L = std::hypot(dx, dy);
-    const double c[2] = {dx / L, dy / L};
-    const Index a = node(i0, j0), b = node(i1, j1);
-    for (int p = 0; p < 2; ++p) {
-      for (int q = 0; q < 2; ++q) {
-        const double v = k * c[p] * c[q] / L;
-        kt.emplace_back(2 * a + p, 2 * a + q, v);
-        kt.emplace_back(2 * b + p, 2 * b + q, v);
-        kt.emplace_back(2 * a + p, 2 * b + q, -v);
-        kt.emplace_back(2 * b + p, 2 * a + q, -v);
-      }
-    }
-  };
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      const double m = 1.0 + 0.3 * std::sin(1.7 * i + 0.9 * j * j);
-      mt.emplace_back(2 * node(i, j), 2 * node(i, j), m);
-      mt.emplace_back(2 * node(i, j) + 1, 2 * node(i, j) + 1, m);
-      if (i + 1 < nx) bar(i, j, i + 1, j, 1000.0);
-      if (j + 1 < ny) bar(i, j, i, j + 1, 1000.0);
-      if (i + 1 < nx && j + 1 < ny) {
-        bar(i, j, i + 1, j + 1, 700.0);
-        bar(i + 1, j, i, j + 1, 700.0);
-      }
-    }
-  }
-  return {from_triplets(n, mt), from_triplets(n, kt)};
-}
-
-// A ring of n identical masses and springs, each also grounded: every flexible frequency
-// but the lowest and (n even) the highest is a degenerate pair (sin/cos waves).
-Model ring(int n, double ground) {
-  std::vector<Eigen::Triplet<double>> kt, mt;
-  for (int i = 0; i < n; ++i) {
-    mt.emplace_back(i, i, 2.0);
-    add_spring(kt, i, (i + 1) % n, 500.0);
-    kt.emplace_back(i, i, ground);
-  }
-  return {from_triplets(n, mt), from_triplets(n, kt)};
-}
-
-// A consistent-mass bar (linear elements), fixed at both ends, uniform: symmetric about its
-// mid-plane, with alternately symmetric and antisymmetric modes.
-Model fixed_bar(int elements) {
-  const Index n = elements - 1;
-  std::vector<Eigen::Triplet<double>> kt, mt;
-  const double k = 1e4, m = 0.5;
-  for (int e = 0; e < elements; ++e) {
-    const Index a = e - 1, b = e;  // node e-1 .. e (interior nodes 0..n-1)
-    const Index idx[2] = {a, b};
-    const double ke[2][2] = {{k, -k}, {-k, k}}, me[2][2] = {{m / 3, m / 6}, {m / 6, m / 3}};
-    for (int p = 0; p < 2; ++p) {
-      for (int q = 0; q < 2; ++q) {
-        if (idx[p] < 0 || idx[p] >= n || idx[q] < 0 || idx[q] >= n) continue;
-        kt.emplace_back(idx[p], idx[q], ke[p][q]);
-        mt.emplace_back(idx[p], idx[q], me[p][q]);
-      }
-    }
-  }
-  return {from_triplets(n, mt), from_triplets(n, kt)};
-}
 
 modalcpp::Modes dense_modes(const Model& md, Index count) {
   modalcpp::ModeSelection sel;

@@ -23,6 +23,15 @@ struct BuildInfo {
   // e.g. Debian's alternative .../openblas-pthread/liblapack.so.3 (empty without LAPACK or
   // when it is unknown).
   std::string lapack_library;
+  // Built with CHOLMOD (SuiteSparse; CMake option MODALCPP_USE_CHOLMOD, on when found).
+  // Such a binary is GPL-bound: CHOLMOD's Supernodal module is GPL-2.0-or-later.
+  bool cholmod = false;
+  // The linked CHOLMOD's own version (run time), e.g. "3.0.14" (SuiteSparse 5.12); empty
+  // without it.
+  std::string cholmod_version;
+  // What factors K - sigma M for solve_band_modes by default: "cholmod supernodal LL^T"
+  // or "eigen simplicial LDL^T" (SparseSolveReport::factorization says what ran).
+  std::string sparse_factorization;
 };
 
 BuildInfo build_info();

@@ -14,6 +14,18 @@
 
 namespace modalcpp {
 
+// What factors K - sigma M for the shift-invert solves. automatic: CHOLMOD's supernodal
+// LL^T when this build has it (build_info().cholmod) and the shift lies below the spectrum
+// (K - sigma M positive definite, the default shifts), else Eigen's SimplicialLDLT.
+// cholmod: the same, or InvalidArgument("factorization: ...") in a build without CHOLMOD.
+// simplicial: Eigen's SimplicialLDLT for everything (the reference path). The Sturm counts
+// (the inertia of K - lambda M inside the spectrum) always use Eigen's SimplicialLDLT:
+// CHOLMOD's supernodal factor is LL^T only, and its simplicial LDL^T is slower than Eigen's.
+enum class SparseFactorization { automatic, cholmod, simplicial };
+
+// "auto", "cholmod" or "simplicial"; InvalidArgument("factorization: ...") otherwise.
+SparseFactorization sparse_factorization_from_string(const std::string& name);
+
 struct SparseModeOptions {
   // Exactly one of the two must be set.
   std::optional<Eigen::Index> count;  // the lowest `count` modes, 1 <= count < n
@@ -41,6 +53,7 @@ struct SparseModeOptions {
   // Start vector of the first attempt (length n); default: a fixed-seed pseudo-random
   // vector, so results are reproducible. Retries always use their own seeded vectors.
   std::optional<Eigen::VectorXd> start_vector;
+  SparseFactorization factorization = SparseFactorization::automatic;
 };
 
 // What the solver did, for the user to read (and for tests to check).
@@ -50,7 +63,12 @@ struct SparseSolveReport {
   int attempts = 0;               // solves performed
   Eigen::Index ncv = 0;           // basis size of the last attempt
   std::vector<double> shifts;     // shifts of the last attempt (rad^2/s^2)
-  int factorizations = 0;         // LDL^T factorisations (solves and counts)
+  int factorizations = 0;         // numerical factorisations (solves and counts)
+  // What factored the shift-invert solves: "cholmod supernodal LL^T", "eigen simplicial
+  // LDL^T", or both joined by " + " (a shift where K - sigma M was not positive definite);
+  // "dense" when the band came from a dense solve; empty when no solve was needed. Sturm
+  // counts: Eigen's LDL^T always.
+  std::string factorization;
   double max_residual = 0.0;      // max_k ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||)
   double max_orthogonality_error = 0.0;  // max |P^T M P - I|
   std::string log;                // one line per attempt: what was done and why
