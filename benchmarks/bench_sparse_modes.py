@@ -126,16 +126,19 @@ if which.startswith("modalcpp"):
     log = r.log
     # The profile, from the log: the factorisation at the first shift, the Lanczos solves,
     # the Sturm count at the cut-off.
-    shift = re.search(r"^shift [^:]*: [^,]*, ([0-9.e+-]+) s", log, re.M)
-    lanczos = re.findall(r"([0-9]+) solves, ([0-9.e+-]+) s", log)
-    sturm = re.search(r"simplicial LDL\^T, ([0-9.e+-]+) s\)", log)
+    # (thread CPU times: the steadier measure on a shared machine)
+    num = r"([0-9.e+-]+)"
+    shift = re.search(r"^shift [^:]*: [^,]*, " + num + r" s \(cpu " + num, log, re.M)
+    lanczos = re.findall(r"([0-9]+) solves \(cpu " + num + r" s\), " + num + r" s \(cpu " + num, log)
+    sturm = re.search(r"simplicial LDL\^T, " + num + r" s \(cpu " + num, log)
     extra = {"attempts": r.attempts, "factorizations": r.factorizations,
              "factorization": r.factorization, "sturm_count": r.sturm_count,
              "max_residual": r.max_residual, "max_orthogonality_error": r.max_orthogonality_error,
-             "t_shift": float(shift.group(1)) if shift else float("nan"),
-             "solves": sum(int(a) for a, _ in lanczos),
-             "t_lanczos": sum(float(b) for _, b in lanczos),
-             "t_sturm": float(sturm.group(1)) if sturm else float("nan")}
+             "t_shift": float(shift.group(2)) if shift else float("nan"),
+             "solves": sum(int(a[0]) for a in lanczos),
+             "t_solves": sum(float(a[1]) for a in lanczos),
+             "t_lanczos": sum(float(a[3]) for a in lanczos),
+             "t_sturm": float(sturm.group(2)) if sturm else float("nan")}
 else:
     import scipy.sparse.linalg as spla
     t0, c0 = time.perf_counter(), cpu()
@@ -188,7 +191,10 @@ def main(argv=None) -> int:
     print(f"{'model':>8} {'DOFs':>9} {'modes':>6} {'run':>18} {'time (s)':>9} {'t ratio':>8} "
           f"{'cpu (s)':>8} {'cpu ratio':>9} "
           f"{'MB':>6} {'mem ratio':>10} {'max rel df':>11} {'shift s':>8} {'solves':>7} "
-          f"{'Lanczos s':>10} {'Sturm s':>8}")
+          f"{'solves s':>9} {'Lanczos s':>10} {'Sturm s':>8}")
+    print("(modalcpp's profile columns are CPU seconds: the factorisation at the shift, the "
+          "number of shift-invert solves and their time, the whole Lanczos run including them, "
+          "the Sturm count at the cut-off)")
     runs = [f"modalcpp:{f}" for f in args.factorizations]
     with tempfile.TemporaryDirectory() as tmp:
         for model in args.models:
@@ -220,12 +226,14 @@ def main(argv=None) -> int:
                     df = (np.max(np.abs(np.sqrt(la) - np.sqrt(lb)) / np.sqrt(lb))
                           if la.size == lb.size else np.inf)
                     mem_a = (r["peak_kb"] - r["base_kb"]) / 1024
+                    mem_ratio = mem_a / mem_b if mem_b > 0 else float("nan")
                     name = run.split(":")[1]
                     print(f"{'':>8} {'':>9} {la.size:>6d} {name:>18} {r['time_s']:>9.2f} "
                           f"{r['time_s'] / theirs['time_s']:>8.2f} {r['cpu_s']:>8.2f} "
                           f"{r['cpu_s'] / theirs['cpu_s']:>9.2f} {mem_a:>6.0f} "
-                          f"{mem_a / mem_b:>10.2f} {df:>11.1e} {r['t_shift']:>8.2f} "
-                          f"{r['solves']:>7d} {r['t_lanczos']:>10.2f} {r['t_sturm']:>8.2f}",
+                          f"{mem_ratio:>10.2f} {df:>11.1e} {r['t_shift']:>8.2f} "
+                          f"{r['solves']:>7d} {r['t_solves']:>9.2f} {r['t_lanczos']:>10.2f} "
+                          f"{r['t_sturm']:>8.2f}",
                           flush=True)
                     print(f"{'':>27} {r['factorization']}; {r['attempts']} attempt(s), "
                           f"{r['factorizations']} factorisations, max residual "

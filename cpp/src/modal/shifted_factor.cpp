@@ -5,6 +5,7 @@
 
 #include "core/cholmod.hpp"
 #include "modal/cholmod_factor.hpp"
+#include "modalcpp/core/errors.hpp"
 
 namespace modalcpp::detail {
 

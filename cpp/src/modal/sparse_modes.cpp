@@ -6,6 +6,7 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <chrono>
+#include <time.h>  // clock_gettime (POSIX)
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -178,6 +179,25 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// CPU time of the calling thread (s; 0 where the clock is missing): on a shared machine the
+// steadier measure of the work done, logged beside the wall time.
+double thread_cpu_seconds() {
+#if defined(CLOCK_THREAD_CPUTIME_ID)
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0) return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+#endif
+  return 0.0;
+}
+
+// Wall and thread CPU time since construction, as "W s (cpu C s)" for the log.
+struct Stopwatch {
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  double cpu0 = thread_cpu_seconds();
+  std::string elapsed() const {
+    return fmt(seconds_since(wall0)) + " s (cpu " + fmt(thread_cpu_seconds() - cpu0) + " s)";
+  }
+};
+
 // ---------------------------------------------------------------- found vectors
 
 // An M-orthonormal set of vectors with their Ritz values (rad^2/s^2).
@@ -255,17 +275,23 @@ class DeflatedShiftInvert {
     if (sigma != factor_.sigma()) throw SolverError("internal: shift does not match factor");
   }
   void perform_op(const double* x_in, double* y_out) const {
+    const double cpu0 = thread_cpu_seconds();
     factor_.solve(x_in, y_out);
+    solve_cpu_ += thread_cpu_seconds() - cpu0;
     if (X_.cols() == 0) return;
     Eigen::Map<VectorXd> y(y_out, rows());
     const VectorXd My = M_ * y;
     y -= X_ * (X_.transpose() * My);
   }
 
+  // CPU time spent in the factor's solves (the rest of the Lanczos time is Spectra's).
+  double solve_cpu() const { return solve_cpu_; }
+
  private:
   const ShiftedFactor& factor_;
   const SparseMatrix& M_;
   const MatrixXd& X_;
+  mutable double solve_cpu_ = 0.0;
 };
 
 struct LanczosResult {
@@ -287,7 +313,7 @@ LanczosResult run_lanczos(const ShiftedFactor& factor, const SparseMatrix& M,
                                  Spectra::GEigsMode::ShiftInvert>
         eigs(op, bop, nev, ncv, factor.sigma());
     eigs.init(start.data());
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     eigs.compute(Spectra::SortRule::LargestMagn, o.max_iterations, o.tolerance,
                  Spectra::SortRule::SmallestAlge);
     r.converged = eigs.info() == Spectra::CompInfo::Successful;
@@ -295,8 +321,8 @@ LanczosResult run_lanczos(const ShiftedFactor& factor, const SparseMatrix& M,
     r.vectors = eigs.eigenvectors();
     std::ostringstream s;
     s << r.lambda.size() << " of " << nev << " Ritz pairs converged in "
-      << eigs.num_iterations() << " restarts, " << eigs.num_operations() << " solves, "
-      << fmt(seconds_since(t0)) << " s";
+      << eigs.num_iterations() << " restarts, " << eigs.num_operations() << " solves (cpu "
+      << fmt(op.solve_cpu()) << " s), " << watch.elapsed();
     r.note = s.str();
   } catch (const std::exception& e) {
     r.note = std::string("Spectra failed: ") + e.what();
@@ -427,11 +453,10 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   double sigma = sigma0;
   std::unique_ptr<ShiftedFactor> f0;
   for (int k = 0; k < 8; ++k) {
-    const auto t_factor = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     f0 = std::make_unique<ShiftedFactor>(fz, sigma, ShiftedFactor::Use::solves);
     rep.factorizations += f0->factorizations();
-    log << "shift " << fmt(sigma) << ": " << f0->method() << ", "
-        << fmt(seconds_since(t_factor)) << " s"
+    log << "shift " << fmt(sigma) << ": " << f0->method() << ", " << watch.elapsed()
         << (f0->factorizations() > 1 ? " (not positive definite for CHOLMOD's LL^T)" : "")
         << "\n";
     if (!f0->singular()) break;
@@ -458,12 +483,12 @@ SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
   Index target = 0;  // modes below `cutoff` (once known)
   bool band_known = band_mode;
   if (band_mode) {
-    const auto t_sturm = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     target = sturm(fz, cutoff, dmax, rep.factorizations);
     rep.sturm_count = target;
     log << "Sturm count: " << target << " eigenvalues below omega^2 = " << fmt(cutoff)
         << " (max_omega " << fmt(*o.max_omega) << " rad/s; eigen simplicial LDL^T, "
-        << fmt(seconds_since(t_sturm)) << " s)";
+        << watch.elapsed() << ")";
   }
   log << (band_mode ? "; " : "") << "checks and " << rep.factorizations
       << " factorisations took " << fmt(seconds_since(t_start)) << " s\n";
