@@ -4,7 +4,7 @@ mc.local_cluster (mc.DASK_CONFIG). 16 default-size cases and 16 cases of ~0.13 s
 
     python benchmarks/bench_sweep.py
 
-Best of 3 runs each. Cases per second for each executor, the speed-up over serial, and
+Best of 3 interleaved rounds (serial, threads and each cluster take turns). Cases per second for each executor, the speed-up over serial, and
 the Dask overhead per case in two measures:
 - wall: (2 T_dask - T_serial) / n, the time two ideal workers would not need, relative
   to the mean case time (noisy on a shared machine: any other load counts);
@@ -61,39 +61,50 @@ def default_cluster():
         yield client
 
 
-def main() -> int:
+def main(rounds: int = 3) -> int:
     import os
 
     print(machine())
     n = len(GRID["speed_kmh"]) * len(GRID["angle_mrad"])
     me = psutil.Process()
-    clusters = {"Dask defaults": default_cluster, "mc.local_cluster": mc.local_cluster}
     print(f"| study ({n} cases) | serial (cases/s) | 2 threads (x serial) | Dask, 2 workers "
           "(x serial) | Dask overhead / case: wall | CPU |")
     print("|---|---|---|---|---|---|")
-    for name, options in STUDIES.items():
-        timed(None, options, [me], 1)  # warm-up
-        t_serial, cpu_serial, ref = timed(None, options, [me])
-        t_threads, _, df_threads = timed(2, options, [me])
-        pd.testing.assert_frame_equal(df_threads.drop(columns="wall_time"),
-                                      ref.drop(columns="wall_time"), check_exact=True)
-        case = t_serial / n
-        first = True
-        for label, make in clusters.items():
-            with make() as client:
-                workers = [psutil.Process(p) for p in client.run(os.getpid).values()]
-                timed(client, options, [me], 1)  # warm-up: workers import modalcpp
-                t_dask, cpu_dask, df_dask = timed(client, options, [me, *workers])
-            pd.testing.assert_frame_equal(df_dask.drop(columns="wall_time"),
-                                          ref.drop(columns="wall_time"), check_exact=True)
-            wall = (2 * t_dask - t_serial) / n
-            cpu = (cpu_dask - cpu_serial) / n
-            head = (f"| {name} | {n / t_serial:.1f} | {t_serial / t_threads:.2f}" if first
-                    else "| | | ")
-            first = False
-            print(f"{head} | {label}: {n / t_dask:.1f} cases/s ({t_serial / t_dask:.2f}) | "
-                  f"{wall * 1e3:.1f} ms = {wall / case:.1%} | {cpu * 1e3:.1f} ms = "
-                  f"{cpu / case:.1%} of a {case * 1e3:.0f} ms case |")
+    with contextlib.ExitStack() as stack:
+        # Both clusters stay up; the executors take turns in every round (serial, threads,
+        # each cluster), so that a slow spell of the shared machine hits all of them alike,
+        # and each keeps its best round.
+        clients = {"Dask defaults": stack.enter_context(default_cluster()),
+                   "mc.local_cluster": stack.enter_context(mc.local_cluster(2))}
+        workers = {k: [psutil.Process(p) for p in c.run(os.getpid).values()]
+                   for k, c in clients.items()}
+        for name, options in STUDIES.items():
+            for executor in (None, 2, *clients.values()):
+                timed(executor, options, [me], 1)  # warm-up (workers import modalcpp)
+            best = {}
+            for _ in range(rounds):
+                runs = {"serial": (None, [me]), "threads": (2, [me])}
+                runs.update({k: (c, [me, *workers[k]]) for k, c in clients.items()})
+                for label, (executor, procs) in runs.items():
+                    wall, cpu, df = timed(executor, options, procs, 1)
+                    if label not in best or wall < best[label][0]:
+                        best[label] = (wall, cpu, df)
+            t_serial, cpu_serial, ref = best["serial"]
+            for label in best:
+                pd.testing.assert_frame_equal(best[label][2].drop(columns="wall_time"),
+                                              ref.drop(columns="wall_time"), check_exact=True)
+            case = t_serial / n
+            first = True
+            for label in clients:
+                t_dask, cpu_dask, _ = best[label]
+                wall = (2 * t_dask - t_serial) / n
+                cpu = (cpu_dask - cpu_serial) / n
+                head = (f"| {name} | {n / t_serial:.1f} | {t_serial / best['threads'][0]:.2f}"
+                        if first else "| | | ")
+                first = False
+                print(f"{head} | {label}: {n / t_dask:.1f} cases/s ({t_serial / t_dask:.2f}) | "
+                      f"{wall * 1e3:.1f} ms = {wall / case:.1%} | {cpu * 1e3:.1f} ms = "
+                      f"{cpu / case:.1%} of a {case * 1e3:.0f} ms case |")
     return 0
 
 
