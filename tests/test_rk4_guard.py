@@ -153,6 +153,9 @@ def test_ctrl_c_interrupts_a_long_run_quickly(method, kw):
         sent.append(time.perf_counter())
         os.kill(os.getpid(), signal.SIGINT)
 
+    # Python's own SIGINT handler, whatever this process inherited: a shell that starts a
+    # job in the background without job control starts it with SIGINT ignored.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.3, interrupt)
     t0 = time.perf_counter()
     timer.start()
@@ -162,6 +165,7 @@ def test_ctrl_c_interrupts_a_long_run_quickly(method, kw):
         t1 = time.perf_counter()
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     assert sent, "the run ended before the timer fired"
     print(f"\n{method}: KeyboardInterrupt {t1 - sent[0]:.3f} s after SIGINT "
           f"({t1 - t0:.2f} s into the run)")
