@@ -55,6 +55,7 @@
 #include "impact/cvode_vector_ops.hpp"
 #include "impact/integrator_common.hpp"
 #include "impact/sundials_compat.hpp"
+#include "impact/sundials_handles.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/impact/impact_model.hpp"
@@ -63,28 +64,11 @@ namespace modalcpp {
 
 namespace {
 
-// ------------------------------------------------------------------ RAII wrappers
-
-struct ContextDeleter {
-  void operator()(SUNContext ctx) const { SUNContext_Free(&ctx); }
-};
-struct VectorDeleter {
-  void operator()(_generic_N_Vector* v) const { N_VDestroy(v); }
-};
-struct MatrixDeleter {
-  void operator()(_generic_SUNMatrix* m) const { SUNMatDestroy(m); }
-};
-struct SolverDeleter {
-  void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); }
-};
-struct CvodeDeleter {
-  void operator()(void* mem) const { CVodeFree(&mem); }
-};
-using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
-using VectorPtr = std::unique_ptr<_generic_N_Vector, VectorDeleter>;
-using MatrixPtr = std::unique_ptr<_generic_SUNMatrix, MatrixDeleter>;
-using SolverPtr = std::unique_ptr<_generic_SUNLinearSolver, SolverDeleter>;
-using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+using detail::sundials::ContextPtr;
+using detail::sundials::CvodePtr;
+using detail::sundials::MatrixPtr;
+using detail::sundials::SolverPtr;
+using detail::sundials::VectorPtr;
 
 std::string flag_name(long flag) {
   char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
@@ -339,16 +323,11 @@ int block_jac_fn(sunrealtype t, N_Vector y, N_Vector, SUNMatrix J, void* data, N
 // Where CVODE stops and restarts: the times in (0, t_end) at which the wheel passes a
 // kink of the excitation (see the file comment).
 std::vector<double> cvode_stop_times(const ImpactModel& m, double t_end) {
-  std::vector<double> out;
-  if (m.excitation().is_level()) return out;
-  const double tol = 1e-12 * t_end;
-  for (double x : m.excitation().breakpoints(m.start(), m.start() + m.speed() * t_end)) {
-    const double t = (x - m.start()) / m.speed();
-    if (!(t > tol && t < t_end - tol)) continue;
-    if (!out.empty() && t - out.back() <= tol) continue;
-    out.push_back(t);
-  }
-  return out;
+  std::vector<double> ts;
+  if (!m.excitation().is_level())
+    for (double x : m.excitation().breakpoints(m.start(), m.start() + m.speed() * t_end))
+      ts.push_back((x - m.start()) / m.speed());
+  return detail::times_in_run(std::move(ts), t_end);
 }
 
 // Stats of the current CVODE segment (counters restart at every CVodeReInit).

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "impact/integrator_common.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
@@ -462,15 +463,7 @@ std::vector<double> ImpactModel::breakpoint_times(double t_end) const {
     for (double x : modal_->kinks(x_origin_, contact_position(t_end)))
       ts.push_back((x - x_origin_) / speed_);
   }
-  std::sort(ts.begin(), ts.end());
-  std::vector<double> out;
-  const double tol = 1e-12 * t_end;
-  for (double t : ts) {
-    if (!(t > tol && t < t_end - tol)) continue;
-    if (!out.empty() && t - out.back() <= tol) continue;
-    out.push_back(t);
-  }
-  return out;
+  return detail::times_in_run(std::move(ts), t_end);
 }
 
 Eigen::VectorXd ImpactModel::default_atol(double rtol) const {

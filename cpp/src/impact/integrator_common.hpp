@@ -1,6 +1,7 @@
 #pragma once
 // Internal to modalcpp: result recording and contact-loss bookkeeping shared by the RK4
 // and CVODE integrators of ImpactModel. Not installed, not part of the API.
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <sstream>
@@ -14,6 +15,20 @@
 #include "modalcpp/impact/impact_result.hpp"
 
 namespace modalcpp::detail {
+
+// The event times ts (s) of a run to t_end: sorted, strictly inside (0, t_end) by more than
+// 1e-12 t_end, and without repeats closer than that.
+inline std::vector<double> times_in_run(std::vector<double> ts, double t_end) {
+  std::sort(ts.begin(), ts.end());
+  std::vector<double> out;
+  const double tol = 1e-12 * t_end;
+  for (double t : ts) {
+    if (!(t > tol && t < t_end - tol)) continue;
+    if (!out.empty() && t - out.back() <= tol) continue;
+    out.push_back(t);
+  }
+  return out;
+}
 
 // Samples of the contact-point quantities. reserve() up front keeps record()
 // allocation-free when the number of samples is known (RK4).

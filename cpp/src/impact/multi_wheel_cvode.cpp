@@ -22,6 +22,7 @@
 
 #include "impact/integrator_common.hpp"
 #include "impact/sundials_compat.hpp"
+#include "impact/sundials_handles.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/impact/multi_wheel_model.hpp"
 
@@ -29,21 +30,11 @@ namespace modalcpp {
 
 namespace {
 
-struct CtxDel {
-  void operator()(SUNContext c) const { SUNContext_Free(&c); }
-};
-struct VecDel {
-  void operator()(_generic_N_Vector* v) const { N_VDestroy(v); }
-};
-struct MatDel {
-  void operator()(_generic_SUNMatrix* m) const { SUNMatDestroy(m); }
-};
-struct LsDel {
-  void operator()(_generic_SUNLinearSolver* s) const { SUNLinSolFree(s); }
-};
-struct MemDel {
-  void operator()(void* mem) const { CVodeFree(&mem); }
-};
+using detail::sundials::ContextPtr;
+using detail::sundials::CvodePtr;
+using detail::sundials::MatrixPtr;
+using detail::sundials::SolverPtr;
+using detail::sundials::VectorPtr;
 
 // The oscillators of the state: (displacement index, velocity index, omega^2, 2 zeta omega).
 struct Oscillator {
@@ -307,7 +298,7 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
   run.phis = Eigen::MatrixXd::Zero(m, run.p);
   run.Z = Eigen::MatrixXd::Zero(n, run.p);
 
-  std::unique_ptr<std::remove_pointer_t<SUNContext>, CtxDel> ctx(
+  ContextPtr ctx(
       detail::sundials::create_context());
   if (!ctx) throw SolverError("CVODE: SUNContext_Create failed", "SUNContext_Create", 0.0);
 #if SUNDIALS_VERSION_MAJOR >= 7
@@ -318,15 +309,15 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
   run.x0 = x0.data();
   run.cb.assign(static_cast<std::size_t>(n), 0.0);
   run.work.assign(nw * static_cast<std::size_t>(m), 0.0);
-  std::unique_ptr<_generic_N_Vector, VecDel> y(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
-  std::unique_ptr<_generic_N_Vector, VecDel> ab(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
+  VectorPtr y(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
+  VectorPtr ab(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
   if (!y || !ab) throw SolverError("CVODE: N_VNew_Serial failed", "N_VNew_Serial", 0.0);
   double* yd = N_VGetArrayPointer(y.get());
   for (Eigen::Index i = 0; i < n; ++i) {
     yd[i] = 0.0;
     N_VGetArrayPointer(ab.get())[i] = atol[i];
   }
-  std::unique_ptr<void, MemDel> mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx.get()));
+  CvodePtr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx.get()));
   if (!mem) throw SolverError("CVODE: CVodeCreate failed", "CVodeCreate", 0.0);
   void* cv = mem.get();
 #if SUNDIALS_VERSION_MAJOR < 7
@@ -335,9 +326,9 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
   mw_check(CVodeInit(cv, rhs_cb, 0.0, y.get()), "CVodeInit", cv, run);
   mw_check(CVodeSetUserData(cv, &run), "CVodeSetUserData", cv, run);
   mw_check(CVodeSVtolerances(cv, rtol, ab.get()), "CVodeSVtolerances", cv, run);
-  std::unique_ptr<_generic_SUNMatrix, MatDel> A(
+  MatrixPtr A(
       SUNDenseMatrix(static_cast<sunindextype>(n), static_cast<sunindextype>(n), ctx.get()));
-  std::unique_ptr<_generic_SUNLinearSolver, LsDel> LS(SUNLinSolNewEmpty(ctx.get()));
+  SolverPtr LS(SUNLinSolNewEmpty(ctx.get()));
   if (!A || !LS) throw SolverError("CVODE: linear solver setup failed", "SUNLinSolNewEmpty", 0.0);
   LS->content = &run;
   LS->ops->gettype = ls_type;
@@ -354,23 +345,14 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
   // Stops only at the wheels' excitation kinks: node crossings of the cubic (C1) track
   // shapes are stepped across, as in cvode_integrator.cpp (breakpoint_times keeps them
   // for RK4's step splitting).
-  std::vector<double> bps;
-  {
-    std::vector<double> ts;
-    for (std::size_t w = 0; w < excitations_.size(); ++w) {
-      const Excitation& e = excitations_[w];
-      const double a = start_ + offsets_[w];
-      if (!e.is_level())
-        for (double x : e.breakpoints(a, a + speed_ * t_end)) ts.push_back((x - a) / speed_);
-    }
-    std::sort(ts.begin(), ts.end());
-    const double tol = 1e-12 * t_end;
-    for (double t : ts) {
-      if (!(t > tol && t < t_end - tol)) continue;
-      if (!bps.empty() && t - bps.back() <= tol) continue;
-      bps.push_back(t);
-    }
+  std::vector<double> ts;
+  for (std::size_t w = 0; w < excitations_.size(); ++w) {
+    const Excitation& e = excitations_[w];
+    const double a = start_ + offsets_[w];
+    if (!e.is_level())
+      for (double x : e.breakpoints(a, a + speed_ * t_end)) ts.push_back((x - a) / speed_);
   }
+  const std::vector<double> bps = detail::times_in_run(std::move(ts), t_end);
   std::size_t ib = 0;
   double seg_end = ib < bps.size() ? bps[ib] : t_end;
   mw_check(CVodeSetStopTime(cv, seg_end), "CVodeSetStopTime", cv, run);

@@ -254,15 +254,7 @@ std::vector<double> MultiWheelModel::breakpoint_times(double t_end) const {
     for (double x : track_->kinks(x0_[k], x0_[k] + speed_ * t_end))
       ts.push_back((x - x0_[k]) / speed_);
   }
-  std::sort(ts.begin(), ts.end());
-  std::vector<double> out;
-  const double tol = 1e-12 * t_end;
-  for (double t : ts) {
-    if (!(t > tol && t < t_end - tol)) continue;
-    if (!out.empty() && t - out.back() <= tol) continue;
-    out.push_back(t);
-  }
-  return out;
+  return detail::times_in_run(std::move(ts), t_end);
 }
 
 MultiWheelResult MultiWheelModel::simulate_rk4(double t_end, const Rk4Options& options) const {
