@@ -57,15 +57,17 @@ void register_impact(py::module_& m) {
       .def_readonly("last_order", &SolverStats::last_order)
       .def_readonly("last_step", &SolverStats::last_step)
       .def_readonly("wall_time", &SolverStats::wall_time)
+      .def_readonly("cvode_rtol", &SolverStats::cvode_rtol)
       .def(py::pickle(
           [](const SolverStats& s) {
             return py::make_tuple(s.method, s.steps, s.rhs_evaluations, s.jacobian_evaluations,
                                   s.nonlinear_iterations, s.nonlinear_convergence_failures,
                                   s.error_test_failures, s.root_events, s.breakpoint_stops,
-                                  s.force_extrema, s.last_order, s.last_step, s.wall_time);
+                                  s.force_extrema, s.last_order, s.last_step, s.wall_time,
+                                  s.cvode_rtol);
           },
           [](const py::tuple& t) {
-            if (t.size() != 13) throw std::runtime_error("SolverStats: invalid pickle state");
+            if (t.size() != 14) throw std::runtime_error("SolverStats: invalid pickle state");
             SolverStats s;
             s.method = t[0].cast<std::string>();
             s.steps = t[1].cast<long>();
@@ -80,6 +82,7 @@ void register_impact(py::module_& m) {
             s.last_order = t[10].cast<int>();
             s.last_step = t[11].cast<double>();
             s.wall_time = t[12].cast<double>();
+            s.cvode_rtol = t[13].cast<double>();
             return s;
           }));
 

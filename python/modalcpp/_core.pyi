@@ -646,12 +646,15 @@ class Excitation:
     def is_level(self) -> bool:
         ...
 class SolverStats:
-    def __getstate__(self) -> tuple[str, int, int, int, int, int, int, int, int, int, int, float, float]:
+    def __getstate__(self) -> tuple[str, int, int, int, int, int, int, int, int, int, int, float, float, float]:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
     def breakpoint_stops(self) -> int:
+        ...
+    @property
+    def cvode_rtol(self) -> float:
         ...
     @property
     def error_test_failures(self) -> int:

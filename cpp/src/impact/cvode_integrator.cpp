@@ -418,7 +418,7 @@ void check_setup(int flag, const char* what, void* mem, const Run& run,
 ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& options) const {
   check::positive("t_end", t_end);
   check_contact_path(t_end);
-  const double rtol = options.rtol;
+  double rtol = options.rtol;  // the rtol CVODE gets (see default_cvode_rtol)
   check::finite("rtol", rtol);
   if (!(rtol >= 1e-14 && rtol < 1.0)) {
     std::ostringstream s;
@@ -439,6 +439,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
       }
     }
   } else {
+    rtol = default_cvode_rtol(rtol, options.variant);
     atol = default_atol(rtol);
   }
   if (options.max_num_steps < 1) {
@@ -574,6 +575,7 @@ ImpactResult ImpactModel::simulate_cvode(double t_end, const CvodeOptions& optio
   ImpactResult out;
   SolverStats& st = out.stats;
   st.method = method;
+  st.cvode_rtol = rtol;
   double peak_f = -1.0, peak_t = 0.0;  // from located extrema
 
   const double close_tol = 1e-12 * t_end;

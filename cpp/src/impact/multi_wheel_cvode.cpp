@@ -236,7 +236,7 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
     const double a = x0_[k], b = x0_[k] + speed_ * t_end;
     track_->check_contact_path(a, b, (a >= lo && a <= hi) ? "t_end" : "offsets");
   }
-  const double rtol = options.rtol;
+  double rtol = options.rtol;  // the rtol CVODE gets (see default_cvode_rtol)
   if (!(rtol >= 1e-14 && rtol < 1.0))
     check::fail("rtol", "must be in [1e-14, 1), got " + std::to_string(rtol));
   if (!options.output_dt)
@@ -255,6 +255,7 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
     for (Eigen::Index i = 0; i < n; ++i)
       if (!(atol[i] > 0.0) || !std::isfinite(atol[i])) check::fail("atol", "must be positive");
   } else {
+    rtol = default_cvode_rtol(rtol, options.variant);
     atol = Eigen::VectorXd::Zero(n);
     for (std::size_t k = 0; k < nw; ++k) {
       const ImpactModel single(wheels_[k], *track_, contact_, excitations_[k], loads_[k], speed_,
@@ -368,6 +369,7 @@ MultiWheelResult MultiWheelModel::simulate_cvode(double t_end, const CvodeOption
   MultiWheelResult out;
   SolverStats& st = out.stats;
   st.method = adams ? "cvode-adams" : "cvode-bdf";
+  st.cvode_rtol = rtol;
   const detail::WallClock clock;
   std::vector<double> full(static_cast<std::size_t>(n));
   Eigen::VectorXd phi_r(m);

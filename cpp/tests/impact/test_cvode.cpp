@@ -272,5 +272,25 @@ TEST(Cvode, UserAtolIsUsed) {
   EXPECT_LT(a.stats.steps, b.stats.steps);
 }
 
+TEST(Cvode, BdfDefaultsRunAtAQuarterOfRtolAboveTheFloor) {
+  // default_cvode_rtol: BDF at rtol / 4, never below 1e-9 (nor a requested rtol below it
+  // changed); Adams at rtol.
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-6, CvodeVariant::bdf), 2.5e-7);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-8, CvodeVariant::bdf), 2.5e-9);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(2e-9, CvodeVariant::bdf), 1e-9);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-9, CvodeVariant::bdf), 1e-9);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-11, CvodeVariant::bdf), 1e-11);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-6, CvodeVariant::adams), 1e-6);
+  const ImpactModel m = dip_model();
+  CvodeOptions bdf, adams, explicit_atol;
+  bdf.rtol = adams.rtol = explicit_atol.rtol = 1e-6;
+  bdf.output_dt = adams.output_dt = explicit_atol.output_dt = 1e-5;
+  adams.variant = CvodeVariant::adams;
+  explicit_atol.atol = m.default_atol(1e-6);
+  EXPECT_DOUBLE_EQ(m.simulate_cvode(0.01, bdf).stats.cvode_rtol, 2.5e-7);
+  EXPECT_DOUBLE_EQ(m.simulate_cvode(0.01, adams).stats.cvode_rtol, 1e-6);
+  EXPECT_DOUBLE_EQ(m.simulate_cvode(0.01, explicit_atol).stats.cvode_rtol, 1e-6);
+}
+
 }  // namespace
 }  // namespace modalcpp

@@ -46,6 +46,7 @@
 // the compression is the Hertz one (delta). Without residual flexibility every formula
 // reduces to the one above, bit for bit. Before integrating, [x_c(0), x_c(t_end)] is checked to stay inside
 // the rail less the track's end margin (InvalidArgument naming t_end or start).
+#include <algorithm>
 #include <Eigen/Core>
 #include <functional>
 #include <memory>
@@ -128,6 +129,22 @@ struct Rk4Options : InterruptOptions {
 
 inline constexpr double kDivergenceLoadFactor = 1000.0;
 inline constexpr double kDefaultAtolFactor = 1e-3;  // see ImpactModel::default_atol
+// With atol left empty (the defaults), CVODE BDF runs at kBdfDefaultToleranceFactor x
+// rtol, with default_atol of that tolerance; Adams runs at rtol. On the seven cases of
+// docs/accuracy.md BDF's force-history error at the same tolerances is 2-7 x Adams' (its
+// error constants are larger, and the global error of a lightly damped oscillation
+// accumulates over the run): 40-63 x rtol at rtol 1e-8 without the factor, <= 12 x with
+// it (Adams <= 21 x). The factor never takes CVODE's rtol below kBdfToleranceFloor (nor
+// leaves a requested rtol below it changed): there the default absolute tolerances reach
+// the error test's noise floor (error-test failures multiply, rtol 1e-9 already takes
+// ~10 x the steps of 1e-8). An explicit atol leaves rtol as given.
+// SolverStats::cvode_rtol records the rtol CVODE got.
+inline constexpr double kBdfDefaultToleranceFactor = 0.25;
+inline constexpr double kBdfToleranceFloor = 1e-9;
+inline double default_cvode_rtol(double rtol, CvodeVariant variant) {
+  if (variant != CvodeVariant::bdf) return rtol;
+  return std::max(kBdfDefaultToleranceFactor * rtol, std::min(rtol, kBdfToleranceFloor));
+}
 
 struct CvodeOptions : InterruptOptions {
   CvodeVariant variant = CvodeVariant::bdf;

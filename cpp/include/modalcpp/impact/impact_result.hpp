@@ -23,6 +23,8 @@ struct SolverStats {
   int last_order = 0;          // last method order used (CVODE)
   double last_step = 0.0;      // s
   double wall_time = 0.0;      // s, measured around the integration
+  double cvode_rtol = 0.0;     // CVODE: the rtol it was given (default_cvode_rtol of the
+                               // requested one when atol was left to the defaults); RK4: 0
 };
 
 enum class SpectrumWindow { none, hann };
