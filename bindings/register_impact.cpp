@@ -25,6 +25,25 @@ modalcpp::CvodeVariant variant_from_string(const std::string& s) {
   if (s == "adams") return modalcpp::CvodeVariant::adams;
   throw modalcpp::InvalidArgument("variant: must be 'bdf' or 'adams', got '" + s + "'");
 }
+// The CVODE linear solver and vector kernels by name (CvodeOptions'
+// structured_linear_solver, eigen_dense_lu and library_vector_ops).
+void set_solver_options(modalcpp::CvodeOptions& o, const std::string& linear_solver,
+                        const std::string& vector_ops) {
+  if (linear_solver == "structured") {
+    o.structured_linear_solver = true;
+  } else if (linear_solver == "dense" || linear_solver == "sundials_dense") {
+    o.structured_linear_solver = false;
+    o.eigen_dense_lu = linear_solver == "dense";
+  } else {
+    throw modalcpp::InvalidArgument(
+        "linear_solver: must be 'structured', 'dense' or 'sundials_dense', got '" +
+        linear_solver + "'");
+  }
+  if (vector_ops != "modalcpp" && vector_ops != "sundials")
+    throw modalcpp::InvalidArgument("vector_ops: must be 'modalcpp' or 'sundials', got '" +
+                                    vector_ops + "'");
+  o.library_vector_ops = vector_ops == "modalcpp";  // modalcpp's own kernels
+}
 modalcpp::InitialCondition initial_from_string(const std::string& s) {
   if (s == "paper_transform") return modalcpp::InitialCondition::paper_transform;
   if (s == "zero_modal") return modalcpp::InitialCondition::zero_modal;
@@ -182,8 +201,10 @@ void register_impact(py::module_& m) {
           [](const ImpactModel& model, double t_end, const std::string& variant, double rtol,
              std::optional<VectorXd> atol, long max_num_steps, std::optional<double> output_dt,
              int max_order, const std::string& initial_condition,
-             std::optional<VectorXd> initial_state) {
+             std::optional<VectorXd> initial_state, const std::string& linear_solver,
+             const std::string& vector_ops) {
             modalcpp::CvodeOptions o;
+            set_solver_options(o, linear_solver, vector_ops);
             o.variant = variant_from_string(variant);
             o.rtol = rtol;
             o.atol = std::move(atol);
@@ -197,7 +218,8 @@ void register_impact(py::module_& m) {
           },
           "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
           "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
-          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none())
+          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
+          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp")
       .def_property_readonly("state_size", &ImpactModel::state_size)
       .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count)
       .def_property_readonly("track_state_count", &ImpactModel::track_state_count)

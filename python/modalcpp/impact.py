@@ -282,7 +282,8 @@ class MultiWheelImpactModel:
 
 
 _RK4_ONLY = ("dt", "split_at_breakpoints", "check_stability")
-_CVODE_ONLY = ("variant", "rtol", "atol", "max_num_steps", "max_order")
+_CVODE_ONLY = ("variant", "rtol", "atol", "max_num_steps", "max_order", "linear_solver",
+               "vector_ops")
 # Chosen by simulate(accuracy=...), so not to be given with it.
 _NOT_WITH_ACCURACY = ("dt", "rtol", "atol", "check_stability")
 
@@ -304,6 +305,10 @@ def _check_accuracy_options(given: dict) -> None:
             raise TypeError(f"{name}: cannot be combined with accuracy= (the accuracy target "
                             f"chooses the step or tolerance and checks it); drop {name} or "
                             f"accuracy")
+    for name in ("linear_solver", "vector_ops"):
+        if name in given and not isinstance(given[name], _Default):
+            raise TypeError(f"{name}: cannot be combined with accuracy= (its runs use the "
+                            f"default solver); drop {name} or accuracy")
 
 
 def _value(x):
@@ -433,6 +438,9 @@ class ImpactModel:
                  check_stability: bool = _Default(True),
                  initial_condition: str | np.ndarray = "paper_transform",
                  accuracy: float | None = None,
+                 linear_solver: Literal["structured", "dense", "sundials_dense"] = _Default(
+                     "structured"),
+                 vector_ops: Literal["modalcpp", "sundials"] = _Default("modalcpp"),
                  ) -> ImpactResult:
         """Integrate from t = 0 to ``t_end`` (s).
 
@@ -444,11 +452,17 @@ class ImpactModel:
         contact force beyond 1000 x the load) raises ``SolverError`` (flag
         "RK4_DIVERGED").
         ``method="cvode"``: SUNDIALS CVODE (``variant`` "bdf" (default) or "adams") with
-        Newton iterations, a dense linear solver and the analytic Jacobian, roots on the
-        contact compression and stops at breakpoints; ``rtol`` (default 1e-8), ``atol``
-        (scalar, per-state vector or None (default) for physical scales),
+        Newton iterations and the analytic Jacobian, roots on the contact compression and
+        stops at breakpoints; ``rtol`` (default 1e-8), ``atol`` (scalar, per-state vector
+        or None (default): ``default_atol`` of the physical scales, with BDF then run at
+        rtol / 4, never below 1e-9; ``res.stats.cvode_rtol`` says what CVODE got),
         ``max_num_steps`` (default 100000, CVODE's limit on steps per output interval)
-        and ``max_order`` (default 0: CVODE's) as in CVODE.
+        and ``max_order`` (default 0: CVODE's) as in CVODE. ``linear_solver``:
+        "structured" (default: the Newton systems solved by their block-plus-rank-one
+        structure, O(n)), "dense" (Eigen's LU of the n x n Newton matrix) or
+        "sundials_dense" (SUNDIALS' dense solver: the reference); ``vector_ops``:
+        "modalcpp" (default: its own serial kernels, bit-identical) or "sundials" (the
+        library's serial N_Vector). These change round-off and speed, not the method.
         An option of the other method (``rtol`` with RK4, ``dt`` with CVODE, ...) raises
         TypeError naming it.
         ``output_dt``: record on a uniform grid (s); default every step. Output beyond
@@ -476,10 +490,13 @@ class ImpactModel:
         _check_method_options(method, {
             "dt": dt, "split_at_breakpoints": split_at_breakpoints,
             "check_stability": check_stability, "variant": variant, "rtol": rtol,
-            "atol": atol, "max_num_steps": max_num_steps, "max_order": max_order})
+            "atol": atol, "max_num_steps": max_num_steps, "max_order": max_order,
+            "linear_solver": linear_solver, "vector_ops": vector_ops})
         if accuracy is not None:
             _check_accuracy_options({"dt": dt, "rtol": rtol, "atol": atol,
-                                     "check_stability": check_stability})
+                                     "check_stability": check_stability,
+                                     "linear_solver": linear_solver,
+                                     "vector_ops": vector_ops})
         dt, split_at_breakpoints, check_stability = (
             _value(dt), _value(split_at_breakpoints), _value(check_stability))
         variant, rtol, atol = _value(variant), _value(rtol), _value(atol)
@@ -508,7 +525,8 @@ class ImpactModel:
                 atol = np.full(self.state_size, float(a)) if a.ndim == 0 else a
             res = self._impl.simulate_cvode(t_end, variant, as_scalar(rtol, "rtol"), atol,
                                             as_count(max_num_steps, "max_num_steps"), out,
-                                            as_count(max_order, "max_order"), ic, given)
+                                            as_count(max_order, "max_order"), ic, given,
+                                            _value(linear_solver), _value(vector_ops))
         return ImpactResult(res)
 
     # building blocks, for integrator studies and tests

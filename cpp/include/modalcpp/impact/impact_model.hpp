@@ -163,11 +163,11 @@ struct CvodeOptions : InterruptOptions {
   InitialCondition initial_condition = InitialCondition::paper_transform;
   // The Newton matrix I - gamma J is block diagonal (a 2x2 block per wheel mode, and per
   // track mode of a moving modal track, or the fixed-point track's own small block) plus
-  // the rank-one contact term, and is solved by Sherman-Morrison (true, default): for a
-  // moving modal track in O(n) per setup and per solve; for every other track as a
-  // matrix-embedded solver without any n x n matrix or Jacobian evaluation (so
-  // stats.jacobian_evaluations stays 0), with the contact stiffness at the current
-  // Newton iterate. false: a dense LU of I - gamma J (below; kept as the reference).
+  // the rank-one contact term, and is solved by block elimination and Sherman-Morrison
+  // (true, default) in O(n) per setup and per solve, for every track: CVODE's Jacobian is
+  // then a SUNMatrix of the few numbers that define it (the contact stiffness, and for a
+  // moving modal track the shapes at the contact point), no n x n matrix.
+  // false: a dense LU of I - gamma J (below; kept as the reference).
   bool structured_linear_solver = true;
   // CVODE's vector operations: modalcpp's own serial kernels (true, default; the same
   // floating-point operations in the same order, so the same numbers bit for bit, with
