@@ -7,16 +7,16 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 build="$MODALCPP_ROOT/build/cpp"
 prefix="$MODALCPP_ROOT/build/prefix"
 
-echo "== pytest"
+echo "== [${SECONDS} s] pytest"
 (cd "$MODALCPP_ROOT" && "$PY" -m pytest -q -p no:cacheprovider)
 
-echo "== C++ library and unit tests (ctest)"
+echo "== [${SECONDS} s] C++ library and unit tests (ctest)"
 cmake -S "$MODALCPP_ROOT" -B "$build" -DCMAKE_BUILD_TYPE=Release -DMODALCPP_BUILD_TESTS=ON \
   -DCMAKE_INSTALL_PREFIX="$prefix" >/dev/null
 cmake --build "$build" -j "$jobs"
 ctest --test-dir "$build" --output-on-failure -j "$jobs"
 
-echo "== install into $prefix and build the consumer project examples/cpp against it"
+echo "== [${SECONDS} s] install into $prefix and build the consumer project examples/cpp against it"
 rm -rf "$prefix"
 cmake --install "$build" >/dev/null
 cmake -S "$MODALCPP_ROOT/examples/cpp" -B "$build-consumer" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null

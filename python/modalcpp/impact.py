@@ -292,7 +292,7 @@ def _check_method_options(method: str, given: dict) -> None:
     """TypeError naming the first option passed that belongs to the other method."""
     other, mine = (_CVODE_ONLY, "rk4") if method == "rk4" else (_RK4_ONLY, "cvode")
     for name in other:
-        if not isinstance(given[name], _Default):
+        if name in given and not isinstance(given[name], _Default):
             owner = "cvode" if mine == "rk4" else "rk4"
             raise TypeError(f"{name}: applies to method={owner!r} only, not to "
                             f"method={mine!r}; drop it or use method={owner!r}")
