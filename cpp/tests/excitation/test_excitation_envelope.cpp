@@ -246,7 +246,8 @@ void time_profile(const char* name, const std::vector<double>& xs,
   const double t = seconds_since(t0);
   std::printf("[ timing   ] %-44s n = %zu: %.4f s, %zu breakpoints\n", name, xs.size(), t,
               e.breakpoints().size());
-  EXPECT_LT(t, 2.0) << name;  // sanity bound only
+  // (The time is printed, not asserted: speed belongs to benchmarks, and these machines
+  // are shared.)
   // The big envelope is exact too: spot checks against the O(n) brute force.
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> ux(xs.front() - 0.5, xs.back() + 0.5);
@@ -260,7 +261,7 @@ void time_profile(const char* name, const std::vector<double>& xs,
 
 }  // namespace
 
-TEST(ExcitationEnvelope, TimingOneHundredThousandSamples) {
+TEST(ExcitationEnvelope, ProfilesOfOneHundredThousandSamplesAreExact) {
   const double R = 0.46;
   const int n = 100000;
   // Parabolic dipped joint (20 mrad) sampled at 1e-5 m (L = 0.5 m) and 1e-3 m (L = 50 m).
