@@ -3,10 +3,196 @@
 #include "impact/factored_modal_rk4_step.hpp"
 
 #include <cmath>
+#include <cstring>
 
 namespace modalcpp::detail {
 
 namespace {
+
+// The two hot loops, for a GCC/Clang vector type V of lanes doubles (v2d: SSE2 or NEON;
+// v4d: AVX, built for it below and chosen at run time), with a scalar tail. Element-wise
+// arithmetic is the same IEEE operations for any V; the four sums of the outputs are
+// accumulated per lane, so their order (and their round-off) depends on the lane count.
+#ifdef MODALCPP_V2D
+#define MODALCPP_KERNEL inline __attribute__((always_inline))
+typedef double v4d __attribute__((vector_size(32)));
+// The helpers take and return v4d by value: always inlined into the AVX functions, so no
+// call with the (GCC-version dependent) 32-byte vector ABI is ever made.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+template <class V>
+MODALCPP_KERNEL V vload(const double* p) {
+  V r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+template <class V>
+MODALCPP_KERNEL void vstore(double* p, V v) {
+  std::memcpy(p, &v, sizeof v);
+}
+template <class V>
+MODALCPP_KERNEL V vsplat(double x) {
+  V r;
+  for (unsigned i = 0; i < sizeof(V) / sizeof(double); ++i) r[i] = x;
+  return r;
+}
+template <class V>
+MODALCPP_KERNEL double vsum(V v) {
+  double s = v[0];
+  for (unsigned i = 1; i < sizeof(V) / sizeof(double); ++i) s += v[i];
+  return s;
+}
+#else
+#define MODALCPP_KERNEL inline
+#endif
+
+struct OutputArgs {
+  Eigen::Index m;
+  const double *r0, *r1, *r2, *r3, *pa, *q, *p, *m3q, *m3p, *m4q, *m4p;
+  double *pm, *pb;
+  const double *nm, *nb;
+  double m2p;
+};
+
+template <class V>
+MODALCPP_KERNEL void in_element_outputs(const OutputArgs& a, double* dt) {
+  const Eigen::Index m = a.m;
+  const double* __restrict r0 = a.r0;
+  const double* __restrict r1 = a.r1;
+  const double* __restrict r2 = a.r2;
+  const double* __restrict r3 = a.r3;
+  const double* __restrict pa = a.pa;
+  const double* __restrict q = a.q;
+  const double* __restrict p = a.p;
+  const double* __restrict m3q = a.m3q;
+  const double* __restrict m3p = a.m3p;
+  const double* __restrict m4q = a.m4q;
+  const double* __restrict m4p = a.m4p;
+  double* __restrict pm = a.pm;
+  double* __restrict pb = a.pb;
+  const double* nm = a.nm;
+  const double* nb = a.nb;
+  const double m2p = a.m2p;
+  Eigen::Index k = 0;
+  double a1s = 0.0, a2s = 0.0, a3s = 0.0, a4s = 0.0;
+#ifdef MODALCPP_V2D
+  {
+    constexpr Eigen::Index w = sizeof(V) / sizeof(double);
+    const V nm0 = vsplat<V>(nm[0]), nm1 = vsplat<V>(nm[1]), nm2 = vsplat<V>(nm[2]),
+            nm3 = vsplat<V>(nm[3]);
+    const V nb0 = vsplat<V>(nb[0]), nb1 = vsplat<V>(nb[1]), nb2 = vsplat<V>(nb[2]),
+            nb3 = vsplat<V>(nb[3]);
+    const V c2 = vsplat<V>(m2p);
+    V a1 = vsplat<V>(0.0), a2 = a1, a3 = a1, a4 = a1;
+    for (; k + w <= m; k += w) {
+      const V x0 = vload<V>(r0 + k), x1 = vload<V>(r1 + k), x2 = vload<V>(r2 + k),
+              x3 = vload<V>(r3 + k);
+      const V fm = (nm0 * x0 + nm1 * x1) + (nm2 * x2 + nm3 * x3);
+      const V fb = (nb0 * x0 + nb1 * x1) + (nb2 * x2 + nb3 * x3);
+      vstore<V>(pm + k, fm);
+      vstore<V>(pb + k, fb);
+      const V qk = vload<V>(q + k), pk = vload<V>(p + k);
+      a1 += vload<V>(pa + k) * qk;
+      a2 += fm * (qk + c2 * pk);
+      a3 += fm * (vload<V>(m3q + k) * qk + vload<V>(m3p + k) * pk);
+      a4 += fb * (vload<V>(m4q + k) * qk + vload<V>(m4p + k) * pk);
+    }
+    a1s = vsum(a1);
+    a2s = vsum(a2);
+    a3s = vsum(a3);
+    a4s = vsum(a4);
+  }
+#endif
+  for (; k < m; ++k) {
+    const double fm = (nm[0] * r0[k] + nm[1] * r1[k]) + (nm[2] * r2[k] + nm[3] * r3[k]);
+    const double fb = (nb[0] * r0[k] + nb[1] * r1[k]) + (nb[2] * r2[k] + nb[3] * r3[k]);
+    pm[k] = fm;
+    pb[k] = fb;
+    a1s += pa[k] * q[k];
+    a2s += fm * (q[k] + m2p * p[k]);
+    a3s += fm * (m3q[k] * q[k] + m3p[k] * p[k]);
+    a4s += fb * (m4q[k] * q[k] + m4p[k] * p[k]);
+  }
+  dt[0] = a1s;
+  dt[1] = a2s;
+  dt[2] = a3s;
+  dt[3] = a4s;
+}
+
+struct UpdateArgs {
+  Eigen::Index m;
+  double *q, *p;
+  const double *pa, *pm, *pb, *p00, *p01, *p10, *p11, *r1q, *r1p, *r2q, *r2p, *r3p;
+  double f0, f1, f2, g3q, g4p;
+};
+
+template <class V>
+MODALCPP_KERNEL void modal_update(const UpdateArgs& a) {
+  const Eigen::Index m = a.m;
+  double* __restrict q = a.q;
+  double* __restrict p = a.p;
+  const double* __restrict pa = a.pa;
+  const double* __restrict pm = a.pm;
+  const double* __restrict pb = a.pb;
+  const double* __restrict p00 = a.p00;
+  const double* __restrict p01 = a.p01;
+  const double* __restrict p10 = a.p10;
+  const double* __restrict p11 = a.p11;
+  const double* __restrict r1q = a.r1q;
+  const double* __restrict r1p = a.r1p;
+  const double* __restrict r2q = a.r2q;
+  const double* __restrict r2p = a.r2p;
+  const double* __restrict r3p = a.r3p;
+  const double f0s = a.f0, f1s = a.f1, f2s = a.f2, g3q = a.g3q, g4p = a.g4p;
+  Eigen::Index k = 0;
+#ifdef MODALCPP_V2D
+  constexpr Eigen::Index w = sizeof(V) / sizeof(double);
+  const V f0 = vsplat<V>(f0s), f1 = vsplat<V>(f1s), f2 = vsplat<V>(f2s);
+  const V h3q = vsplat<V>(g3q), h4p = vsplat<V>(g4p);
+  for (; k + w <= m; k += w) {
+    const V qk = vload<V>(q + k), pk = vload<V>(p + k);
+    const V fa = vload<V>(pa + k), fm = vload<V>(pm + k), fb = vload<V>(pb + k);
+    const V qn = (vload<V>(p00 + k) * qk + vload<V>(p01 + k) * pk) +
+                 (fa * (vload<V>(r1q + k) * f0) + fm * (vload<V>(r2q + k) * f1 + h3q));
+    const V pn = (vload<V>(p10 + k) * qk + vload<V>(p11 + k) * pk) +
+                 ((fa * (vload<V>(r1p + k) * f0) +
+                   fm * (vload<V>(r2p + k) * f1 + vload<V>(r3p + k) * f2)) +
+                  fb * h4p);
+    vstore<V>(q + k, qn);
+    vstore<V>(p + k, pn);
+  }
+#endif
+  for (; k < m; ++k) {
+    const double qk = q[k], pk = p[k];
+    q[k] = (p00[k] * qk + p01[k] * pk) + (pa[k] * (r1q[k] * f0s) + pm[k] * (r2q[k] * f1s + g3q));
+    p[k] = (p10[k] * qk + p11[k] * pk) +
+           ((pa[k] * (r1p[k] * f0s) + pm[k] * (r2p[k] * f1s + r3p[k] * f2s)) + pb[k] * g4p);
+  }
+}
+
+#ifdef MODALCPP_V2D
+void outputs_default(const OutputArgs& a, double* dt) { in_element_outputs<v2d>(a, dt); }
+void update_default(const UpdateArgs& a) { modal_update<v2d>(a); }
+#if defined(__x86_64__) || defined(__i386__)
+#define MODALCPP_AVX_KERNELS 1
+__attribute__((target("avx"))) void outputs_avx(const OutputArgs& a, double* dt) {
+  in_element_outputs<v4d>(a, dt);
+}
+__attribute__((target("avx"))) void update_avx(const UpdateArgs& a) { modal_update<v4d>(a); }
+#endif
+#else
+struct NoVector {};
+void outputs_default(const OutputArgs& a, double* dt) { in_element_outputs<NoVector>(a, dt); }
+void update_default(const UpdateArgs& a) { modal_update<NoVector>(a); }
+#endif
+
+bool cpu_has_avx() {
+#ifdef MODALCPP_AVX_KERNELS
+  return __builtin_cpu_supports("avx");
+#else
+  return false;
+#endif
+}
 
 struct V2 {
   double q = 0.0, p = 0.0;
@@ -116,6 +302,31 @@ FactoredModalRk4Step::FactoredModalRk4Step(const Eigen::VectorXd& phi,
   for (double v : coef_) finite = finite && std::isfinite(v);
   structured_ = exact_zeros && uniform && finite;
   rows_.assign(static_cast<std::size_t>(4 * m), 0.0);
+  avx_ = cpu_has_avx();
+}
+
+void FactoredModalRk4Step::track_outputs_in_element(const double* q, const double* p,
+                                                    const double* nm, const double* nb,
+                                                    double* dt) {
+  const Eigen::Index m = m_;
+  const OutputArgs a{m,         rows_.data(),     rows_.data() + m, rows_.data() + 2 * m,
+                     rows_.data() + 3 * m, phi_a_, q, p, coef(kM3q), coef(kM3p), coef(kM4q),
+                     coef(kM4p), phi_m_, phi_b_, nm, nb, m2p_};
+#ifdef MODALCPP_AVX_KERNELS
+  if (avx_) return outputs_avx(a, dt);
+#endif
+  outputs_default(a, dt);
+}
+
+void FactoredModalRk4Step::track_update(double* q, double* p, const double* f) const {
+  const UpdateArgs a{m_,         q,          p,          phi_a_,     phi_m_,
+                     phi_b_,     coef(kP00), coef(kP01), coef(kP10), coef(kP11),
+                     coef(kR1q), coef(kR1p), coef(kR2q), coef(kR2p), coef(kR3p),
+                     f[0],       f[1],       f[2],       r3q_ * f[2], r4p_ * f[3]};
+#ifdef MODALCPP_AVX_KERNELS
+  if (avx_) return update_avx(a);
+#endif
+  update_default(a);
 }
 
 void FactoredModalRk4Step::enter_element(Eigen::Index e) {

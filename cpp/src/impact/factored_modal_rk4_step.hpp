@@ -158,64 +158,9 @@ class FactoredModalRk4Step {
   }
 
   // In the current element: phi_m, phi_b from its rows (stored for the update) and
-  // dt_i = phi_i . (M_i s)_q.
-  void track_outputs_in_element(const double* __restrict q, const double* __restrict p,
-                                const double* nm, const double* nb, double* dt) {
-    const Eigen::Index m = m_;
-    const double* __restrict r0 = rows_.data();
-    const double* __restrict r1 = r0 + m;
-    const double* __restrict r2 = r1 + m;
-    const double* __restrict r3 = r2 + m;
-    const double* __restrict pa = phi_a_;
-    double* __restrict pm = phi_m_;
-    double* __restrict pb = phi_b_;
-    const double* __restrict m3q = coef(kM3q);
-    const double* __restrict m3p = coef(kM3p);
-    const double* __restrict m4q = coef(kM4q);
-    const double* __restrict m4p = coef(kM4p);
-    const double m2p = m2p_;
-    Eigen::Index k = 0;
-    double a1s = 0.0, a2s = 0.0, a3s = 0.0, a4s = 0.0;
-#ifdef MODALCPP_V2D
-    {
-      const v2d nm0 = splat2(nm[0]), nm1 = splat2(nm[1]), nm2 = splat2(nm[2]), nm3 = splat2(nm[3]);
-      const v2d nb0 = splat2(nb[0]), nb1 = splat2(nb[1]), nb2 = splat2(nb[2]), nb3 = splat2(nb[3]);
-      const v2d c2 = splat2(m2p);
-      v2d a1 = splat2(0.0), a2 = a1, a3 = a1, a4 = a1;
-      for (; k + 2 <= m; k += 2) {
-        const v2d x0 = load2(r0 + k), x1 = load2(r1 + k), x2 = load2(r2 + k), x3 = load2(r3 + k);
-        const v2d fm = (nm0 * x0 + nm1 * x1) + (nm2 * x2 + nm3 * x3);
-        const v2d fb = (nb0 * x0 + nb1 * x1) + (nb2 * x2 + nb3 * x3);
-        store2(pm + k, fm);
-        store2(pb + k, fb);
-        const v2d qk = load2(q + k), pk = load2(p + k);
-        a1 += load2(pa + k) * qk;
-        a2 += fm * (qk + c2 * pk);
-        a3 += fm * (load2(m3q + k) * qk + load2(m3p + k) * pk);
-        a4 += fb * (load2(m4q + k) * qk + load2(m4p + k) * pk);
-      }
-      a1s = a1[0] + a1[1];
-      a2s = a2[0] + a2[1];
-      a3s = a3[0] + a3[1];
-      a4s = a4[0] + a4[1];
-    }
-#endif
-    for (; k < m; ++k) {
-      const double fm = (nm[0] * r0[k] + nm[1] * r1[k]) + (nm[2] * r2[k] + nm[3] * r3[k]);
-      const double fb = (nb[0] * r0[k] + nb[1] * r1[k]) + (nb[2] * r2[k] + nb[3] * r3[k]);
-      pm[k] = fm;
-      pb[k] = fb;
-      a1s += pa[k] * q[k];
-      a2s += fm * (q[k] + m2p * p[k]);
-      a3s += fm * (m3q[k] * q[k] + m3p[k] * p[k]);
-      a4s += fb * (m4q[k] * q[k] + m4p[k] * p[k]);
-    }
-    dt[0] = a1s;
-    dt[1] = a2s;
-    dt[2] = a3s;
-    dt[3] = a4s;
-  }
-
+  // dt_i = phi_i . (M_i s)_q (the loop: in_element_outputs in the .cpp).
+  void track_outputs_in_element(const double* q, const double* p, const double* nm,
+                                const double* nb, double* dt);
   // Any stage positions (phi_a_, phi_m_, phi_b_ filled): dt_i = phi_i . (M_i s)_q and the
   // shape products b31, b41, b42.
   void track_outputs(const double* __restrict q, const double* __restrict p, double* dt,
@@ -244,48 +189,9 @@ class FactoredModalRk4Step {
     b42 = n42_ * s42;
   }
 
-  // (q, p)_k = P_k (q, p)_k + sum_j rho_j,k phi_j[k] f_j.
-  void track_update(double* __restrict q, double* __restrict p, const double* f) const {
-    const Eigen::Index m = m_;
-    const double* __restrict pa = phi_a_;
-    const double* __restrict pm = phi_m_;
-    const double* __restrict pb = phi_b_;
-    const double* __restrict p00 = coef(kP00);
-    const double* __restrict p01 = coef(kP01);
-    const double* __restrict p10 = coef(kP10);
-    const double* __restrict p11 = coef(kP11);
-    const double* __restrict r1q = coef(kR1q);
-    const double* __restrict r1p = coef(kR1p);
-    const double* __restrict r2q = coef(kR2q);
-    const double* __restrict r2p = coef(kR2p);
-    const double* __restrict r3p = coef(kR3p);
-    const double g3q = r3q_ * f[2], g4p = r4p_ * f[3];
-    Eigen::Index k = 0;
-#ifdef MODALCPP_V2D
-    const v2d f0 = splat2(f[0]), f1 = splat2(f[1]), f2 = splat2(f[2]);
-    const v2d h3q = splat2(g3q), h4p = splat2(g4p);
-    for (; k + 2 <= m; k += 2) {
-      const v2d qk = load2(q + k), pk = load2(p + k);
-      const v2d fa = load2(pa + k), fm = load2(pm + k), fb = load2(pb + k);
-      const v2d qn = (load2(p00 + k) * qk + load2(p01 + k) * pk) +
-                     (fa * (load2(r1q + k) * f0) + fm * (load2(r2q + k) * f1 + h3q));
-      const v2d pn = (load2(p10 + k) * qk + load2(p11 + k) * pk) +
-                     ((fa * (load2(r1p + k) * f0) +
-                       fm * (load2(r2p + k) * f1 + load2(r3p + k) * f2)) +
-                      fb * h4p);
-      store2(q + k, qn);
-      store2(p + k, pn);
-    }
-#endif
-    for (; k < m; ++k) {
-      const double qk = q[k], pk = p[k];
-      q[k] = (p00[k] * qk + p01[k] * pk) +
-             (pa[k] * (r1q[k] * f[0]) + pm[k] * (r2q[k] * f[1] + g3q));
-      p[k] = (p10[k] * qk + p11[k] * pk) +
-             ((pa[k] * (r1p[k] * f[0]) + pm[k] * (r2p[k] * f[1] + r3p[k] * f[2])) +
-              pb[k] * g4p);
-    }
-  }
+  // (q, p)_k = P_k (q, p)_k + sum_j rho_j,k phi_j[k] f_j (the loop: modal_update in the
+  // .cpp).
+  void track_update(double* q, double* p, const double* f) const;
 
   FactoredRk4Step wheel_;  // the wheel's part (built with an empty track)
   const ModalTrack& track_;
@@ -307,6 +213,7 @@ class FactoredModalRk4Step {
   std::vector<double> rows_;   // 4 x m: its nodal shape rows R_l[k]
   double gram_[4][4] = {};     // sum_k R_l[k] R_l'[k]
   double gram41_[4][4] = {};   // sum_k R_l[k] R_l'[k] (N_41,k)_q
+  bool avx_ = false;  // the loops' AVX build runs (the CPU has it)
   bool structured_ = false;
 };
 

@@ -34,9 +34,11 @@ struct Comparison {
   double state_dev = 0.0;  // max |x_w|, |x_r| deviation (m)
 };
 
-Comparison compare(const ImpactModel& m, double t_end, double dt, const char* label) {
+Comparison compare(const ImpactModel& m, double t_end, double dt, const char* label,
+                   bool split = true) {
   Rk4Options a;
   a.dt = dt;
+  a.split_at_breakpoints = split;
   Rk4Options b = a;
   b.factored_step = false;
   const ImpactResult fa = m.simulate_rk4(t_end, a), fb = m.simulate_rk4(t_end, b);
@@ -70,19 +72,38 @@ Comparison compare(const ImpactModel& m, double t_end, double dt, const char* la
 }
 
 TEST(FactoredModalRk4, EqualsTheStageByStageStepAcrossNodeCrossings) {
-  // 0.03 s at 33.3 m/s: 1 m of rail, 20 element nodes crossed, over a 20 mrad dip.
-  for (bool residual : {true, false}) {
-    const ImpactModel m(ModalWheel::representative(), modal_track(residual), HertzContact(),
-                        Excitation::dipped_joint(0.02, 0.5, 0.6), 1e5, 120.0 / 3.6, 0.0);
-    ASSERT_EQ(m.has_residual_flexibility(), residual);
-    ASSERT_GE(m.breakpoint_times(0.03).size(), 19u);
-    const Comparison c = compare(m, 0.03, 1e-6, residual ? "dip, residual" : "dip, band only");
-    EXPECT_LT(c.force_dev, 1e-12);
-    EXPECT_LT(c.state_dev, 1e-15);
-    // Round-off differs between the two (the factored form sums in another order), so a
-    // zero deviation would mean the factored step did not run.
-    EXPECT_GT(c.force_dev, 0.0);
+  // 0.03 s at 33.3 m/s: 1 m of rail, 20 element nodes crossed, over a 20 mrad dip. With
+  // start = 0 the crossings fall on the step grid (0.05 m = 1500 steps); start = 0.0123457 m
+  // puts them inside steps, which are then split there (stage by stage) and the factored
+  // step resumes in the next element.
+  for (double start : {0.0, 0.0123457}) {
+    for (bool residual : {true, false}) {
+      const ImpactModel m(ModalWheel::representative(), modal_track(residual), HertzContact(),
+                          Excitation::dipped_joint(0.02, 0.5, 0.6), 1e5, 120.0 / 3.6, start);
+      ASSERT_EQ(m.has_residual_flexibility(), residual);
+      ASSERT_GE(m.breakpoint_times(0.03).size(), 19u);
+      char label[64];
+      std::snprintf(label, sizeof label, "dip, start %g, %s", start,
+                    residual ? "residual" : "band only");
+      const Comparison c = compare(m, 0.03, 1e-6, label);
+      EXPECT_LT(c.force_dev, 1e-12) << label;
+      EXPECT_LT(c.state_dev, 1e-15) << label;
+      // Round-off differs between the two (the factored form sums in another order), so
+      // a zero deviation would mean the factored step did not run.
+      EXPECT_GT(c.force_dev, 0.0) << label;
+    }
   }
+}
+
+TEST(FactoredModalRk4, EqualsTheStageByStageStepAcrossUnsplitNodeCrossings) {
+  // split_at_breakpoints = false: steps straddle the nodes; the factored step then takes
+  // each stage's shapes in its own element, as the stage-by-stage step does.
+  const ImpactModel m(ModalWheel::representative(), modal_track(true), HertzContact(),
+                      Excitation::dipped_joint(0.02, 0.5, 0.6), 1e5, 120.0 / 3.6, 0.0123457);
+  const Comparison c = compare(m, 0.03, 1e-6, "dip, not split", false);
+  EXPECT_LT(c.force_dev, 1e-12);
+  EXPECT_LT(c.state_dev, 1e-15);
+  EXPECT_GT(c.force_dev, 0.0);
 }
 
 TEST(FactoredModalRk4, EqualsTheStageByStageStepThroughALossOfContact) {
@@ -106,7 +127,7 @@ TEST(FactoredModalRk4, EqualsTheStageByStageStepWithALongStepAndAShortLastOne) {
   // crossings, the dip's kink and the last step are split or shortened (stage by stage),
   // the rest factored; the shapes cached from the previous step must then be renewed.
   const ImpactModel m(ModalWheel::representative(), modal_track(true), HertzContact(),
-                      Excitation::dipped_joint(0.02, 0.5, 0.3), 1e5, 120.0 / 3.6, 0.0);
+                      Excitation::dipped_joint(0.02, 0.5, 0.3), 1e5, 120.0 / 3.6, 0.0123457);
   const Comparison c = compare(m, 0.0201234, 2e-5, "dt 2e-5");
   EXPECT_LT(c.force_dev, 1e-12);
   EXPECT_GT(c.force_dev, 0.0);
