@@ -20,8 +20,9 @@ class FactoredRk4Step {
   // ds/dt = L s + u - v f_c(c.s - r(t)) of the model with wheel modes (phi, omega^2,
   // 2 zeta omega, the load W and its modal offset) and the track; series_c (m/N) and
   // series_offset (m) a residual flexibility in series with the contact (both 0: none).
-  // L must have the model's block structure (one 2x2 block per wheel mode, one track
-  // block); structured() says whether it has.
+  // L is block diagonal (one 2x2 block per wheel mode, the track's block), so the set-up
+  // goes block by block in O(wheel modes + track states^3); structured() is false when a
+  // coefficient is not finite (the caller then steps stage by stage).
   FactoredRk4Step(const Eigen::VectorXd& phi, const Eigen::VectorXd& omega2,
                   const Eigen::VectorXd& two_zeta_omega, const TrackStateSpace& track,
                   double load, const Eigen::VectorXd& load_offset, const HertzContact& contact,

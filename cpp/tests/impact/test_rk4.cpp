@@ -356,6 +356,32 @@ TEST(Rk4, FactoredStepEqualsTheStageByStageStep) {
   }
 }
 
+TEST(Rk4, FactoredStepEqualsTheStageByStageStepForAWheelWithManyModes) {
+  // 200 wheel modes (a rigid one and 199 up to 4 kHz, as an FE wheel's band could give):
+  // the factored step's set-up goes block by block, and must still be the RK4 step.
+  const int nw = 200;
+  Eigen::VectorXd omega(nw), phi(nw), zeta(nw);
+  for (int i = 0; i < nw; ++i) {
+    omega[i] = i == 0 ? 0.0 : 2.0 * kPi * 20.0 * i;
+    phi[i] = i == 0 ? 1.0 / std::sqrt(600.0) : 0.02 * std::cos(0.37 * i) / (1.0 + 0.01 * i);
+    zeta[i] = i == 0 ? 0.0 : 1e-3 * (1.0 + 0.01 * i);
+  }
+  const ImpactModel m(ModalWheel::from_modes(omega, phi, zeta), default_track(), HertzContact(),
+                      Excitation::dipped_joint(0.02, 0.5, 0.1), kW, kV);
+  Rk4Options a;
+  a.dt = 1e-6;
+  Rk4Options b = a;
+  b.factored_step = false;
+  const ImpactResult fa = m.simulate_rk4(0.006, a), fb = m.simulate_rk4(0.006, b);
+  const double dev = (fa.contact_force - fb.contact_force).cwiseAbs().maxCoeff();
+  std::printf("[ info ] %d wheel modes: factored vs stage-by-stage: max |df| = %.3g N (peak %.6g "
+              "N)\n", nw, dev, fa.peak_force);
+  EXPECT_GT(fa.peak_force, 1.2 * kW);
+  EXPECT_LT(dev, 1e-9 * fa.peak_force);
+  EXPECT_GT(dev, 0.0);  // round-off differs: the factored step ran
+  EXPECT_LT((fa.wheel_displacement - fb.wheel_displacement).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(Rk4, StepLoopDoesNotAllocate) {
   // Same number of samples, twice the steps: a step loop that allocated would show up
   // as more allocations for the longer run.
