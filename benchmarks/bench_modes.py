@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 
 import numpy as np
 import scipy.linalg
@@ -59,14 +60,35 @@ def main(argv=None) -> int:
         t_sp = best_time(lambda: scipy.linalg.eigh(K, M), repeat=rep, min_time=0.0)
         print(f"{n:>6} {t_mc:>13.4f} {t_sp:>11.4f} {t_mc / t_sp:>7.2f}")
 
-    n, m = (300, 20) if args.quick else (2000, 20)
-    M, K = random_pair(n)
-    print(f"\nsolve_modes(count={m}) vs scipy.linalg.eigh(K, M, subset_by_index=[0, {m - 1}])")
-    print(f"{'n':>6} {'modalcpp (s)':>13} {'scipy (s)':>11} {'ratio':>7}")
-    t_mc = best_time(lambda: mc.solve_modes(M, K, count=m), repeat=3, min_time=0.0)
-    t_sp = best_time(lambda: scipy.linalg.eigh(K, M, subset_by_index=[0, m - 1]), repeat=3,
-                     min_time=0.0)
-    print(f"{n:>6} {t_mc:>13.4f} {t_sp:>11.4f} {t_mc / t_sp:>7.2f}")
+    band_sizes = [300] if args.quick else [1000, 2000]
+    m = 20
+    print(f"\nsolve_modes(count={m}) vs scipy.linalg.eigh(K, M, subset_by_index=[0, {m - 1}]);"
+          " interleaved, best of 5 (wall; process CPU, all threads, in brackets)")
+    print(f"{'n':>6} {'solver':>8} {'modalcpp (s)':>18} {'scipy (s)':>18} {'ratio':>6}"
+          f" {'cpu ratio':>9} {'max |dw2|/w2':>12}")
+    for n in band_sizes:
+        M, K = random_pair(n)
+        runs = {
+            "auto": lambda: mc.solve_modes(M, K, count=m),
+            "lapack": lambda: mc.solve_modes(M, K, count=m, solver="lapack"),
+            "scipy": lambda: scipy.linalg.eigh(K, M, subset_by_index=[0, m - 1]),
+        }
+        wall = {k: np.inf for k in runs}
+        cpu = {k: np.inf for k in runs}
+        for _ in range(5):
+            for key, fn in runs.items():
+                w0, c0 = time.perf_counter(), time.process_time()
+                fn()
+                wall[key] = min(wall[key], time.perf_counter() - w0)
+                cpu[key] = min(cpu[key], time.process_time() - c0)
+        w2_ref = scipy.linalg.eigh(K, M, subset_by_index=[0, m - 1], eigvals_only=True)
+        for key in ("auto", "lapack"):
+            modes = runs[key]()
+            err = np.abs(modes.omega**2 - w2_ref).max() / np.abs(w2_ref).max()
+            label = "lanczos" if "lanczos" in modes.solver else "dsygvx"
+            print(f"{n:>6} {label:>8} {wall[key]:>8.4f} ({cpu[key]:>7.4f}) {wall['scipy']:>8.4f}"
+                  f" ({cpu['scipy']:>7.4f}) {wall[key] / wall['scipy']:>6.2f}"
+                  f" {cpu[key] / cpu['scipy']:>9.2f} {err:>12.1e}")
 
     n, m, nt = (300, 20, 2000) if args.quick else (1000, 50, 10_000)
     M, K = random_pair(n, 1)

@@ -47,17 +47,19 @@ void register_modal(py::module_& m) {
       .def_property_readonly("frequency_hz", &Modes::frequency_hz)
       .def_property_readonly("count", &Modes::count)
       .def_property_readonly("dof", &Modes::dof)
+      .def_property_readonly("solver", &Modes::solver)
       .def("to_physical", &Modes::to_physical, "y"_a, py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "solve_modes",
       [](const Eigen::Ref<const MatrixXd>& M, const Eigen::Ref<const MatrixXd>& K,
          std::optional<Eigen::Index> count, std::optional<double> max_omega,
-         double rigid_tolerance) {
-        return modalcpp::solve_modes(M, K, {count, max_omega, rigid_tolerance});
+         double rigid_tolerance, const std::string& solver) {
+        return modalcpp::solve_modes(M, K, {count, max_omega, rigid_tolerance,
+                                            modalcpp::dense_solver_from_string(solver)});
       },
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(),
-      "rigid_tolerance"_a = 1e-10, py::call_guard<py::gil_scoped_release>());
+      "rigid_tolerance"_a = 1e-10, "solver"_a = "auto", py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "to_modal",

@@ -25,6 +25,17 @@
 
 namespace modalcpp_test {
 
+// The message of the InvalidArgument that f() throws, or "no exception".
+template <class F>
+std::string invalid_argument_message(F&& f) {
+  try {
+    f();
+  } catch (const modalcpp::InvalidArgument& e) {
+    return e.what();
+  }
+  return "no exception";
+}
+
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 inline Eigen::VectorXd vec(std::initializer_list<double> v) {

@@ -47,6 +47,12 @@ class Modes(ModeSet):
         return np.array(self._impl.mass)
 
     @property
+    def solver(self) -> str:
+        """What computed the modes: "lapack dsygvd", "lapack dstebz+dstein", "lapack dpotrf
+        + lanczos" or "eigen" (see :func:`solve_modes`'s ``solver``)."""
+        return self._impl.solver
+
+    @property
     def stiffness(self) -> np.ndarray:
         return np.array(self._impl.stiffness)
 
@@ -117,7 +123,8 @@ class Modes(ModeSet):
 
 def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
                 rigid_tolerance: float = 1e-10, *, sparse: bool | None = None,
-                max_frequency_hz: float | None = None, **sparse_options):
+                max_frequency_hz: float | None = None, solver: str = "auto",
+                **sparse_options):
     """Solve ``K phi = omega^2 M phi`` for symmetric M (positive definite) and K.
 
     Dense array-likes give all modes (or a truncation) as :class:`Modes`. scipy.sparse
@@ -139,6 +146,14 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
         Keep the modes with ``omega <= max_omega`` (rad/s).
     rigid_tolerance : float
         A mode is rigid when ``|omega^2| <= rigid_tolerance * max|omega^2|``.
+    solver : {"auto", "lapack", "eigen", "lanczos"}
+        The dense eigensolver (dense input only). ``"lapack"``: dsygvd, or for a band the
+        dsygvx steps (tridiagonal reduction, bisection, inverse iteration). ``"lanczos"``
+        (``count`` only): shift-invert Lanczos on a Cholesky factor of ``K - sigma M``
+        with a Sturm count proving the band complete; the lapack path runs where it cannot
+        prove it or ``count > n / 4``. ``"eigen"``: Eigen, all modes. ``"auto"``: LAPACK
+        when built with it, lanczos for ``count <= n / 10`` at ``n >= 500``. The result's
+        ``solver`` names what ran.
 
     Returns
     -------
@@ -149,6 +164,9 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
             raise ValueError("max_frequency_hz: give either max_omega or max_frequency_hz, not both")
         max_omega = 2 * np.pi * as_scalar(max_frequency_hz, "max_frequency_hz")
     use_sparse = sparse if sparse is not None else (is_sparse(M) or is_sparse(K))
+    if solver != "auto" and use_sparse:
+        raise TypeError("solve_modes: solver applies to dense input only (sparse input uses "
+                        "factorization=...)")
     if use_sparse:
         return solve_sparse_modes(M, K, count, max_omega, rigid_tolerance, **sparse_options)
     if sparse_options:
@@ -162,7 +180,8 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
     Ka = _column_major(as_float_array(K, "K", ndim=2))
     c = None if count is None else as_count(count, "count")
     w = None if max_omega is None else as_scalar(max_omega, "max_omega")
-    return Modes(_core.solve_modes(Ma, Ka, c, w, as_scalar(rigid_tolerance, "rigid_tolerance")))
+    return Modes(_core.solve_modes(Ma, Ka, c, w, as_scalar(rigid_tolerance, "rigid_tolerance"),
+                                   solver))
 
 
 def _column_major(a: np.ndarray) -> np.ndarray:

@@ -45,6 +45,22 @@ DenseSpectrum lapack_full_spectrum(const Eigen::MatrixXd& M, const Eigen::Matrix
 // dtrsm).
 DenseSpectrum lapack_band(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K, const Band& band);
 
+// LAPACK dpotrf + shift-invert Lanczos (dense_lanczos_band.cpp): the lowest `count` modes
+// from one Cholesky factorisation of K - sigma M below the spectrum, Spectra's Lanczos on it,
+// and a Sturm count (dsytrf's inertia) just above the count-th eigenvalue that must equal
+// the modes found (else a deflated retry finds the rest: repeated eigenvalues). A final
+// Rayleigh-Ritz step in their span; M-normalised. lowest is the lowest eigenvalue; largest
+// is max(max_i K_ii / M_ii, the highest found), the scale of the rigid limit
+// rigid_tolerance * largest (as the sparse solver's). nullopt when the path cannot prove
+// the band (K - sigma M not positive definite, the Sturm count never met): the caller then
+// runs lapack_band. Throws InvalidArgument("M: ...") when M is not positive definite.
+std::optional<DenseSpectrum> lanczos_band(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K,
+                                          Eigen::Index count, double rigid_tolerance);
+
+// Whether DenseSolver::automatic takes lanczos_band for the lowest `count` of n modes
+// (measured: benchmarks/bench_modes.py, docs/performance.md).
+bool lanczos_pays(Eigen::Index n, Eigen::Index count);
+
 // The message solve_modes gives for an M that is not positive definite (both paths).
 [[noreturn]] void throw_mass_not_positive_definite();
 

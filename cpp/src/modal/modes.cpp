@@ -8,6 +8,7 @@
 #include "core/dense_product.hpp"
 #include "core/huge_pages.hpp"
 #include "modal/dense_eigensolver.hpp"
+#include "modal/shift_invert_lanczos.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
@@ -32,6 +33,15 @@ Eigen::VectorXd Modes::frequency_hz() const { return omega_ / (2.0 * M_PI); }
 Eigen::MatrixXd Modes::to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const {
   check::size("y (rows)", y.rows(), count(), "one row per mode");
   return detail::product(shapes_, y);
+}
+
+DenseSolver dense_solver_from_string(const std::string& name) {
+  if (name == "auto") return DenseSolver::automatic;
+  if (name == "lapack") return DenseSolver::lapack;
+  if (name == "eigen") return DenseSolver::eigen;
+  if (name == "lanczos") return DenseSolver::lanczos;
+  check::fail("solver", "must be \"auto\", \"lapack\", \"eigen\" or \"lanczos\", got \"" +
+                            name + "\"");
 }
 
 namespace {
@@ -78,17 +88,6 @@ Eigen::MatrixXd symmetrised(const std::string& name, const Eigen::Ref<const Eige
   return s;
 }
 
-// Largest-magnitude component positive; the first such component on (near) ties.
-void fix_sign(Eigen::Ref<Eigen::VectorXd> v) {
-  const double largest = v.cwiseAbs().maxCoeff();
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (std::abs(v[i]) >= largest * (1.0 - 1e-9)) {
-      if (v[i] < 0.0) v = -v;
-      return;
-    }
-  }
-}
-
 }  // namespace
 
 Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
@@ -108,14 +107,28 @@ Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
   if (selection.max_omega) check::non_negative("max_omega", *selection.max_omega);
   check::positive("rigid_tolerance", selection.rigid_tolerance);
 
-  if (selection.solver == DenseSolver::lapack && !detail::lapack_available(n)) {
+  const bool wants_lapack =
+      selection.solver == DenseSolver::lapack || selection.solver == DenseSolver::lanczos;
+  if (wants_lapack && !detail::lapack_available(n)) {
     check::fail("solver", detail::lapack_unavailable_reason(n));
+  }
+  if (selection.solver == DenseSolver::lanczos && !selection.count) {
+    check::fail("solver", "lanczos computes the lowest `count` modes: give count (for "
+                          "max_omega or all modes use automatic or lapack)");
   }
   const bool lapack = selection.solver != DenseSolver::eigen && detail::lapack_available(n);
   detail::DenseSpectrum spectrum;
   // A band through dstein pays off while it is a fraction of the spectrum.
   const bool band = selection.max_omega || (selection.count && 2 * *selection.count <= n);
-  if (!lapack) {
+  const bool lanczos =
+      lapack && selection.count && 4 * *selection.count <= n &&
+      (selection.solver == DenseSolver::lanczos ||
+       (selection.solver == DenseSolver::automatic && detail::lanczos_pays(n, *selection.count)));
+  std::optional<detail::DenseSpectrum> by_lanczos;
+  if (lanczos) by_lanczos = detail::lanczos_band(Ms, Ks, *selection.count, selection.rigid_tolerance);
+  if (by_lanczos) {
+    spectrum = std::move(*by_lanczos);
+  } else if (!lapack) {
     spectrum = detail::eigen_full_spectrum(Ms, Ks);
   } else if (band) {
     spectrum = detail::lapack_band(Ms, Ks, {selection.count, selection.max_omega.value_or(0.0),
@@ -161,7 +174,7 @@ Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
     const Eigen::Index j = keep[static_cast<std::size_t>(k)];
     rigid[k] = lambda[j] <= rigid_limit;
     omega[k] = rigid[k] ? 0.0 : std::sqrt(lambda[j]);
-    fix_sign(P.col(k));
+    detail::fix_sign(P.col(k));
   }
   return Modes(std::move(omega), std::move(P), std::move(rigid), std::move(Ms), std::move(Ks),
                std::move(spectrum.solver));

@@ -6,7 +6,6 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <chrono>
-#include <time.h>  // clock_gettime (POSIX)
 #include <cmath>
 #include <complex>
 #include <cstdint>
@@ -15,16 +14,24 @@
 #include <utility>
 #include <vector>
 
+#include "modal/shift_invert_lanczos.hpp"
 #include "modal/shifted_factor.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
 
+using detail::fix_sign;
+using detail::fmt;
+using detail::seconds_since;
+using detail::seeded_vector;
 using detail::ShiftedFactor;
 using detail::ShiftedFactorizer;
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using FoundSet = detail::FoundSet<SparseMatrix>;
+using detail::LanczosResult;
+using detail::Stopwatch;
 
 SparseModes::SparseModes(VectorXd omega, MatrixXd shapes,
                          Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid, VectorXd residuals,
@@ -155,179 +162,11 @@ void check_inputs(const SparseMatrix& M, const SparseMatrix& K, const SparseMode
   }
 }
 
-// Deterministic pseudo-random vector in [-0.5, 0.5) from a seed (no global RNG state).
-VectorXd seeded_vector(Index n, std::uint64_t seed) {
-  std::uint64_t s = 0x9E3779B97F4A7C15ull * (seed + 1);
-  VectorXd v(n);
-  for (Index i = 0; i < n; ++i) {
-    s ^= s << 13;
-    s ^= s >> 7;
-    s ^= s << 17;
-    v[i] = static_cast<double>(s >> 11) * (1.0 / 9007199254740992.0) - 0.5;
-  }
-  return v;
-}
-
-std::string fmt(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// CPU time of the calling thread (s; 0 where the clock is missing): on a shared machine the
-// steadier measure of the work done, logged beside the wall time.
-double thread_cpu_seconds() {
-#if defined(CLOCK_THREAD_CPUTIME_ID)
-  timespec ts{};
-  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0) return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-#endif
-  return 0.0;
-}
-
-// Wall and thread CPU time since construction, as "W s (cpu C s)" for the log.
-struct Stopwatch {
-  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
-  double cpu0 = thread_cpu_seconds();
-  std::string elapsed() const {
-    return fmt(seconds_since(wall0)) + " s (cpu " + fmt(thread_cpu_seconds() - cpu0) + " s)";
-  }
-};
-
-// ---------------------------------------------------------------- found vectors
-
-// An M-orthonormal set of vectors with their Ritz values (rad^2/s^2).
-struct FoundSet {
-  MatrixXd X;
-  std::vector<double> lambda;
-
-  Index size() const { return X.cols(); }
-  Index below(double limit) const {
-    return std::count_if(lambda.begin(), lambda.end(), [&](double l) { return l <= limit; });
-  }
-  // Adds v (M-orthogonalised against the set twice; dropped when nearly dependent).
-  bool add(const SparseMatrix& M, VectorXd v, double lam) {
-    const double norm0 = std::sqrt(std::max(v.dot(M * v), 0.0));
-    if (!(norm0 > 0.0)) return false;
-    for (int pass = 0; pass < 2 && X.cols() > 0; ++pass) {
-      const VectorXd Mv = M * v;
-      v -= X * (X.transpose() * Mv);
-    }
-    const double norm = std::sqrt(std::max(v.dot(M * v), 0.0));
-    if (!(norm > 1e-6 * norm0)) return false;
-    X.conservativeResize(v.size(), X.cols() + 1);
-    X.col(X.cols() - 1) = v / norm;
-    lambda.push_back(lam);
-    return true;
-  }
-  // Adds the columns of V (blocked: two passes of block M-orthogonalisation against the
-  // set, then Cholesky-QR twice within the block, so column j stays a combination of
-  // columns <= j and keeps its Ritz value). Falls back to add() one by one when the block
-  // is (nearly) dependent. Returns the number added.
-  Index add_block(const SparseMatrix& M, MatrixXd V, const VectorXd& lam) {
-    if (V.cols() == 0) return 0;
-    for (int pass = 0; pass < 2 && X.cols() > 0; ++pass) {
-      const MatrixXd MV = M * V;
-      V -= X * (X.transpose() * MV);
-    }
-    bool ok = true;
-    for (int pass = 0; pass < 2 && ok; ++pass) {
-      MatrixXd G = V.transpose() * (M * V);
-      G = 0.5 * (G + G.transpose()).eval();
-      Eigen::LLT<MatrixXd> llt(G);
-      ok = llt.info() == Eigen::Success;
-      if (ok) {
-        const MatrixXd R = llt.matrixU();
-        const double rmax = R.diagonal().cwiseAbs().maxCoeff();
-        ok = R.diagonal().cwiseAbs().minCoeff() > 1e-6 * rmax;
-        if (ok) V = llt.matrixU().solve<Eigen::OnTheRight>(V);
-      }
-    }
-    if (!ok) {
-      Index added = 0;
-      for (Index j = 0; j < V.cols(); ++j) added += add(M, V.col(j), lam[j]) ? 1 : 0;
-      return added;
-    }
-    const Index d = X.cols();
-    X.conservativeResize(V.rows(), d + V.cols());
-    X.rightCols(V.cols()) = V;
-    for (Index j = 0; j < lam.size(); ++j) lambda.push_back(lam[j]);
-    return V.cols();
-  }
-};
-
-// ---------------------------------------------------------------- Spectra operator
-
-// y = Q (K - sigma M)^-1 x with Q = I - X X^T M the M-orthogonal projector away from the
-// modes already found (deflation; Q = I when X is empty). Spectra forms x = M v itself.
-class DeflatedShiftInvert {
- public:
-  using Scalar = double;
-  DeflatedShiftInvert(const ShiftedFactor& factor, const SparseMatrix& M, const MatrixXd& X)
-      : factor_(factor), M_(M), X_(X) {}
-  Index rows() const { return factor_.rows(); }
-  Index cols() const { return factor_.rows(); }
-  void set_shift(double sigma) {
-    if (sigma != factor_.sigma()) throw SolverError("internal: shift does not match factor");
-  }
-  void perform_op(const double* x_in, double* y_out) const {
-    const double cpu0 = thread_cpu_seconds();
-    factor_.solve(x_in, y_out);
-    solve_cpu_ += thread_cpu_seconds() - cpu0;
-    if (X_.cols() == 0) return;
-    Eigen::Map<VectorXd> y(y_out, rows());
-    const VectorXd My = M_ * y;
-    y -= X_ * (X_.transpose() * My);
-  }
-
-  // CPU time spent in the factor's solves (the rest of the Lanczos time is Spectra's).
-  double solve_cpu() const { return solve_cpu_; }
-
- private:
-  const ShiftedFactor& factor_;
-  const SparseMatrix& M_;
-  const MatrixXd& X_;
-  mutable double solve_cpu_ = 0.0;
-};
-
-struct LanczosResult {
-  VectorXd lambda;
-  MatrixXd vectors;
-  bool converged = false;
-  std::string note;
-};
-
 LanczosResult run_lanczos(const ShiftedFactor& factor, const SparseMatrix& M,
                           const MatrixXd& deflate, Index nev, Index ncv, VectorXd start,
                           const SparseModeOptions& o) {
-  LanczosResult r;
-  DeflatedShiftInvert op(factor, M, deflate);
-  Spectra::SparseSymMatProd<double> bop(M);
-  if (deflate.cols() > 0) start -= deflate * (deflate.transpose() * (M * start));
-  try {
-    Spectra::SymGEigsShiftSolver<DeflatedShiftInvert, Spectra::SparseSymMatProd<double>,
-                                 Spectra::GEigsMode::ShiftInvert>
-        eigs(op, bop, nev, ncv, factor.sigma());
-    eigs.init(start.data());
-    const Stopwatch watch;
-    eigs.compute(Spectra::SortRule::LargestMagn, o.max_iterations, o.tolerance,
-                 Spectra::SortRule::SmallestAlge);
-    r.converged = eigs.info() == Spectra::CompInfo::Successful;
-    r.lambda = eigs.eigenvalues();
-    r.vectors = eigs.eigenvectors();
-    std::ostringstream s;
-    s << r.lambda.size() << " of " << nev << " Ritz pairs converged in "
-      << eigs.num_iterations() << " restarts, " << eigs.num_operations() << " solves (cpu "
-      << fmt(op.solve_cpu()) << " s), " << watch.elapsed();
-    r.note = s.str();
-  } catch (const std::exception& e) {
-    r.note = std::string("Spectra failed: ") + e.what();
-  }
-  return r;
+  return detail::run_lanczos<Spectra::SparseSymMatProd<double>>(
+      factor, M, deflate, nev, ncv, std::move(start), o.max_iterations, o.tolerance);
 }
 
 // Dense fallback when the band holds a large part of all modes (Lanczos needs nev < n/2).
@@ -341,16 +180,6 @@ LanczosResult run_dense(const SparseMatrix& M, const SparseMatrix& K) {
   r.vectors = es.eigenvectors();
   r.note = "dense generalized eigen-solve of all " + std::to_string(M.rows()) + " modes";
   return r;
-}
-
-void fix_sign(Eigen::Ref<VectorXd> v) {
-  const double largest = v.cwiseAbs().maxCoeff();
-  for (Index i = 0; i < v.size(); ++i) {
-    if (std::abs(v[i]) >= largest * (1.0 - 1e-9)) {
-      if (v[i] < 0.0) v = -v;
-      return;
-    }
-  }
 }
 
 // Sturm count with a singular (eigenvalue-hitting) lambda moved up slightly.

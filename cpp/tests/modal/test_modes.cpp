@@ -8,6 +8,7 @@
 #include "modalcpp/core/build_info.hpp"
 #include "modalcpp/core/examples.hpp"
 #include "modalcpp/modal/modes.hpp"
+#include "test_helpers.hpp"
 
 using namespace modalcpp;
 
@@ -91,14 +92,7 @@ TEST(Modes, FreeFreeHasFlaggedRigidMode) {
 
 TEST(Modes, BadInputThrowsNamingTheArgument) {
   auto [M, K] = examples::three_dof();
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
+  auto message = [](auto&& f) { return modalcpp_test::invalid_argument_message(f); };
   Eigen::MatrixXd A = M;
   A(0, 1) = 0.5;
   EXPECT_EQ(message([&] { solve_modes(A, K); }).rfind("M:", 0), 0u);

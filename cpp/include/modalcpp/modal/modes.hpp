@@ -9,9 +9,19 @@
 namespace modalcpp {
 
 // Which dense eigensolver solve_modes uses. automatic: LAPACK when this build has it
-// (build_info().lapack), else Eigen. lapack: LAPACK or InvalidArgument("solver: ...") when
-// the build has none. eigen: Eigen's GeneralizedSelfAdjointEigenSolver (full spectrum).
-enum class DenseSolver { automatic, lapack, eigen };
+// (build_info().lapack), else Eigen; for the lowest `count` of n >= 500 modes with
+// 10 count <= n, lanczos. lapack: LAPACK's dsygvd or the dsygvx steps (below), or
+// InvalidArgument("solver: ...") when the build has none. lanczos (LAPACK builds, `count`
+// only): shift-invert Lanczos on a dense Cholesky factor of K - sigma M below the
+// spectrum, with a Sturm count (the inertia of dsytrf's Bunch-Kaufman factor) just above
+// the band proving that none of the lowest `count` is missed; where it cannot prove the band
+// (or count > n / 4) the lapack path runs instead (Modes::solver() says which ran).
+// eigen: Eigen's GeneralizedSelfAdjointEigenSolver (full spectrum).
+enum class DenseSolver { automatic, lapack, eigen, lanczos };
+
+// "auto", "lapack", "eigen" or "lanczos" (Python's solve_modes(solver=...)); anything else
+// is InvalidArgument("solver: ...").
+DenseSolver dense_solver_from_string(const std::string& name);
 
 // Which modes to keep. At most one of `count` and `max_omega` may be set; with neither,
 // all modes are kept.
@@ -40,7 +50,8 @@ class Modes {
   const Eigen::MatrixXd& mass() const { return mass_; }
   const Eigen::MatrixXd& stiffness() const { return stiffness_; }
   // What computed the modes: "lapack dsygvd" (full spectrum), "lapack dstebz+dstein" (a
-  // band: bisection and inverse iteration after the tridiagonal reduction), "eigen", or
+  // band: bisection and inverse iteration after the tridiagonal reduction), "lapack dpotrf
+  // + lanczos" (a band by shift-invert Lanczos, DenseSolver::lanczos), "eigen", or
   // the constructor's argument ("given" by default).
   const std::string& solver() const { return solver_; }
 
@@ -64,7 +75,10 @@ class Modes {
 // M must be symmetric positive definite and K symmetric positive semi-definite (both to
 // a relative tolerance of 1e-10). Rigid-body modes (omega^2 ~ 0, possibly slightly
 // negative from round-off) are returned with omega = 0 and flagged. Each shape is
-// signed so that its largest-magnitude component is positive (first one on ties).
+// signed so that its largest-magnitude component is positive (first one on ties). The
+// lanczos path (DenseSolver) flags rigid modes against rigid_tolerance * max(max_i K_ii /
+// M_ii, highest omega^2 found), a lower bound of the largest eigenvalue that the dsygvx
+// steps use (the sparse solver's scale); eigenvalues agree with the other paths to ~1e-12.
 // Throws InvalidArgument for bad input (naming M, K, count or max_omega).
 Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& mass,
                   const Eigen::Ref<const Eigen::MatrixXd>& stiffness,

@@ -1,0 +1,183 @@
+#pragma once
+// Internal: the pieces of shift-invert Lanczos shared by the sparse band-mode solver
+// (sparse_modes.cpp, SparseMatrix M with ShiftedFactor) and the dense band path
+// (dense_lanczos_band.cpp, dense M with DenseShiftedFactor): the M-orthonormal set of modes
+// found, the deflated operator y = Q (K - sigma M)^-1 x handed to Spectra, one Spectra run,
+// seeded start vectors, the sign convention and the log's clocks.
+//
+// `Mass` is SparseMatrix or Eigen::MatrixXd (anything with M * v); `Factor` has sigma(),
+// rows() and solve(const double* x, double* y) (y = (K - sigma M)^-1 x).
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Spectra/SymGEigsShiftSolver.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "modalcpp/core/errors.hpp"
+
+namespace modalcpp::detail {
+
+// Deterministic pseudo-random vector in [-0.5, 0.5) from a seed (no global RNG state).
+Eigen::VectorXd seeded_vector(Eigen::Index n, std::uint64_t seed);
+
+// Largest-magnitude component positive; the first such component on (near) ties.
+void fix_sign(Eigen::Ref<Eigen::VectorXd> v);
+
+// x with 6 significant digits (for logs and messages).
+std::string fmt(double x);
+
+double seconds_since(std::chrono::steady_clock::time_point start);
+
+// CPU time of the calling thread (s; 0 where the clock is missing): on a shared machine the
+// steadier measure of the work done, logged beside the wall time.
+double thread_cpu_seconds();
+
+// Wall and thread CPU time since construction, as "W s (cpu C s)" for the log.
+struct Stopwatch {
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  double cpu0 = thread_cpu_seconds();
+  std::string elapsed() const {
+    return fmt(seconds_since(wall0)) + " s (cpu " + fmt(thread_cpu_seconds() - cpu0) + " s)";
+  }
+};
+
+// An M-orthonormal set of vectors with their Ritz values (rad^2/s^2).
+template <class Mass>
+struct FoundSet {
+  Eigen::MatrixXd X;
+  std::vector<double> lambda;
+
+  Eigen::Index size() const { return X.cols(); }
+  Eigen::Index below(double limit) const {
+    return std::count_if(lambda.begin(), lambda.end(), [&](double l) { return l <= limit; });
+  }
+  // Adds v (M-orthogonalised against the set twice; dropped when nearly dependent).
+  bool add(const Mass& M, Eigen::VectorXd v, double lam) {
+    const double norm0 = std::sqrt(std::max(v.dot(M * v), 0.0));
+    if (!(norm0 > 0.0)) return false;
+    for (int pass = 0; pass < 2 && X.cols() > 0; ++pass) {
+      const Eigen::VectorXd Mv = M * v;
+      v -= X * (X.transpose() * Mv);
+    }
+    const double norm = std::sqrt(std::max(v.dot(M * v), 0.0));
+    if (!(norm > 1e-6 * norm0)) return false;
+    X.conservativeResize(v.size(), X.cols() + 1);
+    X.col(X.cols() - 1) = v / norm;
+    lambda.push_back(lam);
+    return true;
+  }
+  // Adds the columns of V (blocked: two passes of block M-orthogonalisation against the
+  // set, then Cholesky-QR twice within the block, so column j stays a combination of
+  // columns <= j and keeps its Ritz value). Falls back to add() one by one when the block
+  // is (nearly) dependent. Returns the number added.
+  Eigen::Index add_block(const Mass& M, Eigen::MatrixXd V, const Eigen::VectorXd& lam) {
+    if (V.cols() == 0) return 0;
+    for (int pass = 0; pass < 2 && X.cols() > 0; ++pass) {
+      const Eigen::MatrixXd MV = M * V;
+      V -= X * (X.transpose() * MV);
+    }
+    bool ok = true;
+    for (int pass = 0; pass < 2 && ok; ++pass) {
+      Eigen::MatrixXd G = V.transpose() * (M * V);
+      G = 0.5 * (G + G.transpose()).eval();
+      Eigen::LLT<Eigen::MatrixXd> llt(G);
+      ok = llt.info() == Eigen::Success;
+      if (ok) {
+        const Eigen::MatrixXd R = llt.matrixU();
+        const double rmax = R.diagonal().cwiseAbs().maxCoeff();
+        ok = R.diagonal().cwiseAbs().minCoeff() > 1e-6 * rmax;
+        if (ok) V = llt.matrixU().solve<Eigen::OnTheRight>(V);
+      }
+    }
+    if (!ok) {
+      Eigen::Index added = 0;
+      for (Eigen::Index j = 0; j < V.cols(); ++j) added += add(M, V.col(j), lam[j]) ? 1 : 0;
+      return added;
+    }
+    const Eigen::Index d = X.cols();
+    X.conservativeResize(V.rows(), d + V.cols());
+    X.rightCols(V.cols()) = V;
+    for (Eigen::Index j = 0; j < lam.size(); ++j) lambda.push_back(lam[j]);
+    return V.cols();
+  }
+};
+
+// y = Q (K - sigma M)^-1 x with Q = I - X X^T M the M-orthogonal projector away from the
+// modes already found (deflation; Q = I when X is empty). Spectra forms x = M v itself.
+template <class Factor, class Mass>
+class DeflatedShiftInvert {
+ public:
+  using Scalar = double;
+  DeflatedShiftInvert(const Factor& factor, const Mass& M, const Eigen::MatrixXd& X)
+      : factor_(factor), M_(M), X_(X) {}
+  Eigen::Index rows() const { return factor_.rows(); }
+  Eigen::Index cols() const { return factor_.rows(); }
+  void set_shift(double sigma) {
+    if (sigma != factor_.sigma()) throw SolverError("internal: shift does not match factor");
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    const double cpu0 = thread_cpu_seconds();
+    factor_.solve(x_in, y_out);
+    solve_cpu_ += thread_cpu_seconds() - cpu0;
+    if (X_.cols() == 0) return;
+    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
+    const Eigen::VectorXd My = M_ * y;
+    y -= X_ * (X_.transpose() * My);
+  }
+
+  // CPU time spent in the factor's solves (the rest of the Lanczos time is Spectra's).
+  double solve_cpu() const { return solve_cpu_; }
+
+ private:
+  const Factor& factor_;
+  const Mass& M_;
+  const Eigen::MatrixXd& X_;
+  mutable double solve_cpu_ = 0.0;
+};
+
+struct LanczosResult {
+  Eigen::VectorXd lambda;
+  Eigen::MatrixXd vectors;
+  bool converged = false;
+  std::string note;
+};
+
+// One Spectra shift-invert run at factor.sigma() for the nev eigenvalues nearest above it,
+// deflated against the M-orthonormal columns of `deflate`, from `start`. BOp is Spectra's
+// product with M (SparseSymMatProd or DenseSymMatProd). Spectra's exceptions become a note.
+template <class BOp, class Factor, class Mass>
+LanczosResult run_lanczos(const Factor& factor, const Mass& M, const Eigen::MatrixXd& deflate,
+                          Eigen::Index nev, Eigen::Index ncv, Eigen::VectorXd start,
+                          int max_iterations, double tolerance) {
+  LanczosResult r;
+  DeflatedShiftInvert<Factor, Mass> op(factor, M, deflate);
+  BOp bop(M);
+  if (deflate.cols() > 0) start -= deflate * (deflate.transpose() * (M * start));
+  try {
+    Spectra::SymGEigsShiftSolver<DeflatedShiftInvert<Factor, Mass>, BOp,
+                                 Spectra::GEigsMode::ShiftInvert>
+        eigs(op, bop, nev, ncv, factor.sigma());
+    eigs.init(start.data());
+    const Stopwatch watch;
+    eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance,
+                 Spectra::SortRule::SmallestAlge);
+    r.converged = eigs.info() == Spectra::CompInfo::Successful;
+    r.lambda = eigs.eigenvalues();
+    r.vectors = eigs.eigenvectors();
+    std::ostringstream s;
+    s << r.lambda.size() << " of " << nev << " Ritz pairs converged in "
+      << eigs.num_iterations() << " restarts, " << eigs.num_operations() << " solves (cpu "
+      << fmt(op.solve_cpu()) << " s), " << watch.elapsed();
+    r.note = s.str();
+  } catch (const std::exception& e) {
+    r.note = std::string("Spectra failed: ") + e.what();
+  }
+  return r;
+}
+
+}  // namespace modalcpp::detail
