@@ -36,10 +36,11 @@ def small_disc_wheel(n_theta=24):
 
 
 def clusters(w2, rtol):
-    """Index ranges of eigenvalues equal to rtol (relative to the largest, for zeros)."""
+    """Index ranges of eigenvalues equal to rtol (relative to 1e-3 of the largest for the
+    rigid modes' round-off zeros)."""
     out, j0, scale = [], 0, max(abs(w2).max(), 1.0)
     for j in range(1, len(w2) + 1):
-        if j == len(w2) or abs(w2[j] - w2[j0]) > rtol * max(abs(w2[j0]), 1e-6 * scale):
+        if j == len(w2) or abs(w2[j] - w2[j0]) > rtol * max(abs(w2[j0]), 1e-3 * scale):
             out.append((j0, j))
             j0 = j
     return out

@@ -115,7 +115,7 @@ def test_build_info_names_the_libraries_behind_the_numerics():
     assert isinstance(info["lapack"], bool)
     assert info["blas"] is info["lapack"]
     if info["lapack"]:
-        assert info["dense_eigensolver"] == "lapack dsygvd, dstebz+dstein for a band"
+        assert info["dense_eigensolver"] == "lapack dsygvd, dstebz+dstein or dpotrf + lanczos for a band"
         # The file serving LAPACK (Debian: the alternative .../openblas-pthread/liblapack.so.3).
         assert pathlib.Path(info["lapack_library"]).is_file()
     else:

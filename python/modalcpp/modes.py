@@ -152,7 +152,7 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
         (``count`` only): shift-invert Lanczos on a Cholesky factor of ``K - sigma M``
         with a Sturm count proving the band complete; the lapack path runs where it cannot
         prove it or ``count > n / 4``. ``"eigen"``: Eigen, all modes. ``"auto"``: LAPACK
-        when built with it, lanczos for ``count <= n / 10`` at ``n >= 500``. The result's
+        when built with it, lanczos for ``count <= n / 20`` at ``n >= 300``. The result's
         ``solver`` names what ran.
 
     Returns

@@ -47,7 +47,7 @@ BuildInfo build_info() {
 #if defined(MODALCPP_HAVE_LAPACK)
   b.lapack = true;
   b.blas = true;
-  b.dense_eigensolver = "lapack dsygvd, dstebz+dstein for a band";
+  b.dense_eigensolver = "lapack dsygvd, dstebz+dstein or dpotrf + lanczos for a band";
 #if defined(__GLIBC__)
   Dl_info where{};
   if (dladdr(reinterpret_cast<void*>(&dsygvd_), &where) != 0 && where.dli_fname != nullptr) {

@@ -1,15 +1,24 @@
 // The dense shift-invert band path of solve_modes (DenseSolver::lanczos): one Cholesky
 // factorisation of K - sigma M below the spectrum (LAPACK dpotrf, n^3 / 3 flops), Spectra's
-// shift-invert Lanczos on it (O(n^2) per step), and a Sturm count (LAPACK dsytrf's inertia)
-// just above the band that proves no mode was missed. No tridiagonal reduction (dsytrd,
-// 4/3 n^3 flops, the cost of the dsygvx steps). The Lanczos pieces are the sparse band-mode
-// solver's (shift_invert_lanczos.hpp), with a dense M.
+// Lanczos on the shift-invert operator (O(n^2) per step), and a Sturm count (LAPACK dsytrf's
+// inertia) just above the band that proves no mode was missed. No tridiagonal reduction
+// (dsytrd, 4/3 n^3 flops, the cost of the dsygvx steps). The strategy (shift, Sturm check,
+// deflated retries with doubled bases and new seeded start vectors, final Rayleigh-Ritz) and
+// the set of modes found are the sparse band-mode solver's (shift_invert_lanczos.hpp).
+//
+// Unlike the sparse solver, Lanczos runs in standard form: with K - sigma M = L L^T, the
+// operator L^-1 M L^-T is symmetric with eigenvalues 1 / (lambda - sigma) and vectors
+// z = L^T x. Spectra's generalised shift-invert mode takes M inner products in every
+// Lanczos step, three to four dense M products per step on top of the solve (measured 11 ms
+// a step at n = 2000, against 4-5 ms here).
 #include <Eigen/Eigenvalues>
-#include <Spectra/MatOp/DenseSymMatProd.h>
+#include <Eigen/QR>
+#include <Spectra/SymEigsSolver.h>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "core/dense_product.hpp"
 #include "modal/dense_eigensolver.hpp"
 #include "modal/dense_shifted_factor.hpp"
 #include "modal/shift_invert_lanczos.hpp"
@@ -56,9 +65,65 @@ Index sturm(const MatrixXd& M, const MatrixXd& K, double& lambda, double scale) 
   return -1;
 }
 
+// z -> Q L^-1 M L^-T Q z, with Q = I - Z Z^T the projector away from the (orthonormal) modes
+// already found, in z = L^T x (deflation; Q = I when Z is empty).
+class StandardShiftInvert {
+ public:
+  using Scalar = double;
+  StandardShiftInvert(const DenseShiftedFactor& factor, const MatrixXd& M, const MatrixXd& Z)
+      : factor_(factor), M_(M), Z_(Z), work_(M.rows()) {}
+  Index rows() const { return M_.rows(); }
+  Index cols() const { return M_.rows(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    work_ = Eigen::Map<const VectorXd>(x_in, rows());
+    if (Z_.cols() > 0) work_ -= Z_ * (Z_.transpose() * work_);
+    factor_.solve_lower_transposed(work_.data());
+    symmetric_product(M_, work_.data(), y_out);
+    factor_.solve_lower(y_out);
+    Eigen::Map<VectorXd> y(y_out, rows());
+    if (Z_.cols() > 0) y -= Z_ * (Z_.transpose() * y);
+  }
+
+ private:
+  const DenseShiftedFactor& factor_;
+  const MatrixXd& M_;
+  const MatrixXd& Z_;
+  mutable VectorXd work_;
+};
+
+// One Spectra run for the nev largest 1 / (lambda - sigma), deflated against the found modes
+// X (M-orthonormal); the Ritz pairs (lambda, x) back in the pencil's terms.
+LanczosResult run_standard_lanczos(const DenseShiftedFactor& factor, const MatrixXd& M,
+                                   const MatrixXd& X, Index nev, Index ncv, VectorXd start) {
+  MatrixXd Z;  // an orthonormal basis of L^T X
+  if (X.cols() > 0) {
+    const MatrixXd LtX = factor.lower().triangularView<Eigen::Lower>().transpose() * X;
+    Z = Eigen::HouseholderQR<MatrixXd>(LtX).householderQ() * MatrixXd::Identity(X.rows(), X.cols());
+    start -= Z * (Z.transpose() * start);
+  }
+  StandardShiftInvert op(factor, M, Z);
+  LanczosResult r;
+  try {
+    Spectra::SymEigsSolver<StandardShiftInvert> eigs(op, nev, ncv);
+    eigs.init(start.data());
+    eigs.compute(Spectra::SortRule::LargestAlge, lanczos_max_iterations, lanczos_tolerance,
+                 Spectra::SortRule::LargestAlge);
+    r.converged = eigs.info() == Spectra::CompInfo::Successful;
+    const VectorXd theta = eigs.eigenvalues();
+    r.vectors = factor.lower().triangularView<Eigen::Lower>().transpose().solve(eigs.eigenvectors());
+    r.lambda = (factor.sigma() + theta.array().inverse()).matrix();
+  } catch (const std::exception&) {
+    r.converged = false;  // no pairs: the Sturm check then finds the band incomplete
+  }
+  return r;
+}
+
 }  // namespace
 
-bool lanczos_pays(Index n, Index count) { return n >= 500 && 10 * count <= n; }
+// Measured single-threaded (docs/performance.md): lanczos / dsygvx steps 0.72-0.77 for
+// count = n / 25 .. n / 30 at n = 300-500, 0.55-0.6 for 20 of 2000, 0.9 for 50 of 1000, 1.0
+// for 100 of 2000, 1.2-1.3 for count = n / 10, 1.7-2.4 for n / 5.
+bool lanczos_pays(Index n, Index count) { return n >= 300 && 20 * count <= n; }
 
 std::optional<DenseSpectrum> lanczos_band(const MatrixXd& M, const MatrixXd& K, Index count,
                                           double rigid_tolerance) {
@@ -80,7 +145,6 @@ std::optional<DenseSpectrum> lanczos_band(const MatrixXd& M, const MatrixXd& K, 
   }
   if (!f0->positive_definite() || f0->singular()) return std::nullopt;
 
-  using BOp = Spectra::DenseSymMatProd<double>;
   FoundSet<MatrixXd> found;
   const auto auto_ncv = [](Index nev) { return std::max(2 * nev + 1, nev + 20); };
   Index target = count, ncv_last = 0;
@@ -96,9 +160,8 @@ std::optional<DenseSpectrum> lanczos_band(const MatrixXd& M, const MatrixXd& K, 
     ncv = std::min(std::max(ncv, missing + 1), room);
     const Index nev = std::min(missing, ncv - 1);
     if (nev < 1) return std::nullopt;
-    const LanczosResult r = run_lanczos<BOp>(*f0, M, found.X, nev, ncv,
-                                             seeded_vector(n, static_cast<std::uint64_t>(attempt)),
-                                             lanczos_max_iterations, lanczos_tolerance);
+    const LanczosResult r = run_standard_lanczos(
+        *f0, M, found.X, nev, ncv, seeded_vector(n, static_cast<std::uint64_t>(attempt)));
     found.add_block(M, r.vectors, r.lambda);
     ncv_last = ncv;
     if (!band_known && found.size() >= count) {
@@ -123,18 +186,14 @@ std::optional<DenseSpectrum> lanczos_band(const MatrixXd& M, const MatrixXd& K, 
     if (found.lambda[static_cast<std::size_t>(j)] <= cutoff) keep.push_back(j);
   MatrixXd Q(n, static_cast<Index>(keep.size()));
   for (std::size_t j = 0; j < keep.size(); ++j) Q.col(static_cast<Index>(j)) = found.X.col(keep[j]);
-  MatrixXd Kr = Q.transpose() * (K * Q), Mr = Q.transpose() * (M * Q);
+  MatrixXd Kr = Q.transpose() * product(K, Q), Mr = Q.transpose() * product(M, Q);
   Kr = 0.5 * (Kr + Kr.transpose()).eval();
   Mr = 0.5 * (Mr + Mr.transpose()).eval();
   Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> es(Kr, Mr);
   if (es.info() != Eigen::Success) return std::nullopt;
   DenseSpectrum s;
   s.lambda = es.eigenvalues();
-  s.vectors = Q * es.eigenvectors();
-  for (Index k = 0; k < s.vectors.cols(); ++k) {
-    auto p = s.vectors.col(k);
-    p /= std::sqrt(p.dot(M * p));
-  }
+  s.vectors = Q * es.eigenvectors();  // M-normalised: V^T (Q^T M Q) V = I
   s.lowest = s.lambda[0];
   // The rigid limit's scale, as the sparse solver's: max_i K_ii / M_ii, a lower bound of the
   // largest eigenvalue (not computed here).

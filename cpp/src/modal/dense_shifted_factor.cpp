@@ -59,12 +59,20 @@ DenseShiftedFactor::DenseShiftedFactor(const Eigen::MatrixXd& M, const Eigen::Ma
   positive_definite_ = negative_ == 0 && !singular_;
 }
 
-void DenseShiftedFactor::solve(const double* x, double* y) const {
+void DenseShiftedFactor::solve_lower(double* v) const {
   const int n = static_cast<int>(rows()), one = 1;
-  std::copy(x, x + n, y);
-  int info = 0;
-  dpotrs_("L", &n, &one, factor_.data(), &n, y, &n, &info, 1);
-  if (info != 0) throw SolverError("solve_modes: LAPACK dpotrs failed (info = " + std::to_string(info) + ")");
+  dtrsv_("L", "N", "N", &n, factor_.data(), &n, v, &one, 1, 1, 1);
+}
+
+void DenseShiftedFactor::solve_lower_transposed(double* v) const {
+  const int n = static_cast<int>(rows()), one = 1;
+  dtrsv_("L", "T", "N", &n, factor_.data(), &n, v, &one, 1, 1, 1);
+}
+
+void symmetric_product(const Eigen::MatrixXd& A, const double* x, double* y) {
+  const int n = static_cast<int>(A.rows()), one = 1;
+  const double alpha = 1.0, beta = 0.0;
+  dsymv_("L", &n, &alpha, A.data(), &n, x, &one, &beta, y, &one, 1);
 }
 
 #else  // no LAPACK: never constructed (lapack_available() is false)
@@ -75,8 +83,15 @@ DenseShiftedFactor::DenseShiftedFactor(const Eigen::MatrixXd&, const Eigen::Matr
   throw SolverError("internal: the dense shift-invert path needs LAPACK");
 }
 
-void DenseShiftedFactor::solve(const double*, double*) const {
+void DenseShiftedFactor::solve_lower(double*) const {
   throw SolverError("internal: the dense shift-invert path needs LAPACK");
+}
+
+void DenseShiftedFactor::solve_lower_transposed(double*) const { solve_lower(nullptr); }
+
+void symmetric_product(const Eigen::MatrixXd& A, const double* x, double* y) {
+  Eigen::Map<Eigen::VectorXd>(y, A.rows()) =
+      A.selfadjointView<Eigen::Lower>() * Eigen::Map<const Eigen::VectorXd>(x, A.rows());
 }
 
 #endif

@@ -166,7 +166,7 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> doubled_pair(unsigned seed, bool fre
 
 TEST(ModesLapack, BuildInfoNamesTheDenseSolver) {
   const BuildInfo b = build_info();
-  EXPECT_EQ(b.dense_eigensolver, b.lapack ? "lapack dsygvd, dstebz+dstein for a band" : "eigen");
+  EXPECT_EQ(b.dense_eigensolver, b.lapack ? "lapack dsygvd, dstebz+dstein or dpotrf + lanczos for a band" : "eigen");
   EXPECT_EQ(b.blas, b.lapack);
   // The file serving LAPACK (on Debian: the alternative .../openblas-pthread/liblapack.so.3).
   if (b.lapack) EXPECT_NE(b.lapack_library.find(".so"), std::string::npos) << b.lapack_library;

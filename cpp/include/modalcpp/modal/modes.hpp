@@ -9,8 +9,8 @@
 namespace modalcpp {
 
 // Which dense eigensolver solve_modes uses. automatic: LAPACK when this build has it
-// (build_info().lapack), else Eigen; for the lowest `count` of n >= 500 modes with
-// 10 count <= n, lanczos. lapack: LAPACK's dsygvd or the dsygvx steps (below), or
+// (build_info().lapack), else Eigen; for the lowest `count` of n >= 300 modes with
+// 20 count <= n, lanczos (where it measured faster). lapack: LAPACK's dsygvd or the dsygvx steps (below), or
 // InvalidArgument("solver: ...") when the build has none. lanczos (LAPACK builds, `count`
 // only): shift-invert Lanczos on a dense Cholesky factor of K - sigma M below the
 // spectrum, with a Sturm count (the inertia of dsytrf's Bunch-Kaufman factor) just above
