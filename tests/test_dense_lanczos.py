@@ -24,7 +24,7 @@ def random_pair(n, seed):
     return a @ a.T + n * np.eye(n), b @ b.T + 0.1 * np.eye(n)
 
 
-def small_disc_wheel(n_theta=24):
+def small_disc_wheel(n_theta=16):
     """The shipped disc-wheel generator with fewer elements around: 16 rings x n_theta nodes."""
     spec = importlib.util.spec_from_file_location(
         "make_disc_wheel", ROOT / "examples" / "models" / "make_disc_wheel.py")
@@ -62,7 +62,7 @@ def assert_band_matches(modes, M, w2_ref, V_ref):
         np.testing.assert_allclose(a @ (a.T @ M), b @ (b.T @ M), rtol=0, atol=1e-7)
 
 
-@pytest.mark.parametrize("n, count", [(200, 10), (600, 20)])
+@pytest.mark.parametrize("n, count", [(200, 10), (400, 20)])
 def test_matches_eigh_subset_on_random_pencils(n, count):
     M, K = random_pair(n, n)
     modes = mc.solve_modes(M, K, count=count, solver="lanczos")
@@ -78,7 +78,7 @@ def test_matches_eigh_subset_on_random_pencils(n, count):
 
 
 def test_automatic_takes_it_for_a_small_band_of_a_large_problem():
-    M, K = random_pair(600, 1)
+    M, K = random_pair(400, 1)
     assert mc.solve_modes(M, K, count=20).solver == LANCZOS
     assert mc.solve_modes(M, K, count=200).solver == "lapack dstebz+dstein"
     assert mc.solve_modes(random_pair(200, 1)[0], random_pair(200, 1)[1], count=10).solver == (
@@ -88,7 +88,7 @@ def test_automatic_takes_it_for_a_small_band_of_a_large_problem():
 def test_free_free_disc_wheel_rigid_modes_and_diametral_pairs():
     M, K = small_disc_wheel()
     n = M.shape[0]
-    w2, V = scipy.linalg.eigh(K, M)
+    w2, V = scipy.linalg.eigh(K, M, subset_by_index=[0, 25])
     for count in (12, 20):
         modes = mc.solve_modes(M, K, count=count, solver="lanczos")
         assert modes.solver == LANCZOS
@@ -99,7 +99,7 @@ def test_free_free_disc_wheel_rigid_modes_and_diametral_pairs():
         pairs = [c for c in clusters(w2[:count], 1e-8) if c[1] - c[0] == 2]
         assert len(pairs) >= 3, "the wheel has pairs of diametral modes"
         assert_band_matches(modes, M, w2, V)
-    assert n == 2 * 16 * 24
+    assert n == 2 * 16 * 16
 
 
 def test_bad_input_messages_are_those_of_the_other_paths():

@@ -1,9 +1,11 @@
 #pragma once
-// Internal: the pieces of shift-invert Lanczos shared by the sparse band-mode solver
-// (sparse_modes.cpp, SparseMatrix M with ShiftedFactor) and the dense band path
-// (dense_lanczos_band.cpp, dense M with DenseShiftedFactor): the M-orthonormal set of modes
-// found, the deflated operator y = Q (K - sigma M)^-1 x handed to Spectra, one Spectra run,
-// seeded start vectors, the sign convention and the log's clocks.
+// Internal: the pieces of shift-invert Lanczos for band modes. Shared by the sparse band-mode
+// solver (sparse_modes.cpp) and the dense band path (dense_lanczos_band.cpp): the
+// M-orthonormal set of modes found (FoundSet), the Ritz pairs of one run (LanczosResult),
+// seeded start vectors, the sign convention (also solve_modes'), the log's clocks. The
+// sparse solver's Spectra run in generalised shift-invert mode (DeflatedShiftInvert,
+// run_lanczos); the dense path runs Spectra in standard form instead (its M products are
+// dense, and the generalised mode takes several per step for its M inner products).
 //
 // `Mass` is SparseMatrix or Eigen::MatrixXd (anything with M * v); `Factor` has sigma(),
 // rows() and solve(const double* x, double* y) (y = (K - sigma M)^-1 x).
