@@ -8,6 +8,7 @@
 #include "modalcpp/core/build_info.hpp"
 #include "modalcpp/core/examples.hpp"
 #include "modalcpp/modal/modes.hpp"
+#include "test_helpers.hpp"
 
 using namespace modalcpp;
 
@@ -91,14 +92,7 @@ TEST(Modes, FreeFreeHasFlaggedRigidMode) {
 
 TEST(Modes, BadInputThrowsNamingTheArgument) {
   auto [M, K] = examples::three_dof();
-  auto message = [](auto&& f) {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no exception");
-  };
+  auto message = [](auto&& f) { return modalcpp_test::invalid_argument_message(f); };
   Eigen::MatrixXd A = M;
   A(0, 1) = 0.5;
   EXPECT_EQ(message([&] { solve_modes(A, K); }).rfind("M:", 0), 0u);
@@ -172,7 +166,7 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> doubled_pair(unsigned seed, bool fre
 
 TEST(ModesLapack, BuildInfoNamesTheDenseSolver) {
   const BuildInfo b = build_info();
-  EXPECT_EQ(b.dense_eigensolver, b.lapack ? "lapack dsygvd, dstebz+dstein for a band" : "eigen");
+  EXPECT_EQ(b.dense_eigensolver, b.lapack ? "lapack dsygvd, dstebz+dstein or dpotrf + lanczos for a band" : "eigen");
   EXPECT_EQ(b.blas, b.lapack);
   // The file serving LAPACK (on Debian: the alternative .../openblas-pthread/liblapack.so.3).
   if (b.lapack) EXPECT_NE(b.lapack_library.find(".so"), std::string::npos) << b.lapack_library;
