@@ -23,10 +23,10 @@ ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
     : omega_(std::move(omega)),
       zeta_(std::move(damping)),
       shapes_(std::move(rail_shapes)),
+      residual_(std::move(residual_band)),
       le_(element_length),
       shear_(shear_parameter),
-      margin_(end_margin),
-      residual_(std::move(residual_band)) {
+      margin_(end_margin) {
   const Eigen::Index m = omega_.size();
   if (m == 0) check::fail("omega", "is empty: give at least one mode");
   check::finite("omega", omega_);
