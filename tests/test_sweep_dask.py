@@ -118,3 +118,28 @@ def test_a_worker_killed_mid_study_still_gives_the_complete_identical_table(clie
     assert not _alive(pids[0]) or pids[0] not in client.run(os.getpid).values()
     assert dask.attrs["computed"] == total and (dask.status == "ok").all(), dask.error.tolist()
     same_table(dask, h.run_slow_study(None))
+
+
+def test_dask_gets_the_study_once_and_the_longest_cases_first(client, monkeypatch):
+    grid = {"speed_kmh": [160.0, 60.0, 100.0], "angle_mrad": [20.0]}
+    kw = dict(t_end=None, dt=h.DT, progress=False)
+    serial = mc.sweep(h.BASE, grid, **kw)
+    calls = []
+    real_map = client.map
+
+    def recording_map(fn, studies, cases, **options):
+        calls.append((list(studies), list(cases), list(options["key"])))
+        return real_map(fn, studies, cases, **options)
+
+    monkeypatch.setattr(client, "map", recording_map)
+    same_table(mc.sweep(h.BASE, grid, executor=client, **kw), serial)
+    (studies, cases, keys), = calls
+    # one scattered copy of the study, a Future in every task
+    assert len(studies) == 3 and all(s is studies[0] for s in studies)
+    assert isinstance(studies[0], distributed.Future)
+    assert [c["speed_kmh"] for c in cases] == [60.0, 100.0, 160.0]
+    assert [k.rsplit("-", 1)[1] for k in keys] == ["1", "2", "0"]  # keys keep the grid index
+    # a cluster with no worker yet cannot hold scattered data: the study goes with each task
+    monkeypatch.setattr(client, "nthreads", lambda: {})
+    same_table(mc.sweep(h.BASE, grid, executor=client, **kw), serial)
+    assert not isinstance(calls[1][0][0], distributed.Future)

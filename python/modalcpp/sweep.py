@@ -95,6 +95,29 @@ class _Study:
             raise TypeError(f"factory: returned a {type(model).__name__}, not an ImpactModel")
         return model, (end(**params) if callable(end) else end)
 
+    def simulated_time(self, params: dict) -> float:
+        """The case's t_end (s) without building its model: the cost estimate behind
+        :func:`longest_first` (the step ``dt`` is the same for every case of a study).
+        0 for a case whose t_end cannot be known here (it fails fast in its worker)."""
+        try:
+            end = self.t_end
+            if end is None:
+                end = dataclasses.replace(self.factory, **params).duration()
+            elif callable(end):
+                end = end(**params)
+            end = float(end)
+        except Exception:  # noqa: BLE001 - the case's own run records the error
+            return 0.0
+        return end if math.isfinite(end) else 0.0
+
+
+def longest_first(study: _Study, cases: list[dict], todo: list[int]) -> list[int]:
+    """``todo`` with the longest cases first (by simulated time, ties in grid order): a
+    pool of workers then ends with short cases, so that no worker idles long at the end
+    of the study while another finishes a long one (longest-processing-time-first). The
+    table is in grid order whatever order the cases ran in."""
+    return sorted(todo, key=lambda i: -study.simulated_time(cases[i]))
+
 
 def run_case(study: _Study, params: dict) -> dict:
     """One case: build, simulate, measure. A case that raises is recorded as failed (never
@@ -215,7 +238,8 @@ def _dask_client(executor):
 
 
 def _on_futures(pool: concurrent.futures.Executor, study, cases, todo) -> Iterator:
-    futures = {pool.submit(run_case, study, cases[i]): i for i in todo}
+    futures = {pool.submit(run_case, study, cases[i]): i
+               for i in longest_first(study, cases, todo)}
     try:
         for fut in concurrent.futures.as_completed(futures):
             try:
@@ -230,17 +254,28 @@ def _on_futures(pool: concurrent.futures.Executor, study, cases, todo) -> Iterat
 def _on_dask(client, study, cases, todo) -> Iterator:
     from distributed import as_completed
 
+    order = longest_first(study, cases, todo)
     token = uuid.uuid4().hex[:12]
-    futures = {client.submit(run_case, study, cases[i], pure=False, retries=DASK_RETRIES,
-                             key=f"modalcpp-sweep-{token}-{i}"): i for i in todo}
+    # The study (factory, options, metrics: a mode set or a measured profile can weigh
+    # megabytes) goes to every worker once, not with each task; one map is one graph
+    # update for the scheduler instead of one per case, and its tasks start in the
+    # order given (longest first). A cluster without workers yet (adaptive, starting)
+    # cannot hold scattered data: the study then travels with each task.
+    shared = client.scatter(study, broadcast=True, hash=False) if client.nthreads() else study
+    futures = client.map(run_case, [shared] * len(order), [cases[i] for i in order],
+                         key=[f"modalcpp-sweep-{token}-{i}" for i in order], pure=False,
+                         retries=DASK_RETRIES)
+    index = {fut.key: i for fut, i in zip(futures, order)}
     try:
-        for fut in as_completed(list(futures)):
+        for fut in as_completed(futures):
             try:
-                yield futures[fut], fut.result()
+                yield index[fut.key], fut.result()
             except Exception as e:  # noqa: BLE001 - e.g. KilledWorker after the retries
-                yield futures[fut], _lost(e)
+                yield index[fut.key], _lost(e)
     finally:
-        client.cancel(list(futures))
+        client.cancel(futures)
+        if shared is not study:
+            shared.release()
 
 
 def _run(executor, study, cases, todo) -> Iterator:
