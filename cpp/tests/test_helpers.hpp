@@ -10,6 +10,7 @@
 
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/impact/impact_result.hpp"
+#include "modalcpp/core/constants.hpp"
 
 // Expects modalcpp::InvalidArgument whose message starts with `name` followed by ':'.
 #define EXPECT_INVALID(statement, name)                                              \
@@ -24,6 +25,8 @@
   } while (0)
 
 namespace modalcpp_test {
+using modalcpp::kPi;
+using modalcpp::kTwoPi;
 
 // The message of the InvalidArgument that f() throws, or "no exception".
 template <class F>
@@ -35,9 +38,6 @@ std::string invalid_argument_message(F&& f) {
   }
   return "no exception";
 }
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 inline Eigen::VectorXd vec(std::initializer_list<double> v) {
   Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
   Eigen::Index i = 0;

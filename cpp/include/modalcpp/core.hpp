@@ -1,7 +1,8 @@
 #pragma once
-// modalcpp core module: errors, argument checks, the version and build information, the
+// modalcpp core module: constants, errors, argument checks, the version and build information, the
 // sparse matrix type and the paper's small example systems.
 #include "modalcpp/core/build_info.hpp"
+#include "modalcpp/core/constants.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/examples.hpp"
 #include "modalcpp/core/sparse_matrix.hpp"

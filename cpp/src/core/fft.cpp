@@ -5,12 +5,11 @@
 #include <cmath>
 #include <cstddef>
 #include <utility>
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp::detail {
 
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
 using cplx = std::complex<double>;
 
 // In-place iterative radix-2 FFT (forward, e^{-i...}); a.size() a power of two.

@@ -13,13 +13,11 @@
 
 #include "core/fft.hpp"
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 // Adds a cos(2 pi f x + phase) at x = i dx, i = 0 .. n-1, by a rotating phasor (plain
 // doubles: std::complex's multiply checks for infinities), re-anchored every 1024
 // samples to keep the recurrence error at round-off.

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "modalcpp/excitation/excitation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace excitation_detail {
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace excitation_detail
 
 struct ExcitationTerm {

@@ -58,7 +58,7 @@ Excitation Excitation::wheel_flat(double length, double position, bool rounded,
     // same chord. Maximum curvature (d/2)(2 pi / l)^2: uniform chords with sag below
     // 1e-11 m (the envelope is then within 1e-11 m of the continuous one).
     const double d = R - std::sqrt((R - 0.5 * length) * (R + 0.5 * length));
-    const double k = 2.0 * excitation_detail::kPi / length;
+    const double k = 2.0 * kPi / length;
     const double kappa = 0.5 * d * k * k;
     const double n_needed = length * std::sqrt(kappa / (8.0 * 1e-11));
     const long n = static_cast<long>(std::ceil(std::min(std::max(n_needed, 64.0), 400000.0)));
@@ -81,7 +81,7 @@ Excitation Excitation::wheel_flat(double length, double position, bool rounded,
   }
   if (repeat) {
     term = std::make_shared<const excitation_detail::PeriodicTerm>(
-        term, position, 2.0 * excitation_detail::kPi * R);
+        term, position, 2.0 * kPi * R);
   }
   Excitation e;
   e.terms_.push_back(term);

@@ -11,13 +11,11 @@
 
 #include "impact/integrator_common.hpp"
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 void check_state_size(const char* name, Eigen::Index actual, Eigen::Index expected) {
   if (actual != expected) check::size(name, actual, expected, "state_size() of the model");
 }

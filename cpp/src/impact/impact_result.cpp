@@ -15,12 +15,11 @@
 #include "impact/integrator_common.hpp"
 #include "impact/uniform_grid.hpp"
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
 using cplx = std::complex<double>;
 
 }  // namespace

@@ -8,12 +8,11 @@
 #include "impact/uniform_grid.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/impact/impact_result.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
 constexpr Eigen::Index kPad = 9;  // filtfilt's default 3 * max(len(a), len(b))
 
 // y = b0 x + z0, z0 <- b1 x - a1 y + z1, z1 <- b2 x - a2 y (direct form II transposed).

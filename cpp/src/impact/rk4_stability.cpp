@@ -10,12 +10,11 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 using cplx = std::complex<double>;
 

@@ -1,6 +1,7 @@
 // DiscreteSupportTrack: Timoshenko rail FE on discrete pad-sleeper-ballast supports
 // (see modalcpp/track/discrete_support_track.hpp).
 #include "modalcpp/track/discrete_support_track.hpp"
+#include "modalcpp/core/constants.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -18,8 +19,6 @@
 namespace modalcpp {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846264338327950288;
 using Triplet = Eigen::Triplet<double, int>;
 
 SparseMatrix from_triplets(Eigen::Index n, const std::vector<Triplet>& t) {

@@ -9,11 +9,11 @@
 
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/track/timoshenko_beam.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 }
 
 ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,

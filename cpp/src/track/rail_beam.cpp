@@ -6,15 +6,13 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-constexpr double kPi = 3.14159265358979323846264338328;
-
 void check_frequencies(const Eigen::VectorXd& f_hz) {
   check::finite("f_hz", f_hz);
   for (Eigen::Index k = 0; k < f_hz.size(); ++k) {

@@ -6,13 +6,11 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 // A^-1 B for the statics; a singular A (no static stiffness) is a caller error.
 Eigen::VectorXd solve_static(const TrackStateSpace& ss) {
   Eigen::FullPivLU<Eigen::MatrixXd> lu(ss.A);

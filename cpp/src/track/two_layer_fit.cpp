@@ -11,6 +11,7 @@
 
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/track/two_layer_track.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
@@ -18,7 +19,6 @@ namespace {
 
 using cd = std::complex<double>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr int kParams = 6;
 constexpr double kDbPerNeper = 8.6858896380650365530225783783321;  // 20 / ln 10
 

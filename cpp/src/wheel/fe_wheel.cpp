@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
@@ -17,9 +18,6 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 Index checked_dof(const std::string& name, Index dof, Index n) {
   if (dof < 0 || dof >= n) {
     std::ostringstream s;

@@ -6,13 +6,11 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-
 void check_positive_entries(const std::string& name, const Eigen::VectorXd& v) {
   check::finite(name, v);
   for (Eigen::Index i = 0; i < v.size(); ++i) {

@@ -12,15 +12,15 @@
 
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/excitation/excitation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 using modalcpp::Excitation;
+using modalcpp::kPi;
 using modalcpp::Interpolation;
 using modalcpp::InvalidArgument;
 using modalcpp::JointShape;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

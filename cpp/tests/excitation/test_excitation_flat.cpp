@@ -6,14 +6,14 @@
 #include <vector>
 
 #include "modalcpp/excitation/excitation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 using modalcpp::Excitation;
+using modalcpp::kPi;
 
 namespace {
 
 constexpr double R = 0.46;
-constexpr double kPi = 3.14159265358979323846;
-
 // r(x) of the CONTINUOUS rounded flat z = -(d/2)(1 - cos(2 pi u / l)), u = xi - x0 in
 // [0, l], level elsewhere: dense scan of xi, then golden-section refinement around the
 // best sample (the maximiser is an interior local maximum there).

@@ -16,11 +16,10 @@
 #include "modalcpp/track.hpp"
 #include "modalcpp/wheel.hpp"
 #include "test_helpers.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
 constexpr double kW = 1e5;
 constexpr double kV = 120.0 / 3.6;
 

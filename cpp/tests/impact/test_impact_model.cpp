@@ -13,12 +13,10 @@
 #include "modalcpp/impact/impact_model.hpp"
 #include "modalcpp/track.hpp"
 #include "modalcpp/wheel.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
-
 TwoLayerTrack default_track() { return TwoLayerTrack(39.8, 5.81e8, 7.35e4, 362, 1.72e8, 2.33e5); }
 
 ImpactModel dipped_model(double start = 0.0) {

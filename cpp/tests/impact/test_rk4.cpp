@@ -17,6 +17,7 @@
 #include "modalcpp/track.hpp"
 #include "modalcpp/wheel.hpp"
 #include "test_helpers.hpp"
+#include "modalcpp/core/constants.hpp"
 
 // Counting global operator new (this test binary only) for the allocation-free check.
 namespace {
@@ -48,8 +49,6 @@ void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace modalcpp {
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
 constexpr double kW = 1e5;
 constexpr double kV = 120.0 / 3.6;
 

@@ -11,6 +11,7 @@
 
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/track/rail_beam.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace {
 
@@ -20,9 +21,6 @@ using modalcpp_test::kTwoPi;
 
 using namespace modalcpp;
 using cd = std::complex<double>;
-constexpr double kPi = 0.5 * kTwoPi;
-
-
 cd one(const RailProperties& r, double f, cd s, BeamTheory th) {
   Eigen::VectorXcd sv(1);
   sv[0] = s;

@@ -9,12 +9,10 @@
 #include "modalcpp/modal/modes.hpp"
 #include "modalcpp/track/timoshenko_beam.hpp"
 #include "test_helpers.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 namespace {
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
-
 TimoshenkoSection uic60() { return {2.1e11, 0.81e11, 7850.0, 7.69e-3, 3.055e-5, 0.4}; }
 
 // Simply supported beam of length span in ne elements: w = 0 at both ends (rows and
