@@ -174,7 +174,7 @@ def test_progress_bar_on_stderr_and_silence_without_it(capsys):
 def test_empty_study_and_single_case():
     empty = run({"angle_mrad": []})
     assert len(empty) == 0 and list(empty.columns) == ["angle_mrad", *COLUMNS[2:]]
-    one = run({})
+    one = run([{}])  # an empty dict is refused (tests/test_sweep_inputs.py)
     assert len(one) == 1 and one.status.iloc[0] == "ok" and list(one.columns) == COLUMNS[2:]
 
 

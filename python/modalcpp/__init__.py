@@ -14,6 +14,7 @@ from .fe_wheel import FeWheel, load_fe_model
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat, roughness_profile
 from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
 from .quiet_start import quiet_start_comparison
+from .study_store import StoreWarning
 from .sweep import sweep
 from .sparse_modes import SolveReport, SparseModes, count_eigenvalues_below
 from .track import (
@@ -59,6 +60,7 @@ __all__ = [
     "SolverError",
     "SparseModes",
     "StepJoint",
+    "StoreWarning",
     "SupportProperties",
     "TwoLayerTrack",
     "WheelFlat",

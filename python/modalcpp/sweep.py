@@ -10,10 +10,12 @@ import functools
 import inspect
 import itertools
 import math
+import numbers
 import pickle
 import sys
 import time
 import uuid
+import warnings
 from typing import Callable, Iterator, Literal
 
 import numpy as np
@@ -21,7 +23,7 @@ import numpy as np
 from . import _core
 from .cases import ImpactCase
 from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
-from .study_store import StudyStore, jsonable
+from .study_store import StoreWarning, StudyStore, jsonable
 
 #: Cut-off (Hz) of the low-pass filter behind the ``p2_force`` metric.
 P2_CUTOFF_HZ = 100.0
@@ -119,16 +121,28 @@ def longest_first(study: _Study, cases: list[dict], todo: list[int]) -> list[int
     return sorted(todo, key=lambda i: -study.simulated_time(cases[i]))
 
 
+def metric_value(name: str, value) -> float:
+    """A user metric's return value as a float: a real number (``int``, ``float``, a numpy
+    integer or floating scalar, or a 0-d array of one), else TypeError naming the metric.
+    Booleans and strings are refused (``True`` is not 1.0, ``'1.5'`` is not 1.5)."""
+    scalar = value[()] if isinstance(value, np.ndarray) and value.ndim == 0 else value
+    if isinstance(scalar, (bool, np.bool_)) or not isinstance(scalar, numbers.Real):
+        raise TypeError(f"metrics: {name!r} returned {type(value).__name__} {value!r:.60}; a "
+                        "metric must return a real number (int, float or a numpy real scalar)")
+    return float(scalar)
+
+
 def run_case(study: _Study, params: dict) -> dict:
     """One case: build, simulate, measure. A case that raises is recorded as failed (never
-    raised): ``{"metrics", "status", "error", "wall_time"}``."""
+    raised): ``{"metrics", "status", "error", "wall_time"}``. A metric that returns
+    anything but a real number fails its case (:func:`metric_value`)."""
     t0 = time.perf_counter()
     try:
         model, end = study.model_and_end(params)
         result = model.simulate(end, study.method, **study.options)
         values = default_metrics(result)
         for name, fn in study.metrics.items():
-            values[name] = float(fn(result))
+            values[name] = metric_value(name, fn(result))
         status, error = "ok", ""
     except Exception as e:  # noqa: BLE001 - every case error is data
         values, status, error = {}, "failed", f"{type(e).__name__}: {e}"
@@ -147,6 +161,9 @@ def _lost(e: BaseException) -> dict:
 def _cases(grid) -> tuple[list[dict], list[str]]:
     """The cases of ``grid`` and the parameter names (in first-seen order)."""
     if isinstance(grid, dict):
+        if not grid:
+            raise ValueError("grid: an empty dict varies nothing; give name -> values, or "
+                             "[{}] for one case of the factory's defaults")
         names = list(grid)
         values = []
         for k in names:
@@ -310,7 +327,9 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         parameters override.
     grid : a dict ``name -> sequence`` (the Cartesian product, row-major in the dict's
         order: the last name varies fastest) or a list of dicts (explicit cases, e.g.
-        Monte Carlo samples).
+        Monte Carlo samples). An empty dict is refused (ValueError: it varies nothing);
+        ``[{}]`` is one case of the factory's defaults, a name with no values gives no
+        cases (an empty table).
     t_end : seconds, a callable ``t_end(**params)``, or None with an ImpactCase factory
         (each case's own ``duration()``).
     method, simulate_options : passed to :meth:`ImpactModel.simulate` (``dt``,
@@ -322,22 +341,32 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         ``dask.distributed.Client``. Dask reschedules the cases of a lost worker and runs
         a failed task again up to :data:`DASK_RETRIES` times; a process pool cannot
         survive a killed worker, whose cases are then recorded as failed.
-    store : a directory. Each finished case is written there atomically as it finishes;
-        a later call with the same store, factory, grid, t_end, method, options and
-        metrics computes only the missing cases (and those whose worker was lost). A
-        store of another study is refused (ValueError). Functions are known by their
-        qualified names: after changing what a factory does, use a new store.
+    store : a directory (created if missing; a path naming a file is refused, ValueError).
+        Each finished case is written there atomically as it finishes; a later call with
+        the same store, factory, grid, t_end, method, options and metrics computes only
+        the missing cases (and those whose worker was lost). A store of another study is
+        refused (ValueError), also when two processes create it at once. Every case file
+        carries the study's fingerprint, its case key and a checksum, and is checked when
+        read: a file that does not belong to this study, or was edited or corrupted, is
+        not used; its case is computed again, with a :class:`~modalcpp.StoreWarning`
+        naming the files. A result that cannot be written (a read-only store) is still in
+        the table, with a StoreWarning. Functions are known by their qualified names:
+        after changing what a factory does, use a new store.
     progress : a tqdm bar on stderr (done/total, failures, time left); silent if False.
     metrics : ``name -> callable(ImpactResult) -> float``, added to
         :data:`DEFAULT_METRICS` (``peak_force`` N, ``peak_time`` s, ``min_force`` N,
-        ``contact_loss_time`` s, ``p2_force`` N).
+        ``contact_loss_time`` s, ``p2_force`` N). A metric must return a real number
+        (``int``, ``float``, a numpy real scalar); a bool, a string or anything else fails
+        its case with a ``TypeError: metrics: ...`` message in ``error``.
 
     Returns a pandas DataFrame, one row per case in grid order: the parameters, the
     metrics (NaN for a failed case), ``status`` ("ok" or "failed"), ``error`` ("Type:
     message" of a failed case, else "") and ``wall_time`` (s, the case's own time in its
     worker). ``df.attrs["computed"]`` is the number of cases this call computed (the rest
-    came from the store). A case that raises never stops the study. The numbers do not
-    depend on the executor (the integrators are deterministic).
+    came from the store), ``df.attrs["invalid"]`` the number of case files in the store
+    that were not used (see ``store``) and ``df.attrs["unsaved"]`` the number of results
+    that could not be written to it. A case that raises never stops the study. The
+    numbers do not depend on the executor (the integrators are deterministic).
     """
     import pandas as pd
     from tqdm import tqdm
@@ -356,18 +385,24 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
                             f"metrics (module-level functions or an ImpactCase): {e}") from None
 
     records: dict[int, dict] = {}
+    rejected: list = []
     st = None
     if store is not None:
+        grid_json = [jsonable(c, "grid") for c in cases]
         st = StudyStore(store, {
             "modalcpp_version": _core.__version__,
             "factory": _describe(factory),
-            "grid": [jsonable(c, "grid") for c in cases],
+            "grid": grid_json,
             "t_end": _describe(t_end),
             "method": method,
             "simulate_options": jsonable(options, "simulate_options"),
             "metrics": {k: _describe(v) for k, v in metrics.items()},
-        })
-        records = st.load()
+        }, metrics=(*DEFAULT_METRICS, *metrics), optional_metrics=tuple(MULTI_WHEEL_METRICS))
+        records, rejected = st.load(grid_json)
+        if rejected:
+            warnings.warn(StoreWarning(
+                f"store: {len(rejected)} case file(s) in {st.cases_dir} not used (their cases "
+                f"are computed again): {st.problems_text(rejected)}"), stacklevel=2)
     todo = [i for i in range(len(cases)) if i not in records]
 
     failed = sum(r["status"] != "ok" for r in records.values())
@@ -379,12 +414,17 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
             keep = record.pop("stored", True)
             records[i] = record
             if st is not None and keep:
-                st.save(i, record)
+                st.save(i, grid_json[i], record)
             failed += record["status"] != "ok"
             bar.set_postfix(failed=failed, refresh=False)
             bar.update(1)
     finally:
         bar.close()
+    if st is not None and st.unsaved:
+        warnings.warn(StoreWarning(
+            f"store: {len(st.unsaved)} result(s) could not be written to {st.path} "
+            f"({st.unsaved[0][1]}); they are in the returned table only, and a later run "
+            "computes them again"), stacklevel=2)
 
     multi = [m for m in MULTI_WHEEL_METRICS
              if any(m in r.get("metrics", {}) for r in records.values())]
@@ -397,4 +437,6 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
                      "status": r["status"], "error": r["error"], "wall_time": r["wall_time"]})
     df = pd.DataFrame(rows, columns=[*params, *names, *_RESULT_COLUMNS])
     df.attrs["computed"] = len(todo)
+    df.attrs["invalid"] = len(rejected)
+    df.attrs["unsaved"] = 0 if st is None else len(st.unsaved)
     return df
