@@ -36,6 +36,72 @@ acc::ReferenceOptions reference_options(const std::string& method, double rtol, 
   o.dt = dt;
   return o;
 }
+
+// Every result of the studies pickles (process pools and Dask ship them), all members.
+void pickle_results() {
+  add_member_pickle<acc::SeriesDifference>(
+      "SeriesDifference", &acc::SeriesDifference::max_abs, &acc::SeriesDifference::rms_abs,
+      &acc::SeriesDifference::scale, &acc::SeriesDifference::max_rel,
+      &acc::SeriesDifference::rms_rel);
+  using C = acc::Comparison;
+  add_member_pickle<C>("Comparison", &C::samples, &C::t_first, &C::t_last, &C::interpolated,
+                       &C::note, &C::force, &C::wheel_displacement, &C::rail_displacement,
+                       &C::peak_force_a, &C::peak_force_b, &C::peak_force_difference,
+                       &C::peak_force_relative, &C::peak_time_difference, &C::contact_losses_a,
+                       &C::contact_losses_b, &C::contact_losses_mismatch,
+                       &C::contact_loss_time_difference);
+  using R = acc::ReferenceRun;
+  add_member_pickle<R>("ReferenceRun", &R::result, &R::model_fingerprint, &R::t_end,
+                       &R::initial_condition, &R::description, &R::estimated_peak_force_error,
+                       &R::estimated_max_force_error, &R::rhs_evaluations, &R::wall_time);
+  using CR = acc::ConvergenceRow;
+  add_member_pickle<CR>("ConvergenceRow", &CR::dt, &CR::peak_force, &CR::peak_force_error,
+                        &CR::peak_time_error, &CR::max_force_error, &CR::rms_force_error,
+                        &CR::observed_order, &CR::observed_order_peak, &CR::steps,
+                        &CR::rhs_evaluations, &CR::wall_time, &CR::failed, &CR::failure,
+                        &CR::comparison);
+  using CS = acc::ConvergenceStudy;
+  add_member_pickle<CS>("ConvergenceStudy", &CS::t_end, &CS::output_dt,
+                        &CS::split_at_breakpoints, &CS::breakpoints_in_window, &CS::reference,
+                        &CS::rows, &CS::target, &CS::converged, &CS::reference_limited,
+                        &CS::verdict, &CS::notes);
+  using TR = acc::ToleranceRow;
+  add_member_pickle<TR>("ToleranceRow", &TR::rtol, &TR::peak_force, &TR::peak_force_error,
+                        &TR::peak_time_error, &TR::max_force_error, &TR::rms_force_error,
+                        &TR::peak_error_ratio, &TR::max_error_ratio, &TR::steps,
+                        &TR::rhs_evaluations, &TR::jacobian_evaluations, &TR::last_order,
+                        &TR::wall_time, &TR::failed, &TR::failure, &TR::comparison);
+  using TS = acc::ToleranceStudy;
+  add_member_pickle<TS>("ToleranceStudy", &TS::t_end, &TS::output_dt, &TS::variant,
+                        &TS::method, &TS::reference, &TS::rows, &TS::peak_error_monotone,
+                        &TS::max_error_monotone, &TS::worst_peak_error_ratio,
+                        &TS::worst_max_error_ratio, &TS::reference_limited, &TS::verdict,
+                        &TS::notes);
+  using WP = acc::WorkPrecisionPoint;
+  add_member_pickle<WP>("WorkPrecisionPoint", &WP::label, &WP::method, &WP::dt, &WP::rtol,
+                        &WP::peak_force_error, &WP::max_force_error, &WP::rms_force_error,
+                        &WP::steps, &WP::rhs_evaluations, &WP::jacobian_evaluations,
+                        &WP::wall_time, &WP::failed, &WP::failure);
+  using W = acc::WorkPrecision;
+  add_member_pickle<W>("WorkPrecision", &W::t_end, &W::output_dt, &W::reference, &W::points,
+                       &W::notes);
+  using TT = acc::TargetTrial;
+  add_member_pickle<TT>("TargetTrial", &TT::dt, &TT::rtol, &TT::rhs_evaluations,
+                        &TT::wall_time);
+  using T = acc::TargetRun;
+  add_member_pickle<T>("TargetRun", &T::result, &T::accuracy, &T::error_estimate, &T::method,
+                       &T::dt, &T::rtol, &T::check_rtol, &T::observed_order, &T::output_dt,
+                       &T::estimates, &T::trials, &T::rhs_evaluations, &T::wall_time,
+                       &T::description);
+  using Ch = acc::Choice;
+  add_member_pickle<Ch>("Choice", &Ch::found, &Ch::label, &Ch::method, &Ch::dt, &Ch::rtol,
+                        &Ch::peak_force_error, &Ch::error_estimate, &Ch::rhs_evaluations,
+                        &Ch::wall_time);
+  using Rec = acc::Recommendation;
+  add_member_pickle<Rec>("Recommendation", &Rec::target, &Rec::cost, &Rec::rk4, &Rec::cvode,
+                         &Rec::best, &Rec::reference_resolves_target, &Rec::text,
+                         &Rec::target_runs, &Rec::failures);
+}
 }  // namespace
 
 void register_accuracy(py::module_& root) {
@@ -307,6 +373,7 @@ void register_accuracy(py::module_& root) {
       },
       "model"_a, "t_end"_a, "accuracy"_a, "output_dt"_a = py::none(),
       "variants"_a = std::vector<std::string>{"bdf", "adams"}, "cost"_a = "rhs_evaluations");
+  pickle_results();
 }
 
 }  // namespace modalcpp_bindings

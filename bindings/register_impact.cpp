@@ -167,10 +167,26 @@ void register_impact(py::module_& m) {
       .def_readonly("frequency", &Rk4StabilityLimit::frequency)
       .def_readonly("wheel_participation", &Rk4StabilityLimit::wheel_participation)
       .def_readonly("description", &Rk4StabilityLimit::description)
-      .def("__repr__", [](const Rk4StabilityLimit& l) {
-        return "Rk4StabilityLimit(dt=" + py::repr(py::float_(l.dt)).cast<std::string>() +
-               " s, set by " + l.description + ")";
-      });
+      .def("__repr__",
+           [](const Rk4StabilityLimit& l) {
+             return "Rk4StabilityLimit(dt=" + py::repr(py::float_(l.dt)).cast<std::string>() +
+                    " s, set by " + l.description + ")";
+           })
+      .def(py::pickle(
+          [](const Rk4StabilityLimit& l) {
+            return py::make_tuple(l.dt, l.eigenvalue, l.frequency, l.wheel_participation,
+                                  l.description);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5) throw std::runtime_error("Rk4StabilityLimit: invalid pickle state");
+            Rk4StabilityLimit l;
+            l.dt = t[0].cast<double>();
+            l.eigenvalue = t[1].cast<std::complex<double>>();
+            l.frequency = t[2].cast<double>();
+            l.wheel_participation = t[3].cast<double>();
+            l.description = t[4].cast<std::string>();
+            return l;
+          }));
 
   using modalcpp::ImpactModel;
   py::class_<ImpactModel>(m, "ImpactModel")

@@ -4,6 +4,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/examples.hpp"
@@ -19,6 +23,7 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using RefV = Eigen::Ref<const VectorXd>;
 using RefM = Eigen::Ref<const MatrixXd>;
+using Rigid = Eigen::Array<bool, Eigen::Dynamic, 1>;
 
 namespace modalcpp_bindings {
 
@@ -48,7 +53,18 @@ void register_modal(py::module_& m) {
       .def_property_readonly("count", &Modes::count)
       .def_property_readonly("dof", &Modes::dof)
       .def_property_readonly("solver", &Modes::solver)
-      .def("to_physical", &Modes::to_physical, "y"_a, py::call_guard<py::gil_scoped_release>());
+      .def("to_physical", &Modes::to_physical, "y"_a, py::call_guard<py::gil_scoped_release>())
+      .def(py::pickle(
+          [](const Modes& md) {
+            return py::make_tuple(md.omega(), md.shapes(), md.is_rigid(), md.mass(),
+                                  md.stiffness(), md.solver());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw std::runtime_error("Modes: invalid pickle state");
+            return Modes(t[0].cast<VectorXd>(), t[1].cast<MatrixXd>(), t[2].cast<Rigid>(),
+                         t[3].cast<MatrixXd>(), t[4].cast<MatrixXd>(),
+                         t[5].cast<std::string>());
+          }));
 
   m.def(
       "solve_modes",
@@ -145,7 +161,28 @@ void register_modal(py::module_& m) {
       .def_readonly("factorization", &SparseSolveReport::factorization)
       .def_readonly("max_residual", &SparseSolveReport::max_residual)
       .def_readonly("max_orthogonality_error", &SparseSolveReport::max_orthogonality_error)
-      .def_readonly("log", &SparseSolveReport::log);
+      .def_readonly("log", &SparseSolveReport::log)
+      .def(py::pickle(
+          [](const SparseSolveReport& r) {
+            return py::make_tuple(r.sturm_count, r.found, r.attempts, r.ncv, r.shifts,
+                                  r.factorizations, r.factorization, r.max_residual,
+                                  r.max_orthogonality_error, r.log);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 10) throw std::runtime_error("SparseSolveReport: invalid pickle state");
+            SparseSolveReport r;
+            r.sturm_count = t[0].cast<Eigen::Index>();
+            r.found = t[1].cast<Eigen::Index>();
+            r.attempts = t[2].cast<int>();
+            r.ncv = t[3].cast<Eigen::Index>();
+            r.shifts = t[4].cast<std::vector<double>>();
+            r.factorizations = t[5].cast<int>();
+            r.factorization = t[6].cast<std::string>();
+            r.max_residual = t[7].cast<double>();
+            r.max_orthogonality_error = t[8].cast<double>();
+            r.log = t[9].cast<std::string>();
+            return r;
+          }));
 
   py::class_<SparseModes>(m, "SparseModes",
                           "A band of mass-normalised modes of a sparse model (C++ object).")
@@ -167,7 +204,19 @@ void register_modal(py::module_& m) {
       .def("to_physical", &SparseModes::to_physical, "y"_a,
            py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("count", &SparseModes::count)
-      .def_property_readonly("dof", &SparseModes::dof);
+      .def_property_readonly("dof", &SparseModes::dof)
+      .def(py::pickle(
+          [](const SparseModes& md) {
+            return py::make_tuple(md.omega(), md.shapes(), md.is_rigid(), md.residuals(),
+                                  md.report(), md.mass(), md.stiffness());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 7) throw std::runtime_error("SparseModes: invalid pickle state");
+            return SparseModes(t[0].cast<VectorXd>(), t[1].cast<MatrixXd>(),
+                               t[2].cast<Rigid>(), t[3].cast<VectorXd>(),
+                               t[4].cast<SparseSolveReport>(), t[5].cast<SparseMatrix>(),
+                               t[6].cast<SparseMatrix>());
+          }));
 
   m.def(
       "solve_band_modes",

@@ -37,7 +37,9 @@ void register_track(py::module_& m) {
       .def_readonly("A", &TrackStateSpace::A)
       .def_readonly("B", &TrackStateSpace::B)
       .def_readonly("C", &TrackStateSpace::C)
-      .def_property_readonly("size", &TrackStateSpace::size);
+      .def_property_readonly("size", &TrackStateSpace::size)
+      .def(pickle_members<TrackStateSpace>("TrackStateSpace", &TrackStateSpace::A,
+                                           &TrackStateSpace::B, &TrackStateSpace::C));
 
   using modalcpp::Track;
   py::class_<Track>(m, "Track")
@@ -67,7 +69,18 @@ void register_track(py::module_& m) {
       .def_readonly("rms_error_db", &TwoLayerTrack::FitResult::rms_error_db)
       .def_readonly("max_error_db", &TwoLayerTrack::FitResult::max_error_db)
       .def_readonly("rms_phase_error", &TwoLayerTrack::FitResult::rms_phase_error)
-      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations);
+      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations)
+      .def(py::pickle(
+          [](const TwoLayerTrack::FitResult& r) {
+            return py::make_tuple(r.track, r.rms_error_db, r.max_error_db, r.rms_phase_error,
+                                  r.iterations);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5) throw std::runtime_error("FitResult: invalid pickle state");
+            return TwoLayerTrack::FitResult{t[0].cast<TwoLayerTrack>(), t[1].cast<double>(),
+                                            t[2].cast<double>(), t[3].cast<double>(),
+                                            t[4].cast<int>()};
+          }));
 
   two.def(py::init<double, double, double, double, double, double>(), "rail_mass"_a,
           "pad_stiffness"_a, "pad_damping"_a, "sleeper_mass"_a, "ballast_stiffness"_a,
@@ -79,6 +92,16 @@ void register_track(py::module_& m) {
       .def_readonly("ballast_stiffness", &TwoLayerTrack::ballast_stiffness)
       .def_readonly("ballast_damping", &TwoLayerTrack::ballast_damping)
       .def("equivalent", &TwoLayerTrack::equivalent)
+      .def(py::pickle(
+          [](const TwoLayerTrack& tr) {
+            return py::make_tuple(tr.rail_mass, tr.pad_stiffness, tr.pad_damping,
+                                  tr.sleeper_mass, tr.ballast_stiffness, tr.ballast_damping);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw std::runtime_error("TwoLayerTrack: invalid pickle state");
+            return TwoLayerTrack(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                                 t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>());
+          }))
       .def_static("uic60_medium", &TwoLayerTrack::uic60_medium)
       .def_static("fit_receptance",
                   py::overload_cast<const VectorXd&, const Eigen::VectorXcd&>(&TwoLayerTrack::fit),

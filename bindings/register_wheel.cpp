@@ -59,12 +59,18 @@ void register_wheel(py::module_& m) {
       .def_readonly("displacement", &FeStaticSolution::displacement)
       .def_readonly("residual", &FeStaticSolution::residual)
       .def_readonly("balance", &FeStaticSolution::balance)
-      .def_readonly("refinements", &FeStaticSolution::refinements);
+      .def_readonly("refinements", &FeStaticSolution::refinements)
+      .def(pickle_members<FeStaticSolution>(
+          "FeStaticSolution", &FeStaticSolution::displacement, &FeStaticSolution::residual,
+          &FeStaticSolution::balance, &FeStaticSolution::refinements));
 
   py::class_<FeWheel::ResidualFlexibility>(m, "FeResidualFlexibility")
       .def_readonly("contact", &FeWheel::ResidualFlexibility::contact)
       .def_readonly("load", &FeWheel::ResidualFlexibility::load)
-      .def_readonly("static_contact", &FeWheel::ResidualFlexibility::static_contact);
+      .def_readonly("static_contact", &FeWheel::ResidualFlexibility::static_contact)
+      .def(pickle_members<FeWheel::ResidualFlexibility>(
+          "FeResidualFlexibility", &FeWheel::ResidualFlexibility::contact,
+          &FeWheel::ResidualFlexibility::load, &FeWheel::ResidualFlexibility::static_contact));
 
   py::class_<FeWheel>(m, "FeWheel")
       .def(py::init<const SparseMatrix&, const SparseMatrix&, Index, std::vector<Index>,
@@ -79,15 +85,27 @@ void register_wheel(py::module_& m) {
       .def_property_readonly("dof", &FeWheel::dof)
       .def_property_readonly("contact_dof", &FeWheel::contact_dof)
       .def_property_readonly("load_dofs", &FeWheel::load_dofs)
-      .def_property_readonly("load_weights", &FeWheel::load_weights)
+      .def_property_readonly("load_weights", &FeWheel::load_weights,
+                             py::return_value_policy::reference_internal)
       .def_property_readonly("modal_wheel", &FeWheel::modal_wheel)
-      .def_property_readonly("omega", [](const FeWheel& w) { return w.modes().omega(); })
+      // The band's arrays: read-only views of the wheel's own (kept alive by the view).
+      .def_property_readonly(
+          "omega", [](const FeWheel& w) -> const VectorXd& { return w.modes().omega(); },
+          py::return_value_policy::reference_internal)
       .def_property_readonly("frequency_hz",
                              [](const FeWheel& w) { return w.modes().frequency_hz(); })
-      .def_property_readonly("shapes", [](const FeWheel& w) { return w.modes().shapes(); })
-      .def_property_readonly("is_rigid", [](const FeWheel& w) { return w.modes().is_rigid(); })
-      .def_property_readonly("residuals",
-                             [](const FeWheel& w) { return w.modes().residuals(); })
+      .def_property_readonly(
+          "shapes", [](const FeWheel& w) -> const Eigen::MatrixXd& { return w.modes().shapes(); },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "is_rigid",
+          [](const FeWheel& w) -> const Eigen::Array<bool, Eigen::Dynamic, 1>& {
+            return w.modes().is_rigid();
+          },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly(
+          "residuals", [](const FeWheel& w) -> const VectorXd& { return w.modes().residuals(); },
+          py::return_value_policy::reference_internal)
       .def_property_readonly("sturm_count",
                              [](const FeWheel& w) { return w.modes().report().sturm_count; })
       .def_property_readonly("solve_log", [](const FeWheel& w) { return w.modes().report().log; })

@@ -75,3 +75,40 @@ def times(value, name: str = "t") -> np.ndarray:
     if arr.size == 0:
         raise ValueError(f"{name}: must be a non-empty 1-D array of times")
     return arr
+
+
+def _freeze(value):
+    """``value`` made read-only in place: an ndarray, or a scipy.sparse matrix's arrays."""
+    if isinstance(value, np.ndarray):
+        value.flags.writeable = False
+    else:
+        for name in ("data", "indices", "indptr"):
+            arr = getattr(value, name, None)
+            if isinstance(arr, np.ndarray):
+                arr.flags.writeable = False
+    return value
+
+
+class ArrayView:
+    """A read-only array property of a wrapper around a compiled object (``self._impl``):
+    the compiled attribute of the same name, which the bindings return as a read-only
+    view of the C++ data (``reference_internal``: the view keeps the object alive, as
+    ``ImpactResult``'s arrays do), made once per wrapper and kept in its ``_views`` dict.
+    Every access returns the same array (``m.omega is m.omega``) and nothing is copied;
+    ``np.array(m.omega)`` is a writable copy. An attribute computed on access (e.g.
+    ``frequency_hz``) or converted (a scipy.sparse matrix) is made once and frozen."""
+
+    def __init__(self, doc: str | None = None) -> None:
+        self.__doc__ = doc
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
+        views = obj._views
+        try:
+            return views[self.name]
+        except KeyError:
+            return views.setdefault(self.name, _freeze(getattr(obj._impl, self.name)))

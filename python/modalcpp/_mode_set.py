@@ -7,7 +7,7 @@ from typing import Literal
 
 import numpy as np
 
-from ._arrays import as_float_array
+from ._arrays import ArrayView, as_float_array
 
 Method = Literal["mass", "least_squares", "stiffness"]
 
@@ -16,29 +16,24 @@ class ModeSet:
     """Base of the mode-set wrappers (not used directly). Subclasses name the compiled
     transform and distance functions for their kind of matrices."""
 
-    __slots__ = ("_impl",)
+    __slots__ = ("_impl", "_views")
     _to_modal = staticmethod(lambda impl, x, method: None)
     _mass_distance = staticmethod(lambda impl, x, y: None)
     _stiffness_distance = staticmethod(lambda impl, x, y: None)
 
     def __init__(self, impl) -> None:
         self._impl = impl
+        self._views: dict = {}
 
-    @property
-    def omega(self) -> np.ndarray:
-        return np.array(self._impl.omega)
+    def __reduce__(self):
+        # The compiled mode set pickles with every array (py::pickle in the bindings).
+        return (type(self), (self._impl,))
 
-    @property
-    def frequency_hz(self) -> np.ndarray:
-        return np.array(self._impl.frequency_hz)
-
-    @property
-    def shapes(self) -> np.ndarray:
-        return np.array(self._impl.shapes)
-
-    @property
-    def is_rigid(self) -> np.ndarray:
-        return np.array(self._impl.is_rigid, dtype=bool)
+    # Read-only views of the C++ arrays, the same object on every access (no copy).
+    omega = ArrayView("(m,) rad/s, ascending; rigid-body modes exactly 0")
+    frequency_hz = ArrayView("(m,) Hz, omega / (2 pi)")
+    shapes = ArrayView("(n, m) the mode-shape matrix P, P^T M P = I")
+    is_rigid = ArrayView("(m,) bool, True for rigid-body modes")
 
     @property
     def count(self) -> int:

@@ -13,7 +13,7 @@ import pathlib
 import numpy as np
 
 from . import _core
-from ._arrays import as_scalar
+from ._arrays import ArrayView, as_scalar
 from ._fe_args import fe_wheel_impl
 from .fe_io import read_dof_map, read_matrix_market
 from .wheel import ModalWheel
@@ -48,6 +48,7 @@ class FeWheel:
                  residual_flexibility: bool = True) -> None:
         self._impl = fe_wheel_impl(M, K, contact_dof, load_dof, load_weights,
                                    max_frequency_hz, damping, dofs, residual_flexibility)
+        self._views: dict = {}
         self._args = (M, K, contact_dof, load_dof, load_weights, max_frequency_hz, damping,
                       dofs, residual_flexibility)
 
@@ -59,12 +60,13 @@ class FeWheel:
     dof = property(lambda self: self._impl.dof, doc="number of DOFs n")
     contact_dof = property(lambda self: self._impl.contact_dof)
     load_dofs = property(lambda self: list(self._impl.load_dofs))
-    load_weights = property(lambda self: np.array(self._impl.load_weights))
-    omega = property(lambda self: np.array(self._impl.omega), doc="rad/s, ascending")
-    frequency_hz = property(lambda self: np.array(self._impl.frequency_hz), doc="Hz")
-    shapes = property(lambda self: np.array(self._impl.shapes), doc="(n, m), P^T M P = I")
-    is_rigid = property(lambda self: np.array(self._impl.is_rigid, dtype=bool))
-    residuals = property(lambda self: np.array(self._impl.residuals))
+    # Read-only views of the C++ arrays, the same object on every access (no copy).
+    load_weights = ArrayView("shares of W at the load DOFs (sum 1)")
+    omega = ArrayView("rad/s, ascending")
+    frequency_hz = ArrayView("Hz")
+    shapes = ArrayView("(n, m), P^T M P = I")
+    is_rigid = ArrayView("(m,) bool")
+    residuals = ArrayView("(m,) relative residual of each mode")
     sturm_count = property(lambda self: self._impl.sturm_count)
     residual_flexibility = property(lambda self: self._impl.residual_flexibility,
                                     doc="whether the modal wheel carries the residual flexibility")

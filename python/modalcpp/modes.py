@@ -7,7 +7,7 @@ from typing import Literal
 import numpy as np
 
 from . import _core
-from ._arrays import as_count, as_float_array, as_scalar, per_mode, times
+from ._arrays import ArrayView, as_count, as_float_array, as_scalar, per_mode, times
 from ._mode_set import Method, ModeSet
 from .sparse_modes import is_sparse, solve_sparse_modes
 
@@ -42,19 +42,14 @@ class Modes(ModeSet):
     _mass_distance = staticmethod(_core.mass_distance)
     _stiffness_distance = staticmethod(_core.stiffness_distance)
 
-    @property
-    def mass(self) -> np.ndarray:
-        return np.array(self._impl.mass)
+    mass = ArrayView("(n, n) kg, the (symmetrised) mass matrix the modes were solved from")
+    stiffness = ArrayView("(n, n) N/m, the (symmetrised) stiffness matrix")
 
     @property
     def solver(self) -> str:
         """What computed the modes: "lapack dsygvd", "lapack dstebz+dstein", "lapack dpotrf
         + lanczos" or "eigen" (see :func:`solve_modes`'s ``solver``)."""
         return self._impl.solver
-
-    @property
-    def stiffness(self) -> np.ndarray:
-        return np.array(self._impl.stiffness)
 
     # ------------------------------------------------------------- responses
     def _initial(self, x0, v0) -> tuple[np.ndarray, np.ndarray]:

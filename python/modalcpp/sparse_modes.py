@@ -11,7 +11,7 @@ import dataclasses
 import numpy as np
 
 from . import _core
-from ._arrays import as_count, as_float_array, as_scalar, per_mode
+from ._arrays import ArrayView, as_count, as_float_array, as_scalar, per_mode
 from ._mode_set import Method, ModeSet
 
 
@@ -109,21 +109,13 @@ class SparseModes(ModeSet):
     _mass_distance = staticmethod(_core.sparse_mass_distance)
     _stiffness_distance = staticmethod(_core.sparse_stiffness_distance)
 
-    @property
-    def residuals(self) -> np.ndarray:
-        return np.array(self._impl.residuals)
+    residuals = ArrayView("(m,) relative residual of each mode")
+    mass = ArrayView("(n, n) kg, scipy.sparse.csc_matrix (a read-only copy, made once)")
+    stiffness = ArrayView("(n, n) N/m, scipy.sparse.csc_matrix (a read-only copy, made once)")
 
     @property
     def report(self) -> SolveReport:
         return SolveReport._from_core(self._impl.report)
-
-    @property
-    def mass(self):
-        return self._impl.mass
-
-    @property
-    def stiffness(self):
-        return self._impl.stiffness
 
     def receptance(self, dof_out: int, dof_in: int, f_hz, damping=0.0) -> np.ndarray:
         """Receptance ``x[dof_out] / F[dof_in]`` (m/N, complex) at frequencies ``f_hz`` (Hz)
