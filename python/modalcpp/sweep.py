@@ -401,8 +401,8 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         records, rejected = st.load(grid_json)
         if rejected:
             warnings.warn(StoreWarning(
-                f"store: {len(rejected)} case file(s) in {st.cases_dir} not used (their cases "
-                f"are computed again): {st.problems_text(rejected)}"), stacklevel=2)
+                f"store: {len(rejected)} case file(s) in {st.cases_dir} not used (the cases of "
+                f"this grid among them are computed again): {st.problems_text(rejected)}"), stacklevel=2)
     todo = [i for i in range(len(cases)) if i not in records]
 
     failed = sum(r["status"] != "ok" for r in records.values())
