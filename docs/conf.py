@@ -108,7 +108,8 @@ sphinx_gallery_conf = {
     "examples_dirs": str(ROOT / "examples" / "python"),
     "gallery_dirs": "auto_examples",
     "filename_pattern": r"/plot_",
-    "within_subsection_order": "FileNameSortKey",
+    "within_subsection_order": "gallery_order.GuideOrder",  # docs/_ext: the user guide's order
+    "capture_repr": (),  # a cell's last expression is not printed (print what to show)
     "download_all_examples": False,
     "remove_config_comments": True,
     "show_memory": False,

@@ -23,8 +23,8 @@ v0 = np.array([1.0, 1.0, 0.0])  # m/s
 t = np.linspace(0.0, 50.0, 2001)  # s
 
 print("natural frequencies (rad/s):", np.round(all_modes.omega, 4))
-print("modal initial velocity P^T M v0:", first.to_modal(v0))
-print("least-squares fit (P^T P)^-1 P^T v0:", first.to_modal(v0, method="least_squares"))
+print("P^T M v0:", first.to_modal(v0))
+print("least squares:", first.to_modal(v0, method="least_squares"))
 
 # %%
 # Exact and one-mode responses
@@ -32,21 +32,25 @@ print("least-squares fit (P^T P)^-1 P^T v0:", first.to_modal(v0, method="least_s
 # ``free_response`` transforms the physical initial conditions with ``method`` and
 # superposes the modes; each mode's damped free vibration is closed form.
 
-fig, axes = plt.subplots(3, 2, sharex=True, figsize=(9, 6.5), layout="constrained")
+fig, axes = plt.subplots(3, 2, sharex=True, figsize=(9, 7),
+                         layout="constrained")
 for column, damping in enumerate((0.0, 0.1)):
     exact = all_modes.free_response(t, v0=v0, damping=damping)  # (3, nt) m
     paper = first.free_response(t, v0=v0, damping=damping)
-    fit = first.free_response(t, v0=v0, damping=damping, method="least_squares")
+    fit = first.free_response(t, v0=v0, damping=damping,
+                              method="least_squares")
     for mass, ax in enumerate(axes[:, column]):
         ax.plot(t, exact[mass], "k-", lw=1.2, label="exact (3 modes)")
-        ax.plot(t, paper[mass], "C0:", lw=1.6, label=r"1 mode, $P^T M \dot X_0$")
+        ax.plot(t, paper[mass], "C0:", lw=1.8,
+                label=r"1 mode, $P^T M \dot X_0$ (Eq. 12)")
         ax.plot(t, fit[mass], "C1--", lw=0.9, label="1 mode, least squares")
         ax.set_ylabel(f"$x_{mass + 1}$ (m)")
         ax.grid(alpha=0.3)
-    axes[0, column].set_title(f"Example {column + 1}: modal damping {damping:g}"
-                              f" (the letter's Fig. {column + 2})")
+    axes[0, column].set_title(
+        f"Example {column + 1} (Fig. {column + 2}): damping {damping:g}")
     axes[-1, column].set_xlabel("time (s)")
-axes[0, 0].legend(fontsize=8, loc="upper right")
+handles, labels = axes[0, 0].get_legend_handles_labels()
+fig.legend(handles, labels, loc="outside lower center", ncols=3)
 
 # %%
 # The error of one mode
@@ -57,9 +61,10 @@ axes[0, 0].legend(fontsize=8, loc="upper right")
 
 period = 2 * np.pi / all_modes.omega[0]
 for damping in (0.0, 0.1):
-    err = first.free_response(t, v0=v0, damping=damping) - all_modes.free_response(
-        t, v0=v0, damping=damping)
+    err = (first.free_response(t, v0=v0, damping=damping)
+           - all_modes.free_response(t, v0=v0, damping=damping))
     rms_first = np.sqrt(np.mean(err[:, t <= period] ** 2, axis=1))
     rms_last = np.sqrt(np.mean(err[:, t >= t[-1] - period] ** 2, axis=1))
-    print(f"damping {damping:g}: rms error (m) first period {np.round(rms_first, 3)}, "
-          f"last period {np.array2string(rms_last, precision=2)}")
+    print(f"damping {damping:g}: rms error (m), first period "
+          f"{np.array2string(rms_first, precision=3)}, last period "
+          f"{np.array2string(rms_last, precision=2)}")

@@ -17,15 +17,21 @@ import matplotlib.pyplot as plt
 
 import modalcpp as mc
 
-model = mc.ImpactModel(excitation=mc.DippedJoint(total_angle=0.02, half_length=0.5, position=0.6))
+joint = mc.DippedJoint(total_angle=0.02, half_length=0.5, position=0.6)
+model = mc.ImpactModel(excitation=joint)
 t_end = 0.02  # s
 reference = mc.accuracy.make_reference(model, t_end, output_dt=1e-5)
 print("reference:", reference.description)
-wp = mc.accuracy.work_precision(model, t_end, dts=[1.6e-5, 8e-6, 4e-6, 2e-6],
-                                rtols=[1e-4, 1e-5, 1e-6, 1e-7, 1e-8], reference=reference)
+wp = mc.accuracy.work_precision(
+    model, t_end, dts=[1.6e-5, 8e-6, 4e-6, 2e-6],
+    rtols=[1e-4, 1e-5, 1e-6, 1e-7, 1e-8], reference=reference)
 for p in wp.points:
-    setting = f"dt = {p.dt:.1e} s" if p.method == "rk4" else f"rtol = {p.rtol:.0e}"
-    print(f"{p.method:12s} {setting:16s} peak error {p.peak_force_error:.2e}, "
+    if p.method == "rk4":
+        setting = f"dt = {p.dt:.1e} s"
+    else:
+        setting = f"rtol = {p.rtol:.0e}"
+    print(f"{p.method:12s} {setting:16s} "
+          f"peak error {p.peak_force_error:.2e}, "
           f"{p.rhs_evaluations:6d} rhs evaluations")
 
 # %%
@@ -38,8 +44,9 @@ for p in wp.points:
 fig, ax = plt.subplots(figsize=(7, 4.5), layout="constrained")
 for k, method in enumerate(["rk4", "cvode-bdf", "cvode-adams"]):
     pts = [p for p in wp.points if p.method == method and not p.failed]
-    ax.loglog([p.rhs_evaluations for p in pts], [p.peak_force_error for p in pts], "o-",
-              color=f"C{k}", label=method)
+    ax.loglog([p.rhs_evaluations for p in pts],
+              [p.peak_force_error for p in pts], "o-", color=f"C{k}",
+              label=method)
 ax.set(xlabel="right-hand-side evaluations", ylabel="relative peak-force error",
        title=f"work-precision, {t_end * 1e3:g} ms of the dipped-joint impact")
 ax.grid(alpha=0.3, which="both")
