@@ -102,3 +102,21 @@ def test_cpp_modules_depend_only_on_modules_above_them():
             other = m.group(1) if m else None
             if other in order and other != module:
                 assert order.index(other) < order.index(module), (path, inc)
+
+
+def _legend_calls_without_loc(source: str) -> list[int]:
+    """Line numbers of ``.legend(...)`` calls that give no ``loc``."""
+    return [node.lineno for node in ast.walk(ast.parse(source))
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+            and node.func.attr == "legend" and not any(k.arg == "loc" for k in node.keywords)]
+
+
+def test_every_figure_legend_gives_its_location():
+    """matplotlib's default ``loc="best"`` searches for a place and warns when that takes
+    over a second, which depends on the machine's load: under pytest's warnings-as-errors
+    that made figure tests fail at random. Every legend names its location."""
+    files = sorted((ROOT / "python" / "modalcpp").rglob("*.py")) + sorted((ROOT / "examples").rglob("*.py"))
+    missing = {str(f.relative_to(ROOT)): lines for f in files
+               if (lines := _legend_calls_without_loc(f.read_text()))}
+    assert not missing, f"legend() without loc=: {missing}"
+    assert _legend_calls_without_loc("ax.legend(fontsize=8)\nax.legend(loc='upper left')") == [1]

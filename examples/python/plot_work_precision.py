@@ -50,4 +50,4 @@ for k, method in enumerate(["rk4", "cvode-bdf", "cvode-adams"]):
 ax.set(xlabel="right-hand-side evaluations", ylabel="relative peak-force error",
        title=f"work-precision, {t_end * 1e3:g} ms of the dipped-joint impact")
 ax.grid(alpha=0.3, which="both")
-ax.legend()
+ax.legend(loc="upper right")

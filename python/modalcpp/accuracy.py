@@ -223,7 +223,7 @@ def work_precision_figure(wp, path) -> pathlib.Path:
     axes[0].set_ylabel("relative peak-force error")
     for ax in axes:
         ax.grid(alpha=0.3, which="both")
-    axes[0].legend(fontsize=8)
+    axes[0].legend(loc="upper right", fontsize=8)
     fig.suptitle(f"Work-precision, {wp.t_end * 1e3:g} ms (reference: {wp.reference.description})",
                  fontsize=9)
     return save(fig, path)
@@ -246,5 +246,5 @@ def convergence_figure(conv, path) -> pathlib.Path:
     ax.set_ylabel("relative error")
     ax.set_title("RK4 convergence against the CVODE reference", fontsize=10)
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    ax.legend(loc="upper left", fontsize=8)
     return save(fig, path)

@@ -83,7 +83,7 @@ def joint_trajectory_figure(joint, path, wheel_radius: float = 0.46) -> pathlib.
     ax.set_ylabel("vertical position (mm, up)")
     ax.set_title(f"{joint.shape} dipped joint, total angle {joint.total_angle * 1e3:g} mrad, "
                  f"half-length {L:g} m, R = {wheel_radius:g} m")
-    ax.legend(fontsize=8)
+    ax.legend(loc="upper right", fontsize=8)
     ax.grid(alpha=0.3)
     return save(fig, path)
 
@@ -136,7 +136,7 @@ def discrete_track_receptance_figure(track, modal, path, reference=None) -> path
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("|receptance| (m/N)")
     ax.set_title(f"UIC60 on discrete supports at {track.spacing:g} m ({track.bays} bays)")
-    ax.legend(fontsize=7)
+    ax.legend(loc="upper right", fontsize=7)
     ax.grid(alpha=0.3, which="both")
     return save(fig, path)
 
@@ -155,11 +155,11 @@ def sleeper_passing_figure(runs: dict, spacing: float, path) -> pathlib.Path:
     a1.set_xlabel("time (ms)")
     a1.set_ylabel("contact force (kN)")
     a1.set_title("Level rail on discrete supports: sleeper-passing excitation", fontsize=10)
-    a1.legend(fontsize=8)
+    a1.legend(loc="upper right", fontsize=8)
     a1.grid(alpha=0.3)
     a2.set_xlabel("frequency (Hz); dotted: V / d")
     a2.set_ylabel("force amplitude (N)")
-    a2.legend(fontsize=8)
+    a2.legend(loc="upper right", fontsize=8)
     a2.grid(alpha=0.3, which="both")
     return save(fig, path)
 
@@ -179,7 +179,7 @@ def bogie_figure(pair, single, spacing: float, path) -> pathlib.Path:
     a1.set_ylabel("contact force (kN)")
     a1.set_title(f"Bogie, wheels {spacing:g} m apart, dipped joint on the discrete track",
                  fontsize=10)
-    a1.legend(fontsize=8)
+    a1.legend(loc="upper right", fontsize=8)
     a1.grid(alpha=0.3)
     a2.plot(t, (pair.contact_force[1] - single.contact_force) / 1e3, color="C3", lw=0.8)
     a2.set_xlabel("time (ms)")
@@ -210,6 +210,6 @@ def sweep_figure(table, x: str, by: str | None, path, labels: dict[str, str]) ->
         title += f" (largest over {', '.join(swept)})"
     ax.set_title(title)
     if by is not None:
-        ax.legend(title=labels.get(by, by), fontsize=8)
+        ax.legend(loc="upper left", title=labels.get(by, by), fontsize=8)
     ax.grid(True, alpha=0.3)
     return save(fig, path)
