@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "modalcpp/contact/hertz_contact.hpp"
+#include "modalcpp/contact/hertz_patch.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace py = pybind11;
@@ -38,6 +39,16 @@ void register_contact(py::module_& m) {
       .def("series_stiffness_scalar", &HertzContact::series_stiffness, "delta"_a, "c"_a)
       .def("static_compression", &HertzContact::static_compression, "load"_a)
       .def("linear_stiffness", &HertzContact::linear_stiffness, "load"_a);
+
+  using modalcpp::HertzPatch;
+  py::class_<HertzPatch>(m, "HertzPatch")
+      .def_readonly("a", &HertzPatch::a)
+      .def_readonly("b", &HertzPatch::b)
+      .def_readonly("approach", &HertzPatch::approach)
+      .def_readonly("max_pressure", &HertzPatch::max_pressure)
+      .def_readonly("c_h", &HertzPatch::c_h);
+  m.def("hertz_patch", &modalcpp::hertz_patch, "wheel_radius"_a, "rail_radius"_a, "load"_a,
+        "youngs_modulus"_a, "poisson_ratio"_a, "wheel_transverse_radius"_a);
 }
 
 }  // namespace modalcpp_bindings

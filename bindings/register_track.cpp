@@ -5,11 +5,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/track.hpp"
+#include "modalcpp/track/decay_rate.hpp"
 #include "modalcpp/track/discrete_support_track.hpp"
 #include "modalcpp/track/modal_track.hpp"
 #include "modalcpp/track/rail_beam.hpp"
@@ -28,6 +31,63 @@ modalcpp::BeamTheory theory_from_string(const std::string& s) {
   if (s == "timoshenko") return modalcpp::BeamTheory::timoshenko;
   throw modalcpp::InvalidArgument("theory: must be 'euler_bernoulli' or 'timoshenko', got '" +
                                   s + "'");
+}
+}  // namespace
+
+namespace {
+// Track decay rates and transfer receptances (track/decay_rate.hpp).
+modalcpp::TrackLossFactors loss_factors(std::optional<double> rail, std::optional<double> pad,
+                                        std::optional<double> ballast) {
+  modalcpp::TrackLossFactors l;
+  l.rail = rail;
+  l.pad = pad;
+  l.ballast = ballast;
+  return l;
+}
+
+void register_track_decay(py::module_& m) {
+  using modalcpp::DiscreteSupportTrack;
+  auto release = [] { return py::call_guard<py::gil_scoped_release>(); };
+  m.def("en15461_positions", &modalcpp::en15461_positions, "spacing"_a = 0.6);
+  m.def("en15461_decay_rate", &modalcpp::en15461_decay_rate, "distances"_a, "responses"_a);
+  m.def(
+      "discrete_track_receptance",
+      [](const DiscreteSupportTrack& t, const VectorXd& f, const VectorXd& x, double x_force,
+         std::optional<double> rail, std::optional<double> pad, std::optional<double> ballast) {
+        return modalcpp::discrete_track_receptance(t, f, x, x_force,
+                                                   loss_factors(rail, pad, ballast));
+      },
+      "track"_a, "f_hz"_a, "x"_a, "x_force"_a, "rail_loss_factor"_a = py::none(),
+      "pad_loss_factor"_a = py::none(), "ballast_loss_factor"_a = py::none(), release());
+  m.def(
+      "discrete_track_decay_rate",
+      [](const DiscreteSupportTrack& t, const VectorXd& f, double origin,
+         std::optional<double> rail, std::optional<double> pad, std::optional<double> ballast) {
+        return modalcpp::discrete_track_decay_rate(t, f, origin, loss_factors(rail, pad, ballast));
+      },
+      "track"_a, "f_hz"_a, "origin"_a, "rail_loss_factor"_a = py::none(),
+      "pad_loss_factor"_a = py::none(), "ballast_loss_factor"_a = py::none(), release());
+  m.def(
+      "continuous_rail_decay_rate",
+      [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,
+         const VectorXd& f, const std::string& theory) {
+        return modalcpp::continuous_rail_decay_rate(r, s, f, theory_from_string(theory));
+      },
+      "rail"_a, "support"_a, "f_hz"_a, "theory"_a);
+  m.def(
+      "continuous_rail_receptance",
+      [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,
+         const VectorXd& f, const VectorXd& x, const std::string& theory) {
+        return modalcpp::continuous_rail_receptance(r, s, f, x, theory_from_string(theory));
+      },
+      "rail"_a, "support"_a, "f_hz"_a, "x"_a, "theory"_a);
+  m.def(
+      "continuous_rail_wave_exponents",
+      [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,
+         const VectorXd& f, const std::string& theory) {
+        return modalcpp::continuous_rail_wave_exponents(r, s, f, theory_from_string(theory));
+      },
+      "rail"_a, "support"_a, "f_hz"_a, "theory"_a);
 }
 }  // namespace
 
@@ -238,6 +298,7 @@ void register_track(py::module_& m) {
 
   m.def("pinned_pinned_frequency_hz", &modalcpp::pinned_pinned_frequency_hz, "rail"_a,
         "spacing"_a);
+  register_track_decay(m);
 }
 
 }  // namespace modalcpp_bindings

@@ -3,6 +3,7 @@
 // wheel/rail impact engine built on it. This umbrella header includes every module; each
 // module header (modalcpp/<module>.hpp) includes the headers of its folder.
 #include "modalcpp/accuracy.hpp"
+#include "modalcpp/acoustics.hpp"
 #include "modalcpp/contact.hpp"
 #include "modalcpp/core.hpp"
 #include "modalcpp/excitation.hpp"

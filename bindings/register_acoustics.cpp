@@ -1,0 +1,202 @@
+// Bindings of the acoustics module: bands and levels, standard spectra, contact filters,
+// radiation, the linear wheel/rail model, equivalent roughness and sound power.
+// Conversion and GIL release only.
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <string>
+
+#include "bindings.hpp"
+#include "modalcpp/acoustics.hpp"
+#include "modalcpp/core/errors.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using Eigen::VectorXd;
+
+namespace modalcpp_bindings {
+
+namespace {
+namespace ac = modalcpp::acoustics;
+
+std::optional<ac::ContactFilterModel> filter_from_string(const std::optional<std::string>& s) {
+  if (!s) return std::nullopt;
+  if (*s == "remington") return ac::ContactFilterModel::remington;
+  if (*s == "ford_thompson") return ac::ContactFilterModel::ford_thompson;
+  throw modalcpp::InvalidArgument("model: must be 'remington' or 'ford_thompson', got '" + *s +
+                                  "'");
+}
+
+ac::RadiationOptions radiation(double density, double speed_of_sound, double rail_perimeter,
+                               double wheel_radius, double tyre_width,
+                               const Eigen::VectorXi& nodal_diameters,
+                               const modalcpp::RailProperties& rail,
+                               const modalcpp::SupportProperties& support,
+                               const std::string& theory, const VectorXd& decay_rate) {
+  ac::RadiationOptions r;
+  r.air.density = density;
+  r.air.speed_of_sound = speed_of_sound;
+  r.rail_perimeter = rail_perimeter;
+  r.wheel_radius = wheel_radius;
+  r.tyre_width = tyre_width;
+  r.nodal_diameters = nodal_diameters;
+  r.rail = rail;
+  r.support = support;
+  if (theory == "euler_bernoulli") r.theory = modalcpp::BeamTheory::euler_bernoulli;
+  else if (theory == "timoshenko") r.theory = modalcpp::BeamTheory::timoshenko;
+  else throw modalcpp::InvalidArgument("theory: must be 'euler_bernoulli' or 'timoshenko', got '" +
+                                       theory + "'");
+  r.decay_rate_db_per_m = decay_rate;
+  return r;
+}
+
+ac::ImpactSpectrumOptions spectrum_options(double per_length, double start_time, bool accept) {
+  ac::ImpactSpectrumOptions o;
+  o.per_length = per_length;
+  o.start_time = start_time;
+  o.accept_loss_of_contact = accept;
+  return o;
+}
+}  // namespace
+
+void register_acoustics(py::module_& m) {
+  py::class_<ac::Bands>(m, "Bands")
+      .def_readonly("index", &ac::Bands::index)
+      .def_readonly("centre", &ac::Bands::centre)
+      .def_readonly("lower", &ac::Bands::lower)
+      .def_readonly("upper", &ac::Bands::upper)
+      .def_readonly("nominal", &ac::Bands::nominal)
+      .def_readonly("fraction", &ac::Bands::fraction)
+      .def_property_readonly("size", &ac::Bands::size);
+  m.def("third_octave_bands", &ac::third_octave_bands, "f_min"_a, "f_max"_a);
+  m.def("octave_bands", &ac::octave_bands, "f_min"_a, "f_max"_a);
+  m.def("bands_from_centres", &ac::bands_from_centres, "centres"_a);
+  m.def("nominal_third_octave", &ac::nominal_third_octave, "n"_a);
+  m.def("a_weighting_db", &ac::a_weighting_db, "f_hz"_a);
+  m.def("band_sum", &ac::band_sum, "f_hz"_a, "power"_a, "bands"_a);
+  m.def("band_mean_squares", &ac::band_mean_squares, "x"_a, "fs"_a, "bands"_a,
+        py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "line_spectrum",
+      [](const VectorXd& x, double fs) {
+        const ac::LineSpectrum s = ac::line_spectrum(x, fs);
+        return py::make_tuple(s.frequency, s.mean_square);
+      },
+      "x"_a, "fs"_a);
+  m.def("levels_db", &ac::levels_db, "mean_square"_a, "reference"_a);
+
+  py::class_<ac::RoughnessSpectrum>(m, "RoughnessSpectrum")
+      .def_readonly("wavelength", &ac::RoughnessSpectrum::wavelength)
+      .def_readonly("nominal_wavelength", &ac::RoughnessSpectrum::nominal_wavelength)
+      .def_readonly("shortest", &ac::RoughnessSpectrum::shortest)
+      .def_readonly("longest", &ac::RoughnessSpectrum::longest)
+      .def_readonly("level_db", &ac::RoughnessSpectrum::level_db);
+  m.def("roughness_levels", &ac::roughness_levels, "x"_a, "z"_a, "wavelengths"_a = VectorXd(),
+        py::call_guard<py::gil_scoped_release>());
+
+  py::class_<ac::WavelengthTable>(m, "WavelengthTable")
+      .def_readonly("wavelength", &ac::WavelengthTable::wavelength)
+      .def_readonly("level_db", &ac::WavelengthTable::level_db)
+      .def_readonly("source", &ac::WavelengthTable::source);
+  m.def("iso3095_limit", &ac::iso3095_limit);
+  m.def("cnossos_rail_roughness", &ac::cnossos_rail_roughness, "roughness_class"_a);
+  m.def("cnossos_wheel_roughness", &ac::cnossos_wheel_roughness, "brake"_a);
+  m.def("cnossos_contact_filter", &ac::cnossos_contact_filter, "wheel_diameter"_a, "load"_a);
+  m.def("cnossos_impact_roughness", &ac::cnossos_impact_roughness, "joints_per_100m"_a = 1.0);
+
+  m.def(
+      "contact_filter_db",
+      [](const VectorXd& wavelengths, double a, const std::string& model, bool bands) {
+        const ac::ContactFilterModel mdl = *filter_from_string(model);
+        return bands ? ac::contact_filter_band_db(wavelengths, a, mdl)
+                     : ac::contact_filter_narrowband_db(wavelengths, a, mdl);
+      },
+      "wavelengths"_a, "a"_a, "model"_a, "bands"_a);
+
+  m.def("cylinder_radiation_efficiency", &ac::cylinder_radiation_efficiency, "kr"_a, "n"_a);
+  m.def(
+      "rail_radiation_ratio",
+      [](const VectorXd& f, double perimeter, double density, double c) {
+        ac::Air air;
+        air.density = density;
+        air.speed_of_sound = c;
+        return ac::rail_radiation_ratio(f, perimeter, air);
+      },
+      "f_hz"_a, "perimeter"_a, "density"_a, "speed_of_sound"_a);
+
+  py::class_<ac::LinearResponse>(m, "LinearResponse")
+      .def_readonly("frequency", &ac::LinearResponse::frequency)
+      .def_readonly("wheel", &ac::LinearResponse::wheel)
+      .def_readonly("rail", &ac::LinearResponse::rail)
+      .def_readonly("contact", &ac::LinearResponse::contact)
+      .def_readonly("total", &ac::LinearResponse::total)
+      .def_readonly("force", &ac::LinearResponse::force)
+      .def_readonly("wheel_velocity", &ac::LinearResponse::wheel_velocity)
+      .def_readonly("rail_velocity", &ac::LinearResponse::rail_velocity)
+      .def_readonly("wheel_modes", &ac::LinearResponse::wheel_modes);
+  m.def("linear_response", &ac::linear_response, "model"_a, "f_hz"_a,
+        py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "equivalent_roughness",
+      [](const modalcpp::ImpactModel& model, const modalcpp::ImpactResult& result,
+         double per_length, double start_time, bool accept) {
+        py::gil_scoped_release release;
+        return ac::equivalent_roughness(model, result,
+                                        spectrum_options(per_length, start_time, accept));
+      },
+      "model"_a, "result"_a, "per_length"_a, "start_time"_a, "accept_loss_of_contact"_a);
+
+  py::class_<ac::SoundPower>(m, "SoundPower")
+      .def_readonly("bands", &ac::SoundPower::bands)
+      .def_readonly("rail", &ac::SoundPower::rail)
+      .def_readonly("wheel", &ac::SoundPower::wheel)
+      .def_readonly("rail_db", &ac::SoundPower::rail_db)
+      .def_readonly("wheel_db", &ac::SoundPower::wheel_db)
+      .def_readonly("total_db", &ac::SoundPower::total_db)
+      .def_readonly("rail_total_dba", &ac::SoundPower::rail_total_dba)
+      .def_readonly("wheel_total_dba", &ac::SoundPower::wheel_total_dba)
+      .def_readonly("total_dba", &ac::SoundPower::total_dba)
+      .def_readonly("force_db", &ac::SoundPower::force_db)
+      .def_readonly("rail_velocity_db", &ac::SoundPower::rail_velocity_db);
+  m.def(
+      "rolling_noise",
+      [](const modalcpp::ImpactModel& model, const VectorXd& wavelengths, const VectorXd& levels,
+         const ac::Bands& bands, double density, double c, double rail_perimeter,
+         double wheel_radius, double tyre_width, const Eigen::VectorXi& nodal_diameters,
+         const modalcpp::RailProperties& rail, const modalcpp::SupportProperties& support,
+         const std::string& theory, const VectorXd& decay_rate,
+         const std::optional<std::string>& filter, double filter_a) {
+        const ac::RadiationOptions r = radiation(density, c, rail_perimeter, wheel_radius,
+                                                 tyre_width, nodal_diameters, rail, support,
+                                                 theory, decay_rate);
+        const std::optional<ac::ContactFilterModel> f = filter_from_string(filter);
+        py::gil_scoped_release release;
+        return ac::rolling_noise(model, wavelengths, levels, bands, r, f ? &*f : nullptr,
+                                 filter_a);
+      },
+      "model"_a, "wavelengths"_a, "levels_db"_a, "bands"_a, "density"_a, "speed_of_sound"_a,
+      "rail_perimeter"_a, "wheel_radius"_a, "tyre_width"_a, "nodal_diameters"_a, "rail"_a,
+      "support"_a, "theory"_a, "decay_rate_db_per_m"_a, "contact_filter"_a, "filter_a"_a);
+  m.def(
+      "impact_noise",
+      [](const modalcpp::ImpactModel& model, const modalcpp::ImpactResult& result,
+         const ac::Bands& bands, double density, double c, double rail_perimeter,
+         double wheel_radius, double tyre_width, const Eigen::VectorXi& nodal_diameters,
+         const modalcpp::RailProperties& rail, const modalcpp::SupportProperties& support,
+         const std::string& theory, const VectorXd& decay_rate, double per_length,
+         double start_time, bool accept) {
+        const ac::RadiationOptions r = radiation(density, c, rail_perimeter, wheel_radius,
+                                                 tyre_width, nodal_diameters, rail, support,
+                                                 theory, decay_rate);
+        py::gil_scoped_release release;
+        return ac::impact_noise(model, result, bands, r,
+                                spectrum_options(per_length, start_time, accept));
+      },
+      "model"_a, "result"_a, "bands"_a, "density"_a, "speed_of_sound"_a, "rail_perimeter"_a,
+      "wheel_radius"_a, "tyre_width"_a, "nodal_diameters"_a, "rail"_a, "support"_a, "theory"_a,
+      "decay_rate_db_per_m"_a, "per_length"_a, "start_time"_a, "accept_loss_of_contact"_a);
+}
+
+}  // namespace modalcpp_bindings
