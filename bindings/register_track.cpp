@@ -61,11 +61,11 @@ void register_track_decay(py::module_& m) {
       "pad_loss_factor"_a = py::none(), "ballast_loss_factor"_a = py::none(), release());
   m.def(
       "discrete_track_decay_rate",
-      [](const DiscreteSupportTrack& t, const VectorXd& f, double origin,
+      [](const DiscreteSupportTrack& t, const VectorXd& f, std::optional<double> origin,
          std::optional<double> rail, std::optional<double> pad, std::optional<double> ballast) {
         return modalcpp::discrete_track_decay_rate(t, f, origin, loss_factors(rail, pad, ballast));
       },
-      "track"_a, "f_hz"_a, "origin"_a, "rail_loss_factor"_a = py::none(),
+      "track"_a, "f_hz"_a, "origin"_a = py::none(), "rail_loss_factor"_a = py::none(),
       "pad_loss_factor"_a = py::none(), "ballast_loss_factor"_a = py::none(), release());
   m.def(
       "continuous_rail_decay_rate",

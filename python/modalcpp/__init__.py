@@ -5,7 +5,7 @@ The numerics are in C++ (Eigen, SUNDIALS CVODE); this package converts arguments
 adds figures, file formats and the command line ``python -m modalcpp``.
 """
 
-from . import accuracy, examples
+from . import accuracy, acoustics, examples
 from .cases import ImpactCase
 from .dask_cluster import DASK_CONFIG, local_cluster
 from ._core import SolverError, __version__, build_info
@@ -64,6 +64,7 @@ __all__ = [
     "WheelFlat",
     "__version__",
     "accuracy",
+    "acoustics",
     "build_info",
     "count_eigenvalues_below",
     "examples",

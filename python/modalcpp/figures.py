@@ -213,3 +213,34 @@ def sweep_figure(table, x: str, by: str | None, path, labels: dict[str, str]) ->
         ax.legend(title=labels.get(by, by), fontsize=8)
     ax.grid(True, alpha=0.3)
     return save(fig, path)
+
+
+def impact_noise_figure(roughness: dict, limit, power, path) -> pathlib.Path:
+    """Impact and rolling noise of the default case: the equivalent roughness of a dipped
+    joint at several speeds (``roughness``: km/h -> a RoughnessSpectrum, dB re 1 um) against
+    the ISO 3095 limit (``limit``: wavelengths m, levels dB), and the rail and wheel sound
+    power spectra (``power``: label -> a SoundPower)."""
+    import numpy as np
+
+    plt = _pyplot()
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.8))
+    for i, (kmh, r) in enumerate(roughness.items()):
+        a1.semilogx(np.asarray(r.wavelength) * 1e3, r.level_db, "o-", ms=3, color=f"C{i}",
+                    label=f"{kmh:g} km/h")
+    a1.semilogx(np.asarray(limit[0]) * 1e3, limit[1], "k--", label="ISO 3095:2013 limit")
+    a1.invert_xaxis()
+    a1.set_xlabel("wavelength (mm)")
+    a1.set_ylabel("equivalent roughness (dB re 1 um, per 100 m)")
+    a1.set_title("20 mrad dipped joint: equivalent roughness", fontsize=10)
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3, which="both")
+    for i, (label, p) in enumerate(power.items()):
+        f = p.bands.nominal
+        a2.semilogx(f, p.rail_db, "-", color=f"C{i}", label=f"rail, {label} ({p.rail_total_dba:.1f} dB(A))")
+        a2.semilogx(f, p.wheel_db, "--", color=f"C{i}", label=f"wheel, {label} ({p.wheel_total_dba:.1f} dB(A))")
+    a2.set_xlabel("frequency (Hz, one-third-octave bands)")
+    a2.set_ylabel("sound power (dB re 1e-12 W)")
+    a2.set_title("Default case, 120 km/h: sound power of rail and wheel", fontsize=10)
+    a2.legend(fontsize=7)
+    a2.grid(alpha=0.3, which="both")
+    return save(fig, path)

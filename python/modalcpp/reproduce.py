@@ -72,6 +72,7 @@ def reproduce(out: str | pathlib.Path, method: str = "rk4",
     summary["discrete_track"] = _discrete_track(out, case)
     summary["fe_wheel"] = _fe_wheel(out, fe_model)
     summary["study"] = _study(out)
+    summary["noise"] = _noise(out, case)
     (out / "summary.json").write_text(json.dumps(summary, indent=2))
     return summary
 
@@ -164,6 +165,37 @@ def _study(out: pathlib.Path) -> dict:
             "failed": int((table.status != "ok").sum()),
             "peak_force_N": table.pivot(index="angle_mrad", columns="speed_kmh",
                                         values="peak_force").values.tolist()}
+
+
+def _noise(out: pathlib.Path, case: ImpactCase) -> dict:
+    """fig13: the equivalent roughness of the default dip at 80, 120 and 160 km/h (per
+    100 m) against the ISO 3095 limit, and the sound power of rail and wheel at 120 km/h:
+    impact noise of the dip (per 100 m) and rolling noise of the ISO 3095 limit roughness."""
+    from dataclasses import replace
+
+    from . import acoustics as ac
+
+    rough, totals = {}, {}
+    for kmh in (80.0, 120.0, 160.0):
+        c = replace(case, speed_kmh=kmh)
+        model = c.model()
+        res = model.simulate(c.duration() + 0.02, "rk4", dt=2e-6, output_dt=2e-6)
+        rough[kmh] = ac.equivalent_roughness(res, model, per_length=100.0,
+                                             accept_loss_of_contact=True)
+        if kmh == 120.0:
+            impact = ac.impact_noise(res, model, f_min=50.0, f_max=10000.0, per_length=100.0,
+                                     accept_loss_of_contact=True)
+            lam, lev = ac.iso3095_limit()
+            rolling = ac.rolling_noise(model, lam, lev, f_min=50.0, f_max=10000.0)
+    figures.impact_noise_figure(rough, ac.iso3095_limit(), {"dip, per 100 m": impact,
+                                                            "rolling, ISO 3095 limit": rolling},
+                                out / "fig13_impact_noise.png")
+    for name, p in (("impact", impact), ("rolling", rolling)):
+        totals[name] = {"rail_dBA": p.rail_total_dba, "wheel_dBA": p.wheel_total_dba,
+                        "total_dBA": p.total_dba}
+    return {"figure": "fig13_impact_noise.png", "sound_power_re_1e-12_W": totals,
+            "equivalent_roughness_max_dB_re_1um": {k: float(np.max(r.level_db))
+                                                   for k, r in rough.items()}}
 
 
 def _fe_wheel(out: pathlib.Path, folder) -> dict:

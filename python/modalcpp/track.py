@@ -262,6 +262,19 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         """The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at ``x`` (m)."""
         return super().static_flexibility(as_scalar(x, "x"))
 
+    def decay_rate(self, f_hz, origin: float | None = None, *,
+                   rail_loss_factor: float | None = None, pad_loss_factor: float | None = None,
+                   ballast_loss_factor: float | None = None) -> np.ndarray:
+        """Track decay rates (dB/m) at ``f_hz`` (Hz > 0) by EN 15461:2008+A1:2010's formula
+        on this FE track's frequency-domain transfer receptances from ``origin`` (m, a
+        mid-span; default mid-span of bay ``(bays - 67) // 2``, so the track needs 67 bays
+        or more) to the standard's 29 positions, with hysteretic loss factors (the track's
+        own unless given). See :func:`modalcpp.acoustics.decay_rate`."""
+        f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
+        o = None if origin is None else as_scalar(origin, "origin")
+        return _core.discrete_track_decay_rate(self, f, o, rail_loss_factor, pad_loss_factor,
+                                               ballast_loss_factor)
+
     def __reduce__(self):
         return (DiscreteSupportTrack, (self.rail, self.support, self.bays, self.elements_per_bay))
 

@@ -154,9 +154,21 @@ Eigen::MatrixXcd discrete_track_receptance(const DiscreteSupportTrack& track,
 }
 
 Eigen::VectorXd discrete_track_decay_rate(const DiscreteSupportTrack& track,
-                                          const Eigen::VectorXd& f_hz, double origin,
+                                          const Eigen::VectorXd& f_hz,
+                                          std::optional<double> origin_opt,
                                           const TrackLossFactors& loss) {
   positive_frequencies(f_hz);
+  if (!origin_opt) {
+    if (track.bays() < 67) {
+      std::ostringstream s;
+      s << "has " << track.bays()
+        << " bays; the EN 15461 positions reach 66 bays beyond x_0, so the decay rate needs "
+           "at least 67 (give origin explicitly, or build the track with more bays)";
+      check::fail("track", s.str());
+    }
+    origin_opt = (std::floor((track.bays() - 67) / 2.0) + 0.5) * track.spacing();
+  }
+  const double origin = *origin_opt;
   check::finite("origin", origin);
   const Eigen::VectorXd d = en15461_positions(track.spacing());
   if (origin < 0.0 || origin + d[d.size() - 1] > track.length()) {

@@ -1,0 +1,503 @@
+"""From impact to noise (``mc.acoustics``): IEC 61260-1 bands and band levels, the
+A-weighting, roughness levels in wavelength bands (EN 15610), standard spectra (ISO 3095,
+CNOSSOS-EU), the Hertz contact patch and contact filters, track decay rates (EN 15461),
+radiation efficiencies, the linear frequency-domain wheel/rail model, the equivalent
+roughness of an impact (the hybrid method of Wu & Thompson) and the sound power of rail
+and wheel.
+
+The numerics are in C++ (``modalcpp::acoustics``, ``modalcpp::hertz_patch`` and
+``track/decay_rate.hpp``); this module converts arguments. Every formula and table, with
+its source, is in ``docs/acoustics.md``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from . import _core
+from ._arrays import as_float_array, as_scalar
+from .track import DiscreteSupportTrack, RailProperties, SupportProperties
+
+__all__ = [
+    "BandLevels",
+    "WavelengthSpectrum",
+    "a_weighting",
+    "band_levels",
+    "cnossos_contact_filter",
+    "cnossos_impact_roughness",
+    "cnossos_rail_roughness",
+    "cnossos_wheel_roughness",
+    "contact_filter",
+    "cylinder_radiation_efficiency",
+    "decay_rate",
+    "en15461_decay_rate",
+    "en15461_positions",
+    "equivalent_roughness",
+    "hertz_patch",
+    "impact_noise",
+    "iso3095_limit",
+    "linear_response",
+    "octave_bands",
+    "rail_radiation_ratio",
+    "rolling_noise",
+    "roughness_levels",
+    "spectrum_band_levels",
+    "third_octave_bands",
+    "transfer_receptance",
+]
+
+Bands = _core.Bands
+RoughnessSpectrum = _core.RoughnessSpectrum
+SoundPower = _core.SoundPower
+LinearResponse = _core.LinearResponse
+HertzPatch = _core.HertzPatch
+
+#: Air at 20 C (kg/m^3, m/s), the defaults of the radiation functions.
+AIR_DENSITY = 1.204
+SPEED_OF_SOUND = 343.2
+
+
+# ----------------------------------------------------------------------------- bands
+def third_octave_bands(f_min: float = 50.0, f_max: float = 10000.0) -> Bands:
+    """One-third-octave bands of IEC 61260-1:2014 (base 10) whose nominal labels lie in
+    ``[f_min, f_max]`` (Hz). ``.centre`` are the exact mid-band frequencies ``1000 *
+    10**(n/10)`` Hz, ``.lower``/``.upper`` the edges ``centre * 10**(-+1/20)``,
+    ``.nominal`` the labels (1250 for 1258.9 Hz), ``.index`` n."""
+    return _core.third_octave_bands(as_scalar(f_min, "f_min"), as_scalar(f_max, "f_max"))
+
+
+def octave_bands(f_min: float = 31.5, f_max: float = 16000.0) -> Bands:
+    """Octave bands of IEC 61260-1:2014 (base 10; edges ``centre * 10**(-+3/20)``) whose
+    nominal labels lie in ``[f_min, f_max]`` (Hz)."""
+    return _core.octave_bands(as_scalar(f_min, "f_min"), as_scalar(f_max, "f_max"))
+
+
+def a_weighting(f_hz) -> np.ndarray:
+    """The A-weighting (dB) of IEC 61672-1:2013 at ``f_hz`` (Hz, > 0), by its closed form
+    (pole frequencies 20.598997, 107.65265, 737.86223 and 12194.217 Hz, +2.000 dB so that
+    A(1 kHz) = 0)."""
+    f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
+    return _core.a_weighting_db(f)
+
+
+@dataclass(frozen=True)
+class BandLevels:
+    """Band levels: ``bands`` (:class:`Bands`, Hz), ``mean_square`` (unit^2 per band) and
+    ``level_db`` (dB re ``reference``)."""
+
+    bands: Bands
+    mean_square: np.ndarray
+    level_db: np.ndarray
+    reference: float
+
+    @property
+    def centre_hz(self) -> np.ndarray:
+        """Exact mid-band frequencies (Hz)."""
+        return self.bands.centre
+
+    @property
+    def nominal_hz(self) -> np.ndarray:
+        """Nominal band labels (Hz)."""
+        return self.bands.nominal
+
+
+def _bands(bands, f_lo: float, f_hi: float, f_min, f_max) -> Bands:
+    """A Bands object from 'third_octave'/'octave' within the limits the data allow."""
+    if isinstance(bands, _core.Bands):
+        return bands
+    if bands not in ("third_octave", "octave"):
+        raise ValueError(f"bands: must be 'third_octave', 'octave' or a Bands object, got {bands!r}")
+    make = _core.third_octave_bands if bands == "third_octave" else _core.octave_bands
+    width = 10 ** (1 / 20) if bands == "third_octave" else 10 ** (3 / 20)
+    lo = f_lo * width if f_min is None else as_scalar(f_min, "f_min")
+    hi = f_hi / width if f_max is None else as_scalar(f_max, "f_max")
+    if f_min is None or f_max is None:
+        # every band that fits [f_lo, f_hi]
+        b = make(max(lo, 1e-300), max(hi, lo))
+        keep = (b.lower >= f_lo * (1 - 1e-12)) & (b.upper <= f_hi * (1 + 1e-12))
+        if not keep.any():
+            raise ValueError(f"bands: no whole band fits between {f_lo:.6g} and {f_hi:.6g} Hz")
+        nominal = b.nominal[keep]
+        return make(float(nominal[0]), float(nominal[-1]))
+    return make(lo, hi)
+
+
+def band_levels(x, fs: float, reference: float = 1.0, bands="third_octave", *,
+                f_min: float | None = None, f_max: float | None = None) -> BandLevels:
+    """Band levels of a sampled signal ``x`` (uniform, ``fs`` Hz).
+
+    Window convention: rectangular over the whole record. The mean is removed, the DFT
+    line k (f = k fs / N) carries the mean square ``2 |X_k|^2 / N^2`` (``|X|^2 / N^2`` at
+    Nyquist), so the lines' mean squares sum to the signal's variance (Parseval, exact), and
+    a band's value is the sum over its lines in ``[lower, upper)``: the band's share of the
+    mean square. ``level_db = 10 log10(mean_square / reference**2)``, so a sine of
+    amplitude A in one band gives ``20 log10(A / sqrt(2) / reference)``.
+
+    ``bands``: ``"third_octave"``, ``"octave"`` (IEC 61260-1, between ``f_min`` and
+    ``f_max``, Hz; by default every band inside ``[fs / N, fs / 2]``) or a :class:`Bands`.
+    A band beyond Nyquist or below the record's resolution ``fs / N`` is refused
+    (``ValueError`` naming ``bands``).
+    """
+    sig = as_float_array(x, "x", 1)
+    fs_ = as_scalar(fs, "fs")
+    if sig.size < 2:
+        raise ValueError(f"x: needs at least 2 samples, got {sig.size}")
+    if not fs_ > 0:
+        raise ValueError(f"fs: must be positive (Hz), got {fs_}")
+    b = _bands(bands, fs_ / sig.size, fs_ / 2, f_min, f_max)
+    ms = _core.band_mean_squares(sig, fs_, b)
+    ref = as_scalar(reference, "reference")
+    return BandLevels(b, ms, _core.levels_db(ms, ref), ref)
+
+
+def spectrum_band_levels(f_hz, mean_square, reference: float = 1.0, bands="third_octave", *,
+                         f_min: float = 50.0, f_max: float = 10000.0) -> BandLevels:
+    """Band levels of a line spectrum: ``mean_square`` per line (unit^2) at ``f_hz`` (Hz)
+    summed over each band's ``[lower, upper)`` (IEC 61260-1 bands between ``f_min`` and
+    ``f_max``, or a :class:`Bands`), in dB re ``reference``."""
+    f = as_float_array(f_hz, "f_hz", 1)
+    p = as_float_array(mean_square, "mean_square", 1)
+    b = bands if isinstance(bands, _core.Bands) else _bands(bands, 0, 0, f_min, f_max)
+    ms = _core.band_sum(f, p, b)
+    ref = as_scalar(reference, "reference")
+    return BandLevels(b, ms, _core.levels_db(ms, ref), ref)
+
+
+def roughness_levels(x, z, wavelengths=None) -> RoughnessSpectrum:
+    """Roughness levels of a profile ``z(x)`` (m; ``x`` uniform, m) in one-third-octave
+    wavelength bands, dB re 1 um (EN 15610: the band r.m.s. roughness), longest wavelength
+    first: ``.wavelength`` (exact band centres, m), ``.nominal_wavelength`` (labels, m),
+    ``.shortest``/``.longest`` (band edges, m), ``.level_db``.
+
+    The record (N samples, length N dx; a closing sample equal to the first, as
+    :func:`modalcpp.roughness_profile` writes, is dropped) is one period under a
+    rectangular window, as in :func:`band_levels`; a profile from
+    :func:`modalcpp.roughness_profile` returns the levels it was made with. Bands: every
+    IEC 61260-1 wavenumber band inside ``[1 / L, 1 / (2 dx)]``, or those of the centre
+    ``wavelengths`` (m) with ``roughness_profile``'s edges.
+    """
+    xs = as_float_array(x, "x", 1)
+    zs = as_float_array(z, "z", 1)
+    lam = np.zeros(0) if wavelengths is None else as_float_array(wavelengths, "wavelengths", 1)
+    return _core.roughness_levels(xs, zs, lam)
+
+
+# ------------------------------------------------------------------ standard spectra
+@dataclass(frozen=True)
+class WavelengthSpectrum:
+    """A tabulated spectrum: ``wavelength`` (m, nominal labels, longest first),
+    ``level_db`` and its ``source``. Unpacks as ``wavelength, level_db``."""
+
+    wavelength: np.ndarray
+    level_db: np.ndarray
+    source: str
+
+    def __iter__(self):
+        return iter((self.wavelength, self.level_db))
+
+
+def _table(t: _core.WavelengthTable) -> WavelengthSpectrum:
+    return WavelengthSpectrum(np.asarray(t.wavelength), np.asarray(t.level_db), t.source)
+
+
+def iso3095_limit() -> WavelengthSpectrum:
+    """The ISO 3095:2013 rail roughness limit spectrum (Figure 2): wavelengths 0.4 m to
+    3.15 mm, levels in dB re 1 um."""
+    return _table(_core.iso3095_limit())
+
+
+def cnossos_rail_roughness(roughness_class: Literal["E", "M"] = "E") -> WavelengthSpectrum:
+    """CNOSSOS-EU rail roughness (Directive (EU) 2015/996 Annex II Appendix G, as amended
+    by (EU) 2021/1226), class ``"E"`` (EN ISO 3095:2013) or ``"M"`` (normally maintained),
+    2 m to 0.8 mm, dB re 1 um."""
+    if not isinstance(roughness_class, str) or len(roughness_class) != 1:
+        raise ValueError(f"roughness_class: must be 'E' or 'M', got {roughness_class!r}")
+    return _table(_core.cnossos_rail_roughness(roughness_class))
+
+
+def cnossos_wheel_roughness(brake: Literal["cast_iron", "composite", "disc"] = "cast_iron") -> WavelengthSpectrum:
+    """CNOSSOS-EU wheel roughness by brake type (the first table of Directive (EU)
+    2015/996 Annex II Appendix G G-1, corrigendum 2018), 1 m to 0.8 mm, dB re 1 um."""
+    return _table(_core.cnossos_wheel_roughness(str(brake)))
+
+
+def cnossos_contact_filter(wheel_diameter: float = 0.92, load: float = 50e3) -> WavelengthSpectrum:
+    """CNOSSOS-EU contact filter A3 (Table G-2 as amended by (EU) 2021/1226) for a
+    tabulated wheel diameter (m) and wheel load (N): (0.36, 50e3), (0.68, 50e3),
+    (0.92, 25e3), (0.92, 50e3), (0.92, 100e3). Gains in dB, 2 m to 0.8 mm."""
+    return _table(_core.cnossos_contact_filter(as_scalar(wheel_diameter, "wheel_diameter"),
+                                               as_scalar(load, "load")))
+
+
+def cnossos_impact_roughness(joints_per_100m: float = 1.0) -> WavelengthSpectrum:
+    """CNOSSOS-EU impact roughness (Table G-4 as amended by (EU) 2021/1226, one joint per
+    100 m) scaled by ``10 log10(joints_per_100m)``; dB re 1 um, 2 m to 0.8 mm."""
+    return _table(_core.cnossos_impact_roughness(as_scalar(joints_per_100m, "joints_per_100m")))
+
+
+# ----------------------------------------------------------- contact patch and filter
+def hertz_patch(wheel_radius: float = 0.46, rail_radius: float = 0.30, load: float = 1e5, *,
+                youngs_modulus: float = 2.1e11, poisson_ratio: float = 0.3,
+                wheel_transverse_radius: float = math.inf) -> HertzPatch:
+    """The Hertz contact ellipse (Johnson, Contact Mechanics, 1985) of a wheel of rolling
+    radius ``wheel_radius`` (m) on a rail head of transverse radius ``rail_radius`` (m)
+    under ``load`` (N), both steel by default (Pa, -). Returns ``.a`` (semi-axis along the
+    rail, m), ``.b`` (across, m), ``.approach`` (m), ``.max_pressure`` (Pa) and ``.c_h``
+    (the Hertz constant, N/m^1.5: 9.41e10 for the defaults, the paper's value)."""
+    return _core.hertz_patch(as_scalar(wheel_radius, "wheel_radius"),
+                             as_scalar(rail_radius, "rail_radius"), as_scalar(load, "load"),
+                             as_scalar(youngs_modulus, "youngs_modulus"),
+                             as_scalar(poisson_ratio, "poisson_ratio"),
+                             float(wheel_transverse_radius))
+
+
+def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *,
+                   rail_radius: float = 0.30,
+                   model: Literal["ford_thompson", "remington"] = "ford_thompson",
+                   bands: bool = True, youngs_modulus: float = 2.1e11,
+                   poisson_ratio: float = 0.3) -> np.ndarray:
+    """The contact filter |H|^2 in dB at ``wavelengths`` (m) for the Hertz patch of
+    :func:`hertz_patch` (``wheel_radius``, ``rail_radius`` in m, ``load`` in N), roughness
+    fully correlated across the rail head.
+
+    ``model="remington"``: the area average over the ellipse, ``(2 J1(ka) / ka)^2``
+    (Remington 1987 for a circular patch; a the semi-axis along the rail).
+    ``model="ford_thompson"``: the linearised 2-D distributed point-reacting spring model
+    of Ford & Thompson (JSV 293, 2006), the mean over the contact length,
+    ``(sin(ka) / ka)^2``. ``bands=True`` (default) averages |H|^2 over each
+    one-third-octave band of centre ``wavelengths`` (the edges of
+    :func:`roughness_levels`), ``False`` gives narrowband values (with nulls).
+    """
+    lam = np.atleast_1d(as_float_array(wavelengths, "wavelengths", (0, 1)))
+    patch = hertz_patch(wheel_radius, rail_radius, load, youngs_modulus=youngs_modulus,
+                        poisson_ratio=poisson_ratio)
+    if model not in ("ford_thompson", "remington"):
+        raise ValueError(f"model: must be 'ford_thompson' or 'remington', got {model!r}")
+    return _core.contact_filter_db(lam, patch.a, model, bool(bands))
+
+
+# ------------------------------------------------------------------------ radiation
+def cylinder_radiation_efficiency(kr, n: int) -> np.ndarray:
+    """Radiation efficiency of the n-th circumferential harmonic of a circular cylinder
+    (2-D, exact: ``2 / (pi kr |H_n'(kr)|^2)``, Junger & Feit 1986): n = 0 monopole, 1
+    dipole; tends to 1 for ``kr >> n``."""
+    k = np.atleast_1d(as_float_array(kr, "kr", (0, 1)))
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise TypeError(f"n: expected an integer, got {type(n).__name__}")
+    return _core.cylinder_radiation_efficiency(k, int(n))
+
+
+def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = AIR_DENSITY,
+                         speed_of_sound: float = SPEED_OF_SOUND) -> np.ndarray:
+    """The rail's vertical radiation ratio relative to its vertical velocity, ``W' / (rho
+    c P <v^2>)``: the oscillating cylinder of the rail's perimeter ``perimeter`` (m),
+    ``sigma_1(k P / 2 pi) / 2`` (-> 1/2 at high frequency). Free field: see
+    ``docs/acoustics.md`` for its limits."""
+    f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
+    return _core.rail_radiation_ratio(f, as_scalar(perimeter, "perimeter"),
+                                      as_scalar(air_density, "air_density"),
+                                      as_scalar(speed_of_sound, "speed_of_sound"))
+
+
+# ---------------------------------------------------------------- track decay rates
+def en15461_positions(spacing: float = 0.6) -> np.ndarray:
+    """The 29 excitation positions of EN 15461:2008+A1:2010 (6.7, Figure 2), m from the
+    response point: 0, 1/4, ..., 66 sleeper spacings (``spacing`` in m)."""
+    return _core.en15461_positions(as_scalar(spacing, "spacing"))
+
+
+def en15461_decay_rate(distances, responses) -> np.ndarray:
+    """EN 15461 Formula 1: ``4.343 / sum |Y(x_n) / Y(x_0)|^2 dx_n`` (dB/m) of
+    ``responses`` (frequencies x positions, complex) at ``distances`` (m, from 0)."""
+    d = as_float_array(distances, "distances", 1)
+    r = np.asarray(responses, dtype=complex)
+    if r.ndim == 1:
+        r = r[None, :]
+    if r.ndim != 2:
+        raise ValueError(f"responses: must be (frequencies, positions), got shape {r.shape}")
+    return _core.en15461_decay_rate(d, r)
+
+
+def transfer_receptance(track: DiscreteSupportTrack, f_hz, x, x_force: float, *,
+                        rail_loss_factor: float | None = None,
+                        pad_loss_factor: float | None = None,
+                        ballast_loss_factor: float | None = None) -> np.ndarray:
+    """Transfer receptances (m/N, frequencies x positions) of a
+    :class:`DiscreteSupportTrack`: response at rail positions ``x`` (m) to a force at
+    ``x_force`` (m), by the direct frequency-domain solution with hysteretic loss factors
+    (the track's own unless given) at ``f_hz`` (Hz >= 0)."""
+    if not isinstance(track, _core.DiscreteSupportTrack):
+        raise TypeError(f"track: expected a DiscreteSupportTrack, got {type(track).__name__}")
+    f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
+    xs = np.atleast_1d(as_float_array(x, "x", (0, 1)))
+    return _core.discrete_track_receptance(track, f, xs, as_scalar(x_force, "x_force"),
+                                           rail_loss_factor, pad_loss_factor, ballast_loss_factor)
+
+
+def decay_rate(track, f_hz, *, origin: float | None = None,
+               support: SupportProperties | None = None,
+               theory: Literal["euler_bernoulli", "timoshenko"] = "timoshenko",
+               rail_loss_factor: float | None = None, pad_loss_factor: float | None = None,
+               ballast_loss_factor: float | None = None) -> np.ndarray:
+    """Track decay rates (dB/m) at ``f_hz`` (Hz, > 0, narrowband).
+
+    - ``track`` a :class:`DiscreteSupportTrack`: EN 15461's formula on the FE track's
+      transfer receptances from ``origin`` (m, a mid-span; default: mid-span of bay
+      ``(bays - 67) // 2``, needs 67 bays or more) to the 29 standard positions, with
+      hysteretic loss factors (the track's own unless given).
+    - ``track`` a :class:`RailProperties`: the infinite rail on the continuous support
+      ``support`` (default medium pads), ``-8.686 Re(lambda)`` of its propagating wave
+      (``theory`` Euler-Bernoulli or Timoshenko; the loss factors do not apply).
+    """
+    f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
+    if isinstance(track, _core.DiscreteSupportTrack):
+        o = None if origin is None else as_scalar(origin, "origin")
+        return _core.discrete_track_decay_rate(track, f, o, rail_loss_factor, pad_loss_factor,
+                                               ballast_loss_factor)
+    if isinstance(track, _core.RailProperties):
+        s = SupportProperties.medium_pads() if support is None else support
+        return _core.continuous_rail_decay_rate(track, s, f, theory)
+    raise TypeError("track: expected a DiscreteSupportTrack or RailProperties, got "
+                    f"{type(track).__name__}")
+
+
+# ------------------------------------------------------------ the linear model, noise
+def _cpp_model(model):
+    """The compiled ImpactModel behind a modalcpp.ImpactModel (one place to adapt)."""
+    impl = getattr(model, "_impl", model)
+    if not isinstance(impl, _core.ImpactModel):
+        raise TypeError(f"model: expected a single-wheel modalcpp.ImpactModel, got {type(model).__name__}")
+    return impl
+
+
+def _cpp_result(result):
+    impl = getattr(result, "_impl", result)
+    if not isinstance(impl, _core.ImpactResult):
+        raise TypeError(f"result: expected a modalcpp.ImpactResult, got {type(result).__name__}")
+    return impl
+
+
+def linear_response(model, f_hz) -> LinearResponse:
+    """The linear frequency-domain model of ``model`` at its static load, per unit
+    roughness (m): receptances ``.wheel``, ``.rail``, ``.contact`` (1 / k_H), ``.total``
+    (m/N), the contact force ``.force = -1 / total`` (N/m), ``.wheel_velocity`` and
+    ``.rail_velocity`` (1/s) and the wheel's ``.wheel_modes`` receptances (frequencies x
+    modes), at ``f_hz`` (Hz > 0)."""
+    f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
+    return _core.linear_response(_cpp_model(model), f)
+
+
+def equivalent_roughness(result, model, *, per_length: float | None = None,
+                         start_time: float = 0.0,
+                         accept_loss_of_contact: bool = False) -> RoughnessSpectrum:
+    """The equivalent roughness of an impact (Wu & Thompson, JSV 251 (2002) and 267
+    (2003)): the contact force spectrum of ``result`` (F - W, uniform time grid,
+    rectangular window) times the total receptance of ``model``'s linear model (wheel +
+    rail + linearised contact, residual flexibilities included), in one-third-octave
+    wavelength bands (lambda = V / f), dB re 1 um, longest wavelength first.
+
+    Normalisation: by default the mean square over the record (from ``start_time``, s, to
+    the end), as :func:`roughness_levels` normalises a profile as long as the run, so a
+    stationary roughness comes back at its own level; ``per_length=L`` (m) spreads the
+    event's energy over L m of track (compare with :func:`cnossos_impact_roughness` at
+    L = 100). A result that lost contact is refused (the linear model does not hold there)
+    unless ``accept_loss_of_contact=True``.
+    """
+    pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
+    if per_length is not None and not pl > 0:
+        raise ValueError(f"per_length: must be positive (m), got {pl}")
+    return _core.equivalent_roughness(_cpp_model(model), _cpp_result(result), pl,
+                                      as_scalar(start_time, "start_time"),
+                                      bool(accept_loss_of_contact))
+
+
+def _radiation_args(air_density, speed_of_sound, rail_perimeter, wheel_radius, tyre_width,
+                    nodal_diameters, rail, support, theory, decay_rate_db_per_m):
+    nd = (np.zeros(0, dtype=np.int32) if nodal_diameters is None
+          else np.asarray(nodal_diameters, dtype=np.int32).ravel())
+    tdr = (np.zeros(0) if decay_rate_db_per_m is None
+           else as_float_array(decay_rate_db_per_m, "decay_rate_db_per_m", 1))
+    return dict(density=as_scalar(air_density, "air_density"),
+                speed_of_sound=as_scalar(speed_of_sound, "speed_of_sound"),
+                rail_perimeter=as_scalar(rail_perimeter, "rail_perimeter"),
+                wheel_radius=as_scalar(wheel_radius, "wheel_radius"),
+                tyre_width=as_scalar(tyre_width, "tyre_width"), nodal_diameters=nd,
+                rail=RailProperties.uic60() if rail is None else rail,
+                support=SupportProperties.medium_pads() if support is None else support,
+                theory=theory, decay_rate_db_per_m=tdr)
+
+
+def rolling_noise(model, wavelengths, levels_db, *, f_min: float = 50.0, f_max: float = 10000.0,
+                  bands: Bands | None = None,
+                  contact_filter: Literal["ford_thompson", "remington"] | None = "ford_thompson",
+                  rail_radius: float = 0.30, air_density: float = AIR_DENSITY,
+                  speed_of_sound: float = SPEED_OF_SOUND, rail_perimeter: float = 0.68,
+                  wheel_radius: float = 0.46, tyre_width: float = 0.135, nodal_diameters=None,
+                  rail: RailProperties | None = None, support: SupportProperties | None = None,
+                  theory: Literal["euler_bernoulli", "timoshenko"] = "euler_bernoulli",
+                  decay_rate_db_per_m=None) -> SoundPower:
+    """Rolling noise of ``model`` (its wheel, track, contact, load and speed) for a
+    roughness spectrum (``wavelengths`` m, band ``levels_db`` dB re 1 um, e.g.
+    :func:`cnossos_rail_roughness`): roughness -> (contact filter of the Hertz patch of
+    ``wheel_radius``, ``rail_radius`` and the load) -> contact force -> wheel and rail
+    velocities -> sound power per one-third-octave band (``f_min``..``f_max`` Hz, or
+    ``bands``). Returns ``.rail``/``.wheel`` (W per band), ``.rail_db``, ``.wheel_db``,
+    ``.total_db`` (dB re 1e-12 W), A-weighted totals ``.rail_total_dba``,
+    ``.wheel_total_dba``, ``.total_dba``, and ``.force_db`` (dB re 1 N).
+
+    Rail: ``rho c sigma_r P <v^2> 8.686 / DR`` with the decay rate DR of the infinite rail
+    (``rail``, ``support``, ``theory``; the model the default track is fitted to) or
+    ``decay_rate_db_per_m`` per band. Wheel: each mode as the cylinder harmonic of its
+    ``nodal_diameters`` on the tyre's running surface (2 pi R ``tyre_width``). See
+    ``docs/acoustics.md`` for every formula and its limits.
+    """
+    lam = as_float_array(wavelengths, "wavelengths", 1)
+    lev = as_float_array(levels_db, "levels_db", 1)
+    b = third_octave_bands(f_min, f_max) if bands is None else bands
+    m = _cpp_model(model)
+    a = 0.0
+    if contact_filter is not None:
+        if contact_filter not in ("ford_thompson", "remington"):
+            raise ValueError("contact_filter: must be 'ford_thompson', 'remington' or None, got "
+                             f"{contact_filter!r}")
+        a = hertz_patch(wheel_radius, rail_radius, m.load).a
+    return _core.rolling_noise(m, lam, lev, b, contact_filter=contact_filter, filter_a=a,
+                               **_radiation_args(air_density, speed_of_sound, rail_perimeter,
+                                                 wheel_radius, tyre_width, nodal_diameters,
+                                                 rail, support, theory, decay_rate_db_per_m))
+
+
+def impact_noise(result, model, *, bands: Bands | None = None, f_min: float | None = None,
+                 f_max: float | None = None, per_length: float | None = None,
+                 start_time: float = 0.0, accept_loss_of_contact: bool = False,
+                 air_density: float = AIR_DENSITY, speed_of_sound: float = SPEED_OF_SOUND,
+                 rail_perimeter: float = 0.68, wheel_radius: float = 0.46,
+                 tyre_width: float = 0.135, nodal_diameters=None,
+                 rail: RailProperties | None = None, support: SupportProperties | None = None,
+                 theory: Literal["euler_bernoulli", "timoshenko"] = "euler_bernoulli",
+                 decay_rate_db_per_m=None) -> SoundPower:
+    """Impact noise: the sound power of rail and wheel (as :func:`rolling_noise`) driven by
+    the contact force spectrum of ``result`` (F - W, rectangular window), normalised as in
+    :func:`equivalent_roughness` (mean over the record, or the event spread over
+    ``per_length`` m). Bands: one-third octaves within the record's ``[1 / T, 1 / (2 dt)]``
+    (and ``f_min``..``f_max`` Hz), or ``bands``. Refuses results that lost contact unless
+    ``accept_loss_of_contact=True``."""
+    r = _cpp_result(result)
+    m = _cpp_model(model)
+    t = np.asarray(r.time)
+    t = t[t >= as_scalar(start_time, "start_time") - 1e-12]
+    if t.size < 8:
+        raise ValueError(f"result: has {t.size} samples after start_time; at least 8 are needed")
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    b = bands if bands is not None else _bands("third_octave", 1 / (t.size * dt), 0.5 / dt,
+                                               f_min, f_max)
+    pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
+    return _core.impact_noise(m, r, b, per_length=pl, start_time=as_scalar(start_time, "start_time"),
+                              accept_loss_of_contact=bool(accept_loss_of_contact),
+                              **_radiation_args(air_density, speed_of_sound, rail_perimeter,
+                                                wheel_radius, tyre_width, nodal_diameters, rail,
+                                                support, theory, decay_rate_db_per_m))
