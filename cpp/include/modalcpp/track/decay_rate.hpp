@@ -43,8 +43,12 @@ Eigen::MatrixXcd discrete_track_receptance(const DiscreteSupportTrack& track,
 /// en15461_positions(spacing), which must lie on the rail (InvalidArgument naming origin
 /// otherwise, with the bays needed). By reciprocity the receptance at x_n to a force at
 /// x_0 equals the standard's x_0-response to a hammer at x_n.
+/// Default origin (empty): the mid-span of bay floor((bays - 67) / 2), which leaves the
+/// rail's ends about as far behind x_0 as beyond the last position (needs bays >= 67:
+/// InvalidArgument naming track otherwise).
 Eigen::VectorXd discrete_track_decay_rate(const DiscreteSupportTrack& track,
-                                          const Eigen::VectorXd& f_hz, double origin,
+                                          const Eigen::VectorXd& f_hz,
+                                          std::optional<double> origin = std::nullopt,
                                           const TrackLossFactors& loss = {});
 
 /// The wave exponents of the infinite rail on the continuous support (rail_beam.hpp):
