@@ -70,10 +70,11 @@ void register_track_decay(py::module_& m) {
   m.def(
       "continuous_rail_decay_rate",
       [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,
-         const VectorXd& f, const std::string& theory) {
-        return modalcpp::continuous_rail_decay_rate(r, s, f, theory_from_string(theory));
+         const VectorXd& f, const std::string& theory, bool near_field) {
+        return modalcpp::continuous_rail_decay_rate(r, s, f, theory_from_string(theory),
+                                                    near_field);
       },
-      "rail"_a, "support"_a, "f_hz"_a, "theory"_a);
+      "rail"_a, "support"_a, "f_hz"_a, "theory"_a, "near_field"_a = true);
   m.def(
       "continuous_rail_receptance",
       [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,

@@ -70,6 +70,7 @@ def test_wheel_roughness_matches_the_resampled_transcription_to_its_rounding():
     nominal = np.where(np.isclose(t.wavelength, 0.12), 0.125, t.wavelength)
     nominal = np.where(np.isclose(nominal, 0.012), 0.0125, nominal)
     nominal = np.where(np.isclose(nominal, 0.0032), 0.00315, nominal)
+    nominal = np.where(np.isclose(nominal, 0.0012), 0.00125, nominal)
     for lam, lev in zip(nominal, t.level_db):
         k = int(np.argmin(np.abs(GRID - lam)))
         assert abs(GRID[k] - lam) < 1e-9

@@ -112,8 +112,9 @@ def test_impact_noise_default_case_runs_and_is_consistent():
     eq = ac.equivalent_roughness(res, model, per_length=100.0)
     eq_rec = ac.equivalent_roughness(res, model)
     # per_length spreads the record's energy over 100 m instead of V T
+    record = res.time.size * 5e-6          # N samples of dt each
     np.testing.assert_allclose(eq.level_db - eq_rec.level_db,
-                               10 * np.log10(model.speed * 0.04 / 100.0), atol=1e-9)
+                               10 * np.log10(model.speed * record / 100.0), atol=1e-9)
 
 
 def test_bad_input():
@@ -126,7 +127,7 @@ def test_bad_input():
     with pytest.raises(ValueError, match="^bands: .*outside the result's range"):
         ac.impact_noise(res, model, bands=ac.third_octave_bands(20, 100))
     with pytest.raises(ValueError, match="^bands: .*outside the result's range"):
-        ac.impact_noise(res, model, bands=ac.third_octave_bands(50000, 80000))
+        ac.impact_noise(res, model, bands=ac.third_octave_bands(100000, 125000))
     cv = model.simulate(0.01, method="cvode", rtol=1e-6)   # every internal step: not uniform
     with pytest.raises(ValueError, match="^result: must be a uniform grid"):
         ac.equivalent_roughness(cv, model)

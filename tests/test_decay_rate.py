@@ -69,7 +69,7 @@ def semi_analytical_receptance(f_hz, bays, x_force_node, sub=4):
 
 def test_discrete_track_decay_rate_against_the_semi_analytical_track():
     bays = 80
-    track = mc.DiscreteSupportTrack(bays=bays, elements_per_bay=24)
+    track = mc.DiscreteSupportTrack(bays=bays, elements_per_bay=48)
     f = np.array([100.0, 250.0, 500.0, 800.0, 1250.0, 2000.0])
     got = track.decay_rate(f)
     origin = (np.floor((bays - 67) / 2) + 0.5) * 0.6
@@ -81,18 +81,36 @@ def test_discrete_track_decay_rate_against_the_semi_analytical_track():
     err = np.abs(got / ref - 1)
     print("\nf_hz  FE  semi-analytical  rel.err\n" +
           "\n".join(f"{a:7.0f} {b:8.3f} {c:8.3f} {e:9.2e}" for a, b, c, e in zip(f, got, ref, err)))
-    assert err.max() < 0.02
-    # the point receptance itself, against the FE's own direct solution
-    y0 = ac.transfer_receptance(track, f, [origin], origin)[:, 0]
-    np.testing.assert_allclose(np.abs(y0), np.abs(y[:, node0]), rtol=5e-3)
+    assert err.max() < 5e-3
+
+
+def test_fe_transfer_receptances_converge_to_the_semi_analytical_ones_as_h_squared():
+    """Measured: at 2 kHz the largest difference over the 29 positions (relative to the
+    largest receptance) is 11.0, 2.9, 0.72 and 0.18 % at 12, 24, 48 and 96 elements per bay."""
+    bays, f = 80, np.array([2000.0])
+    origin = (np.floor((bays - 67) / 2) + 0.5) * 0.6
+    node0 = int(round(origin / 0.15))
+    x = ac.en15461_positions(0.6)
+    ys = semi_analytical_receptance(f, bays, node0)[:, node0 + np.round(x / 0.15).astype(int)]
+    errs = []
+    for epb in (12, 24):
+        t = mc.DiscreteSupportTrack(bays=bays, elements_per_bay=epb)
+        yfe = ac.transfer_receptance(t, f, origin + x, origin)
+        errs.append((np.abs(yfe - ys) / np.abs(ys).max()).max())
+    assert 3.5 < errs[0] / errs[1] < 4.5    # second order
 
 
 def test_hysteretic_loss_factors_are_options():
     track = mc.DiscreteSupportTrack(bays=70, elements_per_bay=12)
-    f = [400.0]
-    stiff = track.decay_rate(f, pad_loss_factor=0.05)
-    soft = track.decay_rate(f, pad_loss_factor=0.5)
-    assert soft[0] > stiff[0]
+    f = [400.0, 1500.0]
+    s = SUP
+    other = mc.DiscreteSupportTrack(
+        support=mc.SupportProperties(s.pad_stiffness, 0.05, s.sleeper_mass, s.ballast_stiffness,
+                                     0.3, s.sleeper_spacing), bays=70, elements_per_bay=12)
+    np.testing.assert_allclose(track.decay_rate(f, pad_loss_factor=0.05, ballast_loss_factor=0.3),
+                               other.decay_rate(f), rtol=1e-10)
+    # above the pad resonance the pads' damping sets the decay: 0.80 against 0.30 dB/m
+    assert track.decay_rate(f)[1] > 2 * other.decay_rate(f)[1]
 
 
 def test_continuous_rail_wavenumber_rate_against_its_transfer_receptances():
@@ -102,9 +120,22 @@ def test_continuous_rail_wavenumber_rate_against_its_transfer_receptances():
         y = mc._core.continuous_rail_receptance(RAIL, SUP, f, x, theory)
         np.testing.assert_allclose(y[:, 0], mc.infinite_rail_receptance(f, RAIL, SUP, theory),
                                    rtol=1e-10)
+        # the propagating wave alone through EN 15461's sum: its exponent (within the sum's
+        # discretisation and truncation at 66 bays)
+        lam = mc._core.continuous_rail_wave_exponents(RAIL, SUP, f, theory)
+        prop = np.exp(np.outer(lam[:, 0], x))
+        wave = ac.decay_rate(RAIL, f, theory=theory, near_field=False)
+        trunc = 1 - np.exp(2 * np.real(lam[:, 0]) * x[-1] * 1.05)
+        assert np.abs(ac.en15461_decay_rate(x, prop) * trunc / wave - 1).max() < 0.03
+        # both waves: the 29 positions against the exact integral over x >= 0
         en = ac.en15461_decay_rate(x, y)
-        wave = ac.decay_rate(RAIL, f, theory=theory)
-        assert np.abs(en / wave - 1).max() < 0.15
+        exact = ac.decay_rate(RAIL, f, theory=theory)
+        print(f"\n{theory}: EN (29 positions) {np.round(en, 3)}, exact integral "
+              f"{np.round(exact, 3)}, propagating wave {np.round(wave, 3)}")
+        assert np.abs(en / exact - 1).max() < 0.15
+        # far above the support the point response is twice the propagating wave's power
+        # (Euler-Bernoulli: |W_near| = |W_prop|), so the near-field rate tends to twice
+        assert 1.8 < exact[-1] / wave[-1] < 2.05
 
 
 def test_continuous_rate_tends_to_the_free_rail_set_by_its_loss_factor():
@@ -114,7 +145,7 @@ def test_continuous_rate_tends_to_the_free_rail_set_by_its_loss_factor():
     m, EI = RAIL.density * RAIL.area, RAIL.youngs_modulus * RAIL.second_moment
     k0 = (m * (2 * np.pi * f) ** 2 / EI) ** 0.25
     free = -20 / np.log(10) * np.imag(k0 * (1 + 1j * RAIL.loss_factor) ** -0.25)
-    got = ac.decay_rate(RAIL, f, theory="euler_bernoulli")
+    got = ac.decay_rate(RAIL, f, theory="euler_bernoulli", near_field=False)
     err = np.abs(got / free - 1)
     assert err[-1] < 0.01 and err[-1] < err[0]
     assert free[-1] == pytest.approx(8.686 * k0[-1] * RAIL.loss_factor / 4, rel=1e-4)
@@ -127,10 +158,10 @@ def test_discrete_track_in_the_continuous_limit():
     sup = mc.SupportProperties(SUP.pad_stiffness * d / 0.6, SUP.pad_loss_factor,
                                SUP.sleeper_mass * d / 0.6, SUP.ballast_stiffness * d / 0.6,
                                SUP.ballast_loss_factor, d)
-    track = mc.DiscreteSupportTrack(support=sup, bays=330, elements_per_bay=6)
+    track = mc.DiscreteSupportTrack(support=sup, bays=400, elements_per_bay=6)
     f = np.array([150.0, 300.0, 600.0])
     x = ac.en15461_positions(0.6)
-    origin = 2.475
+    origin = 10.125
     yd = ac.transfer_receptance(track, f, origin + x, origin)
     yc = mc._core.continuous_rail_receptance(RAIL, SUP, f, x, "timoshenko")
     a, b = ac.en15461_decay_rate(x, yd), ac.en15461_decay_rate(x, yc)

@@ -118,7 +118,8 @@ def _bands(bands, f_lo: float, f_hi: float, f_min, f_max) -> Bands:
     if f_min is None or f_max is None:
         # every band that fits [f_lo, f_hi]
         b = make(max(lo, 1e-300), max(hi, lo))
-        keep = (b.lower >= f_lo * (1 - 1e-12)) & (b.upper <= f_hi * (1 + 1e-12))
+        keep = ((b.lower >= f_lo * (1 - 1e-12)) & (b.upper <= f_hi * (1 + 1e-12))
+                & (b.upper - b.lower >= f_lo))   # each band holds a line k fs / N
         if not keep.any():
             raise ValueError(f"bands: no whole band fits between {f_lo:.6g} and {f_hi:.6g} Hz")
         nominal = b.nominal[keep]
@@ -341,6 +342,7 @@ def transfer_receptance(track: DiscreteSupportTrack, f_hz, x, x_force: float, *,
 def decay_rate(track, f_hz, *, origin: float | None = None,
                support: SupportProperties | None = None,
                theory: Literal["euler_bernoulli", "timoshenko"] = "timoshenko",
+               near_field: bool = True,
                rail_loss_factor: float | None = None, pad_loss_factor: float | None = None,
                ballast_loss_factor: float | None = None) -> np.ndarray:
     """Track decay rates (dB/m) at ``f_hz`` (Hz, > 0, narrowband).
@@ -350,8 +352,12 @@ def decay_rate(track, f_hz, *, origin: float | None = None,
       ``(bays - 67) // 2``, needs 67 bays or more) to the 29 standard positions, with
       hysteretic loss factors (the track's own unless given).
     - ``track`` a :class:`RailProperties`: the infinite rail on the continuous support
-      ``support`` (default medium pads), ``-8.686 Re(lambda)`` of its propagating wave
-      (``theory`` Euler-Bernoulli or Timoshenko; the loss factors do not apply).
+      ``support`` (default medium pads; ``theory`` Euler-Bernoulli or Timoshenko; the loss
+      factors do not apply) from its two waves: ``near_field=True`` (default) EN 15461's
+      formula integrated exactly over x >= 0 (``4.343 |Y(0)|^2 / int |Y(x)|^2 dx``, near
+      field included, the rate that makes the rail power exact), ``False`` the
+      propagating wave alone, ``-8.686 Re(lambda_0)`` (up to half the first at high
+      frequency: the point response includes the near field).
     """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     if isinstance(track, _core.DiscreteSupportTrack):
@@ -360,7 +366,7 @@ def decay_rate(track, f_hz, *, origin: float | None = None,
                                                ballast_loss_factor)
     if isinstance(track, _core.RailProperties):
         s = SupportProperties.medium_pads() if support is None else support
-        return _core.continuous_rail_decay_rate(track, s, f, theory)
+        return _core.continuous_rail_decay_rate(track, s, f, theory, bool(near_field))
     raise TypeError("track: expected a DiscreteSupportTrack or RailProperties, got "
                     f"{type(track).__name__}")
 

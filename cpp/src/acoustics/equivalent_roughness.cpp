@@ -58,7 +58,8 @@ RoughnessSpectrum equivalent_roughness(const ImpactModel& model, const ImpactRes
   Bands all = third_octave_bands(k_min, k_max);
   std::vector<Eigen::Index> keep;
   for (Eigen::Index k = 0; k < all.size(); ++k)
-    if (all.lower[k] >= k_min * (1.0 - 1e-12) && all.upper[k] <= k_max * (1.0 + 1e-12))
+    if (all.lower[k] >= k_min * (1.0 - 1e-12) && all.upper[k] <= k_max * (1.0 + 1e-12) &&
+        all.upper[k] - all.lower[k] >= k_min)  // holds a line
       keep.push_back(k);
   if (keep.empty()) {
     std::ostringstream str;
@@ -76,9 +77,9 @@ RoughnessSpectrum equivalent_roughness(const ImpactModel& model, const ImpactRes
   out.longest.resize(m);
   out.level_db.resize(m);
   for (Eigen::Index j = 0; j < m; ++j) {
-    const Eigen::Index k = keep[static_cast<std::size_t>(m - 1 - j)];
+    const Eigen::Index k = keep[static_cast<std::size_t>(j)];  // longest wavelength first
     out.wavelength[j] = 1.0 / all.centre[k];
-    out.nominal_wavelength[j] = 1.0 / (1000.0 * nominal_third_octave(-all.index[k] - 60));
+    out.nominal_wavelength[j] = 1000.0 * nominal_third_octave(-all.index[k] - 60);
     out.shortest[j] = 1.0 / all.upper[k];
     out.longest[j] = 1.0 / all.lower[k];
     out.level_db[j] = 10.0 * std::log10(band_ms[k] / 1e-12);

@@ -45,7 +45,8 @@ RoughnessSpectrum roughness_levels(const Eigen::VectorXd& x, const Eigen::Vector
     // keep the bands inside [1 / L, 1 / (2 dx)]
     std::vector<Eigen::Index> keep;
     for (Eigen::Index k = 0; k < all.size(); ++k)
-      if (all.lower[k] >= k_min * (1.0 - 1e-12) && all.upper[k] <= k_max * (1.0 + 1e-12))
+      if (all.lower[k] >= k_min * (1.0 - 1e-12) && all.upper[k] <= k_max * (1.0 + 1e-12) &&
+          all.upper[k] - all.lower[k] >= k_min)  // at least one line j / L in the band
         keep.push_back(k);
     if (keep.empty()) {
       std::ostringstream s;
@@ -66,7 +67,7 @@ RoughnessSpectrum roughness_levels(const Eigen::VectorXd& x, const Eigen::Vector
       bands.lower[j] = all.lower[k];
       bands.upper[j] = all.upper[k];
       // the wavelength label: band -n - 60 of the same series, in m
-      bands.nominal[j] = 1.0 / (1000.0 * nominal_third_octave(-all.index[k] - 60));
+      bands.nominal[j] = 1000.0 * nominal_third_octave(-all.index[k] - 60);
     }
   } else {
     check::finite("wavelengths", wavelengths);
@@ -102,7 +103,7 @@ RoughnessSpectrum roughness_levels(const Eigen::VectorXd& x, const Eigen::Vector
   out.longest.resize(m);
   out.level_db.resize(m);
   for (Eigen::Index j = 0; j < m; ++j) {
-    const Eigen::Index k = m - 1 - j;  // longest wavelength first
+    const Eigen::Index k = j;  // increasing wavenumber: longest wavelength first
     out.wavelength[j] = 1.0 / bands.centre[k];
     out.nominal_wavelength[j] = bands.nominal[k];
     out.shortest[j] = 1.0 / bands.upper[k];

@@ -200,9 +200,25 @@ Eigen::MatrixXcd continuous_rail_wave_exponents(const RailProperties& rail,
 
 Eigen::VectorXd continuous_rail_decay_rate(const RailProperties& rail,
                                            const SupportProperties& support,
-                                           const Eigen::VectorXd& f_hz, BeamTheory theory) {
-  const Eigen::MatrixXcd l = continuous_rail_wave_exponents(rail, support, f_hz, theory);
-  return (-20.0 / std::log(10.0) * l.col(0).real().array()).matrix();
+                                           const Eigen::VectorXd& f_hz, BeamTheory theory,
+                                           bool near_field) {
+  if (!near_field) {
+    const Eigen::MatrixXcd l = continuous_rail_wave_exponents(rail, support, f_hz, theory);
+    return (-20.0 / std::log(10.0) * l.col(0).real().array()).matrix();
+  }
+  rail.validate();
+  positive_frequencies(f_hz);
+  const Eigen::VectorXcd s = support_stiffness_per_length(support, f_hz);
+  Eigen::VectorXd out(f_hz.size());
+  for (Eigen::Index i = 0; i < f_hz.size(); ++i) {
+    const Waves wv = waves(rail, s[i], kTwoPi * f_hz[i], theory);
+    cd integral = 0.0;
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        integral += wv.W[a] * std::conj(wv.W[b]) / -(wv.l[a] + std::conj(wv.l[b]));
+    out[i] = 10.0 / std::log(10.0) * std::norm(wv.W[0] + wv.W[1]) / std::real(integral);
+  }
+  return out;
 }
 
 Eigen::MatrixXcd continuous_rail_receptance(const RailProperties& rail,

@@ -23,7 +23,8 @@ struct RoughnessSpectrum {
 /// that a profile from roughness_profile returns its levels exactly. A last sample equal
 /// to the first (the closing sample roughness_profile writes at x = L) is dropped.
 /// Bands: by default every IEC 61260-1 one-third-octave wavenumber band (centres
-/// 10^(n/10) 1/m, edges 10^(+-1/20) times) that lies inside [1 / L, 1 / (2 dx)]; or the
+/// 10^(n/10) 1/m, edges 10^(+-1/20) times) that lies inside [1 / L, 1 / (2 dx)] and is at
+/// least 1 / L wide (so it holds a line j / L); or the
 /// bands of the given centre wavelengths (m), with roughness_profile's edges (geometric
 /// means of neighbouring centre wavenumbers, 2^(+-1/6) outside), which must lie inside
 /// the same range. InvalidArgument naming x (not uniform, fewer than 4 samples), z (size,

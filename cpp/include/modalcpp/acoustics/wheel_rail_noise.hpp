@@ -57,7 +57,8 @@ struct ImpactSpectrumOptions {
 /// contact force deviation F - W of a run (uniform time grid, rectangular window over the
 /// record) times the linear model's total receptance, r_eq(f) = |Y_w + Y_r + Y_c| |F(f)|
 /// line by line, in one-third-octave wavelength bands lambda = V / f (IEC 61260-1
-/// wavenumber bands, all that fit in the record: 1 / (V T) <= 1 / lambda <= fs / (2 V)),
+/// wavenumber bands, all that fit in the record, 1 / (V T) <= 1 / lambda <= fs / (2 V), and
+/// are at least 1 / (V T) wide, so each holds a spectral line),
 /// dB re 1 um, normalised as in ImpactSpectrumOptions. InvalidArgument naming result
 /// (a non-uniform grid, too short a record, contact losses) otherwise.
 RoughnessSpectrum equivalent_roughness(const ImpactModel& model, const ImpactResult& result,

@@ -58,13 +58,21 @@ Eigen::MatrixXcd continuous_rail_wave_exponents(const RailProperties& rail,
                                                 const SupportProperties& support,
                                                 const Eigen::VectorXd& f_hz, BeamTheory theory);
 
-/// The decay rate of the propagating wave, -8.686 Re(lambda_0) = 20 log10(e) times its
-/// attenuation (dB/m), which is what EN 15461's formula gives for a response decaying as
-/// e^{-beta |x|}: 4.343 / int_0^inf e^{-2 beta x} dx = 8.686 beta. f_hz > 0.
+/// The decay rate of the infinite rail on its continuous support from its waves (dB/m),
+/// f_hz > 0:
+///   near_field = true (default): EN 15461's formula in the continuous limit, integrated
+///     exactly over both waves, DR = 4.343 |Y(0)|^2 / int_0^inf |Y(x)|^2 dx with
+///     int |sum_j W_j e^{l_j x}|^2 dx = sum_ij W_i conj(W_j) / -(l_i + conj(l_j)); with it,
+///     rho c sigma P |v(0)|^2 8.686 / DR is the rail's radiated power exactly;
+///   near_field = false: the propagating wave alone, -8.686 Re(lambda_0) (what EN 15461's
+///     formula gives for e^{-beta |x|}: 4.343 / int_0^inf e^{-2 beta x} dx = 8.686 beta).
+/// The point response includes the near field, the far one does not: for the free
+/// Euler-Bernoulli rail |Y(0)|^2 = 2 |W_0|^2, so the first is up to twice the second.
 Eigen::VectorXd continuous_rail_decay_rate(const RailProperties& rail,
                                            const SupportProperties& support,
                                            const Eigen::VectorXd& f_hz,
-                                           BeamTheory theory = BeamTheory::timoshenko);
+                                           BeamTheory theory = BeamTheory::timoshenko,
+                                           bool near_field = true);
 
 /// Transfer receptances (m/N) of the infinite rail on the continuous support at the
 /// distances x (m, >= 0) from the force: both waves (frequencies x distances). At x = 0
