@@ -3,8 +3,9 @@ flat noise and joint noise against speed (about 20 log10 V), and doubling the wh
 for flats (about +3 dB), 50-200 km/h, on the default track.
 
 Total A-weighted sound power (rail + wheel) of one event, normalised as a rate: a flat
-once per wheel revolution (per_length = 2 pi R), a joint once per 100 m. Loss of contact
-is accepted (the hybrid method's approximation, as in the papers).
+once per wheel revolution (per_length = 2 pi R), a joint once per 100 m, and the sound
+energy of the event (that power times per_length / V). Loss of contact is accepted (the
+hybrid method's approximation, as in the papers).
 
     python benchmarks/acoustics_trends.py
 """
@@ -49,12 +50,14 @@ def main() -> None:
         lv, lost = [], []
         for v in SPEEDS_KMH:
             x_end = 1.1 + 0.6 if "dip" in name else 0.3 + 0.6
-            a, b = event_power(exc(), v, load, pl, x_end / (v / 3.6))
+            a, b = event_power(exc(), v, load, pl, max(x_end / (v / 3.6), 0.06))
             lv.append(a)
             lost.append(b)
         rows[name] = (np.array(lv), np.array(lost))
         print(f"{name}: " + ", ".join(f"{v:.0f} km/h {a:.1f} dB(A)" for v, a in zip(SPEEDS_KMH, lv)))
-        print(f"    slope {slope(SPEEDS_KMH, lv):.1f} dB/decade (n log10 V);"
+        energy = np.array(lv) + 10 * np.log10(pl / (np.array(SPEEDS_KMH) / 3.6))
+        print(f"    power at one event per {pl:.3g} m: slope {slope(SPEEDS_KMH, lv):.1f} dB/decade;"
+              f" energy per event: slope {slope(SPEEDS_KMH, energy):.1f} dB/decade;"
               f" time out of contact (ms): " + ", ".join(f"{1e3 * t:.2f}" for t in lost))
     d = rows["flat 50 mm, 100 kN"][0] - rows["flat 50 mm, 50 kN"][0]
     print("doubling the load (50 -> 100 kN), flat: " + ", ".join(f"{x:+.1f}" for x in d) +

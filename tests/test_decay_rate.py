@@ -120,13 +120,18 @@ def test_continuous_rail_wavenumber_rate_against_its_transfer_receptances():
         y = mc._core.continuous_rail_receptance(RAIL, SUP, f, x, theory)
         np.testing.assert_allclose(y[:, 0], mc.infinite_rail_receptance(f, RAIL, SUP, theory),
                                    rtol=1e-10)
-        # the propagating wave alone through EN 15461's sum: its exponent (within the sum's
-        # discretisation and truncation at 66 bays)
+        # the propagating wave alone through EN 15461's sum on a fine, long grid: its
+        # exponent's rate (the standard's own 29 positions differ from the integral by up
+        # to 4 % at 300 Hz, where the decay is 20 dB/m over 0.15 m steps)
         lam = mc._core.continuous_rail_wave_exponents(RAIL, SUP, f, theory)
-        prop = np.exp(np.outer(lam[:, 0], x))
+        fine = np.linspace(0.0, 200.0, 400001)
+        prop = np.exp(np.outer(lam[:, 0], fine))
         wave = ac.decay_rate(RAIL, f, theory=theory, near_field=False)
-        trunc = 1 - np.exp(2 * np.real(lam[:, 0]) * x[-1] * 1.05)
-        assert np.abs(ac.en15461_decay_rate(x, prop) * trunc / wave - 1).max() < 0.03
+        assert np.abs(ac.en15461_decay_rate(fine, prop) / wave - 1).max() < 1e-3
+        # and both waves on the fine grid: the exact integral of near_field=True
+        both = mc._core.continuous_rail_receptance(RAIL, SUP, f, fine, theory)
+        np.testing.assert_allclose(ac.en15461_decay_rate(fine, both),
+                                   ac.decay_rate(RAIL, f, theory=theory), rtol=2e-3)
         # both waves: the 29 positions against the exact integral over x >= 0
         en = ac.en15461_decay_rate(x, y)
         exact = ac.decay_rate(RAIL, f, theory=theory)
@@ -135,7 +140,8 @@ def test_continuous_rail_wavenumber_rate_against_its_transfer_receptances():
         assert np.abs(en / exact - 1).max() < 0.15
         # far above the support the point response is twice the propagating wave's power
         # (Euler-Bernoulli: |W_near| = |W_prop|), so the near-field rate tends to twice
-        assert 1.8 < exact[-1] / wave[-1] < 2.05
+        if theory == "euler_bernoulli":
+            assert 1.8 < exact[-1] / wave[-1] < 2.05
 
 
 def test_continuous_rate_tends_to_the_free_rail_set_by_its_loss_factor():

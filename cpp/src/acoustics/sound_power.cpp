@@ -35,9 +35,21 @@ std::vector<Eigen::Index> band_of(const Eigen::VectorXd& f, const Bands& b) {
 }
 
 // Lines (Hz) and force mean squares (N^2 per line) -> band sound powers.
-SoundPower power_from_force_lines(const ImpactModel& model, const Eigen::VectorXd& f,
-                                  const Eigen::VectorXd& force_ms, const Bands& bands,
+SoundPower power_from_force_lines(const ImpactModel& model, const Eigen::VectorXd& f_all,
+                                  const Eigen::VectorXd& force_ms_all, const Bands& bands,
                                   const RadiationOptions& rad) {
+  // only the lines inside the bands radiate into them
+  const std::vector<Eigen::Index> band_all = band_of(f_all, bands);
+  std::vector<Eigen::Index> in;
+  for (Eigen::Index i = 0; i < f_all.size(); ++i)
+    if (band_all[static_cast<std::size_t>(i)] >= 0) in.push_back(i);
+  Eigen::VectorXd f(static_cast<Eigen::Index>(in.size())), force_ms(f.size());
+  std::vector<Eigen::Index> band(in.size());
+  for (std::size_t j = 0; j < in.size(); ++j) {
+    f[static_cast<Eigen::Index>(j)] = f_all[in[j]];
+    force_ms[static_cast<Eigen::Index>(j)] = force_ms_all[in[j]];
+    band[j] = band_all[static_cast<std::size_t>(in[j])];
+  }
   check::positive("rail_perimeter", rad.rail_perimeter);
   check::positive("wheel_radius", rad.wheel_radius);
   check::positive("tyre_width", rad.tyre_width);
@@ -85,7 +97,6 @@ SoundPower power_from_force_lines(const ImpactModel& model, const Eigen::VectorX
   Eigen::MatrixXd sig_w(f.size(), nm);
   for (Eigen::Index m = 0; m < nm; ++m)
     sig_w.col(m) = cylinder_radiation_efficiency(kr, nd[m]);
-  const std::vector<Eigen::Index> band = band_of(f, bands);
   SoundPower out;
   out.bands = bands;
   out.rail = Eigen::VectorXd::Zero(bands.size());
