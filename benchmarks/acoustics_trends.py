@@ -49,8 +49,11 @@ def main() -> None:
     ):
         lv, lost = [], []
         for v in SPEEDS_KMH:
-            x_end = 1.1 + 0.6 if "dip" in name else 0.3 + 0.6
-            a, b = event_power(exc(), v, load, pl, max(x_end / (v / 3.6), 0.06))
+            # the same 50 ms after the event at every speed (the representative wheel's
+            # modes, damping 1e-4, ring far longer: the record decides how much of that
+            # ring-down counts, so it is the same for all speeds)
+            x_end = 1.1 if "dip" in name else 0.35
+            a, b = event_power(exc(), v, load, pl, x_end / (v / 3.6) + 0.05)
             lv.append(a)
             lost.append(b)
         rows[name] = (np.array(lv), np.array(lost))

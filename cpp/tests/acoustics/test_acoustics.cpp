@@ -89,10 +89,11 @@ TEST(AcousticsContact, HertzPatchAndFilters) {
   VectorXd lam(2);
   lam << 10.0, 2.0 * p.a;  // ka -> 0 and the first null of sin(ka)/ka
   const VectorXd ft = ac::contact_filter_narrowband_db(lam, p.a, ac::ContactFilterModel::ford_thompson);
-  EXPECT_NEAR(ft[0], 0.0, 1e-6);
+  const double ka = kTwoPi / lam[0] * p.a;  // small: the series of sinc^2 and (2 J1 / x)^2
+  EXPECT_NEAR(ft[0], 10.0 * std::log10(1.0 - ka * ka / 3.0), 1e-9);
   EXPECT_LT(ft[1], -200.0);
   const VectorXd rm = ac::contact_filter_narrowband_db(lam, p.a, ac::ContactFilterModel::remington);
-  EXPECT_NEAR(rm[0], 0.0, 1e-6);
+  EXPECT_NEAR(rm[0], 10.0 * std::log10(1.0 - ka * ka / 4.0), 1e-9);
 }
 
 TEST(AcousticsRadiation, Limits) {
