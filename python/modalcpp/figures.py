@@ -227,7 +227,8 @@ def impact_noise_figure(roughness: dict, limit, power, path) -> pathlib.Path:
     for i, (kmh, r) in enumerate(roughness.items()):
         a1.semilogx(np.asarray(r.wavelength) * 1e3, r.level_db, "o-", ms=3, color=f"C{i}",
                     label=f"{kmh:g} km/h")
-    a1.semilogx(np.asarray(limit[0]) * 1e3, limit[1], "k--", label="ISO 3095:2013 limit")
+    lam, lev = limit
+    a1.semilogx(np.asarray(lam) * 1e3, lev, "k--", label="ISO 3095:2013 limit")
     a1.invert_xaxis()
     a1.set_xlabel("wavelength (mm)")
     a1.set_ylabel("equivalent roughness (dB re 1 um, per 100 m)")
