@@ -27,7 +27,7 @@ def event_power(excitation, speed_kmh: float, load: float, per_length: float,
                 t_end: float) -> tuple[float, float]:
     model = mc.ImpactModel(excitation=excitation, speed=speed_kmh / 3.6, load=load)
     res = model.simulate(t_end, dt=2e-6, output_dt=2e-6)
-    sp = ac.impact_noise(res, model, f_min=50.0, f_max=10000.0, per_length=per_length,
+    sp = ac.impact_noise(res, model, f_min_hz=50.0, f_max_hz=10000.0, per_length=per_length,
                          accept_loss_of_contact=True)
     lost = float(np.sum(np.diff(res.contact_loss_intervals, axis=1))) if res.contact_loss_intervals.size else 0.0
     return sp.total_dba, lost

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "bindings.hpp"
@@ -64,19 +65,34 @@ ac::ImpactSpectrumOptions spectrum_options(double per_length, double start_time,
 void register_acoustics(py::module_& m) {
   py::class_<ac::Bands>(m, "Bands")
       .def_readonly("index", &ac::Bands::index)
-      .def_readonly("centre", &ac::Bands::centre)
-      .def_readonly("lower", &ac::Bands::lower)
-      .def_readonly("upper", &ac::Bands::upper)
-      .def_readonly("nominal", &ac::Bands::nominal)
+      .def_readonly("centre_hz", &ac::Bands::centre)
+      .def_readonly("lower_hz", &ac::Bands::lower)
+      .def_readonly("upper_hz", &ac::Bands::upper)
+      .def_readonly("nominal_hz", &ac::Bands::nominal)
       .def_readonly("fraction", &ac::Bands::fraction)
-      .def_property_readonly("size", &ac::Bands::size);
-  m.def("third_octave_bands", &ac::third_octave_bands, "f_min"_a, "f_max"_a);
-  m.def("octave_bands", &ac::octave_bands, "f_min"_a, "f_max"_a);
+      .def_property_readonly("size", &ac::Bands::size)
+      .def(py::pickle(
+          [](const ac::Bands& b) {
+            return py::make_tuple(b.index, b.centre, b.lower, b.upper, b.nominal, b.fraction);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw std::runtime_error("Bands: invalid pickle state");
+            ac::Bands b;
+            b.index = t[0].cast<Eigen::VectorXi>();
+            b.centre = t[1].cast<VectorXd>();
+            b.lower = t[2].cast<VectorXd>();
+            b.upper = t[3].cast<VectorXd>();
+            b.nominal = t[4].cast<VectorXd>();
+            b.fraction = t[5].cast<int>();
+            return b;
+          }));
+  m.def("third_octave_bands", &ac::third_octave_bands, "f_min_hz"_a, "f_max_hz"_a);
+  m.def("octave_bands", &ac::octave_bands, "f_min_hz"_a, "f_max_hz"_a);
   m.def("bands_from_centres", &ac::bands_from_centres, "centres"_a);
   m.def("nominal_third_octave", &ac::nominal_third_octave, "n"_a);
   m.def("a_weighting_db", &ac::a_weighting_db, "f_hz"_a);
   m.def("band_sum", &ac::band_sum, "f_hz"_a, "power"_a, "bands"_a);
-  m.def("band_mean_squares", &ac::band_mean_squares, "x"_a, "fs"_a, "bands"_a,
+  m.def("band_mean_squares", &ac::band_mean_squares, "x"_a, "fs_hz"_a, "bands"_a,
         py::call_guard<py::gil_scoped_release>());
   m.def(
       "line_spectrum",
@@ -84,7 +100,7 @@ void register_acoustics(py::module_& m) {
         const ac::LineSpectrum s = ac::line_spectrum(x, fs);
         return py::make_tuple(s.frequency, s.mean_square);
       },
-      "x"_a, "fs"_a);
+      "x"_a, "fs_hz"_a);
   m.def("levels_db", &ac::levels_db, "mean_square"_a, "reference"_a);
 
   py::class_<ac::RoughnessSpectrum>(m, "RoughnessSpectrum")
@@ -92,14 +108,41 @@ void register_acoustics(py::module_& m) {
       .def_readonly("nominal_wavelength", &ac::RoughnessSpectrum::nominal_wavelength)
       .def_readonly("shortest", &ac::RoughnessSpectrum::shortest)
       .def_readonly("longest", &ac::RoughnessSpectrum::longest)
-      .def_readonly("level_db", &ac::RoughnessSpectrum::level_db);
+      .def_readonly("level_db", &ac::RoughnessSpectrum::level_db)
+      .def(py::pickle(
+          [](const ac::RoughnessSpectrum& r) {
+            return py::make_tuple(r.wavelength, r.nominal_wavelength, r.shortest, r.longest,
+                                  r.level_db);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5) throw std::runtime_error("RoughnessSpectrum: invalid pickle state");
+            ac::RoughnessSpectrum r;
+            r.wavelength = t[0].cast<VectorXd>();
+            r.nominal_wavelength = t[1].cast<VectorXd>();
+            r.shortest = t[2].cast<VectorXd>();
+            r.longest = t[3].cast<VectorXd>();
+            r.level_db = t[4].cast<VectorXd>();
+            return r;
+          }));
   m.def("roughness_levels", &ac::roughness_levels, "x"_a, "z"_a, "wavelengths"_a = VectorXd(),
         py::call_guard<py::gil_scoped_release>());
 
   py::class_<ac::WavelengthTable>(m, "WavelengthTable")
       .def_readonly("wavelength", &ac::WavelengthTable::wavelength)
       .def_readonly("level_db", &ac::WavelengthTable::level_db)
-      .def_readonly("source", &ac::WavelengthTable::source);
+      .def_readonly("source", &ac::WavelengthTable::source)
+      .def(py::pickle(
+          [](const ac::WavelengthTable& w) {
+            return py::make_tuple(w.wavelength, w.level_db, w.source);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 3) throw std::runtime_error("WavelengthTable: invalid pickle state");
+            ac::WavelengthTable w;
+            w.wavelength = t[0].cast<VectorXd>();
+            w.level_db = t[1].cast<VectorXd>();
+            w.source = t[2].cast<std::string>();
+            return w;
+          }));
   m.def("iso3095_limit", &ac::iso3095_limit);
   m.def("cnossos_rail_roughness", &ac::cnossos_rail_roughness, "roughness_class"_a);
   m.def("cnossos_wheel_roughness", &ac::cnossos_wheel_roughness, "brake"_a);
@@ -127,7 +170,7 @@ void register_acoustics(py::module_& m) {
       "f_hz"_a, "perimeter"_a, "density"_a, "speed_of_sound"_a);
 
   py::class_<ac::LinearResponse>(m, "LinearResponse")
-      .def_readonly("frequency", &ac::LinearResponse::frequency)
+      .def_readonly("frequency_hz", &ac::LinearResponse::frequency)
       .def_readonly("wheel", &ac::LinearResponse::wheel)
       .def_readonly("rail", &ac::LinearResponse::rail)
       .def_readonly("contact", &ac::LinearResponse::contact)
@@ -135,7 +178,26 @@ void register_acoustics(py::module_& m) {
       .def_readonly("force", &ac::LinearResponse::force)
       .def_readonly("wheel_velocity", &ac::LinearResponse::wheel_velocity)
       .def_readonly("rail_velocity", &ac::LinearResponse::rail_velocity)
-      .def_readonly("wheel_modes", &ac::LinearResponse::wheel_modes);
+      .def_readonly("wheel_modes", &ac::LinearResponse::wheel_modes)
+      .def(py::pickle(
+          [](const ac::LinearResponse& r) {
+            return py::make_tuple(r.frequency, r.wheel, r.rail, r.contact, r.total, r.force,
+                                  r.wheel_velocity, r.rail_velocity, r.wheel_modes);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 9) throw std::runtime_error("LinearResponse: invalid pickle state");
+            ac::LinearResponse r;
+            r.frequency = t[0].cast<VectorXd>();
+            r.wheel = t[1].cast<Eigen::VectorXcd>();
+            r.rail = t[2].cast<Eigen::VectorXcd>();
+            r.contact = t[3].cast<Eigen::VectorXcd>();
+            r.total = t[4].cast<Eigen::VectorXcd>();
+            r.force = t[5].cast<Eigen::VectorXcd>();
+            r.wheel_velocity = t[6].cast<Eigen::VectorXcd>();
+            r.rail_velocity = t[7].cast<Eigen::VectorXcd>();
+            r.wheel_modes = t[8].cast<Eigen::MatrixXcd>();
+            return r;
+          }));
   m.def("linear_response", &ac::linear_response, "model"_a, "f_hz"_a,
         py::call_guard<py::gil_scoped_release>());
   m.def(
@@ -159,7 +221,29 @@ void register_acoustics(py::module_& m) {
       .def_readonly("wheel_total_dba", &ac::SoundPower::wheel_total_dba)
       .def_readonly("total_dba", &ac::SoundPower::total_dba)
       .def_readonly("force_db", &ac::SoundPower::force_db)
-      .def_readonly("rail_velocity_db", &ac::SoundPower::rail_velocity_db);
+      .def_readonly("rail_velocity_db", &ac::SoundPower::rail_velocity_db)
+      .def(py::pickle(
+          [](const ac::SoundPower& s) {
+            return py::make_tuple(py::cast(s.bands), s.rail, s.wheel, s.rail_db, s.wheel_db,
+                                  s.total_db, s.rail_total_dba, s.wheel_total_dba, s.total_dba,
+                                  s.force_db, s.rail_velocity_db);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 11) throw std::runtime_error("SoundPower: invalid pickle state");
+            ac::SoundPower s;
+            s.bands = t[0].cast<ac::Bands>();
+            s.rail = t[1].cast<VectorXd>();
+            s.wheel = t[2].cast<VectorXd>();
+            s.rail_db = t[3].cast<VectorXd>();
+            s.wheel_db = t[4].cast<VectorXd>();
+            s.total_db = t[5].cast<VectorXd>();
+            s.rail_total_dba = t[6].cast<double>();
+            s.wheel_total_dba = t[7].cast<double>();
+            s.total_dba = t[8].cast<double>();
+            s.force_db = t[9].cast<VectorXd>();
+            s.rail_velocity_db = t[10].cast<VectorXd>();
+            return s;
+          }));
   m.def(
       "rolling_noise",
       [](const modalcpp::ImpactModel& model, const VectorXd& wavelengths, const VectorXd& levels,

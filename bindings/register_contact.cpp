@@ -2,6 +2,8 @@
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 
+#include <stdexcept>
+
 #include "bindings.hpp"
 #include "modalcpp/contact/hertz_contact.hpp"
 #include "modalcpp/contact/hertz_patch.hpp"
@@ -46,7 +48,16 @@ void register_contact(py::module_& m) {
       .def_readonly("b", &HertzPatch::b)
       .def_readonly("approach", &HertzPatch::approach)
       .def_readonly("max_pressure", &HertzPatch::max_pressure)
-      .def_readonly("c_h", &HertzPatch::c_h);
+      .def_readonly("c_h", &HertzPatch::c_h)
+      .def(py::pickle(
+          [](const HertzPatch& p) {
+            return py::make_tuple(p.a, p.b, p.approach, p.max_pressure, p.c_h);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5) throw std::runtime_error("HertzPatch: invalid pickle state");
+            return HertzPatch{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                              t[3].cast<double>(), t[4].cast<double>()};
+          }));
   m.def("hertz_patch", &modalcpp::hertz_patch, "wheel_radius"_a, "rail_radius"_a, "load"_a,
         "youngs_modulus"_a, "poisson_ratio"_a, "wheel_transverse_radius"_a);
 }

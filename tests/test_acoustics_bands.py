@@ -15,16 +15,16 @@ def test_third_octave_mid_bands_are_exact_base_ten():
     b = ac.third_octave_bands(20, 20000)
     n = np.arange(-17, 14)
     np.testing.assert_array_equal(b.index, n)
-    np.testing.assert_allclose(b.centre, 1000.0 * 10.0 ** (n / 10), rtol=1e-15)
-    np.testing.assert_allclose(b.lower, b.centre * 10 ** (-1 / 20), rtol=1e-15)
-    np.testing.assert_allclose(b.upper, b.centre * 10 ** (1 / 20), rtol=1e-15)
-    np.testing.assert_allclose(b.upper[:-1], b.lower[1:], rtol=1e-14)  # contiguous
+    np.testing.assert_allclose(b.centre_hz, 1000.0 * 10.0 ** (n / 10), rtol=1e-15)
+    np.testing.assert_allclose(b.lower_hz, b.centre_hz * 10 ** (-1 / 20), rtol=1e-15)
+    np.testing.assert_allclose(b.upper_hz, b.centre_hz * 10 ** (1 / 20), rtol=1e-15)
+    np.testing.assert_allclose(b.upper_hz[:-1], b.lower_hz[1:], rtol=1e-14)  # contiguous
     labels = [R10[k % 10] * 10.0 ** (k // 10) * 1000 for k in n]
-    np.testing.assert_allclose(b.nominal, labels, rtol=1e-12)
-    assert b.nominal[list(n).index(1)] == 1250.0 and b.centre[list(n).index(1)] == pytest.approx(1258.925, abs=1e-3)
+    np.testing.assert_allclose(b.nominal_hz, labels, rtol=1e-12)
+    assert b.nominal_hz[list(n).index(1)] == 1250.0 and b.centre_hz[list(n).index(1)] == pytest.approx(1258.925, abs=1e-3)
     o = ac.octave_bands(31.5, 16000)
-    np.testing.assert_allclose(o.nominal, [31.5, 63, 125, 250, 500, 1000, 2000, 4000, 8000, 16000])
-    np.testing.assert_allclose(o.upper / o.centre, 10 ** (3 / 20), rtol=1e-15)
+    np.testing.assert_allclose(o.nominal_hz, [31.5, 63, 125, 250, 500, 1000, 2000, 4000, 8000, 16000])
+    np.testing.assert_allclose(o.upper_hz / o.centre_hz, 10 ** (3 / 20), rtol=1e-15)
 
 
 def test_a_weighting_matches_the_iec_61672_table():
@@ -36,11 +36,11 @@ def test_a_weighting_matches_the_iec_61672_table():
     assert abs(ac.a_weighting(1000.0)[0]) < 2e-3
 
 
-@pytest.mark.parametrize("fs, n", [(48000.0, 48000), (44100.0, 40000)])
-def test_a_1_khz_sine_gives_its_rms_level_in_its_band(fs, n):
+@pytest.mark.parametrize("fs_hz, n", [(48000.0, 48000), (44100.0, 40000)])
+def test_a_1_khz_sine_gives_its_rms_level_in_its_band(fs_hz, n):
     amp, ref = 3.7, 2e-5
-    t = np.arange(n) / fs
-    lv = ac.band_levels(amp * np.sin(2 * np.pi * 1000.0 * t + 0.3), fs, reference=ref)
+    t = np.arange(n) / fs_hz
+    lv = ac.band_levels(amp * np.sin(2 * np.pi * 1000.0 * t + 0.3), fs_hz, reference=ref)
     k = list(lv.nominal_hz).index(1000.0)
     assert lv.level_db[k] == pytest.approx(20 * np.log10(amp / np.sqrt(2) / ref), abs=0.01)
 
@@ -48,18 +48,18 @@ def test_a_1_khz_sine_gives_its_rms_level_in_its_band(fs, n):
 def test_white_noise_band_energies_sum_to_its_energy():
     rng = np.random.default_rng(3)
     bands = ac.third_octave_bands(100, 8000)
-    fs, n = 2.0 * bands.upper[-1], 2**16
-    f = np.fft.rfftfreq(n, 1 / fs)
+    fs_hz, n = 2.0 * bands.upper_hz[-1], 2**16
+    f = np.fft.rfftfreq(n, 1 / fs_hz)
     spec = rng.normal(size=f.size) + 1j * rng.normal(size=f.size)
-    spec[(f < bands.lower[0]) | (f >= bands.upper[-1])] = 0.0   # band-limited white noise
+    spec[(f < bands.lower_hz[0]) | (f >= bands.upper_hz[-1])] = 0.0   # band-limited white noise
     x = np.fft.irfft(spec, n)
-    lv = ac.band_levels(x, fs, bands=bands)
+    lv = ac.band_levels(x, fs_hz, bands=bands)
     assert lv.mean_square.sum() == pytest.approx(np.mean((x - x.mean()) ** 2), rel=1e-10)
     # and each band against an independent periodogram
     p = 2 * np.abs(np.fft.rfft(x)) ** 2 / n**2
     p[-1] /= 2
     for k in range(bands.size):
-        sel = (f >= bands.lower[k]) & (f < bands.upper[k])
+        sel = (f >= bands.lower_hz[k]) & (f < bands.upper_hz[k])
         assert lv.mean_square[k] == pytest.approx(p[sel].sum(), rel=1e-10)
 
 

@@ -72,7 +72,7 @@ def test_sound_power_is_the_formula_evaluated_independently():
     bands = ac.third_octave_bands(500, 500)
     sp = ac.rolling_noise(model, lam, lev, bands=bands, contact_filter=None)
     # independent: 64 log-spaced lines in the band, flat roughness density in wavenumber
-    b_lo, b_hi = bands.lower[0], bands.upper[0]
+    b_lo, b_hi = bands.lower_hz[0], bands.upper_hz[0]
     e = np.linspace(np.log(b_lo), np.log(b_hi), 65)
     fa, fb = np.exp(e[:-1]), np.exp(e[1:])
     f = np.sqrt(fa * fb)
@@ -106,8 +106,8 @@ def test_sound_power_is_the_formula_evaluated_independently():
 def test_impact_noise_default_case_runs_and_is_consistent():
     model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.6))
     res = model.simulate(0.04, dt=5e-6, output_dt=5e-6)
-    sp = ac.impact_noise(res, model, f_min=50, f_max=10000, per_length=100.0)
-    a = ac.a_weighting(sp.bands.nominal)
+    sp = ac.impact_noise(res, model, f_min_hz=50, f_max_hz=10000, per_length=100.0)
+    a = ac.a_weighting(sp.bands.nominal_hz)
     assert sp.total_dba == pytest.approx(10 * np.log10(np.sum((sp.rail + sp.wheel) * 10 ** (a / 10)) / 1e-12))
     eq = ac.equivalent_roughness(res, model, per_length=100.0)
     eq_rec = ac.equivalent_roughness(res, model)
@@ -163,3 +163,17 @@ def test_loss_of_contact_is_refused_unless_accepted():
         ac.impact_noise(res, model)
     eq = ac.equivalent_roughness(res, model, accept_loss_of_contact=True)
     assert np.isfinite(eq.level_db).all()
+
+
+def test_results_pickle():
+    import pickle
+    model = default_model()
+    lam, lev = ac.cnossos_rail_roughness("E")
+    sp = ac.rolling_noise(model, lam, lev, f_min_hz=500, f_max_hz=1000)
+    for obj in (sp, sp.bands, ac.hertz_patch(), ac.linear_response(model, [100.0, 200.0]),
+                mc._core.iso3095_limit(), ac.iso3095_limit(),
+                ac.roughness_levels(np.arange(1000) * 1e-3, np.sin(np.arange(1000) * 0.3))):
+        back = pickle.loads(pickle.dumps(obj))
+        for name in ("total_db", "centre_hz", "a", "total", "level_db"):
+            if hasattr(obj, name):
+                np.testing.assert_array_equal(getattr(back, name), getattr(obj, name))

@@ -22,7 +22,7 @@ def event_energy_dba(excitation, x_end, speed_kmh, load=1e5, per_length=100.0):
     v = speed_kmh / 3.6
     model = mc.ImpactModel(excitation=excitation, speed=v, load=load)
     res = model.simulate(x_end / v + 0.05, dt=2e-6, output_dt=2e-6)
-    sp = ac.impact_noise(res, model, f_min=50.0, f_max=10000.0, per_length=per_length,
+    sp = ac.impact_noise(res, model, f_min_hz=50.0, f_max_hz=10000.0, per_length=per_length,
                          accept_loss_of_contact=True)
     return sp.total_dba + 10 * math.log10(per_length / v)
 

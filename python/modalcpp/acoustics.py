@@ -62,18 +62,18 @@ SPEED_OF_SOUND = 343.2
 
 
 # ----------------------------------------------------------------------------- bands
-def third_octave_bands(f_min: float = 50.0, f_max: float = 10000.0) -> Bands:
+def third_octave_bands(f_min_hz: float = 50.0, f_max_hz: float = 10000.0) -> Bands:
     """One-third-octave bands of IEC 61260-1:2014 (base 10) whose nominal labels lie in
-    ``[f_min, f_max]`` (Hz). ``.centre`` are the exact mid-band frequencies ``1000 *
-    10**(n/10)`` Hz, ``.lower``/``.upper`` the edges ``centre * 10**(-+1/20)``,
-    ``.nominal`` the labels (1250 for 1258.9 Hz), ``.index`` n."""
-    return _core.third_octave_bands(as_scalar(f_min, "f_min"), as_scalar(f_max, "f_max"))
+    ``[f_min_hz, f_max_hz]`` (Hz). ``.centre_hz`` are the exact mid-band frequencies ``1000 *
+    10**(n/10)`` Hz, ``.lower_hz``/``.upper_hz`` the edges ``centre * 10**(-+1/20)``,
+    ``.nominal_hz`` the labels (1250 for 1258.9 Hz), ``.index`` n."""
+    return _core.third_octave_bands(as_scalar(f_min_hz, "f_min_hz"), as_scalar(f_max_hz, "f_max_hz"))
 
 
-def octave_bands(f_min: float = 31.5, f_max: float = 16000.0) -> Bands:
+def octave_bands(f_min_hz: float = 31.5, f_max_hz: float = 16000.0) -> Bands:
     """Octave bands of IEC 61260-1:2014 (base 10; edges ``centre * 10**(-+3/20)``) whose
-    nominal labels lie in ``[f_min, f_max]`` (Hz)."""
-    return _core.octave_bands(as_scalar(f_min, "f_min"), as_scalar(f_max, "f_max"))
+    nominal labels lie in ``[f_min_hz, f_max_hz]`` (Hz)."""
+    return _core.octave_bands(as_scalar(f_min_hz, "f_min_hz"), as_scalar(f_max_hz, "f_max_hz"))
 
 
 def a_weighting(f_hz) -> np.ndarray:
@@ -97,15 +97,15 @@ class BandLevels:
     @property
     def centre_hz(self) -> np.ndarray:
         """Exact mid-band frequencies (Hz)."""
-        return self.bands.centre
+        return self.bands.centre_hz
 
     @property
     def nominal_hz(self) -> np.ndarray:
         """Nominal band labels (Hz)."""
-        return self.bands.nominal
+        return self.bands.nominal_hz
 
 
-def _bands(bands, f_lo: float, f_hi: float, f_min, f_max) -> Bands:
+def _bands(bands, f_lo: float, f_hi: float, f_min_hz, f_max_hz) -> Bands:
     """A Bands object from 'third_octave'/'octave' within the limits the data allow."""
     if isinstance(bands, _core.Bands):
         return bands
@@ -113,56 +113,56 @@ def _bands(bands, f_lo: float, f_hi: float, f_min, f_max) -> Bands:
         raise ValueError(f"bands: must be 'third_octave', 'octave' or a Bands object, got {bands!r}")
     make = _core.third_octave_bands if bands == "third_octave" else _core.octave_bands
     width = 10 ** (1 / 20) if bands == "third_octave" else 10 ** (3 / 20)
-    lo = f_lo * width if f_min is None else as_scalar(f_min, "f_min")
-    hi = f_hi / width if f_max is None else as_scalar(f_max, "f_max")
-    if f_min is None or f_max is None:
+    lo = f_lo * width if f_min_hz is None else as_scalar(f_min_hz, "f_min_hz")
+    hi = f_hi / width if f_max_hz is None else as_scalar(f_max_hz, "f_max_hz")
+    if f_min_hz is None or f_max_hz is None:
         # every band that fits [f_lo, f_hi]
         b = make(max(lo, 1e-300), max(hi, lo))
-        keep = ((b.lower >= f_lo * (1 - 1e-12)) & (b.upper <= f_hi * (1 + 1e-12))
-                & (b.upper - b.lower >= f_lo))   # each band holds a line k fs / N
+        keep = ((b.lower_hz >= f_lo * (1 - 1e-12)) & (b.upper_hz <= f_hi * (1 + 1e-12))
+                & (b.upper_hz - b.lower_hz >= f_lo))   # each band holds a line k fs_hz / N
         if not keep.any():
             raise ValueError(f"bands: no whole band fits between {f_lo:.6g} and {f_hi:.6g} Hz")
-        nominal = b.nominal[keep]
+        nominal = b.nominal_hz[keep]
         return make(float(nominal[0]), float(nominal[-1]))
     return make(lo, hi)
 
 
-def band_levels(x, fs: float, reference: float = 1.0, bands="third_octave", *,
-                f_min: float | None = None, f_max: float | None = None) -> BandLevels:
-    """Band levels of a sampled signal ``x`` (uniform, ``fs`` Hz).
+def band_levels(x, fs_hz: float, reference: float = 1.0, bands="third_octave", *,
+                f_min_hz: float | None = None, f_max_hz: float | None = None) -> BandLevels:
+    """Band levels of a sampled signal ``x`` (uniform, ``fs_hz`` Hz).
 
     Window convention: rectangular over the whole record. The mean is removed, the DFT
-    line k (f = k fs / N) carries the mean square ``2 |X_k|^2 / N^2`` (``|X|^2 / N^2`` at
+    line k (f = k fs_hz / N) carries the mean square ``2 |X_k|^2 / N^2`` (``|X|^2 / N^2`` at
     Nyquist), so the lines' mean squares sum to the signal's variance (Parseval, exact), and
     a band's value is the sum over its lines in ``[lower, upper)``: the band's share of the
     mean square. ``level_db = 10 log10(mean_square / reference**2)``, so a sine of
     amplitude A in one band gives ``20 log10(A / sqrt(2) / reference)``.
 
-    ``bands``: ``"third_octave"``, ``"octave"`` (IEC 61260-1, between ``f_min`` and
-    ``f_max``, Hz; by default every band inside ``[fs / N, fs / 2]``) or a :class:`Bands`.
-    A band beyond Nyquist or below the record's resolution ``fs / N`` is refused
+    ``bands``: ``"third_octave"``, ``"octave"`` (IEC 61260-1, between ``f_min_hz`` and
+    ``f_max_hz``, Hz; by default every band inside ``[fs_hz / N, fs_hz / 2]``) or a :class:`Bands`.
+    A band beyond Nyquist or below the record's resolution ``fs_hz / N`` is refused
     (``ValueError`` naming ``bands``).
     """
     sig = as_float_array(x, "x", 1)
-    fs_ = as_scalar(fs, "fs")
+    fs = as_scalar(fs_hz, "fs_hz")
     if sig.size < 2:
         raise ValueError(f"x: needs at least 2 samples, got {sig.size}")
-    if not fs_ > 0:
-        raise ValueError(f"fs: must be positive (Hz), got {fs_}")
-    b = _bands(bands, fs_ / sig.size, fs_ / 2, f_min, f_max)
-    ms = _core.band_mean_squares(sig, fs_, b)
+    if not fs > 0:
+        raise ValueError(f"fs_hz: must be positive (Hz), got {fs}")
+    b = _bands(bands, fs / sig.size, fs / 2, f_min_hz, f_max_hz)
+    ms = _core.band_mean_squares(sig, fs, b)
     ref = as_scalar(reference, "reference")
     return BandLevels(b, ms, _core.levels_db(ms, ref), ref)
 
 
 def spectrum_band_levels(f_hz, mean_square, reference: float = 1.0, bands="third_octave", *,
-                         f_min: float = 50.0, f_max: float = 10000.0) -> BandLevels:
+                         f_min_hz: float = 50.0, f_max_hz: float = 10000.0) -> BandLevels:
     """Band levels of a line spectrum: ``mean_square`` per line (unit^2) at ``f_hz`` (Hz)
-    summed over each band's ``[lower, upper)`` (IEC 61260-1 bands between ``f_min`` and
-    ``f_max``, or a :class:`Bands`), in dB re ``reference``."""
+    summed over each band's ``[lower, upper)`` (IEC 61260-1 bands between ``f_min_hz`` and
+    ``f_max_hz``, or a :class:`Bands`), in dB re ``reference``."""
     f = as_float_array(f_hz, "f_hz", 1)
     p = as_float_array(mean_square, "mean_square", 1)
-    b = bands if isinstance(bands, _core.Bands) else _bands(bands, 0, 0, f_min, f_max)
+    b = bands if isinstance(bands, _core.Bands) else _bands(bands, 0, 0, f_min_hz, f_max_hz)
     ms = _core.band_sum(f, p, b)
     ref = as_scalar(reference, "reference")
     return BandLevels(b, ms, _core.levels_db(ms, ref), ref)
@@ -437,7 +437,7 @@ def _radiation_args(air_density, speed_of_sound, rail_perimeter, wheel_radius, t
                 theory=theory, decay_rate_db_per_m=tdr)
 
 
-def rolling_noise(model, wavelengths, levels_db, *, f_min: float = 50.0, f_max: float = 10000.0,
+def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_max_hz: float = 10000.0,
                   bands: Bands | None = None,
                   contact_filter: Literal["ford_thompson", "remington"] | None = "ford_thompson",
                   rail_radius: float = 0.30, air_density: float = AIR_DENSITY,
@@ -450,7 +450,7 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min: float = 50.0, f_max: 
     roughness spectrum (``wavelengths`` m, band ``levels_db`` dB re 1 um, e.g.
     :func:`cnossos_rail_roughness`): roughness -> (contact filter of the Hertz patch of
     ``wheel_radius``, ``rail_radius`` and the load) -> contact force -> wheel and rail
-    velocities -> sound power per one-third-octave band (``f_min``..``f_max`` Hz, or
+    velocities -> sound power per one-third-octave band (``f_min_hz``..``f_max_hz`` Hz, or
     ``bands``). Returns ``.rail``/``.wheel`` (W per band), ``.rail_db``, ``.wheel_db``,
     ``.total_db`` (dB re 1e-12 W), A-weighted totals ``.rail_total_dba``,
     ``.wheel_total_dba``, ``.total_dba``, and ``.force_db`` (dB re 1 N).
@@ -463,7 +463,7 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min: float = 50.0, f_max: 
     """
     lam = as_float_array(wavelengths, "wavelengths", 1)
     lev = as_float_array(levels_db, "levels_db", 1)
-    b = third_octave_bands(f_min, f_max) if bands is None else bands
+    b = third_octave_bands(f_min_hz, f_max_hz) if bands is None else bands
     m = _cpp_model(model)
     a = 0.0
     if contact_filter is not None:
@@ -477,8 +477,8 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min: float = 50.0, f_max: 
                                                  rail, support, theory, decay_rate_db_per_m))
 
 
-def impact_noise(result, model, *, bands: Bands | None = None, f_min: float | None = None,
-                 f_max: float | None = None, per_length: float | None = None,
+def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float | None = None,
+                 f_max_hz: float | None = None, per_length: float | None = None,
                  start_time: float = 0.0, accept_loss_of_contact: bool = False,
                  air_density: float = AIR_DENSITY, speed_of_sound: float = SPEED_OF_SOUND,
                  rail_perimeter: float = 0.68, wheel_radius: float = 0.46,
@@ -490,7 +490,7 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min: float | No
     the contact force spectrum of ``result`` (F - W, rectangular window), normalised as in
     :func:`equivalent_roughness` (mean over the record, or the event spread over
     ``per_length`` m). Bands: one-third octaves within the record's ``[1 / T, 1 / (2 dt)]``
-    (and ``f_min``..``f_max`` Hz), or ``bands``. Refuses results that lost contact unless
+    (and ``f_min_hz``..``f_max_hz`` Hz), or ``bands``. Refuses results that lost contact unless
     ``accept_loss_of_contact=True``."""
     r = _cpp_result(result)
     m = _cpp_model(model)
@@ -500,7 +500,7 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min: float | No
         raise ValueError(f"result: has {t.size} samples after start_time; at least 8 are needed")
     dt = (t[-1] - t[0]) / (t.size - 1)
     b = bands if bands is not None else _bands("third_octave", 1 / (t.size * dt), 0.5 / dt,
-                                               f_min, f_max)
+                                               f_min_hz, f_max_hz)
     pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
     return _core.impact_noise(m, r, b, per_length=pl, start_time=as_scalar(start_time, "start_time"),
                               accept_loss_of_contact=bool(accept_loss_of_contact),

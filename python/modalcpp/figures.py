@@ -46,12 +46,12 @@ def three_dof_figure(study: dict, path: str | pathlib.Path, title: str) -> pathl
     return save(fig, path)
 
 
-def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
+def wheel_receptance_figure(wheel, path, f_max_hz: float = 5000.0) -> pathlib.Path:
     """The paper's Fig. 5: magnitude of the radial point receptance at the contact point."""
     import numpy as np
 
     plt = _pyplot()
-    f = np.linspace(10.0, f_max, 4000)
+    f = np.linspace(10.0, f_max_hz, 4000)
     h = np.abs(wheel.receptance(f))
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.semilogy(f, h, color="k", lw=1)
@@ -61,7 +61,7 @@ def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("|receptance| (m/N)")
     ax.set_title("Radial point receptance of the representative wheel at the contact point")
-    ax.set_xlim(0, f_max)
+    ax.set_xlim(0, f_max_hz)
     ax.grid(alpha=0.3, which="both")
     return save(fig, path)
 
@@ -236,7 +236,7 @@ def impact_noise_figure(roughness: dict, limit, power, path) -> pathlib.Path:
     a1.legend(fontsize=8)
     a1.grid(alpha=0.3, which="both")
     for i, (label, p) in enumerate(power.items()):
-        f = p.bands.nominal
+        f = p.bands.nominal_hz
         a2.semilogx(f, p.rail_db, "-", color=f"C{i}", label=f"rail, {label} ({p.rail_total_dba:.1f} dB(A))")
         a2.semilogx(f, p.wheel_db, "--", color=f"C{i}", label=f"wheel, {label} ({p.wheel_total_dba:.1f} dB(A))")
     a2.set_xlabel("frequency (Hz, one-third-octave bands)")

@@ -183,10 +183,10 @@ def _noise(out: pathlib.Path, case: ImpactCase) -> dict:
         rough[kmh] = ac.equivalent_roughness(res, model, per_length=100.0,
                                              accept_loss_of_contact=True)
         if kmh == 120.0:
-            impact = ac.impact_noise(res, model, f_min=50.0, f_max=10000.0, per_length=100.0,
+            impact = ac.impact_noise(res, model, f_min_hz=50.0, f_max_hz=10000.0, per_length=100.0,
                                      accept_loss_of_contact=True)
             lam, lev = ac.iso3095_limit()
-            rolling = ac.rolling_noise(model, lam, lev, f_min=50.0, f_max=10000.0)
+            rolling = ac.rolling_noise(model, lam, lev, f_min_hz=50.0, f_max_hz=10000.0)
     figures.impact_noise_figure(rough, ac.iso3095_limit(), {"dip, per 100 m": impact,
                                                             "rolling, ISO 3095 limit": rolling},
                                 out / "fig13_impact_noise.png")

@@ -42,12 +42,12 @@ Bands make_bands(int n0, int n1, int step) {
 }
 
 std::pair<int, int> band_range(double f_min, double f_max) {
-  check::positive("f_min", f_min);
-  check::positive("f_max", f_max);
+  check::positive("f_min_hz", f_min);
+  check::positive("f_max_hz", f_max);
   if (f_max < f_min) {
     std::ostringstream s;
-    s << "must be >= f_min = " << f_min << " Hz, got " << f_max;
-    check::fail("f_max", s.str());
+    s << "must be >= f_min_hz = " << f_min << " Hz, got " << f_max;
+    check::fail("f_max_hz", s.str());
   }
   return {static_cast<int>(std::lround(10.0 * std::log10(f_min / 1000.0))),
           static_cast<int>(std::lround(10.0 * std::log10(f_max / 1000.0)))};
@@ -69,7 +69,7 @@ Bands third_octave_bands(double f_min, double f_max) {
 Bands octave_bands(double f_min, double f_max) {
   const auto [n0, n1] = band_range(f_min, f_max);
   Bands b = make_bands(n0, n1, 3);
-  if (b.size() == 0) check::fail("f_max", "no octave band between f_min and f_max");
+  if (b.size() == 0) check::fail("f_max_hz", "no octave band between f_min_hz and f_max_hz");
   return b;
 }
 
@@ -132,7 +132,7 @@ Eigen::VectorXd band_sum(const Eigen::VectorXd& f_hz, const Eigen::VectorXd& pow
 }
 
 LineSpectrum line_spectrum(const Eigen::VectorXd& x, double fs) {
-  check::positive("fs", fs);
+  check::positive("fs_hz", fs);
   check::finite("x", x);
   const Eigen::Index n = x.size();
   if (n < 2) check::fail("x", "needs at least 2 samples");
@@ -155,7 +155,7 @@ LineSpectrum line_spectrum(const Eigen::VectorXd& x, double fs) {
 }
 
 Eigen::VectorXd band_mean_squares(const Eigen::VectorXd& x, double fs, const Bands& bands) {
-  check::positive("fs", fs);
+  check::positive("fs_hz", fs);
   const Eigen::Index n = x.size();
   if (n < 2) check::fail("x", "needs at least 2 samples");
   const double df = fs / static_cast<double>(n), nyq = 0.5 * fs;

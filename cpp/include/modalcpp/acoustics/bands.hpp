@@ -25,13 +25,13 @@ struct Bands {
 /// power of ten) of the one-third-octave band n, in units of 1000 (Hz for frequencies).
 double nominal_third_octave(int n);
 
-/// The one-third-octave bands whose nominal labels lie in [f_min, f_max] (Hz, 0 < f_min <=
-/// f_max; a label is matched to its band by n = round(10 log10(f / 1000))).
-/// InvalidArgument naming f_min or f_max otherwise.
-Bands third_octave_bands(double f_min, double f_max);
+/// The one-third-octave bands whose nominal labels lie in [f_min_hz, f_max_hz] (Hz, 0 <
+/// f_min_hz <= f_max_hz; a label is matched to its band by n = round(10 log10(f / 1000))).
+/// InvalidArgument naming f_min_hz or f_max_hz otherwise.
+Bands third_octave_bands(double f_min_hz, double f_max_hz);
 /// The octave bands (n a multiple of 3 in one-third-octave numbering: 31.5, 63, 125, ...,
-/// 16000 Hz) whose nominal labels lie in [f_min, f_max] (Hz).
-Bands octave_bands(double f_min, double f_max);
+/// 16000 Hz) whose nominal labels lie in [f_min_hz, f_max_hz] (Hz).
+Bands octave_bands(double f_min_hz, double f_max_hz);
 /// Bands of a given set of band centres (any unit, > 0, distinct, any order; returned in
 /// increasing order): the edges are the geometric means of neighbouring centres and
 /// the outer edges 2^(+-1/6) times the outer centres. This is the rule of
@@ -51,15 +51,15 @@ Eigen::VectorXd a_weighting_db(const Eigen::VectorXd& f_hz);
 Eigen::VectorXd band_sum(const Eigen::VectorXd& f_hz, const Eigen::VectorXd& power,
                          const Bands& bands);
 
-/// Band energies of a sampled signal x (uniform, sampling rate fs in Hz) under the
+/// Band energies of a sampled signal x (uniform, sampling rate fs_hz, Hz; fs below) under the
 /// rectangular window: the mean is removed, X_k = sum_n x_n e^{-2 pi i k n / N}, and the
 /// line k (f_k = k fs / N, 0 < k <= N/2) carries the mean square 2 |X_k|^2 / N^2 (|X|^2 /
 /// N^2 at k = N/2 for even N), so that the mean squares of all lines sum to the variance
 /// of x (Parseval, exact to round-off). Returns the mean square per band (unit^2).
 /// Each band must lie within [fs / N, fs / 2] (at least one period of its lower edge in
 /// the record, upper edge at most Nyquist): InvalidArgument naming `bands` otherwise, with
-/// the band and the limits. N >= 2, fs > 0, x finite.
-Eigen::VectorXd band_mean_squares(const Eigen::VectorXd& x, double fs, const Bands& bands);
+/// the band and the limits. N >= 2, fs_hz > 0, x finite.
+Eigen::VectorXd band_mean_squares(const Eigen::VectorXd& x, double fs_hz, const Bands& bands);
 
 /// The line spectrum of band_mean_squares: frequencies k fs / N (Hz, k = 1 .. N/2) and
 /// the mean square per line (unit^2), mean removed, rectangular window.
@@ -67,7 +67,7 @@ struct LineSpectrum {
   Eigen::VectorXd frequency;    ///< Hz
   Eigen::VectorXd mean_square;  ///< unit^2 per line
 };
-LineSpectrum line_spectrum(const Eigen::VectorXd& x, double fs);
+LineSpectrum line_spectrum(const Eigen::VectorXd& x, double fs_hz);
 
 /// 10 log10(mean_square / reference^2) (dB re `reference`); -inf for a zero band.
 Eigen::VectorXd levels_db(const Eigen::VectorXd& mean_square, double reference);
