@@ -45,7 +45,7 @@ STUDIES = {
     "~0.13 s, unequal lengths (dt 2.5e-8)": (mc.ImpactCase(),
                                              dict(t_end=None, dt=2.5e-8, output_dt=1e-6)),
     "~0.1 s, equal lengths (t_end 22.5 ms, dt 2.5e-8)": (
-        mc.ImpactCase(half_length=0.2, position=0.25),
+        mc.ImpactCase(half_length_mm=200.0, position_mm=250.0),
         dict(t_end=0.0225, dt=2.5e-8, output_dt=1e-6)),
 }
 

@@ -8,6 +8,7 @@
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/examples.hpp"
 #include "modalcpp/io/matrix_market.hpp"
+#include "modalcpp/modal/band_limit.hpp"
 #include "modalcpp/modal/initial_conditions.hpp"
 #include "modalcpp/modal/modes.hpp"
 #include "modalcpp/modal/response.hpp"
@@ -54,12 +55,19 @@ void register_modal(py::module_& m) {
       "solve_modes",
       [](const Eigen::Ref<const MatrixXd>& M, const Eigen::Ref<const MatrixXd>& K,
          std::optional<Eigen::Index> count, std::optional<double> max_omega,
-         double rigid_tolerance, const std::string& solver) {
-        return modalcpp::solve_modes(M, K, {count, max_omega, rigid_tolerance,
-                                            modalcpp::dense_solver_from_string(solver)});
+         double rigid_tolerance, const std::string& solver,
+         std::optional<double> max_frequency_hz) {
+        modalcpp::ModeSelection selection;
+        selection.count = count;
+        selection.max_omega = max_omega;
+        selection.max_frequency_hz = max_frequency_hz;
+        selection.rigid_tolerance = rigid_tolerance;
+        selection.solver = modalcpp::dense_solver_from_string(solver);
+        return modalcpp::solve_modes(M, K, selection);
       },
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(),
-      "rigid_tolerance"_a = 1e-10, "solver"_a = "auto", py::call_guard<py::gil_scoped_release>());
+      "rigid_tolerance"_a = 1e-10, "solver"_a = "auto", "max_frequency_hz"_a = py::none(),
+      py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "to_modal",
@@ -162,7 +170,7 @@ void register_modal(py::module_& m) {
       .def_property_readonly("mass", &SparseModes::mass)
       .def_property_readonly("stiffness", &SparseModes::stiffness)
       .def_property_readonly("frequency_hz", &SparseModes::frequency_hz)
-      .def("receptance", &SparseModes::receptance, "dof_out"_a, "dof_in"_a, "f_hz"_a, "zeta"_a,
+      .def("receptance", &SparseModes::receptance, "f_hz"_a, "dof_out"_a, "dof_in"_a, "damping"_a,
            py::call_guard<py::gil_scoped_release>())
       .def("to_physical", &SparseModes::to_physical, "y"_a,
            py::call_guard<py::gil_scoped_release>())
@@ -175,10 +183,11 @@ void register_modal(py::module_& m) {
          std::optional<double> max_omega, Eigen::Index ncv, double tolerance,
          int max_iterations, int max_attempts, std::optional<double> shift,
          double rigid_tolerance, std::optional<Eigen::VectorXd> start_vector, int slices,
-         const std::string& factorization) {
+         const std::string& factorization, std::optional<double> max_frequency_hz) {
         modalcpp::SparseModeOptions o;
         o.count = count;
         o.max_omega = max_omega;
+        o.max_frequency_hz = max_frequency_hz;
         o.ncv = ncv;
         o.tolerance = tolerance;
         o.max_iterations = max_iterations;
@@ -193,7 +202,8 @@ void register_modal(py::module_& m) {
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(), "ncv"_a = 0,
       "tolerance"_a = 1e-12, "max_iterations"_a = 1000, "max_attempts"_a = 4,
       "shift"_a = py::none(), "rigid_tolerance"_a = 1e-10, "start_vector"_a = py::none(),
-      "slices"_a = 0, "factorization"_a = "auto", py::call_guard<py::gil_scoped_release>());
+      "slices"_a = 0, "factorization"_a = "auto", "max_frequency_hz"_a = py::none(),
+      py::call_guard<py::gil_scoped_release>());
   m.def("count_eigenvalues_below", &modalcpp::count_eigenvalues_below, "M"_a, "K"_a,
         "lam"_a, py::call_guard<py::gil_scoped_release>());
 
@@ -214,6 +224,27 @@ void register_modal(py::module_& m) {
       py::overload_cast<const SparseModes&, const Eigen::Ref<const Eigen::VectorXd>&,
                         const Eigen::Ref<const Eigen::VectorXd>&>(&modalcpp::stiffness_distance),
       "modes"_a, "x"_a, "y"_a, py::call_guard<py::gil_scoped_release>());
+
+  using modalcpp::BandLimit;
+  py::class_<BandLimit>(m, "BandLimit",
+                        "The top of a band of modes, in rad/s or Hz (C++ object).")
+      .def_static("max_omega", &BandLimit::max_omega, "omega"_a)
+      .def_static("max_frequency_hz", &BandLimit::max_frequency_hz, "f_hz"_a)
+      .def_property_readonly("omega", &BandLimit::omega)
+      .def_property_readonly("frequency_hz", &BandLimit::frequency_hz)
+      .def_property_readonly("name", &BandLimit::name)
+      .def_property_readonly("value", &BandLimit::value)
+      .def(py::pickle(
+          [](const BandLimit& b) { return py::make_tuple(std::string(b.name()), b.value()); },
+          [](const py::tuple& t) {
+            if (t.size() != 2) throw std::runtime_error("BandLimit: invalid pickle state");
+            return t[0].cast<std::string>() == "max_omega"
+                       ? BandLimit::max_omega(t[1].cast<double>())
+                       : BandLimit::max_frequency_hz(t[1].cast<double>());
+          }))
+      .def("__repr__", [](const BandLimit& b) {
+        return std::string("BandLimit.") + b.name() + "(" + std::to_string(b.value()) + ")";
+      });
 }
 
 }  // namespace modalcpp_bindings

@@ -67,7 +67,22 @@ void register_track(py::module_& m) {
       .def_readonly("rms_error_db", &TwoLayerTrack::FitResult::rms_error_db)
       .def_readonly("max_error_db", &TwoLayerTrack::FitResult::max_error_db)
       .def_readonly("rms_phase_error", &TwoLayerTrack::FitResult::rms_phase_error)
-      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations);
+      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations)
+      .def(py::pickle(
+          [](const TwoLayerTrack::FitResult& r) {
+            const TwoLayerTrack& t = r.track;
+            return py::make_tuple(t.rail_mass, t.pad_stiffness, t.pad_damping, t.sleeper_mass,
+                                  t.ballast_stiffness, t.ballast_damping, r.rms_error_db,
+                                  r.max_error_db, r.rms_phase_error, r.iterations);
+          },
+          [](const py::tuple& s) {
+            if (s.size() != 10) throw std::runtime_error("FitResult: invalid pickle state");
+            return TwoLayerTrack::FitResult{
+                TwoLayerTrack(s[0].cast<double>(), s[1].cast<double>(), s[2].cast<double>(),
+                              s[3].cast<double>(), s[4].cast<double>(), s[5].cast<double>()),
+                s[6].cast<double>(), s[7].cast<double>(), s[8].cast<double>(),
+                s[9].cast<int>()};
+          }));
 
   two.def(py::init<double, double, double, double, double, double>(), "rail_mass"_a,
           "pad_stiffness"_a, "pad_damping"_a, "sleeper_mass"_a, "ballast_stiffness"_a,
@@ -172,7 +187,9 @@ void register_track(py::module_& m) {
            "x"_a)
       .def("kinks", &ModalTrack::kinks, "x0"_a, "x1"_a)
       .def("state_space_at", &ModalTrack::state_space_at, "x"_a)
-      .def("receptance_at_array", &ModalTrack::receptance_at, "x"_a, "f_hz"_a, release())
+      .def("receptance_array",
+           py::overload_cast<const Eigen::VectorXd&, double>(&ModalTrack::receptance, py::const_),
+           "f_hz"_a, "x"_a, release())
       .def("static_state_at", &ModalTrack::static_state_at, "x"_a, "load"_a)
       .def_property_readonly("has_residual_flexibility", &ModalTrack::has_residual_flexibility)
       .def_property_readonly("residual_band", &ModalTrack::residual_band)
@@ -196,8 +213,10 @@ void register_track(py::module_& m) {
   py::class_<DiscreteSupportTrack>(m, "DiscreteSupportTrack")
       .def(py::init<modalcpp::RailProperties, modalcpp::SupportProperties, int, int>(), "rail"_a,
            "support"_a, "bays"_a = 60, "elements_per_bay"_a = 48)
-      .def_static("elements_per_bay_for", &DiscreteSupportTrack::elements_per_bay_for,
-                  "max_frequency_hz"_a,
+      .def_static("elements_per_bay_for",
+                  py::overload_cast<modalcpp::BandLimit, const modalcpp::RailProperties&,
+                                    double>(&DiscreteSupportTrack::elements_per_bay_for),
+                  "band"_a,
                   py::arg_v("rail", modalcpp::RailProperties::uic60(), "RailProperties.uic60()"),
                   "spacing"_a = 0.6)
       .def_property_readonly("rail", &DiscreteSupportTrack::rail)
@@ -222,18 +241,14 @@ void register_track(py::module_& m) {
       .def("load_vector", &DiscreteSupportTrack::load_vector, "x"_a)
       .def("static_deflection", &DiscreteSupportTrack::static_deflection, "x"_a, "load"_a,
            release())
-      .def("receptance_array", &DiscreteSupportTrack::receptance, "x"_a, "f_hz"_a, release())
+      .def("receptance_array", &DiscreteSupportTrack::receptance, "f_hz"_a, "x"_a, release())
       .def("modal_track",
-           py::overload_cast<double, double, bool>(&DiscreteSupportTrack::modal_track,
-                                                   py::const_),
-           "max_frequency_hz"_a, "excitation_origin"_a, "residual_flexibility"_a = true,
-           release())
+           py::overload_cast<modalcpp::BandLimit, double, bool>(
+               &DiscreteSupportTrack::modal_track, py::const_),
+           "band"_a, "excitation_origin"_a, "include_residual"_a = true, release())
       .def("residual_band", &DiscreteSupportTrack::residual_band, "omega"_a, "shapes"_a,
            release())
       .def("static_flexibility", &DiscreteSupportTrack::static_flexibility, "x"_a, release())
-      .def("modal_track",
-           py::overload_cast<double>(&DiscreteSupportTrack::modal_track, py::const_),
-           "max_frequency_hz"_a, release())
       .def("describe", &DiscreteSupportTrack::describe);
 
   m.def("pinned_pinned_frequency_hz", &modalcpp::pinned_pinned_frequency_hz, "rail"_a,

@@ -30,7 +30,15 @@ void register_wheel(py::module_& m) {
                   py::overload_cast<const VectorXd&, const VectorXd&, const VectorXd&,
                                     const VectorXd&>(&ModalWheel::from_modes),
                   "omega"_a, "contact_shapes"_a, "damping"_a, "load_shapes"_a)
+      .def_static("from_modal_masses", &ModalWheel::from_modal_masses, "mass"_a, "omega"_a,
+                  "modal_masses"_a, "damping"_a)
       .def_static("representative", &ModalWheel::representative)
+      .def_static("representative_table",
+                  [] {
+                    const ModalWheel::ModalMassTable t = ModalWheel::representative_table();
+                    return py::dict("mass"_a = t.mass, "frequencies_hz"_a = t.frequencies_hz,
+                                    "modal_masses"_a = t.modal_masses, "damping"_a = t.damping);
+                  })
       .def_property_readonly("mode_count", &ModalWheel::mode_count)
       .def_property_readonly("omega", &ModalWheel::omega)
       .def_property_readonly("contact_shapes", &ModalWheel::contact_shapes)
@@ -59,35 +67,53 @@ void register_wheel(py::module_& m) {
       .def_readonly("displacement", &FeStaticSolution::displacement)
       .def_readonly("residual", &FeStaticSolution::residual)
       .def_readonly("balance", &FeStaticSolution::balance)
-      .def_readonly("refinements", &FeStaticSolution::refinements);
+      .def_readonly("refinements", &FeStaticSolution::refinements)
+      .def(py::pickle(
+          [](const FeStaticSolution& s) {
+            return py::make_tuple(s.displacement, s.residual, s.balance, s.refinements);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 4) throw std::runtime_error("FeStaticSolution: invalid pickle state");
+            FeStaticSolution s;
+            s.displacement = t[0].cast<VectorXd>();
+            s.residual = t[1].cast<double>();
+            s.balance = t[2].cast<double>();
+            s.refinements = t[3].cast<int>();
+            return s;
+          }));
 
-  py::class_<FeWheel::ResidualFlexibility>(m, "FeResidualFlexibility")
-      .def_readonly("contact", &FeWheel::ResidualFlexibility::contact)
-      .def_readonly("load", &FeWheel::ResidualFlexibility::load)
-      .def_readonly("static_contact", &FeWheel::ResidualFlexibility::static_contact);
-
+  const auto ref = py::return_value_policy::reference_internal;
   py::class_<FeWheel>(m, "FeWheel")
       .def(py::init<const SparseMatrix&, const SparseMatrix&, Index, std::vector<Index>,
-                    VectorXd, double, const VectorXd&, bool>(),
-           "mass"_a, "stiffness"_a, "contact_dof"_a, "load_dofs"_a, "load_weights"_a,
-           "max_frequency_hz"_a, "damping"_a, "residual_flexibility"_a = true,
-           py::call_guard<py::gil_scoped_release>())
-      .def_property_readonly("residual_flexibility",
-                             py::overload_cast<>(&FeWheel::residual_flexibility, py::const_))
-      .def("residual_flexibility_of", &FeWheel::residual_flexibility_of,
-           py::call_guard<py::gil_scoped_release>())
+                    VectorXd, modalcpp::BandLimit, const VectorXd&, bool>(),
+           "mass"_a, "stiffness"_a, "contact_dof"_a, "load_dofs"_a, "load_weights"_a, "band"_a,
+           "damping"_a, "include_residual"_a = true, py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("include_residual", &FeWheel::include_residual)
+      .def_property_readonly("residual_flexibility", &FeWheel::residual_flexibility)
+      .def_property_readonly("load_residual_flexibility", &FeWheel::load_residual_flexibility)
+      .def_property_readonly("static_flexibility", &FeWheel::static_flexibility)
       .def_property_readonly("dof", &FeWheel::dof)
       .def_property_readonly("contact_dof", &FeWheel::contact_dof)
       .def_property_readonly("load_dofs", &FeWheel::load_dofs)
-      .def_property_readonly("load_weights", &FeWheel::load_weights)
+      .def_property_readonly("load_weights", &FeWheel::load_weights, ref)
       .def_property_readonly("modal_wheel", &FeWheel::modal_wheel)
-      .def_property_readonly("omega", [](const FeWheel& w) { return w.modes().omega(); })
+      // Views of the band's arrays (read-only, kept alive by the wheel; no copy).
+      .def_property_readonly(
+          "omega", [](const FeWheel& w) -> const VectorXd& { return w.modes().omega(); }, ref)
       .def_property_readonly("frequency_hz",
                              [](const FeWheel& w) { return w.modes().frequency_hz(); })
-      .def_property_readonly("shapes", [](const FeWheel& w) { return w.modes().shapes(); })
-      .def_property_readonly("is_rigid", [](const FeWheel& w) { return w.modes().is_rigid(); })
-      .def_property_readonly("residuals",
-                             [](const FeWheel& w) { return w.modes().residuals(); })
+      .def_property_readonly(
+          "shapes", [](const FeWheel& w) -> const Eigen::MatrixXd& { return w.modes().shapes(); },
+          ref)
+      .def_property_readonly(
+          "is_rigid",
+          [](const FeWheel& w) -> const Eigen::Array<bool, Eigen::Dynamic, 1>& {
+            return w.modes().is_rigid();
+          },
+          ref)
+      .def_property_readonly(
+          "residuals", [](const FeWheel& w) -> const VectorXd& { return w.modes().residuals(); },
+          ref)
       .def_property_readonly("sturm_count",
                              [](const FeWheel& w) { return w.modes().report().sturm_count; })
       .def_property_readonly("solve_log", [](const FeWheel& w) { return w.modes().report().log; })

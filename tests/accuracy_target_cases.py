@@ -23,7 +23,7 @@ DIP = dict(total_angle=0.02, half_length=0.5, position=0.6)  # bottom at 0.6 m (
 
 def _fe_wheel_model() -> mc.ImpactModel:
     M, K, dofs = load_fe_model(FE_MODEL)
-    wheel = mc.ModalWheel.from_fe(M, K, dofs["contact"][0], load_dof=dofs["hub"])
+    wheel = mc.ModalWheel.from_fe(M, K, dofs["contact"][0], load_dofs=dofs["hub"])
     return mc.ImpactModel(wheel, excitation=mc.DippedJoint(**DIP))
 
 

@@ -1,6 +1,8 @@
 """Independent numpy/scipy reference of the modal-wheel / two-layer-track impact model.
 
-Written from the physics (paper section 3.3 and ``shared/reference/wheel-rail.md``),
+Written from the physics (paper section 3.3; Hertz contact after K.L. Johnson, Contact
+Mechanics, 1985; the wheel-centre trajectory over a joint as in T.X. Wu, D.J. Thompson,
+J. Sound Vib. 267 (2003) 485-496),
 without reading or importing the C++ engine, so that it can serve as an independent
 check of it and as the scipy/numpy side of a benchmark.
 

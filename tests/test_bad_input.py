@@ -39,7 +39,11 @@ def test_solve_modes_bad_matrices(M, K, exc, pattern):
         ({"count": 1.5}, TypeError, "^count: expected an integer"),
         ({"max_omega": 0.1}, ValueError, "^max_omega: selects no mode"),
         ({"max_omega": -1.0}, ValueError, "^max_omega: must be non-negative"),
-        ({"count": 1, "max_omega": 3.0}, ValueError, "^count: give either"),
+        ({"count": 1, "max_omega": 3.0}, ValueError,
+         "^count: give at most one of count, max_omega and max_frequency_hz"),
+        ({"max_frequency_hz": 1e-3}, ValueError, "^max_frequency_hz: selects no mode"),
+        ({"max_omega": 3.0, "max_frequency_hz": 0.5}, TypeError,
+         "^max_omega: give either max_omega or max_frequency_hz, not both"),
         ({"max_omega": "high"}, TypeError, "^max_omega: expected a real number"),
     ],
 )

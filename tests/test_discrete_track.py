@@ -80,7 +80,7 @@ def test_receptance_equals_a_dense_scipy_solve(small):
     for x in (3.3, 3.0, 3.17):
         nx = load_vector(x, M.shape[0], (M.shape[0] - 11) // 2, L, phi)
         ref = np.array([nx @ np.linalg.solve(Kc - (2 * np.pi * fi) ** 2 * M, nx) for fi in f])
-        got = small.receptance(x, f)
+        got = small.receptance(f, x=x)
         assert np.max(np.abs(got - ref) / np.abs(ref)) < 1e-9
 
 
@@ -106,8 +106,8 @@ def test_modal_track_frequencies_and_damping_equal_scipy_eigh(small):
 def test_pinned_pinned_peak_at_mid_span_near_the_estimate():
     t = DiscreteSupportTrack(bays=20, elements_per_bay=6)
     f = np.arange(800.0, 1300.0, 2.0)
-    hm = np.abs(t.receptance(10.5 * 0.6, f))
-    hs = np.abs(t.receptance(10 * 0.6, f))
+    hm = np.abs(t.receptance(f, x=10.5 * 0.6))
+    hs = np.abs(t.receptance(f, x=10 * 0.6))
     f_pp = f[np.argmax(hm)]
     assert 0 < np.argmax(hm) < f.size - 1
     assert f_pp == pytest.approx(pinned_pinned_frequency_hz(), rel=0.1)
@@ -160,9 +160,11 @@ def test_bad_input():
         DiscreteSupportTrack(support=s, bays=10)
     t = DiscreteSupportTrack(bays=6, elements_per_bay=4)
     with pytest.raises(ValueError, match="^x:"):
-        t.receptance(-1.0, [100.0])
+        t.receptance([100.0], x=-1.0)
     with pytest.raises(TypeError, match="^f_hz:"):
-        t.receptance(1.0, "100")
+        t.receptance("100", x=1.0)
+    with pytest.raises(TypeError):  # the 0.1 order receptance(x, f_hz): x is by keyword now
+        t.receptance(1.0, [100.0])
     with pytest.raises(ValueError, match="^max_frequency_hz:"):
         t.modal_track(-1.0)
     with pytest.raises(ValueError, match="^excitation_origin:"):
@@ -196,8 +198,18 @@ def test_mesh_default_and_the_automatic_choice():
     assert DiscreteSupportTrack.elements_per_bay_for(5000.0) == 48
     assert DiscreteSupportTrack.elements_per_bay_for(3000.0) == 29
     assert DiscreteSupportTrack.elements_per_bay_for(50.0) == 12
-    t = DiscreteSupportTrack(bays=6, elements_per_bay=None, max_frequency_hz=3000.0)
+    t = DiscreteSupportTrack(bays=6, max_frequency_hz=3000.0)
     assert t.elements_per_bay == 29
     assert DiscreteSupportTrack(bays=6).elements_per_bay == 48
+    assert DiscreteSupportTrack(bays=6, max_omega=2 * np.pi * 3000.0).elements_per_bay == 29
+    assert DiscreteSupportTrack.elements_per_bay_for(max_omega=2 * np.pi * 5000.0) == 48
+    # The mesh or the band, not both (before 0.2.0 the band was silently ignored).
+    with pytest.raises(TypeError, match="^elements_per_bay: give either elements_per_bay or "
+                                        "max_frequency_hz"):
+        DiscreteSupportTrack(bays=6, elements_per_bay=12, max_frequency_hz=3000.0)
+    with pytest.raises(TypeError, match="^elements_per_bay: .* max_omega"):
+        DiscreteSupportTrack(bays=6, elements_per_bay=12, max_omega=1e4)
+    with pytest.raises(TypeError, match="^max_omega: give either max_omega or max_frequency_hz"):
+        DiscreteSupportTrack(bays=6, max_frequency_hz=3000.0, max_omega=1e4)
     with pytest.raises(ValueError, match="^max_frequency_hz"):
         DiscreteSupportTrack.elements_per_bay_for(0.0)

@@ -15,6 +15,7 @@ import scipy.sparse.linalg as sla  # noqa: E402
 
 import modalcpp as mc  # noqa: E402
 from modalcpp.fe_wheel import METHODS, FeWheel, load_fe_model  # noqa: E402
+from quoted import assert_quoted, at_most, document, rounds_to, table_row  # noqa: E402
 from modalcpp.quiet_start import (  # noqa: E402
     comparison_table,
     quiet_start_comparison,
@@ -118,8 +119,8 @@ def test_quiet_start_comparison_on_the_shipped_model(model):
     # Without the residual flexibility (the band's modes only): what P^T M misses.
     M, K, dofs = model
     wheel = FeWheel(M, K, dofs["contact"][0], dofs["hub"], max_frequency_hz=5000.0,
-                    damping=1e-3, residual_flexibility=False)
-    rows = {r.method: r for r in quiet_start_comparison(wheel, load=W, t_end=0.02)}
+                    damping=1e-3, include_residual=False)
+    rows = {r.method: r for r in quiet_start_comparison(wheel, load=W, t_end=0.03)}
     assert list(rows) == list(METHODS)
     assert rows["modal_equilibrium"].max_force_error < 1e-6 * W
     assert abs(rows["rigid_only"].initial_compression_error) < 1e-15
@@ -133,20 +134,48 @@ def test_quiet_start_comparison_on_the_shipped_model(model):
     missing = (wheel.shapes @ (wheel.shapes.T @ (M @ x)))[c] - x[c]
     assert rows["mass"].initial_compression_error == pytest.approx(missing, rel=1e-8)
     assert missing > 1e-6
-    assert rows["mass"].max_force_error == pytest.approx(14.6e3, abs=50.0)
     table = comparison_table(list(rows.values()))
     assert table.count("\n") == 5 and "rigid_only" in table
+    # docs/fe_wheel.md's table (RK4, dt = 2 us, 30 ms), every cell to its quoted digits;
+    # the exact start's cells are round-off, quoted as an order of magnitude.
+    assert "RK4, dt = 2 us, 30 ms" in document("fe_wheel.md")
+    for method, label in (("mass", "mass (P^T M)"), ("least_squares", "least_squares"),
+                          ("rigid_only", "rigid_only"), ("modal_equilibrium", "modal_equilibrium")):
+        r = rows[method]
+        got = (r.initial_compression_error * 1e6, r.max_force_error / 1e3, r.rms_force_error / 1e3)
+        for value, text in zip(got, table_row("fe_wheel.md", label)):
+            if method == "modal_equilibrium":
+                assert abs(value) < 10 * abs(float(text)) + 1e-300, (method, value, text)
+            else:
+                assert rounds_to(value, text), (method, value, text)
+    # ...and the README's sentence on the same three starts.
+    assert_quoted(rows["mass"].max_force_error / 1e3, "14.6", "README.md",
+                  "gives 14.6 kN of force disturbance on a level rail with the band's modes "
+                  "alone, against 17.8 kN for the unweighted least-squares fit and 22.5 kN")
+    assert rounds_to(rows["least_squares"].max_force_error / 1e3, "17.8")
+    assert rounds_to(rows["rigid_only"].max_force_error / 1e3, "22.5")
 
 
 def test_from_fe_runs_in_the_impact_model_with_rk4_and_cvode(model):
     M, K, dofs = model
-    wheel = mc.ModalWheel.from_fe(M, K, dofs["contact"][0], load_dof=dofs["hub"])
+    wheel = mc.ModalWheel.from_fe(M, K, dofs["contact"][0], load_dofs=dofs["hub"])
     assert wheel.mode_count == 18 and not wheel.load_at_contact
     im = mc.ImpactModel(wheel, excitation=mc.DippedJoint(0.02, 0.5, 0.6), speed=120 / 3.6)
-    rk4 = im.simulate(0.03, "rk4", dt=1e-6)
-    cv = im.simulate(0.03, "cvode", rtol=1e-8)
-    assert rk4.peak_force > 1.5 * W
-    assert cv.peak_force == pytest.approx(rk4.peak_force, rel=1e-3)
+    rk4 = im.simulate(0.03, "rk4", dt=1e-6, output_dt=1e-6)
+    cv = im.simulate(0.03, "cvode", rtol=1e-9, output_dt=1e-6)
+    # docs/large_models.md: the FE wheel over the default dipped joint on the two-layer
+    # track, RK4 peak 238.15 kN with the residual flexibility, 242.34 kN without; RK4 (1 us)
+    # and CVODE (rtol 1e-9) agree to 3e-8 on these peaks (2.8e-8 here, on the 1 us grid).
+    row = table_row("large_models.md", "FE wheel, default dipped joint (20 mrad, 120 km/h), "
+                                       "two-layer track, RK4 peak")
+    assert rounds_to(rk4.peak_force / 1e3, row[1].removesuffix(" kN")), (rk4.peak_force, row)
+    assert "agree to 3e-8 on these peaks with the residual on" in document("large_models.md")
+    assert at_most(abs(cv.peak_force / rk4.peak_force - 1), "3e-8")
+    band_only = mc.ImpactModel(mc.ModalWheel.from_fe(M, K, dofs["contact"][0],
+                                                     load_dofs=dofs["hub"], include_residual=False),
+                               excitation=mc.DippedJoint(0.02, 0.5, 0.6), speed=120 / 3.6)
+    assert rounds_to(band_only.simulate(0.03, "rk4", dt=1e-6).peak_force / 1e3,
+                     row[0].removesuffix(" kN"))
     # Level-rail quiet start (the default paper_transform): the force stays at W.
     quiet = mc.ImpactModel(wheel).simulate(0.005, "rk4", dt=2e-6)
     assert np.abs(quiet.contact_force - W).max() < 1e-6 * W
@@ -154,7 +183,7 @@ def test_from_fe_runs_in_the_impact_model_with_rk4_and_cvode(model):
 
 def test_from_fe_takes_dof_names_and_equals_the_fe_wheels_modal_wheel(model, wheel):
     M, K, dofs = model
-    named = mc.ModalWheel.from_fe(M, K, "contact", load_dof="hub", dofs=dofs)
+    named = mc.ModalWheel.from_fe(M, K, "contact", load_dofs="hub", dofs=dofs)
     np.testing.assert_array_equal(named.omega, wheel.modal_wheel().omega)
     np.testing.assert_array_equal(named.load_shapes, wheel.modal_wheel().load_shapes)
     with pytest.raises(ValueError, match="^contact_dof"):
@@ -171,7 +200,7 @@ def test_from_fe_with_dense_arrays_matches_from_modes():
     M = np.diag(m)
     full = mc.solve_modes(M, K)
     f_max = float(full.omega[3] + full.omega[4]) / (4 * np.pi)  # between modes 4 and 5
-    got = mc.ModalWheel.from_fe(M, K, 4, load_dof=0, max_frequency_hz=f_max, damping=2e-3)
+    got = mc.ModalWheel.from_fe(M, K, 4, load_dofs=0, max_frequency_hz=f_max, damping=2e-3)
     modes = mc.solve_modes(M, K, count=4)
     np.testing.assert_allclose(got.omega, modes.omega, rtol=1e-9, atol=1e-9)
     # shapes up to sign: compare |phi| and the sign-free product phi psi
@@ -206,12 +235,18 @@ def test_bad_input(model, wheel):
         FeWheel(np.ones((3, 4)), K, c)
     with pytest.raises(ValueError, match="^K:"):
         FeWheel(M, np.eye(3), c)
-    with pytest.raises(ValueError, match="^load_dof: unknown DOF name 'hub'"):
+    with pytest.raises(ValueError, match="^load_dofs: unknown DOF name 'hub'"):
         FeWheel(M, K, c, "hub")  # a name needs a DOF map (dofs=...)
     with pytest.raises(ValueError, match="^contact_dof: unknown DOF name 'rim'"):
         FeWheel(M, K, "rim", dofs={"hub": [0]})
-    with pytest.raises(TypeError, match="^load_dof:"):
+    with pytest.raises(TypeError, match="^load_dofs:"):
         FeWheel(M, K, c, object())
+    with pytest.raises(TypeError, match="^load_dof: renamed to load_dofs"):
+        FeWheel(M, K, c, load_dofs=dofs["hub"])
+    with pytest.raises(TypeError, match="^residual_flexibility: renamed to include_residual"):
+        FeWheel(M, K, c, dofs["hub"], residual_flexibility=False)
+    with pytest.raises(TypeError, match="^max_omega: give either max_omega or max_frequency_hz"):
+        FeWheel(M, K, c, dofs["hub"], max_frequency_hz=5000.0, max_omega=3e4)
     with pytest.raises(TypeError, match="^contact_dof:"):
         FeWheel(M, K, 1.5)
     with pytest.raises(ValueError, match="^method:"):

@@ -7,6 +7,7 @@ import pytest
 
 import modalcpp as mc
 import reference_impact as ref
+from quoted import assert_quoted, rounds_to
 from thread_helpers import in_two_threads
 
 REF_TRACK = dict(rail_mass=39.8, pad_stiffness=5.81e8, pad_damping=7.35e4, sleeper_mass=362.0,
@@ -40,6 +41,11 @@ def test_default_case_agrees_with_independent_reference(default_runs, which):
     assert rms < 5e-3 * reference["peak_force"]
     # much tighter in fact: same model, independent code
     assert abs(res.peak_force / reference["peak_force"] - 1) < 1e-5
+    # The README quotes both to 0.1 N (the earlier fit's track values).
+    assert_quoted(reference["peak_force"], "289 549.5", "README.md",
+                  "gives 289 549.5 N and modalcpp 289 549.5 N (RK4 and CVODE, agreement "
+                  "better than 1e-5)")
+    assert rounds_to(res.peak_force, "289 549.5"), res.peak_force
 
 
 def test_rk4_and_cvode_agree_on_default_case(default_runs):

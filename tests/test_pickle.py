@@ -138,9 +138,10 @@ def test_modal_track_roundtrip(discrete):
               "has_residual_flexibility"):
         np.testing.assert_array_equal(getattr(mt2, f), getattr(mt, f))
     assert mt.has_residual_flexibility  # the default of modal_track
-    off = roundtrip(discrete.modal_track(2000.0, residual_flexibility=False))
+    off = roundtrip(discrete.modal_track(2000.0, include_residual=False))
     assert not off.has_residual_flexibility and off.residual_band.size == 0
-    bare = roundtrip(_core.DiscreteSupportTrack.modal_track(discrete, 2000.0))
+    bare = roundtrip(_core.DiscreteSupportTrack.modal_track(
+        discrete, _core.BandLimit.max_frequency_hz(2000.0), discrete.default_excitation_origin))
     assert isinstance(bare, _core.ModalTrack) and bare.mode_count == mt.mode_count
     e = mc.DippedJoint(0.02, 0.1, 0.15)
     assert_same_run(mc.ImpactModel(track=mt, excitation=e), mc.ImpactModel(track=mt2, excitation=e))

@@ -46,7 +46,8 @@ def v_trajectory():
 
 # ----------------------------------------------------------------------------- closed forms
 def rational_track_receptance(w, m_r, k_p, c_p, m_s, k_b, c_b):
-    """Rational receptance of the equivalent track, coefficients from wheel-rail.md."""
+    """Rational receptance of the equivalent track, its coefficients expanded by hand from
+    the two-mass equations of motion (rail on pad over sleeper on ballast)."""
     s = 1j * w
     a4 = m_r * m_s
     a3 = m_r * (c_p + c_b) + m_s * c_p
@@ -156,7 +157,7 @@ def test_linearised_coupled_transfer_matches_receptances():
     -1 / (alpha_W + alpha_R + 1/k_H) with eq. (26) and the rational track receptance."""
     model = ri.assemble(ri.default_wheel(), ri.two_layer_track(**TRACK), W, CH)
     kH = 1.5 * CH ** (2 / 3) * W ** (1 / 3)
-    assert kH == pytest.approx(1.44e9, rel=3e-3)          # value quoted in wheel-rail.md
+    assert kH == pytest.approx(1.44e9, rel=3e-3)          # linearised Hertz stiffness at W
     Alin = model.A + kH * np.outer(model.h, model.cvec)
     n = Alin.shape[0]
     om, ph, ze = ri.default_wheel()
@@ -173,7 +174,7 @@ def test_initial_state_static_values():
     model = ri.assemble()
     s0 = ri.initial_state(model, ri.level_rail(), V, 0.0)
     delta0 = (W / CH) ** (2 / 3)
-    assert delta0 == pytest.approx(0.104e-3, rel=5e-3)     # wheel-rail.md: 0.104 mm
+    assert delta0 == pytest.approx(0.104e-3, rel=5e-3)     # Hertz: (W / c_h)^(2/3) = 0.104 mm
     xr0 = W / TRACK["k_b"] + W / TRACK["k_p"]
     assert s0[0] * (1 / math.sqrt(600)) == pytest.approx(xr0 + delta0, rel=1e-14)
     assert np.all(s0[1:26] == 0.0)
@@ -265,7 +266,7 @@ def test_parabolic_dip_trajectory_closed_form():
     np.testing.assert_allclose(exc.slope(x), [-zp(xi) for xi in cf[:, 1]], rtol=0, atol=1e-10)
     jump = exc.slope(np.array([xj + 1e-13]))[0] - exc.slope(np.array([xj - 1e-13]))[0]
     assert jump == pytest.approx(-2 * abs(zp(xi_bot)), rel=1e-9)
-    # vertical velocity jump ~ 2 alpha V = 0.67 m/s (wheel-rail.md), slightly less because
+    # vertical velocity jump ~ 2 alpha V = 0.67 m/s (the kink's slope change times V), less because
     # the contact points sit a few mm up the flanks
     assert abs(jump) * V == pytest.approx(ang * V, rel=0.02)
     assert abs(jump) * V < ang * V

@@ -14,6 +14,7 @@ import scipy.sparse.linalg as sla
 import modalcpp as mc
 from modalcpp.fe_wheel import FeWheel, load_fe_model
 from modalcpp.quiet_start import quiet_start_comparison
+from quoted import rounds_to, table_row
 
 ROOT = pathlib.Path(__file__).parents[1]
 MODEL = ROOT / "examples" / "models" / "disc_wheel"
@@ -75,25 +76,30 @@ def test_fe_wheel_residual_against_a_saddle_point_solve(model, wheel):
     psi = P[hub].mean(axis=0)
     flex = ~wheel.is_rigid
     w2 = wheel.omega[flex] ** 2
-    r = wheel.residual_flexibility_of()
-    assert r.static_contact == pytest.approx(x[c], rel=1e-8)
-    assert r.contact == pytest.approx(x[c] - np.sum(phi[flex] ** 2 / w2), rel=1e-7)
-    assert r.load == pytest.approx(x[hub].mean() - np.sum(phi[flex] * psi[flex] / w2),
-                                   rel=1e-6, abs=1e-9 * x[c])
+    r_cc, r_cl = wheel.residual_flexibility, wheel.load_residual_flexibility
+    assert wheel.static_flexibility == pytest.approx(x[c], rel=1e-8)
+    assert r_cc == pytest.approx(x[c] - np.sum(phi[flex] ** 2 / w2), rel=1e-7)
+    assert r_cl == pytest.approx(x[hub].mean() - np.sum(phi[flex] * psi[flex] / w2),
+                                 rel=1e-6, abs=1e-9 * x[c])
     # The 9.9 um of the 26.4 um contact deflection that the 5 kHz band misses.
-    assert W * (r.contact - r.load) == pytest.approx(9.89e-6, rel=0.01)
+    assert W * (r_cc - r_cl) == pytest.approx(9.89e-6, rel=0.01)
     mw = wheel.modal_wheel()
-    assert wheel.residual_flexibility
-    assert mw.residual_flexibility == r.contact and mw.load_residual_flexibility == r.load
+    assert wheel.include_residual is True
+    assert mw.residual_flexibility == r_cc and mw.load_residual_flexibility == r_cl
     # The receptance includes r_cc (a real constant on the modal sum).
-    off = mc.ModalWheel.from_fe(M, K, c, load_dof=hub, residual_flexibility=False)
+    off = mc.ModalWheel.from_fe(M, K, c, load_dofs=hub, include_residual=False)
     assert not off.has_residual_flexibility
     f = np.array([50.0, 800.0, 3000.0])
-    np.testing.assert_allclose(mw.receptance(f) - off.receptance(f), r.contact, rtol=1e-9)
-    on = mc.ModalWheel.from_fe(M, K, c, load_dof=hub)
-    assert on.residual_flexibility == r.contact
-    with pytest.raises(TypeError, match="^residual_flexibility"):
-        FeWheel(M, K, c, hub, residual_flexibility=1)
+    np.testing.assert_allclose(mw.receptance(f) - off.receptance(f), r_cc, rtol=1e-9)
+    on = mc.ModalWheel.from_fe(M, K, c, load_dofs=hub)
+    assert on.residual_flexibility == r_cc
+    with pytest.raises(TypeError, match="^include_residual"):
+        FeWheel(M, K, c, hub, include_residual=1)
+    # The FE model's values do not depend on the switch.
+    band_only = FeWheel(M, K, c, hub, include_residual=False)
+    assert band_only.include_residual is False
+    assert (band_only.residual_flexibility, band_only.load_residual_flexibility) == (r_cc, r_cl)
+    assert not band_only.modal_wheel().has_residual_flexibility
 
 
 def test_fe_wheel_mass_quiet_start_goal(wheel):
@@ -121,7 +127,7 @@ def test_modal_track_static_receptance_goal(track):
     """The issue's goal: the modal track's static receptance within 0.05 % of the FE
     model's anywhere along a bay (0.8 % short without the residual)."""
     on = track.modal_track(5000.0)
-    off = track.modal_track(5000.0, residual_flexibility=False)
+    off = track.modal_track(5000.0, include_residual=False)
     K = track.stiffness.tocsc()
     x0 = 5 * track.spacing
     xs = x0 + track.spacing * np.linspace(0.0, 1.0, 25)
@@ -130,9 +136,9 @@ def test_modal_track_static_receptance_goal(track):
         n = track.load_vector(x)
         fe = n @ sla.spsolve(K, n)
         assert track.static_flexibility(x) == pytest.approx(fe, rel=1e-10)
-        err_on.append(abs(on.receptance_at(x, 0.0)[0].real / fe - 1))
-        err_off.append(abs(off.receptance_at(x, 0.0)[0].real / fe - 1))
-        assert on.residual_at(x) == pytest.approx(fe - off.receptance_at(x, 0.0)[0].real,
+        err_on.append(abs(on.receptance(0.0, x=x)[0].real / fe - 1))
+        err_off.append(abs(off.receptance(0.0, x=x)[0].real / fe - 1))
+        assert on.residual_at(x) == pytest.approx(fe - off.receptance(0.0, x=x)[0].real,
                                                   rel=1e-9)
     assert max(err_on) < 5e-4
     assert min(err_off) > 3e-3
@@ -152,7 +158,7 @@ def test_modal_track_level_rail_quiet_start_with_residual(track):
 
 
 def test_residual_off_is_the_band_only_track(track):
-    a = track.modal_track(3000.0, residual_flexibility=False)
+    a = track.modal_track(3000.0, include_residual=False)
     b = mc.ModalTrack(a.omega, a.damping, a.rail_shapes, a.element_length, a.shear_parameter,
                       a.excitation_origin, a.end_margin)
     e = mc.DippedJoint(0.02, 0.5, 0.6)
@@ -163,8 +169,8 @@ def test_residual_off_is_the_band_only_track(track):
     with pytest.raises(ValueError, match="^residual_band"):
         mc.ModalTrack(a.omega, a.damping, a.rail_shapes, a.element_length, a.shear_parameter,
                       a.excitation_origin, a.end_margin, np.zeros((4, 4)))
-    with pytest.raises(TypeError, match="^residual_flexibility"):
-        track.modal_track(3000.0, residual_flexibility="yes")
+    with pytest.raises(TypeError, match="^include_residual"):
+        track.modal_track(3000.0, include_residual="yes")
 
 
 def test_modal_wheel_from_modes_with_residual():
@@ -185,10 +191,57 @@ def test_fe_wheel_pickles_with_its_option(model):
 
     M, K, dofs = model
     for flag in (True, False):
-        w = FeWheel(M, K, "contact", "hub", dofs=dofs, residual_flexibility=flag)
+        w = FeWheel(M, K, "contact", "hub", dofs=dofs, include_residual=flag)
         w2 = pickle.loads(pickle.dumps(w))
-        assert w2.residual_flexibility == flag
+        assert w2.include_residual == flag
+        assert w2.residual_flexibility == w.residual_flexibility
         a, b = w.modal_wheel(), w2.modal_wheel()
         np.testing.assert_array_equal(a.omega, b.omega)
         assert a.residual_flexibility == b.residual_flexibility
         assert a.load_residual_flexibility == b.load_residual_flexibility
+
+
+def _band_only(mt: mc.ModalTrack) -> mc.ModalTrack:
+    """The same modes without the residual band (test_residual_off_is_the_band_only_track:
+    bit for bit the track modal_track(include_residual=False) gives)."""
+    return mc.ModalTrack(mt.omega, mt.damping, mt.rail_shapes, mt.element_length,
+                         mt.shear_parameter, mt.excitation_origin, mt.end_margin)
+
+
+@pytest.mark.slow
+def test_the_large_models_table_of_dipped_joint_peaks(model):
+    """docs/large_models.md, "What it changes": every RK4 peak (1 us) of the default dipped
+    joint in the table, without and with the residual flexibility, and the change, to the
+    quoted digits (the default 48-element track and the old 12-element mesh)."""
+    M, K, dofs = model
+    case = mc.ImpactCase()
+    fe = {inc: mc.ModalWheel.from_fe(M, K, dofs["contact"][0], load_dofs=dofs["hub"],
+                                     include_residual=inc) for inc in (False, True)}
+    rep = mc.ModalWheel.representative()
+    tracks = {}
+    for epb in (48, 12):
+        with_residual = mc.DiscreteSupportTrack(elements_per_bay=epb).modal_track(5000.0)
+        tracks[epb] = {True: with_residual, False: _band_only(with_residual)}
+
+    def peak(wheel, track=None):
+        m = mc.ImpactModel(wheel, track, excitation=case.excitation(), speed=case.speed)
+        return m.simulate(case.duration(), "rk4", dt=1e-6, output_dt=1e-6).peak_force
+
+    rows = {
+        "FE wheel, default dipped joint (20 mrad, 120 km/h), two-layer track, RK4 peak":
+            lambda inc: peak(fe[inc]),
+        "FE wheel, the same on the default discrete modal track":
+            lambda inc: peak(fe[inc], tracks[48][inc]),
+        "FE wheel, the same on the old 12-element mesh":
+            lambda inc: peak(fe[inc], tracks[12][inc]),
+        "representative wheel, default dipped joint, default discrete modal track "
+        "(48 el./bay), RK4 peak": lambda inc: peak(rep, tracks[48][inc]),
+        "the same on the old 12-element mesh": lambda inc: peak(rep, tracks[12][inc]),
+    }
+    for label, run in rows.items():
+        without, with_, change = table_row("large_models.md", label)
+        a, b = run(False), run(True)
+        assert rounds_to(a / 1e3, without.removesuffix(" kN")), (label, a, without)
+        assert rounds_to(b / 1e3, with_.removesuffix(" kN")), (label, b, with_)
+        percent = change.replace("*", "").split(" %")[0]
+        assert rounds_to(100 * (b / a - 1), percent), (label, 100 * (b / a - 1), change)

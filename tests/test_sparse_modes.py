@@ -122,6 +122,12 @@ def test_band_matches_scipy_eigsh_shift_invert():
     np.testing.assert_allclose(modes.omega[flexible] ** 2, lam[:n_band][flexible], rtol=1e-8)
     assert np.all(modes.frequency_hz <= f_max)
     np.testing.assert_allclose(modes.frequency_hz, modes.omega / (2 * np.pi))
+    # The band in Hz is the band up to max_omega = 2 pi f (the C++ converts it): the same
+    # modes bit for bit, through solve_sparse_modes too (it took only max_omega before).
+    by_omega = solve_sparse_modes(M, K, max_omega=2 * np.pi * f_max)
+    by_hz = solve_sparse_modes(M, K, max_frequency_hz=f_max)
+    np.testing.assert_array_equal(by_hz.omega, by_omega.omega)
+    np.testing.assert_array_equal(by_hz.omega, modes.omega)
 
 
 def test_degenerate_ring_pairs_match_closed_form_and_dense_subspaces():
@@ -188,9 +194,11 @@ def test_transforms_and_receptance_match_numpy():
     zeta = 0.03
     H = sum(P[5, k] * P[17, k] / (modes.omega[k] ** 2 - w ** 2 + 2j * zeta * modes.omega[k] * w)
             for k in range(9))
-    np.testing.assert_allclose(modes.receptance(5, 17, f, damping=zeta), H, rtol=1e-12)
+    np.testing.assert_allclose(modes.receptance(f, 5, 17, damping=zeta), H, rtol=1e-12)
     with pytest.raises(ValueError, match="dof_out"):
-        modes.receptance(200, 0, f)
+        modes.receptance(f, 200, 0)
+    with pytest.raises(TypeError, match="^dof_in"):  # the 0.1 order (dof_out, dof_in, f_hz)
+        modes.receptance(5, 17, f)
 
 
 def test_free_free_refuses_stiffness_transform():
@@ -229,8 +237,10 @@ def test_bad_input_is_named():
         mc.solve_modes(M.astype(complex), K, count=3)
     with pytest.raises(TypeError, match="ncv"):
         mc.solve_modes(M.toarray(), K.toarray(), count=3, ncv=10)
-    with pytest.raises(ValueError, match="^max_frequency_hz:"):
+    with pytest.raises(TypeError, match="^max_omega: give either max_omega or max_frequency_hz"):
         mc.solve_modes(M, K, max_omega=1.0, max_frequency_hz=1.0)
+    with pytest.raises(TypeError, match="^max_omega: give either"):
+        solve_sparse_modes(M, K, max_omega=1.0, max_frequency_hz=1.0)
     with pytest.raises(ValueError, match="^start_vector:"):
         mc.solve_modes(M, K, count=3, start_vector=np.ones(3))
 

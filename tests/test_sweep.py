@@ -54,6 +54,17 @@ def test_rows_are_the_row_major_product_and_match_direct_simulations(serial):
         assert row.contact_loss_time == pytest.approx(float(np.sum(loss[:, 1] - loss[:, 0])),
                                                       rel=0, abs=0)
         assert row.p2_force == res.low_pass_peak(100.0)
+    # ... and every row against the independent numpy/scipy model (classical RK4 at the
+    # same step, scipy's filtfilt for P2): not the code under test.
+    for row in serial.itertuples():
+        ref = h.reference_metrics(row.speed_kmh, row.angle_mrad)
+        assert row.peak_force == pytest.approx(ref["peak_force"], rel=h.REFERENCE_RTOL)
+        assert row.peak_time == pytest.approx(ref["peak_time"], abs=2e-8)
+        assert row.p2_force == pytest.approx(ref["p2_force"], rel=h.REFERENCE_RTOL)
+        assert row.min_force == pytest.approx(ref["min_force"],
+                                              abs=2 * h.REFERENCE_RTOL * row.peak_force)
+        # the reference counts whole samples out of contact; modalcpp locates the events
+        assert row.contact_loss_time == pytest.approx(ref["contact_loss_time"], abs=h.DT)
     # the physics a maintenance study looks for: force rises with angle and speed; the
     # steep fast joints lose contact
     assert (np.diff(serial.peak_force.values[:3]) > 0).all()

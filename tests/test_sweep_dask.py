@@ -83,8 +83,8 @@ def test_dask_gives_the_serial_table_with_failures_and_the_store(client, tmp_pat
 
 
 def test_the_sweep_command_runs_on_a_scheduler_address(client, tmp_path, capsys):
-    args = ["sweep", "--speed-kmh", "100,160", "--angle-mrad", "10", "--half-length", "0.2",
-            "--position", "0.25", "--t-end", "0.015", "--dt", "5e-6", "--quiet", "--out",
+    args = ["sweep", "--speed-kmh", "100,160", "--angle-mrad", "10", "--half-length-mm", "200",
+            "--position-mm", "250", "--t-end", "0.015", "--dt", "5e-6", "--quiet", "--out",
             str(tmp_path)]
     assert main(args + ["--scheduler", client.scheduler.address]) == 0
     assert "2 cases: 2 computed" in capsys.readouterr().out

@@ -4,7 +4,7 @@
   impact      one wheel/rail impact case: figure, time history (CSV, NPZ), JSON summary
   accuracy    RK4 and CVODE accuracy studies of one case: tables, figures, a verdict
   modes       the band of modes of FE matrices (Matrix Market): table, NPZ, receptance plot
-  sweep       a study of impact cases over a grid (threads or Dask, resumable):
+  sweep       a study of impact cases over a grid (threads, processes or Dask, resumable):
               results.csv and peak-force figures
 """
 
@@ -59,8 +59,8 @@ def add_case_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--joint", choices=JOINTS, default=d.joint, help="irregularity type (%(default)s)")
     g.add_argument("--angle-mrad", type=float, default=d.angle_mrad,
                    help="dipped joint: total dip angle, mrad (%(default)s)")
-    g.add_argument("--half-length", type=float, default=d.half_length,
-                   help="dipped joint: length bent down each side, m (%(default)s)")
+    g.add_argument("--half-length-mm", type=float, default=d.half_length_mm,
+                   help="dipped joint: length bent down each side, mm (%(default)s)")
     g.add_argument("--shape", choices=("parabolic", "straight"), default=d.shape,
                    help="dipped joint shape (%(default)s)")
     g.add_argument("--height-mm", type=float, default=d.height_mm,
@@ -69,21 +69,43 @@ def add_case_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--flat-length-mm", type=float, default=d.flat_length_mm,
                    help="wheel flat: chord length, mm (%(default)s)")
     g.add_argument("--rounded", action="store_true", help="wheel flat: worn (cosine) shape")
-    g.add_argument("--position", type=float, default=None,
-                   help="joint position along the rail, m (default: half-length + 0.1 m)")
+    g.add_argument("--position-mm", type=float, default=None,
+                   help="joint position along the rail, mm (default: half-length + 100 mm)")
     g.add_argument("--load", type=float, default=d.load, help="static wheel load, N (%(default)s)")
     g.add_argument("--c-h", type=float, default=d.c_h, help="Hertz constant, N/m^1.5 (%(default)s)")
     g.add_argument("--track", choices=("uic60_medium", "lumped"), default=d.track,
                    help="track model (%(default)s)")
     g.add_argument("--t-end", type=float, default=None,
                    help="simulated time, s (default: until the wheel is 0.4 m past the joint)")
+    add_renamed_options(p, {"--half-length": "--half-length-mm", "--position": "--position-mm"})
+
+
+class _Renamed(argparse.Action):
+    """An option renamed in 0.2.0: one clear line naming the new one (and, without this,
+    argparse would take the old spelling as an abbreviation of the new one, in the new
+    option's unit)."""
+
+    def __init__(self, option_strings, dest, new: str, **kwargs):
+        self.new = new
+        super().__init__(option_strings, dest, nargs="?", help=argparse.SUPPRESS, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser.error(f"{option_string}: renamed to {self.new}")
+
+
+def add_renamed_options(p: argparse.ArgumentParser, renames: dict[str, str]) -> None:
+    """Old option -> new option (with its unit or meaning): refused, naming the new one."""
+    for old, new in renames.items():
+        p.add_argument(old, action=_Renamed, new=new, dest=f"_renamed_{old.strip('-')}",
+                       default=None)
 
 
 def case_from_args(args: argparse.Namespace) -> ImpactCase:
     return ImpactCase(speed_kmh=args.speed_kmh, joint=args.joint, angle_mrad=args.angle_mrad,
-                      half_length=args.half_length, shape=args.shape, height_mm=args.height_mm,
-                      width_mm=args.width_mm, flat_length_mm=args.flat_length_mm,
-                      rounded=args.rounded, position=args.position, load=args.load, c_h=args.c_h,
+                      half_length_mm=args.half_length_mm, shape=args.shape,
+                      height_mm=args.height_mm, width_mm=args.width_mm,
+                      flat_length_mm=args.flat_length_mm, rounded=args.rounded,
+                      position_mm=args.position_mm, load=args.load, c_h=args.c_h,
                       track=args.track, t_end=args.t_end)
 
 
@@ -208,8 +230,8 @@ def _modes(args: argparse.Namespace) -> int:
         raise ValueError(f"--damping: must be non-negative, got {args.damping}")
     if args.max_frequency_hz is not None and not args.max_frequency_hz > 0:
         raise ValueError(f"--max-frequency-hz: must be positive, got {args.max_frequency_hz}")
-    w = None if args.max_frequency_hz is None else 2 * np.pi * args.max_frequency_hz
-    modes = solve_sparse_modes(M, K, count=args.count, max_omega=w)
+    w = args.max_frequency_hz
+    modes = solve_sparse_modes(M, K, count=args.count, max_frequency_hz=w)
     r = modes.report
     print(f"{M.shape[0]} DOFs; {modes.count} modes "
           + (f"up to {args.max_frequency_hz:g} Hz" if w is not None else f"(the lowest {args.count})")
@@ -232,7 +254,7 @@ def _modes(args: argparse.Namespace) -> int:
         flex = modes.frequency_hz[~modes.is_rigid]
         f_low = 0.1 * flex.min() if flex.size else f_top / 1000
         f = np.geomspace(min(f_low, f_top / 100), f_top, 2000)
-        H = modes.receptance(dof, dof, f, damping=args.damping)
+        H = modes.receptance(f, dof, dof, damping=args.damping)
         np.savetxt(out / "receptance.csv", np.column_stack([f, np.abs(H), np.angle(H, deg=True)]),
                    delimiter=",", header="f_hz,abs_m_per_N,phase_deg", comments="")
         written.append("receptance.csv")
@@ -308,7 +330,7 @@ def _sweep(args: argparse.Namespace) -> int:
         options["dt"] = args.dt
     else:
         options.update(variant=args.variant, rtol=args.rtol)
-    client = None
+    client = pool = None
     if args.scheduler is not None:
         try:
             from distributed import Client
@@ -316,16 +338,27 @@ def _sweep(args: argparse.Namespace) -> int:
             raise ValueError("--scheduler: needs dask.distributed: pip install "
                              "'modalcpp[dask]'") from None
         client = executor = Client(args.scheduler)
-    elif args.workers < 1:
-        raise ValueError(f"--workers: must be >= 1, got {args.workers}")
+    elif args.processes is not None:
+        if args.processes < 1:
+            raise ValueError(f"--processes: must be >= 1, got {args.processes}")
+        import concurrent.futures
+        import multiprocessing
+
+        # spawn: fresh interpreters, not forks of this one (its BLAS and other threads)
+        pool = executor = concurrent.futures.ProcessPoolExecutor(
+            args.processes, mp_context=multiprocessing.get_context("spawn"))
+    elif args.threads < 1:
+        raise ValueError(f"--threads: must be >= 1, got {args.threads}")
     else:
-        executor = None if args.workers == 1 else args.workers
+        executor = None if args.threads == 1 else args.threads
     try:
         table = sweep(base, grid, t_end=None, method=args.method, executor=executor,
                       store=out / "store", progress=not args.quiet, **options)
     finally:
         if client is not None:
             client.close()
+        if pool is not None:
+            pool.shutdown()
     written = ["results.csv"]
     table.to_csv(out / "results.csv", index=False)
     try:
@@ -416,7 +449,8 @@ def build_parser() -> argparse.ArgumentParser:
     mod.set_defaults(func=_modes)
 
     swp = sub.add_parser(
-        "sweep", help="a study over a grid of impact cases (threads or Dask, resumable)",
+        "sweep", help="a study over a grid of impact cases (threads, processes or Dask, "
+                      "resumable)",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
         description="Every combination of the given parameter values (start:stop:count, "
                     "a,b,c or one number; the others keep the Example 3 defaults), each case "
@@ -450,11 +484,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="output interval, s (default: dt for RK4, 1e-5 s for CVODE)")
     r = swp.add_argument_group("where the cases run")
     w = r.add_mutually_exclusive_group()
-    w.add_argument("--workers", type=int, default=1,
+    w.add_argument("--threads", type=int, default=1,
                    help="threads in this process (the integrators release the GIL)")
+    w.add_argument("--processes", type=int, default=None, metavar="N",
+                   help="a pool of N worker processes on this machine")
     w.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="a Dask scheduler, e.g. tcp://10.0.0.5:8786 (pip install "
                         "'modalcpp[dask]')")
+    add_renamed_options(swp, {
+        "--workers": "--threads (threads in this process; --processes N for worker "
+                     "processes, --scheduler for Dask)",
+        "--half-length": "--half-length-mm", "--position": "--position-mm"})
     swp.add_argument("--quiet", action="store_true", help="no progress bar")
     swp.add_argument("--out", default="out/sweep", help="output directory (and its store)")
     return parser

@@ -9,6 +9,7 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, as_scalar
+from ._spelling import as_switch
 from .fe_io import resolve_dofs
 from .sparse_modes import as_csc
 
@@ -38,23 +39,19 @@ def dof_list(value, name: str, dofs: dict | None) -> list[int]:
     return [int(i) for i in resolve_dofs(value, dofs, name=name)]
 
 
-def fe_wheel_impl(M, K, contact_dof, load_dof, load_weights, max_frequency_hz, damping,
-                  dofs: dict | None, residual_flexibility: bool = True) -> _core.FeWheel:
+def fe_wheel_impl(M, K, contact_dof, load_dofs, load_weights, band: _core.BandLimit, damping,
+                  dofs: dict | None, include_residual: bool = True) -> _core.FeWheel:
     """The compiled FeWheel from Python arguments (see :class:`modalcpp.FeWheel`)."""
     m = as_sparse(M, "M")
     k = as_sparse(K, "K")
     if m.shape != k.shape:
         raise ValueError(f"K: has shape {k.shape} but M has {m.shape}; they must match")
-    loads = dof_list(load_dof, "load_dof", dofs)
+    loads = dof_list(load_dofs, "load_dofs", dofs)
     contact = dof_list(contact_dof, "contact_dof", dofs)
     if len(contact) != 1:
         raise ValueError(f"contact_dof: must select one DOF, got {len(contact)}")
     weights = (np.zeros(0) if load_weights is None
                else as_float_array(load_weights, "load_weights", 1))
     z = np.atleast_1d(as_float_array(damping, "damping", (0, 1)))
-    if not isinstance(residual_flexibility, (bool, np.bool_)):
-        raise TypeError("residual_flexibility: expected True or False, got "
-                        f"{type(residual_flexibility).__name__}")
-    return _core.FeWheel(m, k, contact[0], loads, weights,
-                         as_scalar(max_frequency_hz, "max_frequency_hz"), z,
-                         bool(residual_flexibility))
+    return _core.FeWheel(m, k, contact[0], loads, weights, band, z,
+                         as_switch(include_residual, "include_residual"))

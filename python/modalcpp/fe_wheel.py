@@ -15,6 +15,7 @@ import numpy as np
 from . import _core
 from ._arrays import as_scalar
 from ._fe_args import fe_wheel_impl
+from ._spelling import band_limit, renamed
 from .fe_io import read_dof_map, read_matrix_market
 from .wheel import ModalWheel
 
@@ -32,49 +33,71 @@ class FeWheel:
 
     ``contact_dof``: the vertical (radial) DOF of the contact point (positive down); an
     index, or a name in ``dofs`` (a named-DOF map, e.g. from :func:`load_fe_model`).
-    ``load_dof``: where the static load W acts (an int, a sequence of ints, e.g. the hub
+    ``load_dofs``: where the static load W acts (an int, a sequence of ints, e.g. the hub
     nodes, or None: at the contact point), shared by ``load_weights`` (summing to 1;
-    default equal shares). The band: modes up to ``max_frequency_hz`` (Hz), by sparse
+    default equal shares). The band: modes up to ``max_frequency_hz`` (Hz) or
+    ``max_omega`` (rad/s), at most one of the two (default 5000 Hz), by sparse
     shift-invert Lanczos with a Sturm-sequence check. ``damping``: modal damping ratio
-    (scalar, or one per mode of the band, rigid modes included).
-    ``residual_flexibility`` (default True): the modal wheel carries the residual static
+    (-, scalar, or one per mode of the band, rigid modes included).
+    ``include_residual`` (default True): the modal wheel carries the residual static
     flexibility of the modes above the band at the contact point
-    (:meth:`residual_flexibility_of`), in series with the Hertz spring in
+    (:attr:`residual_flexibility`), in series with the Hertz spring in
     :class:`modalcpp.ImpactModel`; False: the band's modes only.
+
+    Attributes: ``residual_flexibility`` r_cc and ``load_residual_flexibility`` r_cl (m/N,
+    the FE model's, computed whether or not the modal wheel carries them),
+    ``static_flexibility`` (m/N, the full model's at the contact point),
+    ``include_residual`` (bool); ``omega`` (rad/s), ``frequency_hz`` (Hz), ``shapes``,
+    ``is_rigid``, ``residuals`` of the band (read-only views).
     """
 
-    def __init__(self, M, K, contact_dof, load_dof=None, load_weights=None,
-                 max_frequency_hz: float = 5000.0, damping=1e-3, dofs: dict | None = None,
-                 residual_flexibility: bool = True) -> None:
-        self._impl = fe_wheel_impl(M, K, contact_dof, load_dof, load_weights,
-                                   max_frequency_hz, damping, dofs, residual_flexibility)
-        self._args = (M, K, contact_dof, load_dof, load_weights, max_frequency_hz, damping,
-                      dofs, residual_flexibility)
+    @renamed(load_dof="load_dofs",
+             residual_flexibility="include_residual (the switch; residual_flexibility now "
+                                  "only names the value in m/N)")
+    def __init__(self, M, K, contact_dof, load_dofs=None, load_weights=None,
+                 max_frequency_hz: float | None = None, damping=1e-3, dofs: dict | None = None,
+                 include_residual: bool = True, *, max_omega: float | None = None) -> None:
+        self._impl = fe_wheel_impl(M, K, contact_dof, load_dofs, load_weights,
+                                   band_limit(max_frequency_hz, max_omega), damping, dofs,
+                                   include_residual)
+        self._args = (M, K, contact_dof, load_dofs, load_weights, max_frequency_hz, damping,
+                      dofs, include_residual)
+        self._kwargs = {} if max_omega is None else {"max_omega": max_omega}
+        # omega / (2 pi), computed once (C++ computes it per call): a read-only array.
+        self._frequency_hz = np.array(self._impl.frequency_hz)
+        self._frequency_hz.flags.writeable = False
 
     def __reduce__(self):
         # From the constructor's arguments (the band is solved again, deterministically),
-        # residual_flexibility included.
-        return (FeWheel, self._args)
+        # include_residual included.
+        return (_rebuild, (self._args, self._kwargs))
 
     dof = property(lambda self: self._impl.dof, doc="number of DOFs n")
     contact_dof = property(lambda self: self._impl.contact_dof)
     load_dofs = property(lambda self: list(self._impl.load_dofs))
-    load_weights = property(lambda self: np.array(self._impl.load_weights))
-    omega = property(lambda self: np.array(self._impl.omega), doc="rad/s, ascending")
-    frequency_hz = property(lambda self: np.array(self._impl.frequency_hz), doc="Hz")
-    shapes = property(lambda self: np.array(self._impl.shapes), doc="(n, m), P^T M P = I")
-    is_rigid = property(lambda self: np.array(self._impl.is_rigid, dtype=bool))
-    residuals = property(lambda self: np.array(self._impl.residuals))
+    load_weights = property(lambda self: self._impl.load_weights, doc="(-), summing to 1")
+    omega = property(lambda self: self._impl.omega, doc="rad/s, ascending")
+    frequency_hz = property(lambda self: self._frequency_hz, doc="Hz, ascending")
+    shapes = property(lambda self: self._impl.shapes, doc="(n, m), P^T M P = I")
+    is_rigid = property(lambda self: self._impl.is_rigid)
+    residuals = property(lambda self: self._impl.residuals,
+                         doc="relative residual of each mode of the band (-)")
     sturm_count = property(lambda self: self._impl.sturm_count)
-    residual_flexibility = property(lambda self: self._impl.residual_flexibility,
-                                    doc="whether the modal wheel carries the residual flexibility")
-
-    def residual_flexibility_of(self):
-        """The residual static flexibility at the contact point, inertia-relief style (the
-        free-free body's elastic flexibility, its rigid-body inertia balancing the load):
-        ``contact`` r_cc and ``load`` r_cl (m/N; the full model's static flexibility less
-        the band's flexible modes), ``static_contact`` (m/N, the full model's)."""
-        return self._impl.residual_flexibility_of()
+    include_residual = property(lambda self: self._impl.include_residual,
+                                doc="whether the modal wheel carries the residual flexibility")
+    residual_flexibility = property(
+        lambda self: self._impl.residual_flexibility,
+        doc="r_cc (m/N): the residual static flexibility at the contact point, "
+            "inertia-relief style (the free-free body's elastic flexibility, its rigid-body "
+            "inertia balancing the load, less the band's flexible modes)")
+    load_residual_flexibility = property(
+        lambda self: self._impl.load_residual_flexibility,
+        doc="r_cl (m/N): the contact point's residual displacement per unit load at the "
+            "load DOFs")
+    static_flexibility = property(
+        lambda self: self._impl.static_flexibility,
+        doc="the full FE model's static (inertia-relief) flexibility at the contact point "
+            "(m/N)")
     solve_log = property(lambda self: self._impl.solve_log)
 
     @property
@@ -116,6 +139,11 @@ class FeWheel:
     def __repr__(self) -> str:
         return (f"FeWheel(dof={self.dof}, modes={self.mode_count}, "
                 f"rigid={int(self.is_rigid.sum())}, loads={len(self.load_dofs)})")
+
+
+def _rebuild(args: tuple, kwargs: dict) -> FeWheel:
+    """Unpickling: the FeWheel of these constructor arguments."""
+    return FeWheel(*args, **kwargs)
 
 
 def load_fe_model(folder) -> tuple:

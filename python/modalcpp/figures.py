@@ -46,12 +46,13 @@ def three_dof_figure(study: dict, path: str | pathlib.Path, title: str) -> pathl
     return save(fig, path)
 
 
-def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
-    """The paper's Fig. 5: magnitude of the radial point receptance at the contact point."""
+def wheel_receptance_figure(wheel, path, max_frequency_hz: float = 5000.0) -> pathlib.Path:
+    """The paper's Fig. 5: magnitude of the radial point receptance at the contact point,
+    10 Hz to ``max_frequency_hz`` (Hz)."""
     import numpy as np
 
     plt = _pyplot()
-    f = np.linspace(10.0, f_max, 4000)
+    f = np.linspace(10.0, max_frequency_hz, 4000)
     h = np.abs(wheel.receptance(f))
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.semilogy(f, h, color="k", lw=1)
@@ -61,7 +62,7 @@ def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("|receptance| (m/N)")
     ax.set_title("Radial point receptance of the representative wheel at the contact point")
-    ax.set_xlim(0, f_max)
+    ax.set_xlim(0, max_frequency_hz)
     ax.grid(alpha=0.3, which="both")
     return save(fig, path)
 
@@ -123,9 +124,9 @@ def discrete_track_receptance_figure(track, modal, path, reference=None) -> path
     above = mid + 0.5 * track.spacing
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for x, label, color in ((mid, "mid-span", "C3"), (above, "above a sleeper", "C0")):
-        ax.semilogy(f, np.abs(track.receptance(x, f)), color=color, lw=1.2,
+        ax.semilogy(f, np.abs(track.receptance(f, x=x)), color=color, lw=1.2,
                     label=f"{label}: FE, direct")
-        ax.semilogy(f, np.abs(modal.receptance_at(x, f)), color=color, lw=0.8, ls="--",
+        ax.semilogy(f, np.abs(modal.receptance(f, x=x)), color=color, lw=0.8, ls="--",
                     label=f"{label}: {modal.mode_count} modes")
     if reference is not None:
         ax.semilogy(f, np.abs(reference.receptance(f)), color="0.5", lw=0.8, ls=":",

@@ -9,6 +9,7 @@ import numpy as np
 from . import _core
 from ._arrays import as_count, as_float_array, as_scalar, per_mode, times
 from ._mode_set import Method, ModeSet
+from ._spelling import one_of
 from .sparse_modes import is_sparse, solve_sparse_modes
 
 Quantity = Literal["displacement", "velocity"]
@@ -134,7 +135,9 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
     and ``max_frequency_hz`` is then required, and ``sparse_options`` (``ncv``,
     ``tolerance``, ``max_iterations``, ``max_attempts``, ``shift``, ``start_vector``,
     ``slices``, ``factorization``) tune the solve (see ``solve_sparse_modes``).
-    ``sparse=False`` solves sparse input densely. ``max_frequency_hz`` is ``max_omega / (2 pi)`` in Hz.
+    ``sparse=False`` solves sparse input densely. ``max_omega`` (rad/s) and
+    ``max_frequency_hz`` (Hz) are the same band limit in two units: give at most one
+    (TypeError naming both otherwise).
 
     Parameters
     ----------
@@ -144,6 +147,8 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
         Keep the lowest ``count`` modes (1..n).
     max_omega : float, optional
         Keep the modes with ``omega <= max_omega`` (rad/s).
+    max_frequency_hz : float, optional
+        Keep the modes with ``omega <= 2 pi max_frequency_hz`` (Hz).
     rigid_tolerance : float
         A mode is rigid when ``|omega^2| <= rigid_tolerance * max|omega^2|``.
     solver : {"auto", "lapack", "eigen", "lanczos"}
@@ -159,16 +164,15 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
     -------
     Modes or SparseModes
     """
-    if max_frequency_hz is not None:
-        if max_omega is not None:
-            raise ValueError("max_frequency_hz: give either max_omega or max_frequency_hz, not both")
-        max_omega = 2 * np.pi * as_scalar(max_frequency_hz, "max_frequency_hz")
+    if max_frequency_hz is not None and max_omega is not None:
+        one_of("max_omega", max_omega, "max_frequency_hz", max_frequency_hz)  # raises
     use_sparse = sparse if sparse is not None else (is_sparse(M) or is_sparse(K))
     if solver != "auto" and use_sparse:
         raise TypeError("solve_modes: solver applies to dense input only (sparse input uses "
                         "factorization=...)")
     if use_sparse:
-        return solve_sparse_modes(M, K, count, max_omega, rigid_tolerance, **sparse_options)
+        return solve_sparse_modes(M, K, count, max_omega, rigid_tolerance,
+                                  max_frequency_hz=max_frequency_hz, **sparse_options)
     if sparse_options:
         raise TypeError(f"solve_modes: {', '.join(sorted(sparse_options))} apply to sparse "
                         "input only (pass scipy.sparse matrices or sparse=True)")
@@ -180,8 +184,9 @@ def solve_modes(M, K, count: int | None = None, max_omega: float | None = None,
     Ka = _column_major(as_float_array(K, "K", ndim=2))
     c = None if count is None else as_count(count, "count")
     w = None if max_omega is None else as_scalar(max_omega, "max_omega")
+    f = None if max_frequency_hz is None else as_scalar(max_frequency_hz, "max_frequency_hz")
     return Modes(_core.solve_modes(Ma, Ka, c, w, as_scalar(rigid_tolerance, "rigid_tolerance"),
-                                   solver))
+                                   solver, f))
 
 
 def _column_major(a: np.ndarray) -> np.ndarray:

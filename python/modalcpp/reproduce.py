@@ -88,7 +88,7 @@ def _discrete_track(out: pathlib.Path, case: ImpactCase) -> dict:
     figures.discrete_track_receptance_figure(track, modal, out / "fig8_discrete_track_receptance.png",
                                              reference=TwoLayerTrack.uic60_medium())
     f = np.arange(600.0, 1600.0, 1.0)
-    mid = np.abs(modal.receptance_at(modal.excitation_origin, f))
+    mid = np.abs(modal.receptance(f))
     runs = {}
     for v in (30.0, 40.0):
         m = ImpactModel(ModalWheel.representative(), modal, HertzContact(case.c_h),

@@ -13,6 +13,7 @@ import numpy as np
 from . import _core
 from ._arrays import as_count, as_float_array, as_scalar, per_mode
 from ._mode_set import Method, ModeSet
+from ._spelling import one_of
 
 
 
@@ -125,15 +126,16 @@ class SparseModes(ModeSet):
     def stiffness(self):
         return self._impl.stiffness
 
-    def receptance(self, dof_out: int, dof_in: int, f_hz, damping=0.0) -> np.ndarray:
-        """Receptance ``x[dof_out] / F[dof_in]`` (m/N, complex) at frequencies ``f_hz`` (Hz)
-        from the band of modes with modal damping ratio(s) ``damping``:
+    def receptance(self, f_hz, dof_out: int, dof_in: int, damping=0.0) -> np.ndarray:
+        """Receptance ``x[dof_out] / F[dof_in]`` (m/N, complex) at frequencies ``f_hz``
+        (Hz, > 0) from the band of modes with modal damping ratio(s) ``damping`` (-):
         ``sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w)`` (rigid modes ``-1/w^2``).
-        Modes above the band are missing: the result is valid well below the cut-off."""
+        Modes above the band are missing: the result is valid well below the cut-off.
+        Argument order (0.2.0): frequency first, then the response and force DOFs."""
         f = np.atleast_1d(as_float_array(f_hz, "f_hz", ndim=(0, 1)))
         zeta = np.atleast_1d(as_float_array(damping, "damping", ndim=(0, 1)))
-        return self._impl.receptance(self._dof(dof_out, "dof_out"), self._dof(dof_in, "dof_in"),
-                                     f, zeta)
+        return self._impl.receptance(f, self._dof(dof_out, "dof_out"),
+                                     self._dof(dof_in, "dof_in"), zeta)
 
     def _dof(self, value, name: str) -> int:
         i = as_count(value, name)
@@ -143,15 +145,16 @@ class SparseModes(ModeSet):
 
 
 def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None = None,
-                       rigid_tolerance: float = 1e-10, *, ncv: int = 0,
-                       tolerance: float = 1e-12, max_iterations: int = 1000,
+                       rigid_tolerance: float = 1e-10, *, max_frequency_hz: float | None = None,
+                       ncv: int = 0, tolerance: float = 1e-12, max_iterations: int = 1000,
                        max_attempts: int = 4, shift: float | None = None,
                        start_vector=None, slices: int = 0,
                        factorization: str = "auto") -> SparseModes:
-    """Band of modes of sparse (scipy.sparse) M (positive definite) and K (semi-definite).
+    """Band of modes of sparse (scipy.sparse) M (kg, positive definite) and K (N/m,
+    semi-definite).
 
-    Exactly one of ``count`` (the lowest modes) and ``max_omega`` (rad/s, all modes up to
-    it) is required. The other options tune the Lanczos solve: ``ncv`` basis size (0:
+    Exactly one of ``count`` (the lowest modes), ``max_omega`` (rad/s, all modes up to it)
+    and ``max_frequency_hz`` (Hz, the same band limit in Hz) is required. The other options tune the Lanczos solve: ``ncv`` basis size (0:
     automatic), ``tolerance``, ``max_iterations`` restarts, ``max_attempts`` solves before
     giving up while the Sturm count disagrees, ``shift`` (rad^2/s^2; default a small
     negative value below the band), ``start_vector`` (n,), ``slices`` (spectrum slicing).
@@ -166,14 +169,17 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
                         f"\"simplicial\", got {type(factorization).__name__}")
     Ms, Ks = as_csc(M, "M"), as_csc(K, "K")
     c = None if count is None else as_count(count, "count")
+    if max_frequency_hz is not None and max_omega is not None:
+        one_of("max_omega", max_omega, "max_frequency_hz", max_frequency_hz)  # raises
     w = None if max_omega is None else as_scalar(max_omega, "max_omega")
+    f = None if max_frequency_hz is None else as_scalar(max_frequency_hz, "max_frequency_hz")
     sv = None if start_vector is None else as_float_array(start_vector, "start_vector", 1)
     impl = _core.solve_band_modes(
         Ms, Ks, c, w, as_count(ncv, "ncv"), as_scalar(tolerance, "tolerance"),
         as_count(max_iterations, "max_iterations"), as_count(max_attempts, "max_attempts"),
         None if shift is None else as_scalar(shift, "shift"),
         as_scalar(rigid_tolerance, "rigid_tolerance"), sv, as_count(slices, "slices"),
-        factorization)
+        factorization, f)
     return SparseModes(impl)
 
 

@@ -19,7 +19,7 @@ from typing import Callable, Iterator, Literal
 import numpy as np
 
 from . import _core
-from .cases import ImpactCase
+from .cases import RENAMED_FIELDS, ImpactCase
 from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
 from .study_store import StudyStore, jsonable
 
@@ -191,6 +191,10 @@ def _check(factory, params: list[str], t_end, method: str, metrics, options: dic
     if isinstance(factory, ImpactCase):
         fields = {f.name for f in dataclasses.fields(ImpactCase)}
         unknown = [p for p in params if p not in fields]
+        for p in unknown:
+            if p in RENAMED_FIELDS:
+                raise TypeError(f"grid: {p}: renamed to {RENAMED_FIELDS[p]} (all of a case's "
+                                "lengths are in mm)")
         if unknown:
             raise ValueError(f"grid: {', '.join(map(repr, unknown))} not a field of ImpactCase "
                              f"(fields: {', '.join(sorted(fields))})")

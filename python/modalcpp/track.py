@@ -5,9 +5,11 @@ they are fitted to."""
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._arrays import as_count, as_float_array, as_scalar, per_mode
+from ._spelling import as_switch, band_limit, one_of, renamed, required
 
 
 def _receptance(track: _core.Track, f_hz) -> np.ndarray:
@@ -137,25 +139,32 @@ class ModalTrack(_core.ModalTrack):
     and the rail's mode shapes there (interpolated inside each Timoshenko element with
     its own shape functions) couple the modal oscillators to the wheel.
 
-    Parameters: ``omega`` (m,) rad/s > 0; ``damping`` modal ratios (scalar or (m,));
-    ``rail_shapes`` (2 nodes, m): rows ``w_0, theta_0, w_1, ...`` of the rail nodes at
-    ``x_i = i * element_length`` (m, w positive down, theta = dw/dx for Euler-Bernoulli),
-    mass-normalised; ``element_length`` (m); ``shear_parameter`` Phi = 12 EI / (kappa G A
-    L^2) of the elements (0: Euler-Bernoulli); ``excitation_origin`` (m, the rail
+    Parameters: ``omega`` (m,) rad/s > 0 or ``frequencies_hz`` (m,) Hz > 0, exactly one;
+    ``damping`` modal ratios (-, scalar or (m,)); ``rail_shapes`` (2 nodes, m): rows
+    ``w_0, theta_0, w_1, ...`` of the rail nodes at ``x_i = i * element_length`` (m, w
+    positive down, theta = dw/dx for Euler-Bernoulli), mass-normalised (m/sqrt(kg) and
+    rad/sqrt(kg)); ``element_length`` (m); ``shear_parameter`` Phi = 12 EI / (kappa G A
+    L^2) of the elements (-, 0: Euler-Bernoulli); ``excitation_origin`` (m, the rail
     position of the excitation's x = 0); ``end_margin`` (m, how close to a rail end the
     contact point may come); ``residual_band`` (None, or (2 nodes, 4): the residual static
-    flexibility of the modes above the band, see :meth:`residual_at`). Usually built by
-    :meth:`DiscreteSupportTrack.modal_track`. Pickles through the compiled class (its
+    flexibility of the modes above the band in m/N, see :meth:`residual_at`). Usually built
+    by :meth:`DiscreteSupportTrack.modal_track`. Pickles through the compiled class (its
     modes, shapes, excitation origin and residual band).
     """
 
-    def __init__(self, omega, damping, rail_shapes, element_length: float, shear_parameter: float,
-                 excitation_origin: float, end_margin: float = 0.0, residual_band=None) -> None:
-        w = as_float_array(omega, "omega", 1)
-        shapes = as_float_array(rail_shapes, "rail_shapes", 2)
+    def __init__(self, omega: ArrayLike | None = None, damping: ArrayLike | None = None,
+                 rail_shapes: ArrayLike | None = None, element_length: float | None = None,
+                 shear_parameter: float | None = None, excitation_origin: float | None = None,
+                 end_margin: float = 0.0, residual_band: ArrayLike | None = None, *,
+                 frequencies_hz: ArrayLike | None = None) -> None:
+        name, values = one_of("omega", omega, "frequencies_hz", frequencies_hz)
+        w = as_float_array(values, name, 1)
+        if name == "frequencies_hz":
+            w = 2 * np.pi * w
+        shapes = as_float_array(required("rail_shapes", rail_shapes), "rail_shapes", 2)
         band = (np.zeros((0, 0)) if residual_band is None
                 else as_float_array(residual_band, "residual_band", 2))
-        super().__init__(w, per_mode(damping, w.shape[0]), shapes,
+        super().__init__(w, per_mode(required("damping", damping), w.shape[0]), shapes,
                          as_scalar(element_length, "element_length"),
                          as_scalar(shear_parameter, "shear_parameter"),
                          as_scalar(excitation_origin, "excitation_origin"),
@@ -177,17 +186,13 @@ class ModalTrack(_core.ModalTrack):
         """Mode shapes (m,) at rail position ``x`` (m)."""
         return self.shapes_at_scalar(as_scalar(x, "x"))
 
-    def receptance(self, f_hz) -> np.ndarray:
-        """Modal point receptance (m/N) at the excitation origin, at ``f_hz`` (Hz), residual
-        flexibility included (:meth:`receptance_at` there)."""
-        return self.receptance_at(self.excitation_origin, f_hz)
-
-    def receptance_at(self, x: float, f_hz) -> np.ndarray:
-        """Modal point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz), plus
-        the residual flexibility :meth:`residual_at` when the track carries one (then its
-        0 Hz value is the FE model's static flexibility)."""
-        return self.receptance_at_array(as_scalar(x, "x"),
-                                        np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
+    def receptance(self, f_hz, *, x: float | None = None) -> np.ndarray:
+        """Modal point receptance (m/N) at ``f_hz`` (Hz, >= 0) at rail position ``x`` (m;
+        default: the excitation origin), plus the residual flexibility
+        :meth:`residual_at` there when the track carries one (then its 0 Hz value is the
+        FE model's static flexibility)."""
+        xs = self.excitation_origin if x is None else as_scalar(x, "x")
+        return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))), xs)
 
     def __repr__(self) -> str:
         f = self.omega / (2 * np.pi)
@@ -200,10 +205,12 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
     ``bays + 1`` discrete supports (pad spring, sleeper mass, ballast spring; per rail
     seat) at the spacing ``support.sleeper_spacing``, rail from 0 to ``bays * d`` with
     free ends over the first and last support. Defaults: UIC60 on medium pads (350 MN/m,
-    162 kg, 50 MN/m, d = 0.6 m), 60 bays, 48 elements per bay (12.5 mm elements: the
-    track's modes up to 5 kHz within 0.2 % of a converged mesh's). ``elements_per_bay=None``
-    chooses it from ``max_frequency_hz`` (Hz, the band you will ask :meth:`modal_track`
-    for) by :meth:`elements_per_bay_for`.
+    162 kg, 50 MN/m, d = 0.6 m), 60 bays. The mesh: ``elements_per_bay``, or (the
+    default, None) chosen by :meth:`elements_per_bay_for` from the band you will ask
+    :meth:`modal_track` for, ``max_frequency_hz`` (Hz) or ``max_omega`` (rad/s), 5 kHz by
+    default: 48 elements per bay for UIC60 (12.5 mm elements, the track's modes up to
+    5 kHz within 0.2 % of a converged mesh's). Give either the mesh or the band, not
+    both (TypeError).
 
     DOFs: rail node i has w at 2 i and theta at 2 i + 1, then one DOF per sleeper.
     ``mass``/``stiffness`` (and the parts ``rail_stiffness``, ``pad_stiffness``,
@@ -214,49 +221,60 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
 
     def __init__(self, rail: _core.RailProperties | None = None,
                  support: _core.SupportProperties | None = None, bays: int = 60,
-                 elements_per_bay: int | None = 48, max_frequency_hz: float = 5000.0) -> None:
+                 elements_per_bay: int | None = None, max_frequency_hz: float | None = None,
+                 *, max_omega: float | None = None) -> None:
         rail = _core.RailProperties.uic60() if rail is None else rail
         support = _core.SupportProperties.medium_pads() if support is None else support
         if not isinstance(rail, _core.RailProperties):
             raise TypeError(f"rail: expected RailProperties, got {type(rail).__name__}")
         if not isinstance(support, _core.SupportProperties):
             raise TypeError(f"support: expected SupportProperties, got {type(support).__name__}")
+        band = max_frequency_hz if max_omega is None else max_omega
+        if elements_per_bay is not None and band is not None:
+            which = "max_frequency_hz" if max_omega is None else "max_omega"
+            raise TypeError(f"elements_per_bay: give either elements_per_bay or {which} (which "
+                            "chooses it), not both")
         if elements_per_bay is None:
             elements_per_bay = self.elements_per_bay_for(max_frequency_hz, rail,
-                                                         support.sleeper_spacing)
+                                                         support.sleeper_spacing,
+                                                         max_omega=max_omega)
         super().__init__(rail, support, as_count(bays, "bays"),
                          as_count(elements_per_bay, "elements_per_bay"))
 
     @staticmethod
-    def elements_per_bay_for(max_frequency_hz: float, rail: _core.RailProperties | None = None,
-                             spacing: float = 0.6) -> int:
-        """Elements per bay for a band up to ``max_frequency_hz`` (Hz): 32 per shear
-        wavelength of the rail at the band's top, at least 12 (48 for UIC60 at 5 kHz),
-        so that the modes up to there are within 0.2 % of a converged mesh's."""
+    def elements_per_bay_for(max_frequency_hz: float | None = None,
+                             rail: _core.RailProperties | None = None, spacing: float = 0.6,
+                             *, max_omega: float | None = None) -> int:
+        """Elements per bay for a band up to ``max_frequency_hz`` (Hz) or ``max_omega``
+        (rad/s; at most one, default 5000 Hz): 32 per shear wavelength of the rail at the
+        band's top, at least 12 (48 for UIC60 at 5 kHz), so that the modes up to there are
+        within 0.2 % of a converged mesh's. ``spacing`` (m) is the sleeper spacing."""
         rail = _core.RailProperties.uic60() if rail is None else rail
         return _core.DiscreteSupportTrack.elements_per_bay_for(
-            as_scalar(max_frequency_hz, "max_frequency_hz"), rail, as_scalar(spacing, "spacing"))
+            band_limit(max_frequency_hz, max_omega), rail, as_scalar(spacing, "spacing"))
 
-    def receptance(self, x: float, f_hz) -> np.ndarray:
-        """Direct point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz >= 0)."""
-        return self.receptance_array(as_scalar(x, "x"),
-                                     np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
+    def receptance(self, f_hz, *, x: float) -> np.ndarray:
+        """Direct point receptance (m/N) at ``f_hz`` (Hz, >= 0) at rail position ``x``
+        (m, keyword: the order changed in 0.2.0, frequency first)."""
+        return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))),
+                                     as_scalar(x, "x"))
 
-    def modal_track(self, max_frequency_hz: float = 5000.0,
-                    excitation_origin: float | None = None,
-                    residual_flexibility: bool = True) -> ModalTrack:
-        """The modes up to ``max_frequency_hz`` (Hz) as a :class:`ModalTrack`; the default
-        ``excitation_origin`` is mid-span of bay ``bays // 4`` (m).
-        ``residual_flexibility`` (default True): the track carries the residual static
-        flexibility of the modes above the band, exact per element, so that its static
-        receptance is the FE model's anywhere (:meth:`ModalTrack.residual_at`)."""
-        fmax = as_scalar(max_frequency_hz, "max_frequency_hz")
-        if not isinstance(residual_flexibility, (bool, np.bool_)):
-            raise TypeError("residual_flexibility: expected True or False, got "
-                            f"{type(residual_flexibility).__name__}")
+    @renamed(residual_flexibility="include_residual (the switch; residual_flexibility now "
+                                  "only names the value in m/N)")
+    def modal_track(self, max_frequency_hz: float | None = None,
+                    excitation_origin: float | None = None, include_residual: bool = True,
+                    *, max_omega: float | None = None) -> ModalTrack:
+        """The modes up to ``max_frequency_hz`` (Hz) or ``max_omega`` (rad/s), at most one
+        (default 5000 Hz), as a :class:`ModalTrack`; the default ``excitation_origin`` is
+        mid-span of bay ``bays // 4`` (m). ``include_residual`` (default True): the track
+        carries the residual static flexibility of the modes above the band, exact per
+        element, so that its static receptance is the FE model's anywhere
+        (:meth:`ModalTrack.residual_at`)."""
+        band = band_limit(max_frequency_hz, max_omega)
+        switch = as_switch(include_residual, "include_residual")
         origin = (self.default_excitation_origin if excitation_origin is None
                   else as_scalar(excitation_origin, "excitation_origin"))
-        return ModalTrack._wrap(super().modal_track(fmax, origin, bool(residual_flexibility)))
+        return ModalTrack._wrap(super().modal_track(band, origin, switch))
 
     def static_flexibility(self, x: float) -> float:
         """The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at ``x`` (m)."""

@@ -3,37 +3,38 @@
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _core
 from ._arrays import as_float_array, as_scalar
 from ._fe_args import fe_wheel_impl
-
-#: The representative wheel's flexible radial modes (NOT a measured wheel):
-#: natural frequency (Hz), modal mass for a unit radial shape at the contact point (kg),
-#: modal damping ratio (-). Rigid-body mass 600 kg.
-REPRESENTATIVE_MODES = {
-    "frequency_hz": [1150, 1560, 1980, 2380, 2700, 3050, 3390, 3700, 4010, 4320, 4640, 4950],
-    "modal_mass": [320, 250, 180, 140, 220, 120, 160, 110, 200, 130, 170, 150],
-    "damping": [1e-2, 1e-3] + [1e-4] * 10,
-}
-
+from ._spelling import band_limit, one_of, renamed, required
 
 class ModalWheel(_core.ModalWheel):
     """A wheel by its modes at the contact point: one rigid-body mode
     (omega = 0, shape ``1/sqrt(mass)``) plus flexible radial modes of natural frequency
-    ``frequencies_hz`` (Hz), modal mass ``modal_masses`` (kg; shape ``1/sqrt(m_n)``) and
-    damping ratio ``damping`` (-, scalar or one per mode).
+    ``frequencies_hz`` (Hz) or ``omega`` (rad/s; exactly one of the two), modal mass
+    ``modal_masses`` (kg; shape ``1/sqrt(m_n)``) and damping ratio ``damping`` (-, scalar
+    or one per mode). ``mass`` (kg) is the rigid-body mass.
 
     Attributes: ``omega`` (rad/s, mode 0 rigid), ``contact_shapes`` (m/sqrt(kg)),
-    ``damping``, ``is_rigid``, ``mode_count``.
+    ``damping``, ``is_rigid``, ``mode_count``, ``residual_flexibility`` (m/N, 0 unless
+    set).
     """
 
-    def __init__(self, mass: float, frequencies_hz, modal_masses, damping) -> None:
-        f = as_float_array(frequencies_hz, "frequencies_hz", 1)
-        mm = as_float_array(modal_masses, "modal_masses", 1)
-        z = as_float_array(damping, "damping", (0, 1))
+    def __init__(self, mass: float, frequencies_hz: ArrayLike | None = None,
+                 modal_masses: ArrayLike | None = None, damping: ArrayLike | None = None, *,
+                 omega: ArrayLike | None = None) -> None:
+        name, values = one_of("omega", omega, "frequencies_hz", frequencies_hz)
+        f = as_float_array(values, name, 1)
+        mm = as_float_array(required("modal_masses", modal_masses), "modal_masses", 1)
+        z = as_float_array(required("damping", damping), "damping", (0, 1))
         z = np.full(f.size, float(z)) if z.ndim == 0 else z
-        super().__init__(as_scalar(mass, "mass"), f, mm, z)
+        m = as_scalar(mass, "mass")
+        if name == "omega":
+            _core.ModalWheel.__init__(self, _core.ModalWheel.from_modal_masses(m, f, mm, z))
+        else:
+            super().__init__(m, f, mm, z)
 
     @classmethod
     def _wrap(cls, impl: _core.ModalWheel) -> ModalWheel:
@@ -42,22 +43,28 @@ class ModalWheel(_core.ModalWheel):
         return obj
 
     @classmethod
-    def from_modes(cls, omega, contact_shapes, damping, load_shapes=None,
+    def from_modes(cls, omega: ArrayLike | None = None, contact_shapes: ArrayLike | None = None,
+                   damping: ArrayLike | None = None, load_shapes: ArrayLike | None = None,
                    residual_flexibility: float = 0.0,
-                   load_residual_flexibility: float | None = None) -> ModalWheel:
+                   load_residual_flexibility: float | None = None, *,
+                   frequencies_hz: ArrayLike | None = None) -> ModalWheel:
         """Modes solved elsewhere (e.g. :func:`modalcpp.solve_modes` on an FE model, read
-        at the contact DOF): ``omega`` (rad/s; at least one exactly 0, the rigid mode),
-        ``contact_shapes`` (mass-normalised shape at the contact point), ``damping``
-        (scalar or one per mode). ``load_shapes``: the shapes where the static load acts,
-        when not at the contact point (e.g. the hub); W at the load and at the contact
-        must balance on the rigid modes. ``residual_flexibility`` (m/N, >= 0) and
-        ``load_residual_flexibility`` (m/N; None: equal to ``residual_flexibility``, a
-        load at the contact point): the static flexibility of the modes above the band,
-        see :meth:`with_residual_flexibility`."""
-        om = as_float_array(omega, "omega", 1)
-        z = as_float_array(damping, "damping", (0, 1))
+        at the contact DOF): ``omega`` (rad/s) or ``frequencies_hz`` (Hz), exactly one, at
+        least one exactly 0 (the rigid mode); ``contact_shapes`` (mass-normalised shape at
+        the contact point, m/sqrt(kg)), ``damping`` (-, scalar or one per mode).
+        ``load_shapes``: the shapes where the static load acts, when not at the contact
+        point (e.g. the hub); W at the load and at the contact must balance on the rigid
+        modes. ``residual_flexibility`` (m/N, >= 0) and ``load_residual_flexibility``
+        (m/N; None: equal to ``residual_flexibility``, a load at the contact point): the
+        static flexibility of the modes above the band, see
+        :meth:`with_residual_flexibility`."""
+        name, values = one_of("omega", omega, "frequencies_hz", frequencies_hz)
+        om = as_float_array(values, name, 1)
+        if name == "frequencies_hz":
+            om = 2 * np.pi * om  # the C++ constructor's kTwoPi * f, bit for bit
+        z = as_float_array(required("damping", damping), "damping", (0, 1))
         z = np.full(om.size, float(z)) if z.ndim == 0 else z
-        phi = as_float_array(contact_shapes, "contact_shapes", 1)
+        phi = as_float_array(required("contact_shapes", contact_shapes), "contact_shapes", 1)
         if load_shapes is None:
             impl = _core.ModalWheel.from_modes(om, phi, z)
         else:
@@ -81,28 +88,41 @@ class ModalWheel(_core.ModalWheel):
         return ModalWheel._wrap(_core.ModalWheel.with_residual_flexibility(self, c, cl))
 
     @classmethod
-    def from_fe(cls, M, K, contact_dof, load_dof=None, max_frequency_hz: float = 5000.0,
-                damping=1e-3, dofs: dict | None = None,
-                residual_flexibility: bool = True) -> ModalWheel:
+    @renamed(load_dof="load_dofs",
+             residual_flexibility="include_residual (the switch; residual_flexibility now "
+                                  "only names the value in m/N)")
+    def from_fe(cls, M, K, contact_dof, load_dofs=None, max_frequency_hz: float | None = None,
+                damping=1e-3, dofs: dict | None = None, include_residual: bool = True, *,
+                max_omega: float | None = None) -> ModalWheel:
         """The modal wheel of a free-free FE model: mass ``M`` (kg) and stiffness ``K``
         (N/m), scipy.sparse or dense; ``contact_dof`` the vertical DOF of the contact
-        point; ``load_dof`` where the static load acts (int, sequence of ints shared
+        point; ``load_dofs`` where the static load acts (int, sequence of ints shared
         equally, e.g. the hub nodes, or None: at the contact); either may be a name in
-        ``dofs``; the band of modes up to ``max_frequency_hz`` (Hz); ``damping`` ratio
-        (scalar or one per mode). ``residual_flexibility`` (default True): the wheel carries
-        the residual static flexibility of the modes above the band (inertia-relief, see
-        :meth:`modalcpp.FeWheel.residual_flexibility_of`). :class:`modalcpp.FeWheel` keeps
+        ``dofs``; the band of modes up to ``max_frequency_hz`` (Hz) or ``max_omega``
+        (rad/s), at most one (default 5000 Hz); ``damping`` ratio (-, scalar or one per
+        mode). ``include_residual`` (default True): the wheel carries the residual static
+        flexibility of the modes above the band (inertia-relief, see
+        :attr:`modalcpp.FeWheel.residual_flexibility`). :class:`modalcpp.FeWheel` keeps
         the FE model for the static deformation and the transforms."""
-        impl = fe_wheel_impl(M, K, contact_dof, load_dof, None, max_frequency_hz, damping, dofs,
-                             residual_flexibility)
+        impl = fe_wheel_impl(M, K, contact_dof, load_dofs, None,
+                             band_limit(max_frequency_hz, max_omega), damping, dofs,
+                             include_residual)
         return cls._wrap(impl.modal_wheel)
 
     @classmethod
     def representative(cls) -> ModalWheel:
         """The built-in default: a REPRESENTATIVE wheel, not a measured one. 600 kg, twelve
         radial modes 1150-4950 Hz with modal masses 110-320 kg and damping 1e-2 (first),
-        1e-3 (second), 1e-4 (others); see ``REPRESENTATIVE_MODES``."""
+        1e-3 (second), 1e-4 (others); the table is :meth:`representative_table`."""
         return cls._wrap(_core.ModalWheel.representative())
+
+    @staticmethod
+    def representative_table() -> dict:
+        """The representative wheel's table, the constructor's arguments (the C++ library's
+        single copy): ``mass`` (kg), ``frequencies_hz`` (Hz), ``modal_masses`` (kg) and
+        ``damping`` (-) of the twelve flexible modes, so that
+        ``ModalWheel(**ModalWheel.representative_table())`` is the representative wheel."""
+        return _core.ModalWheel.representative_table()
 
     def receptance(self, f_hz) -> np.ndarray:
         """Complex radial point receptance at the contact point (m/N), Eq. 26, rigid mode

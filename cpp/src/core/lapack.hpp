@@ -27,8 +27,6 @@ void dsygvd_(const int* itype, const char* jobz, const char* uplo, const int* n,
              const int* lwork, int* iwork, const int* liwork, int* info, std::size_t,
              std::size_t);
 void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info, std::size_t);
-void dpotrs_(const char* uplo, const int* n, const int* nrhs, const double* a, const int* lda,
-             double* b, const int* ldb, int* info, std::size_t);
 void dsytrf_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv, double* work,
              const int* lwork, int* info, std::size_t);
 void dsygst_(const int* itype, const char* uplo, const int* n, double* a, const int* lda,

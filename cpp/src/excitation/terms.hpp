@@ -55,10 +55,6 @@ class PiecewiseTerm final : public ExcitationTerm {
   double eval(double x, std::size_t& hint, double& slope) const override;
   void append_breakpoints(std::vector<double>& out) const override;
 
-  std::size_t piece_count() const { return pieces_.size(); }
-  double x_begin() const { return starts_.front(); }
-  double x_end() const { return starts_.back(); }
-
  private:
   std::size_t locate(double x) const;  // i with starts_[i] <= x < starts_[i + 1]
 

@@ -9,6 +9,7 @@
 #include "core/huge_pages.hpp"
 #include "modal/dense_eigensolver.hpp"
 #include "modal/shift_invert_lanczos.hpp"
+#include "modalcpp/core/constants.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
@@ -91,14 +92,25 @@ Eigen::MatrixXd symmetrised(const std::string& name, const Eigen::Ref<const Eige
 }  // namespace
 
 Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
-                  const Eigen::Ref<const Eigen::MatrixXd>& K, const ModeSelection& selection) {
+                  const Eigen::Ref<const Eigen::MatrixXd>& K, const ModeSelection& given) {
   check_matrices(M, K);
   // Symmetrise exactly: the solvers read one triangle only.
   Eigen::MatrixXd Ms = symmetrised("M", M);
   Eigen::MatrixXd Ks = symmetrised("K", K);
   const Eigen::Index n = M.rows();
-  if (selection.count && selection.max_omega) {
-    check::fail("count", "give either count or max_omega, not both");
+  if (given.count.has_value() + given.max_omega.has_value() +
+          given.max_frequency_hz.has_value() > 1) {
+    check::fail("count", "give at most one of count, max_omega and max_frequency_hz");
+  }
+  // A band in Hz is the band up to max_omega = 2 pi max_frequency_hz; messages name the
+  // spelling given.
+  ModeSelection selection = given;
+  const char* band_name = "max_omega";
+  if (given.max_frequency_hz) {
+    check::non_negative("max_frequency_hz", *given.max_frequency_hz);
+    selection.max_omega = kTwoPi * *given.max_frequency_hz;
+    selection.max_frequency_hz.reset();
+    band_name = "max_frequency_hz";
   }
   if (selection.count && (*selection.count < 1 || *selection.count > n)) {
     check::fail("count", "must lie in 1.." + std::to_string(n) + " (the number of DOFs), got " +
@@ -156,8 +168,8 @@ Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& M,
   if (keep.empty()) {
     std::ostringstream s;
     s << "selects no mode: the lowest natural frequency is "
-      << std::sqrt(std::max(spectrum.lowest, 0.0)) << " rad/s; raise max_omega";
-    check::fail("max_omega", s.str());
+      << std::sqrt(std::max(spectrum.lowest, 0.0)) << " rad/s; raise " << band_name;
+    check::fail(band_name, s.str());
   }
 
   const auto m = static_cast<Eigen::Index>(keep.size());

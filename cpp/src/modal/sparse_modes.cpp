@@ -17,6 +17,7 @@
 #include "modal/shift_invert_lanczos.hpp"
 #include "modal/shifted_factor.hpp"
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
@@ -58,8 +59,9 @@ Eigen::MatrixXd SparseModes::to_physical(const Eigen::Ref<const Eigen::MatrixXd>
 
 VectorXd SparseModes::frequency_hz() const { return omega_ / (2.0 * M_PI); }
 
-Eigen::VectorXcd SparseModes::receptance(Eigen::Index dof_out, Eigen::Index dof_in,
-                                         const VectorXd& f_hz, const VectorXd& zeta) const {
+Eigen::VectorXcd SparseModes::receptance(const VectorXd& f_hz, Eigen::Index dof_out,
+                                         Eigen::Index dof_in, const VectorXd& damping) const {
+  const VectorXd& zeta = damping;
   for (auto [name, d] : {std::pair<const char*, Eigen::Index>{"dof_out", dof_out},
                          std::pair<const char*, Eigen::Index>{"dof_in", dof_in}}) {
     if (d < 0 || d >= dof()) {
@@ -133,8 +135,8 @@ void check_inputs(const SparseMatrix& M, const SparseMatrix& K, const SparseMode
     check::fail("K", s.str());
   }
   const Index n = M.rows();
-  if (o.count.has_value() == o.max_omega.has_value()) {
-    check::fail("count", "give exactly one of count and max_omega");
+  if (o.count.has_value() + o.max_omega.has_value() + o.max_frequency_hz.has_value() != 1) {
+    check::fail("count", "give exactly one of count, max_omega and max_frequency_hz");
   }
   if (o.count && (*o.count < 1 || *o.count >= n)) {
     check::fail("count", "must lie in 1.." + std::to_string(n - 1) +
@@ -142,6 +144,7 @@ void check_inputs(const SparseMatrix& M, const SparseMatrix& K, const SparseMode
                              "modes), got " + std::to_string(*o.count));
   }
   if (o.max_omega) check::positive("max_omega", *o.max_omega);
+  if (o.max_frequency_hz) check::positive("max_frequency_hz", *o.max_frequency_hz);
   if (o.ncv < 0) check::fail("ncv", "must be 0 (automatic) or positive");
   check::positive("tolerance", o.tolerance);
   if (o.max_iterations < 1) check::fail("max_iterations", "must be at least 1");
@@ -233,10 +236,22 @@ Index count_eigenvalues_below(const SparseMatrix& mass, const SparseMatrix& stif
   return f.negative_pivots();
 }
 
+namespace {
+// The options with a band given in Hz as max_omega = 2 pi max_frequency_hz (rad/s).
+SparseModeOptions band_in_omega(SparseModeOptions o) {
+  if (o.max_frequency_hz) {
+    o.max_omega = kTwoPi * *o.max_frequency_hz;
+    o.max_frequency_hz.reset();
+  }
+  return o;
+}
+}  // namespace
+
 SparseModes solve_band_modes(const SparseMatrix& M, const SparseMatrix& K,
-                             const SparseModeOptions& o) {
+                             const SparseModeOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
-  check_inputs(M, K, o);
+  check_inputs(M, K, options);
+  const SparseModeOptions o = band_in_omega(options);
   const Index n = M.rows();
   SparseSolveReport rep;
   std::ostringstream log;

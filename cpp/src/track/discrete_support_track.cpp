@@ -110,14 +110,13 @@ DiscreteSupportTrack::DiscreteSupportTrack(RailProperties rail, SupportPropertie
   k_ballast_ = from_triplets(n, tb);
 }
 
-int DiscreteSupportTrack::elements_per_bay_for(double max_frequency_hz,
-                                               const RailProperties& rail, double spacing) {
-  check::positive("max_frequency_hz", max_frequency_hz);
+int DiscreteSupportTrack::elements_per_bay_for(BandLimit band, const RailProperties& rail,
+                                               double spacing) {
   check::positive("spacing", spacing);
   rail.validate();
   const double c_s = std::sqrt(rail.shear_coefficient * rail.shear_modulus / rail.density);
-  const double n = std::ceil(32.0 * max_frequency_hz * spacing / c_s - 1e-9);
-  if (!(n <= 1e6)) check::fail("max_frequency_hz", "asks for more than 1e6 elements per bay");
+  const double n = std::ceil(32.0 * band.frequency_hz() * spacing / c_s - 1e-9);
+  if (!(n <= 1e6)) check::fail(band.name(), "asks for more than 1e6 elements per bay");
   return std::max(12, static_cast<int>(n));
 }
 
@@ -178,7 +177,7 @@ Eigen::VectorXd DiscreteSupportTrack::static_deflection(double x, double load) c
   return ldlt.solve(f);
 }
 
-Eigen::VectorXcd DiscreteSupportTrack::receptance(double x, const Eigen::VectorXd& f_hz) const {
+Eigen::VectorXcd DiscreteSupportTrack::receptance(const Eigen::VectorXd& f_hz, double x) const {
   check::finite("f_hz", f_hz);
   check::non_negative("f_hz", f_hz);
   const Eigen::VectorXd nx = load_vector(x);
@@ -254,17 +253,15 @@ Eigen::MatrixXd DiscreteSupportTrack::residual_band(const Eigen::VectorXd& omega
   return band;
 }
 
-ModalTrack DiscreteSupportTrack::modal_track(double max_frequency_hz, double excitation_origin,
-                                             bool residual_flexibility) const {
-  check::positive("max_frequency_hz", max_frequency_hz);
+ModalTrack DiscreteSupportTrack::modal_track(BandLimit limit, double excitation_origin,
+                                             bool include_residual) const {
   check::finite("excitation_origin", excitation_origin);
-  const std::optional<SparseModes> band =
-      band_modes(mass_, stiffness(), 2.0 * kPi * max_frequency_hz);
+  const std::optional<SparseModes> band = band_modes(mass_, stiffness(), limit.omega());
   if (!band || band->count() == 0) {
     std::ostringstream s;
-    s << "gives no modes: the lowest track mode lies above " << max_frequency_hz
-      << " Hz; raise max_frequency_hz";
-    check::fail("max_frequency_hz", s.str());
+    s << "gives no modes: the lowest track mode lies above " << limit.value() << " "
+      << limit.unit() << "; raise " << limit.name();
+    check::fail(limit.name(), s.str());
   }
   const SparseModes& modes = *band;
   const Eigen::Index m = modes.count();
@@ -281,7 +278,7 @@ ModalTrack DiscreteSupportTrack::modal_track(double max_frequency_hz, double exc
   }
   const Eigen::Index rail_rows = 2 * node_count();
   Eigen::MatrixXd residual;
-  if (residual_flexibility) residual = residual_band(modes.omega(), p);
+  if (include_residual) residual = residual_band(modes.omega(), p);
   return ModalTrack(modes.omega(), zeta, p.topRows(rail_rows), element_length(),
                     shear_parameter(), excitation_origin, 3.0 * spacing(), std::move(residual));
 }

@@ -221,7 +221,7 @@ TrackStateSpace ModalTrack::state_space_at(double x) const {
   return ss;
 }
 
-Eigen::VectorXcd ModalTrack::receptance_at(double x, const Eigen::VectorXd& f_hz) const {
+Eigen::VectorXcd ModalTrack::receptance(const Eigen::VectorXd& f_hz, double x) const {
   check::finite("x", x);
   check::finite("f_hz", f_hz);
   check::non_negative("f_hz", f_hz);

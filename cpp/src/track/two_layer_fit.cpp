@@ -244,9 +244,10 @@ TwoLayerTrack TwoLayerTrack::uic60_medium() {
   // To regenerate: run that fit and print the six parameters with 10 significant digits;
   // test TrackFit.StoredUic60MediumReproducesBeamAndRefitAgrees refits and fails (printing
   // the new values) if they drift from these by more than 1e-6 relative.
-  // (The reference file's fit, m_r 39.8, k_p 5.81e8, c_p 7.35e4, m_s 362, k_b 1.72e8,
-  // c_b 2.33e5, gives 1.22 dB rms / 3.39 dB worst but 0.313 rad phase: a higher value of
-  // this objective, so it was presumably fitted with a heavier weight on magnitude.)
+  // (An earlier fit of this model to the same target, m_r 39.8, k_p 5.81e8, c_p 7.35e4,
+  // m_s 362, k_b 1.72e8, c_b 2.33e5 (unpublished working values, not a published track),
+  // gives 1.22 dB rms / 3.39 dB worst but 0.313 rad phase: a higher value of this
+  // objective, so it was presumably fitted with a heavier weight on magnitude.)
   return TwoLayerTrack(37.7304461,    // rail_mass, kg
                        593814107.5,   // pad_stiffness, N/m
                        87093.16433,   // pad_damping, N s/m

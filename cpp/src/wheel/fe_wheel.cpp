@@ -73,13 +73,12 @@ VectorXd checked_damping(const VectorXd& damping, Index modes) {
 
 SparseModes solve_checked(const SparseMatrix& mass, const SparseMatrix& stiffness,
                           Index contact_dof, const std::vector<Index>& load_dofs,
-                          double max_frequency_hz) {
+                          const BandLimit& band) {
   // Cheap index checks before the (expensive) solve.
   checked_dof("contact_dof", contact_dof, mass.rows());
   checked_load_dofs(load_dofs, contact_dof, mass.rows());
-  check::positive("max_frequency_hz", max_frequency_hz);
   SparseModeOptions options;
-  options.max_omega = kTwoPi * max_frequency_hz;
+  options.max_omega = band.omega();
   return solve_band_modes(mass, stiffness, options);
 }
 
@@ -157,28 +156,33 @@ std::string to_string(FeInitialMethod method) {
 }
 
 FeWheel::FeWheel(const SparseMatrix& mass, const SparseMatrix& stiffness, Index contact_dof,
+                 std::vector<Index> load_dofs, VectorXd load_weights, BandLimit band,
+                 const VectorXd& damping, bool include_residual)
+    : FeWheel(solve_checked(mass, stiffness, contact_dof, load_dofs, band), contact_dof,
+              std::move(load_dofs), std::move(load_weights), damping, include_residual) {}
+
+FeWheel::FeWheel(const SparseMatrix& mass, const SparseMatrix& stiffness, Index contact_dof,
                  std::vector<Index> load_dofs, VectorXd load_weights, double max_frequency_hz,
-                 const VectorXd& damping, bool residual_flexibility)
-    : FeWheel(solve_checked(mass, stiffness, contact_dof, load_dofs, max_frequency_hz),
-              contact_dof, std::move(load_dofs), std::move(load_weights), damping,
-              residual_flexibility) {}
+                 const VectorXd& damping, bool include_residual)
+    : FeWheel(mass, stiffness, contact_dof, std::move(load_dofs), std::move(load_weights),
+              BandLimit::max_frequency_hz(max_frequency_hz), damping, include_residual) {}
 
 FeWheel::FeWheel(SparseModes modes, Index contact_dof, std::vector<Index> load_dofs,
-                 VectorXd load_weights, const VectorXd& damping, bool residual_flexibility)
+                 VectorXd load_weights, const VectorXd& damping, bool include_residual)
     : modes_(std::move(modes)),
       contact_(checked_dof("contact_dof", contact_dof, modes_.dof())),
       load_dofs_(checked_load_dofs(std::move(load_dofs), contact_, modes_.dof())),
       load_weights_(checked_weights(load_weights, load_dofs_.size())),
       damping_(checked_damping(damping, modes_.count())),
       wheel_(wheel_of(modes_, contact_, load_dofs_, load_weights_, damping_)),
-      residual_on_(residual_flexibility) {
-  if (residual_on_) {
-    const ResidualFlexibility r = residual_flexibility_of();
-    wheel_ = wheel_.with_residual_flexibility(std::max(0.0, r.contact), r.load);
+      residual_(compute_residual()),
+      include_residual_(include_residual) {
+  if (include_residual_) {
+    wheel_ = wheel_.with_residual_flexibility(std::max(0.0, residual_.contact), residual_.load);
   }
 }
 
-FeWheel::ResidualFlexibility FeWheel::residual_flexibility_of() const {
+FeWheel::ResidualFlexibility FeWheel::compute_residual() const {
   const MatrixXd R = rigid_shapes(modes_);
   VectorXd F = VectorXd::Zero(dof());
   F[contact_] = 1.0;

@@ -26,16 +26,30 @@ void check_positive_entries(const std::string& name, const Eigen::VectorXd& v) {
 
 ModalWheel::ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
                        const Eigen::VectorXd& modal_masses, const Eigen::VectorXd& damping) {
+  set_modal_masses(mass, frequencies_hz, true, modal_masses, damping);
+}
+
+ModalWheel ModalWheel::from_modal_masses(double mass, const Eigen::VectorXd& omega,
+                                         const Eigen::VectorXd& modal_masses,
+                                         const Eigen::VectorXd& damping) {
+  ModalWheel w;
+  w.set_modal_masses(mass, omega, false, modal_masses, damping);
+  return w;
+}
+
+void ModalWheel::set_modal_masses(double mass, const Eigen::VectorXd& frequencies, bool in_hz,
+                                  const Eigen::VectorXd& modal_masses,
+                                  const Eigen::VectorXd& damping) {
+  const std::string name = in_hz ? "frequencies_hz" : "omega";
   check::positive("mass", mass);
-  check_positive_entries("frequencies_hz", frequencies_hz);
-  check::size("modal_masses", modal_masses.size(), frequencies_hz.size(),
-              "one per entry of frequencies_hz");
+  check_positive_entries(name, frequencies);
+  check::size("modal_masses", modal_masses.size(), frequencies.size(),
+              "one per entry of " + name);
   check_positive_entries("modal_masses", modal_masses);
-  check::size("damping", damping.size(), frequencies_hz.size(),
-              "one per entry of frequencies_hz");
+  check::size("damping", damping.size(), frequencies.size(), "one per entry of " + name);
   check::non_negative("damping", damping);
 
-  const Eigen::Index n = frequencies_hz.size() + 1;
+  const Eigen::Index n = frequencies.size() + 1;
   omega_.resize(n);
   phi_.resize(n);
   zeta_.resize(n);
@@ -43,7 +57,7 @@ ModalWheel::ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
   phi_[0] = 1.0 / std::sqrt(mass);
   zeta_[0] = 0.0;  // a rigid mode has no modal damping term (2 zeta omega = 0)
   for (Eigen::Index i = 1; i < n; ++i) {
-    omega_[i] = kTwoPi * frequencies_hz[i - 1];
+    omega_[i] = in_hz ? kTwoPi * frequencies[i - 1] : frequencies[i - 1];
     phi_[i] = 1.0 / std::sqrt(modal_masses[i - 1]);
     zeta_[i] = damping[i - 1];
   }
@@ -112,22 +126,33 @@ ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
   return w;
 }
 
-ModalWheel ModalWheel::representative() {
+ModalWheel::ModalMassTable ModalWheel::representative_table() {
   // REPRESENTATIVE wheel, NOT MEASURED. The paper's FE mode table is not available; these
-  // numbers only follow what is known of ~920 mm wheels (shared/reference/wheel-rail.md):
-  // radial modes 1-5 kHz a few hundred Hz apart, modal masses of the order of the rim
-  // mass, damping ~1e-2 (no nodal diameter), ~1e-3 (one), ~1e-4 (two or more).
+  // numbers only follow what is published of ~920 mm wheels (D.J. Thompson, "Wheel-rail
+  // noise generation, part II: wheel vibration", J. Sound Vib. 161 (1993) 401-419, and
+  // Railway Noise and Vibration, Elsevier 2009, ch. 5): radial modes 1-5 kHz a few
+  // hundred Hz apart, modal masses of the order of the rim mass, damping ~1e-2 (no nodal
+  // diameter), ~1e-3 (one), ~1e-4 (two or more).
   //   f (Hz):          1150 1560 1980 2380 2700 3050 3390 3700 4010 4320 4640 4950
   //   modal mass (kg):  320  250  180  140  220  120  160  110  200  130  170  150
   //   damping ratio:   1e-2 1e-3 then 1e-4 for the remaining ten.
   // Total (rigid-mode) mass 600 kg as in the paper.
-  Eigen::VectorXd f(12), mm(12), z(12);
-  f << 1150, 1560, 1980, 2380, 2700, 3050, 3390, 3700, 4010, 4320, 4640, 4950;
-  mm << 320, 250, 180, 140, 220, 120, 160, 110, 200, 130, 170, 150;
-  z.setConstant(1e-4);
-  z[0] = 1e-2;
-  z[1] = 1e-3;
-  return ModalWheel(600.0, f, mm, z);
+  ModalMassTable t;
+  t.mass = 600.0;
+  t.frequencies_hz.resize(12);
+  t.modal_masses.resize(12);
+  t.damping.resize(12);
+  t.frequencies_hz << 1150, 1560, 1980, 2380, 2700, 3050, 3390, 3700, 4010, 4320, 4640, 4950;
+  t.modal_masses << 320, 250, 180, 140, 220, 120, 160, 110, 200, 130, 170, 150;
+  t.damping.setConstant(1e-4);
+  t.damping[0] = 1e-2;
+  t.damping[1] = 1e-3;
+  return t;
+}
+
+ModalWheel ModalWheel::representative() {
+  const ModalMassTable t = representative_table();
+  return ModalWheel(t.mass, t.frequencies_hz, t.modal_masses, t.damping);
 }
 
 Eigen::VectorXcd ModalWheel::receptance(const Eigen::VectorXd& f_hz) const {

@@ -348,7 +348,7 @@ TEST(SparseModesReceptance, AllModesGiveTheDirectDynamicFlexibility) {
   ASSERT_EQ(s.count(), 60);
   const Eigen::MatrixXd K = Eigen::MatrixXd(md.K), M = Eigen::MatrixXd(md.M);
   const Eigen::VectorXd f = (Eigen::VectorXd(3) << 0.013, 0.21, 0.37).finished();
-  const Eigen::VectorXcd h = s.receptance(7, 19, f, Eigen::VectorXd::Zero(1));
+  const Eigen::VectorXcd h = s.receptance(f, 7, 19, Eigen::VectorXd::Zero(1));
   for (Eigen::Index j = 0; j < f.size(); ++j) {
     const double w = 2.0 * M_PI * f[j];
     const Eigen::MatrixXd D = K - w * w * M;
@@ -356,12 +356,12 @@ TEST(SparseModesReceptance, AllModesGiveTheDirectDynamicFlexibility) {
     EXPECT_NEAR(h[j].real(), direct, 1e-9 * std::abs(direct)) << f[j] << " Hz";
     EXPECT_EQ(h[j].imag(), 0.0);
   }
-  const Eigen::VectorXcd hd = s.receptance(7, 19, f, Eigen::VectorXd::Constant(1, 0.05));
+  const Eigen::VectorXcd hd = s.receptance(f, 7, 19, Eigen::VectorXd::Constant(1, 0.05));
   EXPECT_GT((hd - h).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_INVALID(s.receptance(60, 0, f, Eigen::VectorXd::Zero(1)), "dof_out");
-  EXPECT_INVALID(s.receptance(0, -1, f, Eigen::VectorXd::Zero(1)), "dof_in");
-  EXPECT_INVALID(s.receptance(0, 0, -f, Eigen::VectorXd::Zero(1)), "f_hz");
-  EXPECT_INVALID(s.receptance(0, 0, f, Eigen::VectorXd::Zero(2)), "damping");
+  EXPECT_INVALID(s.receptance(f, 60, 0, Eigen::VectorXd::Zero(1)), "dof_out");
+  EXPECT_INVALID(s.receptance(f, 0, -1, Eigen::VectorXd::Zero(1)), "dof_in");
+  EXPECT_INVALID(s.receptance(-f, 0, 0, Eigen::VectorXd::Zero(1)), "f_hz");
+  EXPECT_INVALID(s.receptance(f, 0, 0, Eigen::VectorXd::Zero(2)), "damping");
 }
 
 }  // namespace

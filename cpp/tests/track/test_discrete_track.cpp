@@ -71,7 +71,7 @@ TEST(DiscreteTrack, StaticDeflectionNearTheContinuousSupportValue) {
   SupportProperties s0 = SupportProperties::medium_pads();
   s0.pad_loss_factor = s0.ballast_loss_factor = 0.0;
   const Eigen::VectorXcd h0 =
-      DiscreteSupportTrack(r0, s0, 30, 6).receptance(x_mid, Eigen::VectorXd::Zero(1));
+      DiscreteSupportTrack(r0, s0, 30, 6).receptance(Eigen::VectorXd::Zero(1), x_mid);
   EXPECT_NEAR(h0[0].real() * k_mid, 1.0, 1e-10);
   EXPECT_NEAR(h0[0].imag() * k_mid, 0.0, 1e-12);
 }
@@ -83,12 +83,12 @@ TEST(DiscreteTrack, PinnedPinnedResonanceAtMidSpanOnly) {
   const DiscreteSupportTrack t = short_track(20);
   const double x_mid = 10.5 * 0.6, x_sl = 10 * 0.6;
   const Eigen::VectorXd low = logspace(20.0, 60.0, 5);
-  const Eigen::VectorXcd lm = t.receptance(x_mid, low), ls = t.receptance(x_sl, low);
+  const Eigen::VectorXcd lm = t.receptance(low, x_mid), ls = t.receptance(low, x_sl);
   for (Eigen::Index i = 0; i < low.size(); ++i)
     EXPECT_NEAR(std::abs(lm[i]) / std::abs(ls[i]), 1.0, 0.06) << low[i] << " Hz";
   Eigen::VectorXd f(301);
   for (int i = 0; i <= 300; ++i) f[i] = 700.0 + 2.0 * i;  // 700-1300 Hz, 2 Hz steps
-  const Eigen::VectorXcd hm = t.receptance(x_mid, f), hs = t.receptance(x_sl, f);
+  const Eigen::VectorXcd hm = t.receptance(f, x_mid), hs = t.receptance(f, x_sl);
   Eigen::Index im, is;
   hm.cwiseAbs().maxCoeff(&im);
   hs.cwiseAbs().minCoeff(&is);
@@ -121,7 +121,7 @@ TEST(DiscreteTrack, ModalReceptanceMatchesDirectWithUniformLossFactor) {
   for (Eigen::Index k = 0; k < mt.mode_count(); ++k) EXPECT_NEAR(mt.damping()[k], 0.01, 1e-9);
   const Eigen::VectorXd f = logspace(30.0, 2000.0, 120);
   for (double x : {6.3, 6.0, 6.17}) {
-    const Eigen::VectorXcd hd = t.receptance(x, f), hm = mt.receptance_at(x, f);
+    const Eigen::VectorXcd hd = t.receptance(f, x), hm = mt.receptance(f, x);
     double err = 0.0;
     for (Eigen::Index i = 0; i < f.size(); ++i) {
       const Eigen::Index a = std::max<Eigen::Index>(0, i - 4);
@@ -144,7 +144,7 @@ TEST(DiscreteTrack, ModalReceptanceOfTheDefaultTrackAwayFromHeavyDamping) {
   const ModalTrack mt = t.modal_track(5000.0);
   const Eigen::VectorXd f = logspace(300.0, 2500.0, 120);
   for (double x : {6.3, 6.0}) {
-    const Eigen::VectorXcd hd = t.receptance(x, f), hm = mt.receptance_at(x, f);
+    const Eigen::VectorXcd hd = t.receptance(f, x), hm = mt.receptance(f, x);
     double worst = 0.0;
     for (Eigen::Index i = 0; i < f.size(); ++i) {
       // Skip the deep above-sleeper trough near the pinned-pinned frequency, where the
@@ -199,12 +199,12 @@ TEST(DiscreteTrack, ResidualFlexibilityMakesTheStaticReceptanceTheFeOne) {
   for (int i = 0; i <= 96; ++i) {
     const double x = x0 + t.spacing() * i / 96.0;
     const double fe = t.static_flexibility(x);
-    const double e_on = std::abs(on.receptance_at(x, f0)[0].real() / fe - 1.0);
-    const double e_off = std::abs(off.receptance_at(x, f0)[0].real() / fe - 1.0);
+    const double e_on = std::abs(on.receptance(f0, x)[0].real() / fe - 1.0);
+    const double e_off = std::abs(off.receptance(f0, x)[0].real() / fe - 1.0);
     worst_on = std::max(worst_on, e_on);
     worst_off = std::max(worst_off, e_off);
     best_off = std::min(best_off, e_off);
-    EXPECT_EQ(on.receptance_at(x, f0)[0].imag(), 0.0);
+    EXPECT_EQ(on.receptance(f0, x)[0].imag(), 0.0);
   }
   std::cout << "static receptance error along a bay: with residual " << worst_on
             << ", band only " << best_off << " - " << worst_off << "\n";
@@ -223,7 +223,7 @@ TEST(DiscreteTrack, ResidualFlexibilityMakesTheStaticReceptanceTheFeOne) {
   EXPECT_EQ(off.residual_at(x), 0.0);
   // At dynamic frequencies the residual adds the same real constant to the modal sum.
   const Eigen::VectorXd fz = Eigen::VectorXd::LinSpaced(3, 100.0, 2000.0);
-  const Eigen::VectorXcd h_on = on.receptance_at(x, fz), h_off = off.receptance_at(x, fz);
+  const Eigen::VectorXcd h_on = on.receptance(fz, x), h_off = off.receptance(fz, x);
   for (Eigen::Index i = 0; i < fz.size(); ++i) {
     EXPECT_NEAR((h_on[i] - h_off[i]).real(), c, 1e-12 * std::abs(h_off[i]));
     EXPECT_EQ(h_on[i].imag(), h_off[i].imag());
@@ -304,14 +304,15 @@ TEST(DiscreteTrack, ModalTrackShapesAndKernels) {
   EXPECT_NEAR(k[2], 0.3, 1e-15);
   // The state-space view reproduces the modal receptance.
   const Eigen::VectorXd f = logspace(100.0, 2000.0, 7);
-  const Eigen::VectorXcd a = mt.receptance_at(x, f);
+  const Eigen::VectorXcd a = mt.receptance(f, x);
   const TrackStateSpace ss = mt.state_space_at(x);
   EXPECT_EQ(ss.size(), 2 * m);
   ModalTrack copy = mt;
   copy.set_excitation_origin(x);
-  // (The state-space view carries the modes only, no feedthrough: receptance_at adds
-  // the residual flexibility on top.)
-  const Eigen::VectorXcd b = copy.receptance(f).array() + mt.residual_at(x);
+  // (The state-space view carries the modes only, no feedthrough: ModalTrack's
+  // receptance adds the residual flexibility on top, Track's does not.)
+  const Eigen::VectorXcd b = copy.Track::receptance(f).array() + mt.residual_at(x);
+  EXPECT_LT((copy.receptance(f) - a).cwiseAbs().maxCoeff(), 1e-15 * a.cwiseAbs().maxCoeff());
   EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-9 * a.cwiseAbs().maxCoeff());
   EXPECT_NE(copy.as_modal(), nullptr);
 }
@@ -329,7 +330,7 @@ TEST(DiscreteTrack, BadInput) {
   const DiscreteSupportTrack t = short_track(6);
   EXPECT_INVALID(t.load_vector(-0.1), "x");
   EXPECT_INVALID(t.load_vector(3.7), "x");
-  EXPECT_INVALID(t.receptance(1.0, modalcpp_test::vec({-1.0})), "f_hz");
+  EXPECT_INVALID(t.receptance(modalcpp_test::vec({-1.0}), 1.0), "f_hz");
   EXPECT_INVALID(t.modal_track(-5.0), "max_frequency_hz");
   EXPECT_INVALID(t.modal_track(10.0), "max_frequency_hz");  // no mode below 10 Hz
   EXPECT_INVALID(t.modal_track(2000.0, 4.0), "excitation_origin");
@@ -340,6 +341,20 @@ TEST(DiscreteTrack, BadInput) {
   EXPECT_INVALID(ModalTrack(mt.omega(), mt.damping(), mt.rail_shapes().topRows(3), 0.1, 0.0, 0.1),
                  "rail_shapes");
   EXPECT_INVALID(ModalTrack(-mt.omega(), mt.damping(), mt.rail_shapes(), 0.1, 0.0, 1.0), "omega");
+}
+
+// The band in rad/s (BandLimit::max_omega) selects the same modes as in Hz, and names
+// itself in errors.
+TEST(DiscreteTrack, BandInEitherUnit) {
+  const DiscreteSupportTrack t = short_track(10);
+  const ModalTrack hz = t.modal_track(2000.0);
+  const ModalTrack w = t.modal_track(BandLimit::max_omega(kTwoPi * 2000.0));
+  ASSERT_EQ(hz.mode_count(), w.mode_count());
+  EXPECT_EQ(hz.omega(), w.omega());
+  EXPECT_INVALID(t.modal_track(BandLimit::max_omega(20.0)), "max_omega");  // no mode below
+  EXPECT_EQ(DiscreteSupportTrack::elements_per_bay_for(5000.0), 48);
+  EXPECT_EQ(DiscreteSupportTrack::elements_per_bay_for(BandLimit::max_omega(kTwoPi * 5000.0)),
+            48);
 }
 
 }  // namespace

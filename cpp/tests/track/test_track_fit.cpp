@@ -103,12 +103,12 @@ TEST(TrackFit, StoredUic60MediumReproducesBeamAndRefitAgrees) {
   EXPECT_LT(max_rel_diff(r.track, stored), 1e-6) << "refit: " << full(r.track);
   EXPECT_NEAR(r.rms_error_db, e.rms_db, 1e-6);
   EXPECT_LT(r.rms_error_db, 2.0);
-  // ... and from the reference file's fit as the starting guess.
+  // ... and from an earlier (magnitude-weighted) fit's values as the starting guess.
   const TwoLayerTrack reference(39.8, 5.81e8, 7.35e4, 362.0, 1.72e8, 2.33e5);
   const TwoLayerTrack::FitResult r2 = TwoLayerTrack::fit(f, target, reference);
   EXPECT_LT(max_rel_diff(r2.track, stored), 1e-6) << "refit: " << full(r2.track);
   // The optimum of this objective (ln-magnitude and phase, equal weights) is at least as
-  // good as the reference file's parameters for the same objective.
+  // good as that earlier fit's parameters for the same objective.
   const Err er = errors(reference.receptance(f), target);
   const double nepers = 20.0 / std::log(10.0);
   const double cost_fit = std::pow(r.rms_error_db / nepers, 2) + std::pow(r.rms_phase_error, 2);

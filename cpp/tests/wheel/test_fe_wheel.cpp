@@ -167,7 +167,10 @@ TEST(FeWheelLattice, PtMOfTheStaticDeformationIsStaticDeformationModal) {
 // is what the static solve less the band's modes must equal.
 TEST(FeWheelLattice, ResidualFlexibilityIsTheModeSumAboveTheBand) {
   const Fixture& f = fixture();
-  const FeWheel::ResidualFlexibility r = f.wheel.residual_flexibility_of();
+  struct {
+    double contact, load, static_contact;
+  } const r{f.wheel.residual_flexibility(), f.wheel.load_residual_flexibility(),
+            f.wheel.static_flexibility()};
   const MatrixXd& P = f.dense.shapes();
   double cc = 0.0, cl = 0.0, all_cc = 0.0;
   for (Index k = 3; k < P.cols(); ++k) {
@@ -191,7 +194,11 @@ TEST(FeWheelLattice, ResidualFlexibilityIsTheModeSumAboveTheBand) {
   const FeWheel off(f.wheel.modes(), f.L.contact, f.L.hub, {}, VectorXd::Constant(1, 1e-3),
                     false);
   EXPECT_FALSE(off.modal_wheel().has_residual_flexibility());
-  EXPECT_FALSE(off.residual_flexibility());
+  EXPECT_FALSE(off.include_residual());
+  EXPECT_TRUE(f.wheel.include_residual());
+  // The FE model's values do not depend on the switch.
+  EXPECT_EQ(off.residual_flexibility(), r.contact);
+  EXPECT_EQ(off.load_residual_flexibility(), r.load);
   const VectorXd fz = VectorXd::LinSpaced(5, 10.0, 4000.0);
   const Eigen::VectorXcd h_on = mw.receptance(fz), h_off = off.modal_wheel().receptance(fz);
   for (Index i = 0; i < fz.size(); ++i) {

@@ -215,3 +215,24 @@ TEST(ModalWheel, BadInputsThrowNamingTheArgument) {
 }
 
 }  // namespace
+
+// The same wheel from its natural frequencies in rad/s (docs/conventions.md: omega or
+// frequencies_hz), bit for bit; and the representative table is the one representative()
+// is built from.
+TEST(ModalWheel, FromModalMassesTakesOmega) {
+  const ModalWheel::ModalMassTable t = ModalWheel::representative_table();
+  ASSERT_EQ(t.frequencies_hz.size(), 12);
+  EXPECT_EQ(t.mass, 600.0);
+  const ModalWheel hz = ModalWheel::representative();
+  const ModalWheel w = ModalWheel::from_modal_masses(t.mass, kTwoPi * t.frequencies_hz,
+                                                     t.modal_masses, t.damping);
+  EXPECT_EQ(w.omega(), hz.omega());
+  EXPECT_EQ(w.contact_shapes(), hz.contact_shapes());
+  EXPECT_EQ(w.damping(), hz.damping());
+  EXPECT_EQ(w.omega()[1], kTwoPi * 1150.0);
+  EXPECT_INVALID(ModalWheel::from_modal_masses(600.0, vec({-1.0}), vec({100.0}), vec({0.0})),
+                 "omega");
+  EXPECT_INVALID(ModalWheel::from_modal_masses(600.0, vec({1.0, 2.0}), vec({100.0}),
+                                               vec({0.0, 0.0})),
+                 "modal_masses");
+}

@@ -8,7 +8,9 @@ namespace modalcpp {
 
 class HertzContact {
  public:
-  // c_h in N/m^1.5; 9.41e10 is steel on steel, R_wheel 0.46 m, R_rail head 0.30 m.
+  // c_h in N/m^1.5; 9.41e10 is steel on steel (E 2.1e11 Pa, Poisson 0.3), R_wheel 0.46 m,
+  // R_rail head 0.30 m, by Hertz's theory of elliptical contact (K.L. Johnson, Contact
+  // Mechanics, Cambridge University Press 1985, ch. 4).
   explicit HertzContact(double c_h = 9.41e10);
 
   double c_h() const { return c_h_; }

@@ -1,7 +1,7 @@
 #pragma once
 // The relative-displacement excitation r(x) of the impact model (paper Eq. 29): the
 // wheel-centre trajectory over a rail (or wheel) irregularity, as a function of the
-// rolling distance x (m). Sign convention (shared/reference/wheel-rail.md): r > 0 when
+// rolling distance x (m). Sign convention (the library's, README): r > 0 when
 // the wheel centre must go DOWN to stay in contact (a dip, a flat); a rail profile z(x)
 // is positive UP.
 #include <Eigen/Core>

@@ -5,7 +5,7 @@
 // State vector (size 2 n_w + n_t): [y (n_w wheel modal displacements), ydot (n_w),
 // s (n_t track states)]. With x_w = phi . y, x_r = C s, delta = x_w - x_r - r:
 //   y'' = -2 zeta omega y' - omega^2 y + phi (W - f_c(delta)),  s' = A s + B f_c(delta).
-// Displacements are positive DOWN (shared/reference/wheel-rail.md).
+// Displacements are positive DOWN (the library's sign convention, README "Sign convention").
 //
 // Initial state (InitialCondition::paper_transform, the default): static equilibrium
 // under W on the excitation at t = 0 ("quiet start"): f_c = W, delta0 = (W/c_h)^(2/3),

@@ -23,14 +23,17 @@ enum class DenseSolver { automatic, lapack, eigen, lanczos };
 // is InvalidArgument("solver: ...").
 DenseSolver dense_solver_from_string(const std::string& name);
 
-// Which modes to keep. At most one of `count` and `max_omega` may be set; with neither,
-// all modes are kept.
+// Which modes to keep. At most one of `count`, `max_omega` and `max_frequency_hz` may be
+// set (InvalidArgument naming them otherwise); with none, all modes are kept.
 struct ModeSelection {
   std::optional<Eigen::Index> count;  // the lowest `count` modes, 1 <= count <= n
-  std::optional<double> max_omega;    // modes with omega <= max_omega (rad/s)
+  std::optional<double> max_omega;    // modes with omega <= max_omega (rad/s, >= 0)
   // A mode is rigid when |omega^2| <= rigid_tolerance * max |omega^2| of the system.
   double rigid_tolerance = 1e-10;
   DenseSolver solver = DenseSolver::automatic;
+  // Modes with omega <= 2 pi max_frequency_hz (Hz, >= 0): the band of max_omega in Hz
+  // (last, so that brace initialisers written before it existed keep their meaning).
+  std::optional<double> max_frequency_hz;
 };
 
 class Modes {
@@ -79,7 +82,7 @@ class Modes {
 // lanczos path (DenseSolver) flags rigid modes against rigid_tolerance * max(max_i K_ii /
 // M_ii, highest omega^2 found), a lower bound of the largest eigenvalue that the dsygvx
 // steps use (the sparse solver's scale); eigenvalues agree with the other paths to ~1e-12.
-// Throws InvalidArgument for bad input (naming M, K, count or max_omega).
+// Throws InvalidArgument for bad input (naming M, K, count, max_omega or max_frequency_hz).
 Modes solve_modes(const Eigen::Ref<const Eigen::MatrixXd>& mass,
                   const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
                   const ModeSelection& selection = {});

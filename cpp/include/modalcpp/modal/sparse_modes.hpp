@@ -27,7 +27,7 @@ enum class SparseFactorization { automatic, cholmod, simplicial };
 SparseFactorization sparse_factorization_from_string(const std::string& name);
 
 struct SparseModeOptions {
-  // Exactly one of the two must be set.
+  // Exactly one of count, max_omega and max_frequency_hz must be set.
   std::optional<Eigen::Index> count;  // the lowest `count` modes, 1 <= count < n
   std::optional<double> max_omega;    // all modes with omega <= max_omega (rad/s), > 0
   // Lanczos basis size of the first attempt; 0: automatic, max(2 nev + 1, nev + 20),
@@ -54,6 +54,9 @@ struct SparseModeOptions {
   // vector, so results are reproducible. Retries always use their own seeded vectors.
   std::optional<Eigen::VectorXd> start_vector;
   SparseFactorization factorization = SparseFactorization::automatic;
+  // All modes with omega <= 2 pi max_frequency_hz (Hz, > 0): the band of max_omega in Hz
+  // (last, so that brace initialisers written before it existed keep their meaning).
+  std::optional<double> max_frequency_hz;
 };
 
 // What the solver did, for the user to read (and for tests to check).
@@ -85,11 +88,12 @@ class SparseModes {
   const Eigen::VectorXd& omega() const { return omega_; }  // rad/s, ascending, rigid = 0
   Eigen::VectorXd frequency_hz() const;
   // Transfer receptance x[dof_out] / F[dof_in] (m/N, complex, convention e^{+i w t}) at
-  // f_hz (Hz, > 0) from the modes of the band with modal damping ratios zeta (one value,
-  // or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w); rigid modes
-  // give -p_ok p_ik / w^2. The modes above the band are missing: valid well below it.
-  Eigen::VectorXcd receptance(Eigen::Index dof_out, Eigen::Index dof_in,
-                              const Eigen::VectorXd& f_hz, const Eigen::VectorXd& zeta) const;
+  // f_hz (Hz, > 0) from the modes of the band with modal damping ratios `damping` (zeta:
+  // one value, or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w);
+  // rigid modes give -p_ok p_ik / w^2. The modes above the band are missing: valid well
+  // below it. Argument order: frequency first, response before force (docs/conventions.md).
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, Eigen::Index dof_out,
+                              Eigen::Index dof_in, const Eigen::VectorXd& damping) const;
   const Eigen::MatrixXd& shapes() const { return shapes_; }  // (n, m), P^T M P = I
   // Physical P y (n x k) of modal coordinates y (m x k); InvalidArgument unless m rows.
   Eigen::MatrixXd to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const;

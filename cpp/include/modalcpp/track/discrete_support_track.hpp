@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "modalcpp/modal/band_limit.hpp"
 #include "modalcpp/modal/sparse_modes.hpp"
 #include "modalcpp/track/modal_track.hpp"
 #include "modalcpp/track/rail_beam.hpp"
@@ -42,8 +43,8 @@ namespace modalcpp {
 
 class DiscreteSupportTrack {
  public:
-  // rail, support: UIC60 on medium pads by default (shared/reference/wheel-rail.md, d =
-  // support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 48
+  // rail, support: UIC60 on medium pads by default (RailProperties::uic60,
+  // SupportProperties::medium_pads; d = support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 48
   // (12.5 mm elements) = elements_per_bay_for(5000 Hz): the mesh on which the track's
   // modes up to 5 kHz are within 0.2 % of a converged mesh's (measured: 0.14 % at the top
   // of the band against 192 elements per bay; the frequencies converge as h^2, and the old
@@ -60,9 +61,15 @@ class DiscreteSupportTrack {
   // at the band's top, at least 12: max(12, ceil(32 f d / c_s)). 48 for UIC60, d = 0.6 m,
   // 5 kHz; the modes up to f are then within 0.2 % of a converged mesh's (h^2
   // convergence, calibrated on UIC60 and tested at 3 and 5 kHz).
-  static int elements_per_bay_for(double max_frequency_hz,
+  // The band may be given as BandLimit::max_omega (rad/s) too.
+  static int elements_per_bay_for(BandLimit band,
                                   const RailProperties& rail = RailProperties::uic60(),
                                   double spacing = 0.6);
+  static int elements_per_bay_for(double max_frequency_hz,
+                                  const RailProperties& rail = RailProperties::uic60(),
+                                  double spacing = 0.6) {
+    return elements_per_bay_for(BandLimit::max_frequency_hz(max_frequency_hz), rail, spacing);
+  }
 
   const RailProperties& rail() const { return rail_; }
   const SupportProperties& support() const { return support_; }
@@ -93,24 +100,34 @@ class DiscreteSupportTrack {
   // Static deflection X0 = K^-1 F (m, length n) under a point force `load` (N) at x
   // (sparse LDL^T).
   Eigen::VectorXd static_deflection(double x, double load) const;
-  // Direct point receptance (m/N) at rail position x: N(x)^T [K_r (1 + i eta_r) +
-  // K_p (1 + i eta_p) + K_b (1 + i eta_b) - w^2 M]^-1 N(x), w = 2 pi f, f_hz >= 0 (Hz),
-  // one sparse complex LU per frequency. Convention e^{+i w t}.
-  Eigen::VectorXcd receptance(double x, const Eigen::VectorXd& f_hz) const;
+  // Direct point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): N(x)^T
+  // [K_r (1 + i eta_r) + K_p (1 + i eta_p) + K_b (1 + i eta_b) - w^2 M]^-1 N(x),
+  // w = 2 pi f, one sparse complex LU per frequency. Convention e^{+i w t}. Argument
+  // order: frequency first (docs/conventions.md).
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, double x) const;
 
-  // The band of modes with frequencies <= max_frequency_hz (Hz, > 0), mass-normalised,
+  // The band of modes up to `band` (BandLimit::max_frequency_hz, Hz, or
+  // BandLimit::max_omega, rad/s; a plain number is max_frequency_hz), mass-normalised,
   // modal damping by strain energy (above), as a ModalTrack with excitation_origin (m;
   // default default_excitation_origin()) and an end margin of 3 bays (the contact point
   // must stay that far from the rail ends in ImpactModel).
-  // residual_flexibility (default true): the track carries the residual static
+  // include_residual (default true): the track carries the residual static
   // flexibility of the modes above the band, K^-1 - P Omega^-2 P^T, exactly per element
   // (ModalTrack's residual band, from residual_band() below), so that its static
   // receptance at any rail position is the FE model's N(x)^T K^-1 N(x); false: the
   // band's modes only.
+  ModalTrack modal_track(BandLimit band, double excitation_origin,
+                         bool include_residual = true) const;
+  ModalTrack modal_track(BandLimit band) const {
+    return modal_track(band, default_excitation_origin());
+  }
   ModalTrack modal_track(double max_frequency_hz, double excitation_origin,
-                         bool residual_flexibility = true) const;
+                         bool include_residual = true) const {
+    return modal_track(BandLimit::max_frequency_hz(max_frequency_hz), excitation_origin,
+                       include_residual);
+  }
   ModalTrack modal_track(double max_frequency_hz) const {
-    return modal_track(max_frequency_hz, default_excitation_origin());
+    return modal_track(BandLimit::max_frequency_hz(max_frequency_hz));
   }
   // The residual band (ModalTrack's residual_band layout) of the modes with natural
   // frequencies omega (rad/s, > 0) and mass-normalised shapes (n x m, all DOFs): the

@@ -83,9 +83,15 @@ class ModalTrack : public Track {
 
   // Time-invariant views at a fixed rail position x (a stationary load):
   TrackStateSpace state_space_at(double x) const;
-  // The modal sum, plus residual_at(x) when the track has a residual band (then its 0 Hz
-  // value is the FE model's static flexibility).
-  Eigen::VectorXcd receptance_at(double x, const Eigen::VectorXd& f_hz) const;
+  // Point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): the modal sum,
+  // plus residual_at(x) when the track has a residual band (then its 0 Hz value is the FE
+  // model's static flexibility). Argument order: frequency first (docs/conventions.md).
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, double x) const;
+  // The same at the excitation origin (overrides Track's state-space receptance, which
+  // has no residual flexibility).
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const override {
+    return receptance(f_hz, origin_);
+  }
   // Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
   // (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
   Eigen::VectorXd static_state_at(double x, double load) const;

@@ -15,7 +15,10 @@ struct RailProperties {
   double second_moment;      // m^4
   double shear_coefficient;  // -
   double loss_factor;        // -
-  static RailProperties uic60();  // E 2.1e11, G 0.81e11, 7850, 7.69e-3, 3.055e-5, 0.4, 0.01
+  // UIC60 (60E1, EN 13674-1) steel rail: E 2.1e11, G 0.81e11, 7850, 7.69e-3, 3.055e-5,
+  // 0.4, 0.01 (values of the kind used in D.J. Thompson, Railway Noise and Vibration,
+  // Elsevier 2009, ch. 3).
+  static RailProperties uic60();
   double mass_per_length() const { return density * area; }
   // InvalidArgument ("rail.<member>: ...") unless all are > 0 (loss_factor >= 0), finite.
   void validate() const;
@@ -29,7 +32,10 @@ struct SupportProperties {
   double ballast_stiffness;  // N/m per rail seat
   double ballast_loss_factor;// -
   double sleeper_spacing;    // m
-  // 350 MN/m, 0.25, 162 kg, 50 MN/m, 1.0, 0.6 m (shared/reference/wheel-rail.md).
+  // 350 MN/m, 0.25, 162 kg, 50 MN/m, 1.0, 0.6 m: typical values for ballasted track
+  // with medium pads of the kind used in ISVR studies (D.J. Thompson, Railway Noise and
+  // Vibration, Elsevier 2009, ch. 3; T.X. Wu, D.J. Thompson, J. Sound Vib. 267 (2003)
+  // 485-496), not the paper's own (not published).
   static SupportProperties medium_pads();
   // InvalidArgument ("support.<member>: ...") unless stiffnesses, mass and spacing are > 0
   // and loss factors >= 0, all finite.

@@ -29,8 +29,9 @@ class Track {
 
   // Complex point receptance (m/N) at frequencies f_hz (Hz, >= 0), by a complex LU of
   // (i w I - A) per frequency. Convention e^{+i w t}: a spring k gives 1/k. At 0 Hz a
-  // track without static stiffness (singular A) gives a non-finite value.
-  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
+  // track without static stiffness (singular A) gives a non-finite value. ModalTrack
+  // overrides it (its modal sum plus the residual flexibility at the excitation origin).
+  virtual Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
   // Static compliance x_r / f (m/N) = -C A^-1 B. SolverError if A is singular (a track
   // without static stiffness, e.g. an EquivalentTrack with a0 = 0).
   double static_compliance() const;

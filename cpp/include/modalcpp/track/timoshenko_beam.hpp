@@ -5,7 +5,7 @@
 // at a moving contact point.
 //
 // DOFs of an element of length L (m): [w1, theta1, w2, theta2]. w is the transverse
-// displacement (m, positive DOWN, shared/reference/wheel-rail.md), x runs along the beam
+// displacement (m, positive DOWN, the library's sign convention), x runs along the beam
 // (m) and theta (rad) is the rotation of the cross-section, signed so that theta = dw/dx
 // for an Euler-Bernoulli beam (shear strain gamma = dw/dx - theta).
 // Shear parameter Phi = 12 E I / (kappa G A L^2) (-); Phi = 0 gives the cubic Hermite

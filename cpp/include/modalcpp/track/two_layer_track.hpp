@@ -23,7 +23,8 @@ class TwoLayerTrack : public Track {
                 double sleeper_mass, double ballast_stiffness, double ballast_damping);
   TrackStateSpace state_space() const override;
   std::string describe() const override;
-  // The same model as the rational form (coefficients in shared/reference/wheel-rail.md).
+  // The same model as the rational form (coefficients expanded from the two-mass
+  // equations of motion, two_layer_track.cpp).
   EquivalentTrack equivalent() const;
 
   // Default: the least-squares fit of this model to an infinite UIC60 rail on a

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "modalcpp/modal/band_limit.hpp"
 #include "modalcpp/modal/sparse_modes.hpp"
 #include "modalcpp/wheel/modal_wheel.hpp"
 
@@ -44,22 +45,28 @@ class FeWheel {
   // load_dofs: where W acts (distinct, in [0, n)); empty: at the contact DOF (the paper's
   //   simplification: no static deformation). load_weights: the share of W at each load DOF
   //   (finite, summing to 1 within 1e-12); empty: equal shares.
-  // max_frequency_hz: the band, modes with f <= max_frequency_hz (Hz, > 0).
+  // band: the modes up to BandLimit::max_frequency_hz(f) (Hz, > 0) or
+  //   BandLimit::max_omega(w) (rad/s, > 0); a plain number is max_frequency_hz (Hz).
   // damping: modal damping ratio (-, >= 0), one value for every mode or one per mode of
   //   the band (rigid modes included, their value is unused).
-  // residual_flexibility: give the modal wheel the residual static flexibility of the
-  //   modes above the band (ModalWheel::with_residual_flexibility, computed by
-  //   residual_flexibility_of below; true by default); false: the band's modes only.
+  // include_residual: give the modal wheel the residual static flexibility of the
+  //   modes above the band (ModalWheel::with_residual_flexibility with
+  //   residual_flexibility() and load_residual_flexibility() below; true by default);
+  //   false: the band's modes only.
+  FeWheel(const SparseMatrix& mass, const SparseMatrix& stiffness, Eigen::Index contact_dof,
+          std::vector<Eigen::Index> load_dofs, Eigen::VectorXd load_weights, BandLimit band,
+          const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3),
+          bool include_residual = true);
   FeWheel(const SparseMatrix& mass, const SparseMatrix& stiffness, Eigen::Index contact_dof,
           std::vector<Eigen::Index> load_dofs = {}, Eigen::VectorXd load_weights = {},
           double max_frequency_hz = 5000.0,
           const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3),
-          bool residual_flexibility = true);
+          bool include_residual = true);
   // The same with the modes already solved (they carry M and K).
   FeWheel(SparseModes modes, Eigen::Index contact_dof, std::vector<Eigen::Index> load_dofs = {},
           Eigen::VectorXd load_weights = {},
           const Eigen::VectorXd& damping = Eigen::VectorXd::Constant(1, 1e-3),
-          bool residual_flexibility = true);
+          bool include_residual = true);
 
   const SparseModes& modes() const { return modes_; }
   // The modal wheel: omega, phi = P(contact, :), psi = sum_k w_k P(load_k, :), damping.
@@ -86,21 +93,22 @@ class FeWheel {
   Eigen::VectorXd initial_modal(FeInitialMethod method, double x_w0, double load) const;
 
   // The residual static flexibility at the contact point (inertia-relief style, rigid
-  // modes removed): x = G_el e_c, the free-free body's elastic response to a unit force
-  // at the contact DOF balanced by its rigid-body inertia (K x = e_c - M R R^T e_c, x
-  // M-orthogonal to the rigid modes R), then
-  //   contact = e_c^T x - sum_flexible phi_n^2 / omega_n^2,
-  //   load    = w^T x   - sum_flexible phi_n psi_n / omega_n^2   (w: the load shares),
+  // modes removed), computed at construction whether or not the modal wheel carries it
+  // (include_residual): x = G_el e_c, the free-free body's elastic response to a unit
+  // force at the contact DOF balanced by its rigid-body inertia (K x = e_c - M R R^T e_c,
+  // x M-orthogonal to the rigid modes R), then
+  //   residual_flexibility()      r_cc = e_c^T x - sum_flexible phi_n^2 / omega_n^2,
+  //   load_residual_flexibility() r_cl = w^T x   - sum_flexible phi_n psi_n / omega_n^2
+  //     (w: the load shares),
   // the parts of the full model's static flexibility the band's modes do not carry
-  // (G_el is symmetric, so w^T G_el e_c = e_c^T G_el w). Computed whether or not the
-  // modal wheel uses them. SolverError if the static solve does not converge.
-  struct ResidualFlexibility {
-    double contact = 0.0;  // m/N, r_cc
-    double load = 0.0;     // m/N, r_cl
-    double static_contact = 0.0;  // m/N, e_c^T G_el e_c (the full model's)
-  };
-  ResidualFlexibility residual_flexibility_of() const;
-  bool residual_flexibility() const { return residual_on_; }
+  // (G_el is symmetric, so w^T G_el e_c = e_c^T G_el w); static_flexibility() = e_c^T x,
+  // the full model's. All in m/N. SolverError at construction if the static solve does
+  // not converge.
+  double residual_flexibility() const { return residual_.contact; }       // m/N, r_cc
+  double load_residual_flexibility() const { return residual_.load; }     // m/N, r_cl
+  double static_flexibility() const { return residual_.static_contact; }  // m/N
+  // Whether the modal wheel carries the residual flexibility (the constructor's switch).
+  bool include_residual() const { return include_residual_; }
 
  private:
   SparseModes modes_;
@@ -109,7 +117,12 @@ class FeWheel {
   Eigen::VectorXd load_weights_;
   Eigen::VectorXd damping_;
   ModalWheel wheel_;
-  bool residual_on_ = true;
+  struct ResidualFlexibility {
+    double contact = 0.0, load = 0.0, static_contact = 0.0;  // m/N
+  };
+  ResidualFlexibility residual_;
+  bool include_residual_ = true;
+  ResidualFlexibility compute_residual() const;
   // Solves K x = F for a rigid-balanced F (LDL^T of K - sigma M, iterative refinement),
   // x M-orthogonal to the rigid modes; `name` for the error message.
   FeStaticSolution solve_balanced(const Eigen::VectorXd& F, const char* name) const;

@@ -17,6 +17,11 @@ class ModalWheel {
   // masses must be > 0, damping >= 0, all finite (InvalidArgument otherwise).
   ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
              const Eigen::VectorXd& modal_masses, const Eigen::VectorXd& damping);
+  /// The same wheel with the flexible modes' natural frequencies given as omega (rad/s,
+  /// > 0) instead of Hz (docs/conventions.md: `omega` or `frequencies_hz`).
+  static ModalWheel from_modal_masses(double mass, const Eigen::VectorXd& omega,
+                                      const Eigen::VectorXd& modal_masses,
+                                      const Eigen::VectorXd& damping);
 
   // Modes solved elsewhere (e.g. solve_modes on an FE model, read at the contact DOF):
   // omega (rad/s, >= 0), contact_shapes (phi at the contact point), damping ratios.
@@ -36,12 +41,21 @@ class ModalWheel {
                                const Eigen::VectorXd& damping,
                                const Eigen::VectorXd& load_shapes);
 
+  /// The constructor's arguments of a wheel given by modal masses (units as there).
+  struct ModalMassTable {
+    double mass = 0.0;               ///< kg, the rigid-body mass
+    Eigen::VectorXd frequencies_hz;  ///< Hz, the flexible modes' natural frequencies
+    Eigen::VectorXd modal_masses;    ///< kg, per flexible mode (phi = 1/sqrt(modal mass))
+    Eigen::VectorXd damping;         ///< -, modal damping ratio per flexible mode
+  };
   // The built-in default: a REPRESENTATIVE wheel, not a measured one (the paper's FE
   // mode table is not available). 600 kg, twelve radial modes:
   //   f (Hz):          1150 1560 1980 2380 2700 3050 3390 3700 4010 4320 4640 4950
   //   modal mass (kg):  320  250  180  140  220  120  160  110  200  130  170  150
   //   damping ratio:   1e-2 1e-3, then 1e-4 for the remaining ten.
   static ModalWheel representative();
+  /// The table representative() is built from (the single copy of these numbers).
+  static ModalMassTable representative_table();
 
   Eigen::Index mode_count() const { return omega_.size(); }
   const Eigen::VectorXd& omega() const { return omega_; }            // rad/s, mode 0 rigid
@@ -98,6 +112,10 @@ class ModalWheel {
 
  private:
   ModalWheel() = default;
+  // The rigid mode plus flexible modes of natural frequency `frequencies` (Hz if in_hz,
+  // else rad/s) and modal masses; checks name frequencies_hz or omega.
+  void set_modal_masses(double mass, const Eigen::VectorXd& frequencies, bool in_hz,
+                        const Eigen::VectorXd& modal_masses, const Eigen::VectorXd& damping);
   Eigen::VectorXd omega_, phi_, zeta_, psi_;
   double r_cc_ = 0.0, r_cl_ = 0.0;
 };
