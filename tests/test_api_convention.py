@@ -25,7 +25,6 @@ import numpy as np
 import pytest
 
 import modalcpp as mc
-from modalcpp import _core
 
 ROOT = pathlib.Path(__file__).parents[1]
 DISC_WHEEL = ROOT / "examples" / "models" / "disc_wheel"
@@ -476,8 +475,7 @@ def test_every_result_array_is_a_read_only_view(samples):
 def test_every_public_class_has_a_sample(samples):
     sampled = {k.__name__ for k in samples if not isinstance(k, str)}
     missing = [f"{w}.{n}" for w, n, c in CLASSES
-               if n not in sampled and n not in NOT_VALUES and not issubclass(c, Warning)
-               and n not in ("BandLimit",)]
+               if n not in sampled and n not in NOT_VALUES and not issubclass(c, Warning)]
     assert not missing, f"add a sample for {missing}"
 
 

@@ -45,12 +45,12 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
         assert (tmp_path / name).stat().st_size > 1000, name
     dt = s["discrete_track"]
     assert_quoted(dt["modes_up_to_5kHz"], "252", "README.md", "252 modes up to 5 kHz")
-    assert_quoted(dt["pinned_pinned_peak_hz"], "1068", "README.md",
-                  "Pinned-pinned peak 1068 Hz against the 1069 Hz closed-form estimate")
+    assert_quoted(dt["pinned_pinned_peak_hz"], "1066", "README.md",
+                  "Pinned-pinned peak 1066 Hz against the 1069 Hz closed-form estimate")
     assert rounds_to(dt["pinned_pinned_estimate_hz"], "1069")
     assert_quoted(dt["pinned_pinned_estimate_hz"], "1068.7", "large_models.md", "is 1068.7 Hz")
-    assert_quoted(dt["pinned_pinned_peak_hz"], "1068", "large_models.md",
-                  "the mid-span receptance peaks at 1068 Hz")
+    assert_quoted(dt["pinned_pinned_peak_hz"], "1066", "large_models.md",
+                  "the mid-span receptance peaks at 1066 Hz")
     assert_quoted(dt["dipped_joint_peak_force_N"] / 1e3, "277.8", "README.md",
                   "(277.8 against 279.2 kN")
     for v, text in (("30 m/s", "50.0"), ("40 m/s", "66.7")):  # spectral resolution 1 / 0.12 s

@@ -110,8 +110,12 @@ def test_pinned_pinned_peak_at_mid_span_near_the_estimate():
     hs = np.abs(t.receptance(f, x=10 * 0.6))
     f_pp = f[np.argmax(hm)]
     assert 0 < np.argmax(hm) < f.size - 1
-    assert f_pp == pytest.approx(pinned_pinned_frequency_hz(), rel=0.1)
-    assert hm.max() > 5 * hs[np.argmax(hm)]
+    # Below the pinned span's closed form (the pads and sleepers are not rigid pins), by
+    # 1.6 % on this 20-bay track (1052 Hz; 1066 Hz on the default 60-bay track, which
+    # tests/test_cli.py pins against the README), and 16 times the response above a
+    # sleeper at that frequency.
+    assert -0.025 < f_pp / pinned_pinned_frequency_hz() - 1 < 0, f_pp
+    assert hm.max() > 10 * hs[np.argmax(hm)]
 
 
 @pytest.fixture(scope="module")

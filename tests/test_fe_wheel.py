@@ -242,7 +242,7 @@ def test_bad_input(model, wheel):
     with pytest.raises(TypeError, match="^load_dofs:"):
         FeWheel(M, K, c, object())
     with pytest.raises(TypeError, match="^load_dof: renamed to load_dofs"):
-        FeWheel(M, K, c, load_dofs=dofs["hub"])
+        FeWheel(M, K, c, load_dof=dofs["hub"])
     with pytest.raises(TypeError, match="^residual_flexibility: renamed to include_residual"):
         FeWheel(M, K, c, dofs["hub"], residual_flexibility=False)
     with pytest.raises(TypeError, match="^max_omega: give either max_omega or max_frequency_hz"):

@@ -336,6 +336,13 @@ TEST(FeWheelLattice, BadInputIsRefused) {
   EXPECT_INVALID(FeWheel(modes, f.L.contact, f.L.hub, {}, VectorXd::Constant(1, -1.0)),
                  "damping");
   EXPECT_INVALID(FeWheel(f.L.M, f.L.K, f.L.contact, f.L.hub, {}, 0.0), "max_frequency_hz");
+  EXPECT_INVALID(FeWheel(f.L.M, f.L.K, f.L.contact, f.L.hub, {}, BandLimit::max_omega(-1.0)),
+                 "max_omega");
+  // The band in rad/s selects the same modes as in Hz.
+  const FeWheel by_omega(f.L.M, f.L.K, f.L.contact, f.L.hub, {},
+                         BandLimit::max_omega(kTwoPi * f.f_max), VectorXd::Constant(1, 1e-3));
+  EXPECT_EQ(by_omega.modes().omega(), f.wheel.modes().omega());
+  EXPECT_EQ(by_omega.residual_flexibility(), f.wheel.residual_flexibility());
   EXPECT_INVALID(FeWheel(f.L.M, f.L.K, 2 * n, f.L.hub), "contact_dof");
   EXPECT_INVALID(fe_initial_method_from_string("nope"), "method");
   EXPECT_EQ(fe_initial_method_from_string("least_squares"), FeInitialMethod::least_squares);
