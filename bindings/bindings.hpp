@@ -42,6 +42,7 @@ void register_contact(pybind11::module_& m);
 void register_wheel(pybind11::module_& m);
 void register_track(pybind11::module_& m);
 void register_excitation(pybind11::module_& m);
+void register_integrate(pybind11::module_& m);
 void register_impact(pybind11::module_& m);
 void register_accuracy(pybind11::module_& m);
 void register_io(pybind11::module_& m);

@@ -12,6 +12,7 @@ PYBIND11_MODULE(_core, m) {
   modalcpp_bindings::register_wheel(m);
   modalcpp_bindings::register_track(m);
   modalcpp_bindings::register_excitation(m);
+  modalcpp_bindings::register_integrate(m);
   modalcpp_bindings::register_impact(m);
   modalcpp_bindings::register_accuracy(m);
 }

@@ -36,11 +36,8 @@ acc::ReferenceOptions reference_options(const std::string& method, double rtol, 
   o.dt = dt;
   return o;
 }
-}  // namespace
 
-void register_accuracy(py::module_& root) {
-  py::module_ m = root.def_submodule("accuracy", "CVODE-versus-RK4 accuracy studies (C++).");
-
+void register_comparison(py::module_& m) {
   py::class_<acc::SeriesDifference>(m, "SeriesDifference")
       .def_readonly("max_abs", &acc::SeriesDifference::max_abs)
       .def_readonly("rms_abs", &acc::SeriesDifference::rms_abs)
@@ -94,7 +91,9 @@ void register_accuracy(py::module_& root) {
                                  description);
       },
       "model"_a, "t_end"_a, "result"_a, "description"_a = "user-supplied result");
+}
 
+void register_convergence(py::module_& m) {
   py::class_<acc::ConvergenceRow>(m, "ConvergenceRow")
       .def_readonly("dt", &acc::ConvergenceRow::dt)
       .def_readonly("peak_force", &acc::ConvergenceRow::peak_force)
@@ -117,7 +116,7 @@ void register_accuracy(py::module_& root) {
       .def_readonly("breakpoints_in_window", &acc::ConvergenceStudy::breakpoints_in_window)
       .def_readonly("reference", &acc::ConvergenceStudy::reference)
       .def_readonly("rows", &acc::ConvergenceStudy::rows)
-      .def_readonly("target", &acc::ConvergenceStudy::target)
+      .def_readonly("accuracy", &acc::ConvergenceStudy::accuracy)
       .def_readonly("converged", &acc::ConvergenceStudy::converged)
       .def_readonly("reference_limited", &acc::ConvergenceStudy::reference_limited)
       .def_readonly("verdict", &acc::ConvergenceStudy::verdict)
@@ -126,16 +125,19 @@ void register_accuracy(py::module_& root) {
       "convergence_study",
       [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
          std::optional<acc::ReferenceRun> reference, std::optional<double> output_dt,
-         double target, bool split_at_breakpoints) {
+         double accuracy, bool split_at_breakpoints) {
         acc::ConvergenceOptions o;
         o.output_dt = output_dt;
-        o.target = target;
+        o.accuracy = accuracy;
         o.rk4.split_at_breakpoints = split_at_breakpoints;
         return acc::convergence_study(model, t_end, std::move(dts), reference, o);
       },
       "model"_a, "t_end"_a, "dts"_a, "reference"_a = py::none(), "output_dt"_a = py::none(),
-      "target"_a = 1e-6, "split_at_breakpoints"_a = true, py::call_guard<py::gil_scoped_release>());
+      "accuracy"_a = 1e-6, "split_at_breakpoints"_a = true,
+      py::call_guard<py::gil_scoped_release>());
+}
 
+void register_tolerance(py::module_& m) {
   py::class_<acc::ToleranceRow>(m, "ToleranceRow")
       .def_readonly("rtol", &acc::ToleranceRow::rtol)
       .def_readonly("peak_force", &acc::ToleranceRow::peak_force)
@@ -178,7 +180,9 @@ void register_accuracy(py::module_& root) {
       },
       "model"_a, "t_end"_a, "rtols"_a, "variant"_a = "bdf", "reference"_a = py::none(),
       "output_dt"_a = py::none(), "atol_scale"_a = 1.0, py::call_guard<py::gil_scoped_release>());
+}
 
+void register_work_precision(py::module_& m) {
   py::class_<acc::WorkPrecisionPoint>(m, "WorkPrecisionPoint")
       .def_readonly("label", &acc::WorkPrecisionPoint::label)
       .def_readonly("method", &acc::WorkPrecisionPoint::method)
@@ -198,7 +202,13 @@ void register_accuracy(py::module_& root) {
       .def_readonly("output_dt", &acc::WorkPrecision::output_dt)
       .def_readonly("reference", &acc::WorkPrecision::reference)
       .def_readonly("points", &acc::WorkPrecision::points)
-      .def_readonly("notes", &acc::WorkPrecision::notes);
+      .def_readonly("notes", &acc::WorkPrecision::notes)
+      .def(
+          "recommend",
+          [](const acc::WorkPrecision& wp, double accuracy, const std::string& cost) {
+            return wp.recommend(accuracy, cost_measure(cost));
+          },
+          "accuracy"_a, "cost"_a = "rhs_evaluations");
   m.def(
       "work_precision",
       [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
@@ -215,60 +225,32 @@ void register_accuracy(py::module_& root) {
       "model"_a, "t_end"_a, "dts"_a, "rtols"_a, "variants"_a = std::vector<std::string>{"bdf", "adams"},
       "reference"_a = py::none(), "output_dt"_a = py::none(), "atol_scale"_a = 1.0,
       py::call_guard<py::gil_scoped_release>());
+}
 
-  py::class_<acc::TargetTrial>(m, "TargetTrial")
-      .def_readonly("dt", &acc::TargetTrial::dt)
-      .def_readonly("rtol", &acc::TargetTrial::rtol)
-      .def_readonly("rhs_evaluations", &acc::TargetTrial::rhs_evaluations)
-      .def_readonly("wall_time", &acc::TargetTrial::wall_time);
-  py::class_<acc::TargetRun>(m, "TargetRun")
-      .def_readonly("result", &acc::TargetRun::result)
-      .def_readonly("accuracy", &acc::TargetRun::accuracy)
-      .def_readonly("error_estimate", &acc::TargetRun::error_estimate)
-      .def_readonly("method", &acc::TargetRun::method)
-      .def_readonly("dt", &acc::TargetRun::dt)
-      .def_readonly("rtol", &acc::TargetRun::rtol)
-      .def_readonly("check_rtol", &acc::TargetRun::check_rtol)
-      .def_readonly("observed_order", &acc::TargetRun::observed_order)
-      .def_readonly("output_dt", &acc::TargetRun::output_dt)
-      .def_readonly("estimates", &acc::TargetRun::estimates)
-      .def_readonly("trials", &acc::TargetRun::trials)
-      .def_readonly("rhs_evaluations", &acc::TargetRun::rhs_evaluations)
-      .def_readonly("wall_time", &acc::TargetRun::wall_time)
-      .def_readonly("description", &acc::TargetRun::description);
-  py::class_<acc::Choice>(m, "Choice")
-      .def_readonly("found", &acc::Choice::found)
-      .def_readonly("label", &acc::Choice::label)
-      .def_readonly("method", &acc::Choice::method)
-      .def_readonly("dt", &acc::Choice::dt)
-      .def_readonly("rtol", &acc::Choice::rtol)
-      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
-      .def_readonly("error_estimate", &acc::Choice::error_estimate)
-      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
-      .def_readonly("wall_time", &acc::Choice::wall_time);
-  py::class_<acc::Recommendation>(m, "Recommendation")
-      .def_readonly("target", &acc::Recommendation::target)
-      .def_readonly("rk4", &acc::Recommendation::rk4)
-      .def_readonly("cvode", &acc::Recommendation::cvode)
-      .def_readonly("best", &acc::Recommendation::best)
-      .def_readonly("reference_resolves_target", &acc::Recommendation::reference_resolves_target)
-      .def_readonly("text", &acc::Recommendation::text)
-      .def_readonly("target_runs", &acc::Recommendation::target_runs)
-      .def_readonly("failures", &acc::Recommendation::failures);
-  m.def(
-      "recommend",
-      [](const acc::WorkPrecision& wp, double target, const std::string& cost) {
-        return acc::recommend(wp, target, cost_measure(cost));
-      },
-      "work_precision"_a, "target"_a, "cost"_a = "rhs_evaluations");
-
+template <class Run, class Model>
+void bind_target_run(py::module_& m, const char* name) {
+  py::class_<Run>(m, name)
+      .def_readonly("result", &Run::result)
+      .def_readonly("accuracy", &Run::accuracy)
+      .def_readonly("error_estimate", &Run::error_estimate)
+      .def_readonly("method", &Run::method)
+      .def_readonly("dt", &Run::dt)
+      .def_readonly("rtol", &Run::rtol)
+      .def_readonly("check_rtol", &Run::check_rtol)
+      .def_readonly("observed_order", &Run::observed_order)
+      .def_readonly("output_dt", &Run::output_dt)
+      .def_readonly("estimates", &Run::estimates)
+      .def_readonly("trials", &Run::trials)
+      .def_readonly("rhs_evaluations", &Run::rhs_evaluations)
+      .def_readonly("wall_time", &Run::wall_time)
+      .def_readonly("description", &Run::description);
   m.def(
       "run_to_accuracy",
-      [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
-         const std::string& method, std::optional<double> output_dt, const std::string& var,
-         long max_num_steps, int max_order, bool split_at_breakpoints,
-         const std::string& initial_condition, std::optional<Eigen::VectorXd> initial_state,
-         int max_refinements, double max_rhs_evaluations, double safety, double check_factor) {
+      [](const Model& model, double t_end, double accuracy, const std::string& method,
+         std::optional<double> output_dt, const std::string& var, long max_num_steps,
+         int max_order, bool split_at_breakpoints, const std::string& initial_condition,
+         std::optional<Eigen::VectorXd> initial_state, int max_refinements,
+         double max_rhs_evaluations, double safety, double check_factor) {
         acc::AccuracyTarget t;
         t.accuracy = accuracy;
         t.method = target_method(method);
@@ -291,8 +273,38 @@ void register_accuracy(py::module_& root) {
       "split_at_breakpoints"_a = true, "initial_condition"_a = "paper_transform",
       "initial_state"_a = py::none(), "max_refinements"_a = 2, "max_rhs_evaluations"_a = 5e7,
       "safety"_a = 0.5, "check_factor"_a = 10.0);
+}
+
+void register_targets(py::module_& m) {
+  py::class_<acc::TargetTrial>(m, "TargetTrial")
+      .def_readonly("dt", &acc::TargetTrial::dt)
+      .def_readonly("rtol", &acc::TargetTrial::rtol)
+      .def_readonly("rhs_evaluations", &acc::TargetTrial::rhs_evaluations)
+      .def_readonly("wall_time", &acc::TargetTrial::wall_time);
+  bind_target_run<acc::TargetRun, modalcpp::ImpactModel>(m, "TargetRun");
+  bind_target_run<acc::MultiWheelTargetRun, modalcpp::MultiWheelModel>(m, "MultiWheelTargetRun");
+  py::class_<acc::Choice>(m, "Choice")
+      .def_readonly("found", &acc::Choice::found)
+      .def_readonly("label", &acc::Choice::label)
+      .def_readonly("method", &acc::Choice::method)
+      .def_readonly("dt", &acc::Choice::dt)
+      .def_readonly("rtol", &acc::Choice::rtol)
+      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
+      .def_readonly("error_estimate", &acc::Choice::error_estimate)
+      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
+      .def_readonly("wall_time", &acc::Choice::wall_time);
+  py::class_<acc::Recommendation>(m, "Recommendation")
+      .def_readonly("accuracy", &acc::Recommendation::accuracy)
+      .def_readonly("rk4", &acc::Recommendation::rk4)
+      .def_readonly("cvode", &acc::Recommendation::cvode)
+      .def_readonly("best", &acc::Recommendation::best)
+      .def_readonly("reference_resolves_accuracy",
+                    &acc::Recommendation::reference_resolves_accuracy)
+      .def_readonly("text", &acc::Recommendation::text)
+      .def_readonly("target_runs", &acc::Recommendation::target_runs)
+      .def_readonly("failures", &acc::Recommendation::failures);
   m.def(
-      "recommend_for_target",
+      "recommend",
       [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
          std::optional<double> output_dt, const std::vector<std::string>& variants,
          const std::string& cost) {
@@ -307,6 +319,17 @@ void register_accuracy(py::module_& root) {
       },
       "model"_a, "t_end"_a, "accuracy"_a, "output_dt"_a = py::none(),
       "variants"_a = std::vector<std::string>{"bdf", "adams"}, "cost"_a = "rhs_evaluations");
+}
+
+}  // namespace
+
+void register_accuracy(py::module_& root) {
+  py::module_ m = root.def_submodule("accuracy", "CVODE-versus-RK4 accuracy studies (C++).");
+  register_comparison(m);
+  register_convergence(m);
+  register_tolerance(m);
+  register_work_precision(m);
+  register_targets(m);
 }
 
 }  // namespace modalcpp_bindings

@@ -1,8 +1,13 @@
+// Bindings of the impact module: the results, the single- and multi-wheel models (their
+// simulate_* run the integrate module's integrators with the GIL released and Ctrl-C
+// polled) and the FE-wheel quiet-start comparison. Conversion only.
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -25,7 +30,22 @@ modalcpp::CvodeVariant variant_from_string(const std::string& s) {
   if (s == "adams") return modalcpp::CvodeVariant::adams;
   throw modalcpp::InvalidArgument("variant: must be 'bdf' or 'adams', got '" + s + "'");
 }
-// The CVODE linear solver and vector kernels by name (CvodeOptions'
+modalcpp::InitialCondition initial_from_string(const std::string& s) {
+  if (s == "paper_transform") return modalcpp::InitialCondition::paper_transform;
+  if (s == "zero_modal") return modalcpp::InitialCondition::zero_modal;
+  if (s == "rigid_only") return modalcpp::InitialCondition::rigid_only;
+  throw modalcpp::InvalidArgument(
+      "initial_condition: must be 'paper_transform', 'rigid_only' or 'zero_modal' (or a "
+      "state vector), got '" + s + "'");
+}
+
+namespace {
+
+using Intervals = std::vector<std::pair<double, double>>;
+static_assert(sizeof(std::pair<double, double>) == 2 * sizeof(double),
+              "contact-loss intervals are viewed as (k, 2) arrays of doubles");
+
+// The CVODE linear solver and vector kernels by name (CvodeSettings'
 // structured_linear_solver, eigen_dense_lu and library_vector_ops).
 void set_solver_options(modalcpp::CvodeOptions& o, const std::string& linear_solver,
                         const std::string& vector_ops) {
@@ -44,161 +64,48 @@ void set_solver_options(modalcpp::CvodeOptions& o, const std::string& linear_sol
                                     vector_ops + "'");
   o.library_vector_ops = vector_ops == "modalcpp";  // modalcpp's own kernels
 }
-modalcpp::InitialCondition initial_from_string(const std::string& s) {
-  if (s == "paper_transform") return modalcpp::InitialCondition::paper_transform;
-  if (s == "zero_modal") return modalcpp::InitialCondition::zero_modal;
-  if (s == "rigid_only") return modalcpp::InitialCondition::rigid_only;
-  throw modalcpp::InvalidArgument(
-      "initial_condition: must be 'paper_transform', 'rigid_only' or 'zero_modal' (or a "
-      "state vector), got '" + s + "'");
-}
-namespace {
+
 modalcpp::SpectrumWindow window_from_string(const std::string& s) {
   if (s == "hann") return modalcpp::SpectrumWindow::hann;
   if (s == "none") return modalcpp::SpectrumWindow::none;
   throw modalcpp::InvalidArgument("window: must be 'hann' or 'none', got '" + s + "'");
 }
-}  // namespace
 
-void register_impact(py::module_& m) {
-  using modalcpp::SolverStats;
-  py::class_<SolverStats>(m, "SolverStats")
-      .def_readonly("method", &SolverStats::method)
-      .def_readonly("steps", &SolverStats::steps)
-      .def_readonly("rhs_evaluations", &SolverStats::rhs_evaluations)
-      .def_readonly("jacobian_evaluations", &SolverStats::jacobian_evaluations)
-      .def_readonly("nonlinear_iterations", &SolverStats::nonlinear_iterations)
-      .def_readonly("nonlinear_convergence_failures", &SolverStats::nonlinear_convergence_failures)
-      .def_readonly("error_test_failures", &SolverStats::error_test_failures)
-      .def_readonly("root_events", &SolverStats::root_events)
-      .def_readonly("breakpoint_stops", &SolverStats::breakpoint_stops)
-      .def_readonly("force_extrema", &SolverStats::force_extrema)
-      .def_readonly("last_order", &SolverStats::last_order)
-      .def_readonly("last_step", &SolverStats::last_step)
-      .def_readonly("wall_time", &SolverStats::wall_time)
-      .def_readonly("cvode_rtol", &SolverStats::cvode_rtol)
-      .def(py::pickle(
-          [](const SolverStats& s) {
-            return py::make_tuple(s.method, s.steps, s.rhs_evaluations, s.jacobian_evaluations,
-                                  s.nonlinear_iterations, s.nonlinear_convergence_failures,
-                                  s.error_test_failures, s.root_events, s.breakpoint_stops,
-                                  s.force_extrema, s.last_order, s.last_step, s.wall_time,
-                                  s.cvode_rtol);
-          },
-          [](const py::tuple& t) {
-            if (t.size() != 14) throw std::runtime_error("SolverStats: invalid pickle state");
-            SolverStats s;
-            s.method = t[0].cast<std::string>();
-            s.steps = t[1].cast<long>();
-            s.rhs_evaluations = t[2].cast<long>();
-            s.jacobian_evaluations = t[3].cast<long>();
-            s.nonlinear_iterations = t[4].cast<long>();
-            s.nonlinear_convergence_failures = t[5].cast<long>();
-            s.error_test_failures = t[6].cast<long>();
-            s.root_events = t[7].cast<long>();
-            s.breakpoint_stops = t[8].cast<long>();
-            s.force_extrema = t[9].cast<long>();
-            s.last_order = t[10].cast<int>();
-            s.last_step = t[11].cast<double>();
-            s.wall_time = t[12].cast<double>();
-            s.cvode_rtol = t[13].cast<double>();
-            return s;
-          }));
+// A read-only (k, 2) view of contact-loss intervals owned by `base`.
+py::array intervals_view(const Intervals& v, py::handle base) {
+  const auto k = static_cast<py::ssize_t>(v.size());
+  py::array_t<double> a(std::vector<py::ssize_t>{k, 2},
+                        std::vector<py::ssize_t>{2 * sizeof(double), sizeof(double)},
+                        k > 0 ? &v[0].first : nullptr, k > 0 ? base : py::handle());
+  a.attr("setflags")("write"_a = false);
+  return std::move(a);
+}
 
-  using modalcpp::ImpactResult;
-  py::class_<ImpactResult>(m, "ImpactResult")
-      .def_readonly("time", &ImpactResult::time)
-      .def_readonly("contact_force", &ImpactResult::contact_force)
-      .def_readonly("wheel_displacement", &ImpactResult::wheel_displacement)
-      .def_readonly("rail_displacement", &ImpactResult::rail_displacement)
-      .def_readonly("excitation", &ImpactResult::excitation)
-      .def_readonly("in_contact", &ImpactResult::in_contact)
-      .def_readonly("peak_force", &ImpactResult::peak_force)
-      .def_readonly("peak_time", &ImpactResult::peak_time)
-      .def_readonly("contact_loss_intervals", &ImpactResult::contact_loss_intervals)
-      .def_readonly("stats", &ImpactResult::stats)
-      .def_readonly("error_estimate", &ImpactResult::error_estimate)
-      .def(
-          "spectrum_arrays",
-          [](const ImpactResult& r, const std::string& window) {
-            const auto w = window_from_string(window);
-            modalcpp::Spectrum s;
-            {
-              py::gil_scoped_release release;
-              s = r.spectrum(w);
-            }
-            return py::make_tuple(std::move(s.frequency), std::move(s.amplitude));
-          },
-          "window"_a = "hann")
-      .def("low_pass_force", &ImpactResult::low_pass_force, "cutoff_hz"_a,
-           py::call_guard<py::gil_scoped_release>())
-      .def("low_pass_peak", &ImpactResult::low_pass_peak, "cutoff_hz"_a,
-           py::call_guard<py::gil_scoped_release>())
-      .def(py::pickle(
-          [](const ImpactResult& r) {
-            return py::make_tuple(r.time, r.contact_force, r.wheel_displacement,
-                                  r.rail_displacement, r.excitation, r.in_contact, r.peak_force,
-                                  r.peak_time, r.contact_loss_intervals, r.stats,
-                                  r.error_estimate);
-          },
-          [](const py::tuple& t) {
-            // 10 entries: pickled before error_estimate existed.
-            if (t.size() != 10 && t.size() != 11)
-              throw std::runtime_error("ImpactResult: invalid pickle state");
-            ImpactResult r;
-            r.time = t[0].cast<VectorXd>();
-            r.contact_force = t[1].cast<VectorXd>();
-            r.wheel_displacement = t[2].cast<VectorXd>();
-            r.rail_displacement = t[3].cast<VectorXd>();
-            r.excitation = t[4].cast<VectorXd>();
-            r.in_contact = t[5].cast<Eigen::Array<bool, Eigen::Dynamic, 1>>();
-            r.peak_force = t[6].cast<double>();
-            r.peak_time = t[7].cast<double>();
-            r.contact_loss_intervals = t[8].cast<std::vector<std::pair<double, double>>>();
-            r.stats = t[9].cast<modalcpp::SolverStats>();
-            if (t.size() == 11) r.error_estimate = t[10].cast<std::optional<double>>();
-            return r;
-          }));
-
-  using modalcpp::Rk4StabilityLimit;
-  py::class_<Rk4StabilityLimit>(m, "Rk4StabilityLimit")
-      .def_readonly("dt", &Rk4StabilityLimit::dt)
-      .def_readonly("eigenvalue", &Rk4StabilityLimit::eigenvalue)
-      .def_readonly("frequency", &Rk4StabilityLimit::frequency)
-      .def_readonly("wheel_participation", &Rk4StabilityLimit::wheel_participation)
-      .def_readonly("description", &Rk4StabilityLimit::description)
-      .def("__repr__", [](const Rk4StabilityLimit& l) {
-        return "Rk4StabilityLimit(dt=" + py::repr(py::float_(l.dt)).cast<std::string>() +
-               " s, set by " + l.description + ")";
-      });
-
-  using modalcpp::ImpactModel;
-  py::class_<ImpactModel>(m, "ImpactModel")
-      .def(py::init<modalcpp::ModalWheel, const modalcpp::Track&, modalcpp::HertzContact,
-                    modalcpp::Excitation, double, double, double>(),
-           "wheel"_a, "track"_a, "contact"_a, "excitation"_a, "load"_a = 1e5,
-           "speed"_a = 120.0 / 3.6, "start"_a = 0.0)
-      .def(
-          "simulate_rk4",
-          [](const ImpactModel& model, double t_end, double dt, std::optional<double> output_dt,
-             bool split_at_breakpoints, const std::string& initial_condition,
-             std::optional<VectorXd> initial_state, bool check_stability) {
-            modalcpp::Rk4Options o;
-            o.dt = dt;
-            o.output_dt = output_dt;
-            o.split_at_breakpoints = split_at_breakpoints;
-            o.initial_condition = initial_from_string(initial_condition);
-            o.initial_state = std::move(initial_state);
-            o.check_stability = check_stability;
-            o.interrupt = python_signal_raised;
-            return interruptible([&] { return model.simulate_rk4(t_end, o); });
-          },
-          "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
-          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-          "check_stability"_a = true)
+// simulate_rk4 / simulate_cvode of a model (ImpactModel or MultiWheelModel), the same
+// arguments for both.
+template <class Model, class Class>
+void add_simulate(Class& cls) {
+  cls.def(
+         "simulate_rk4",
+         [](const Model& model, double t_end, double dt, std::optional<double> output_dt,
+            bool split_at_breakpoints, const std::string& initial_condition,
+            std::optional<VectorXd> initial_state, bool check_stability) {
+           modalcpp::Rk4Options o;
+           o.dt = dt;
+           o.output_dt = output_dt;
+           o.split_at_breakpoints = split_at_breakpoints;
+           o.initial_condition = initial_from_string(initial_condition);
+           o.initial_state = std::move(initial_state);
+           o.check_stability = check_stability;
+           o.interrupt = python_signal_raised;
+           return interruptible([&] { return model.simulate_rk4(t_end, o); });
+         },
+         "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
+         "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
+         "check_stability"_a = true)
       .def(
           "simulate_cvode",
-          [](const ImpactModel& model, double t_end, const std::string& variant, double rtol,
+          [](const Model& model, double t_end, const std::string& variant, double rtol,
              std::optional<VectorXd> atol, long max_num_steps, std::optional<double> output_dt,
              int max_order, const std::string& initial_condition,
              std::optional<VectorXd> initial_state, const std::string& linear_solver,
@@ -219,19 +126,90 @@ void register_impact(py::module_& m) {
           "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
           "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
           "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp")
-      .def_property_readonly("state_size", &ImpactModel::state_size)
+          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp");
+}
+
+py::tuple impact_result_state(const modalcpp::ImpactResult& r) {
+  return py::make_tuple(r.time, r.contact_force, r.wheel_displacement, r.rail_displacement,
+                        r.excitation, r.in_contact, r.peak_force, r.peak_time,
+                        r.contact_loss_intervals, r.stats, r.error_estimate);
+}
+
+modalcpp::ImpactResult impact_result_from_state(const py::tuple& t) {
+  // 10 entries: pickled before error_estimate existed.
+  if (t.size() != 10 && t.size() != 11)
+    throw std::runtime_error("ImpactResult: invalid pickle state");
+  modalcpp::ImpactResult r;
+  r.time = t[0].cast<VectorXd>();
+  r.contact_force = t[1].cast<VectorXd>();
+  r.wheel_displacement = t[2].cast<VectorXd>();
+  r.rail_displacement = t[3].cast<VectorXd>();
+  r.excitation = t[4].cast<VectorXd>();
+  r.in_contact = t[5].cast<Eigen::Array<bool, Eigen::Dynamic, 1>>();
+  r.peak_force = t[6].cast<double>();
+  r.peak_time = t[7].cast<double>();
+  r.contact_loss_intervals = t[8].cast<Intervals>();
+  r.stats = t[9].cast<modalcpp::SolverStats>();
+  if (t.size() == 11) r.error_estimate = t[10].cast<std::optional<double>>();
+  return r;
+}
+
+void register_impact_result(py::module_& m) {
+  using modalcpp::ImpactResult;
+  py::class_<ImpactResult>(m, "ImpactResult")
+      .def_readonly("time", &ImpactResult::time)
+      .def_readonly("contact_force", &ImpactResult::contact_force)
+      .def_readonly("wheel_displacement", &ImpactResult::wheel_displacement)
+      .def_readonly("rail_displacement", &ImpactResult::rail_displacement)
+      .def_readonly("excitation", &ImpactResult::excitation)
+      .def_readonly("in_contact", &ImpactResult::in_contact)
+      .def_readonly("peak_force", &ImpactResult::peak_force)
+      .def_readonly("peak_time", &ImpactResult::peak_time)
+      .def_property_readonly("contact_loss_intervals",
+                             [](py::object self) {
+                               const auto& r = self.cast<const ImpactResult&>();
+                               return intervals_view(r.contact_loss_intervals, self);
+                             })
+      .def_readonly("stats", &ImpactResult::stats)
+      .def_readonly("error_estimate", &ImpactResult::error_estimate)
+      .def(
+          "spectrum_arrays",
+          [](const ImpactResult& r, const std::string& window) {
+            const auto w = window_from_string(window);
+            modalcpp::Spectrum s;
+            {
+              py::gil_scoped_release release;
+              s = r.spectrum(w);
+            }
+            return py::make_tuple(std::move(s.frequency), std::move(s.amplitude));
+          },
+          "window"_a = "hann")
+      .def("low_pass_force", &ImpactResult::low_pass_force, "cutoff_hz"_a,
+           py::call_guard<py::gil_scoped_release>())
+      .def("low_pass_peak", &ImpactResult::low_pass_peak, "cutoff_hz"_a,
+           py::call_guard<py::gil_scoped_release>())
+      .def(py::pickle(&impact_result_state, &impact_result_from_state));
+}
+
+void register_impact_model(py::module_& m) {
+  using modalcpp::ImpactModel;
+  py::class_<ImpactModel> cls(m, "ImpactModel");
+  cls.def(py::init<modalcpp::ModalWheel, const modalcpp::Track&, modalcpp::HertzContact,
+                   modalcpp::Excitation, double, double, double>(),
+          "wheel"_a, "track"_a, "contact"_a, "excitation"_a, "load"_a = 1e5,
+          "speed"_a = 120.0 / 3.6, "start"_a = 0.0);
+  add_simulate<ImpactModel>(cls);
+  cls.def_property_readonly("state_size", &ImpactModel::state_size)
       .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count)
       .def_property_readonly("track_state_count", &ImpactModel::track_state_count)
       .def_property_readonly("static_compression", &ImpactModel::static_compression)
       .def_property_readonly("has_residual_flexibility", &ImpactModel::has_residual_flexibility)
-      .def("residual_flexibility", &ImpactModel::residual_flexibility, "t"_a = 0.0)
-      .def_property_readonly(
-          "rk4_stability_limit",
-          [](const ImpactModel& model) {
-            py::gil_scoped_release release;  // an eigenvalue problem (once per model)
-            return model.rk4_stability_limit();
-          })
+      .def("series_flexibility", &ImpactModel::series_flexibility, "t"_a = 0.0)
+      .def_property_readonly("rk4_stability_limit",
+                             [](const ImpactModel& model) {
+                               py::gil_scoped_release release;  // an eigenproblem (once)
+                               return model.rk4_stability_limit();
+                             })
       .def(
           "initial_state",
           [](const ImpactModel& model, const std::string& ic) {
@@ -264,7 +242,9 @@ void register_impact(py::module_& m) {
       .def_property_readonly("load", &ImpactModel::load)
       .def_property_readonly("speed", &ImpactModel::speed)
       .def_property_readonly("start", &ImpactModel::start);
+}
 
+void register_quiet_start(py::module_& m) {
   using modalcpp::QuietStartRow;
   py::class_<QuietStartRow>(m, "QuietStartRow")
       .def_property_readonly("method",
@@ -291,66 +271,108 @@ void register_impact(py::module_& m) {
         return modalcpp::quiet_start_comparison(wheel, track, contact, o);
       },
       "wheel"_a, "track"_a, "contact"_a, "load"_a, "t_end"_a, "dt"_a, "speed"_a, "methods"_a);
+}
 
-  using modalcpp::MultiWheelModel;
+py::tuple multi_wheel_result_state(const modalcpp::MultiWheelResult& r) {
+  return py::make_tuple(r.time, r.contact_force, r.wheel_displacement, r.rail_displacement,
+                        r.excitation, r.in_contact, r.peak_force, r.peak_time,
+                        r.contact_loss_intervals, r.stats, r.error_estimate);
+}
+
+modalcpp::MultiWheelResult multi_wheel_result_from_state(const py::tuple& t) {
+  if (t.size() != 11) throw std::runtime_error("MultiWheelResult: invalid pickle state");
+  modalcpp::MultiWheelResult r;
+  r.time = t[0].cast<VectorXd>();
+  r.contact_force = t[1].cast<modalcpp::ContactMatrix>();
+  r.wheel_displacement = t[2].cast<modalcpp::ContactMatrix>();
+  r.rail_displacement = t[3].cast<modalcpp::ContactMatrix>();
+  r.excitation = t[4].cast<modalcpp::ContactMatrix>();
+  r.in_contact = t[5].cast<modalcpp::ContactFlags>();
+  r.peak_force = t[6].cast<VectorXd>();
+  r.peak_time = t[7].cast<VectorXd>();
+  r.contact_loss_intervals = t[8].cast<std::vector<Intervals>>();
+  r.stats = t[9].cast<modalcpp::SolverStats>();
+  r.error_estimate = t[10].cast<std::optional<double>>();
+  return r;
+}
+
+void register_multi_wheel_result(py::module_& m) {
   using modalcpp::MultiWheelResult;
   py::class_<MultiWheelResult>(m, "MultiWheelResult")
-      .def_readonly("wheels", &MultiWheelResult::wheels)
-      .def_readonly("stats", &MultiWheelResult::stats);
-  py::class_<MultiWheelModel>(m, "MultiWheelModel")
-      .def(py::init<std::vector<modalcpp::ModalWheel>, const modalcpp::Track&,
-                    modalcpp::HertzContact, std::vector<modalcpp::Excitation>,
-                    std::vector<double>, std::vector<double>, double, double>(),
-           "wheels"_a, "track"_a, "contact"_a, "excitations"_a, "loads"_a, "offsets"_a,
-           "speed"_a, "start"_a = 0.0)
-      .def_property_readonly("wheel_count", &MultiWheelModel::wheel_count)
+      .def(py::init<const modalcpp::ImpactResult&>(), "single"_a)
+      .def_readonly("time", &MultiWheelResult::time)
+      .def_readonly("contact_force", &MultiWheelResult::contact_force)
+      .def_readonly("wheel_displacement", &MultiWheelResult::wheel_displacement)
+      .def_readonly("rail_displacement", &MultiWheelResult::rail_displacement)
+      .def_readonly("excitation", &MultiWheelResult::excitation)
+      .def_readonly("in_contact", &MultiWheelResult::in_contact)
+      .def_readonly("peak_force", &MultiWheelResult::peak_force)
+      .def_readonly("peak_time", &MultiWheelResult::peak_time)
+      .def_property_readonly("contact_loss_intervals",
+                             [](py::object self) {
+                               const auto& r = self.cast<const MultiWheelResult&>();
+                               py::tuple out(r.contact_loss_intervals.size());
+                               for (std::size_t k = 0; k < r.contact_loss_intervals.size(); ++k)
+                                 out[k] = intervals_view(r.contact_loss_intervals[k], self);
+                               return out;
+                             })
+      .def_readonly("stats", &MultiWheelResult::stats)
+      .def_readonly("error_estimate", &MultiWheelResult::error_estimate)
+      .def_property_readonly("wheel_count", &MultiWheelResult::wheel_count)
+      .def("wheel", &MultiWheelResult::wheel, "k"_a)
+      .def(py::pickle(&multi_wheel_result_state, &multi_wheel_result_from_state));
+}
+
+void register_multi_wheel_model(py::module_& m) {
+  using modalcpp::MultiWheelModel;
+  py::class_<MultiWheelModel> cls(m, "MultiWheelModel");
+  cls.def(py::init<std::vector<modalcpp::ModalWheel>, const modalcpp::Track&,
+                   modalcpp::HertzContact, std::vector<modalcpp::Excitation>,
+                   std::vector<double>, std::vector<double>, double, double>(),
+          "wheels"_a, "track"_a, "contact"_a, "excitations"_a, "loads"_a, "offsets"_a,
+          "speed"_a, "start"_a = 0.0);
+  add_simulate<MultiWheelModel>(cls);
+  cls.def_property_readonly("wheel_count", &MultiWheelModel::wheel_count)
       .def_property_readonly("state_size", &MultiWheelModel::state_size)
       .def_property_readonly("loads", &MultiWheelModel::loads)
       .def_property_readonly("offsets", &MultiWheelModel::offsets)
       .def_property_readonly("speed", &MultiWheelModel::speed)
       .def_property_readonly("start", &MultiWheelModel::start)
+      .def_property_readonly("rk4_stability_limit",
+                             [](const MultiWheelModel& model) {
+                               py::gil_scoped_release release;  // eigenproblems (once)
+                               return model.rk4_stability_limit();
+                             })
       .def("contact_position", &MultiWheelModel::contact_position, "k"_a, "t"_a)
-      .def("initial_state", &MultiWheelModel::initial_state)
+      .def(
+          "initial_state",
+          [](const MultiWheelModel& model, const std::string& ic) {
+            return model.initial_state(initial_from_string(ic));
+          },
+          "initial_condition"_a = "paper_transform")
       .def("rhs",
            py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(&MultiWheelModel::rhs,
                                                                         py::const_),
            "t"_a, "state"_a)
       .def("contact_forces", &MultiWheelModel::contact_forces, "t"_a, "state"_a)
-      .def(
-          "simulate_rk4",
-          [](const MultiWheelModel& model, double t_end, double dt,
-             std::optional<double> output_dt, bool split_at_breakpoints, bool check_stability) {
-            modalcpp::Rk4Options o;
-            o.dt = dt;
-            o.output_dt = output_dt;
-            o.split_at_breakpoints = split_at_breakpoints;
-            o.check_stability = check_stability;
-            py::gil_scoped_release release;
-            return model.simulate_rk4(t_end, o);
-          },
-          "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
-          "check_stability"_a = true)
-      .def(
-          "simulate_cvode",
-          [](const MultiWheelModel& model, double t_end, const std::string& variant, double rtol,
-             std::optional<VectorXd> atol, long max_num_steps, std::optional<double> output_dt,
-             int max_order) {
-            modalcpp::CvodeOptions o;
-            o.variant = variant_from_string(variant);
-            o.rtol = rtol;
-            o.atol = std::move(atol);
-            o.max_num_steps = max_num_steps;
-            o.output_dt = output_dt;
-            o.max_order = max_order;
-            py::gil_scoped_release release;
-            return model.simulate_cvode(t_end, o);
-          },
-          "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
-          "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0)
+      .def("compressions", &MultiWheelModel::compressions, "t"_a, "state"_a)
+      .def("series_flexibilities", &MultiWheelModel::series_flexibilities, "t"_a = 0.0)
       .def("jacobian",
            py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(
                &MultiWheelModel::jacobian, py::const_),
-           "t"_a, "state"_a);
+           "t"_a, "state"_a)
+      .def("breakpoint_times", &MultiWheelModel::breakpoint_times, "t_end"_a)
+      .def("default_atol", &MultiWheelModel::default_atol, "rtol"_a);
+}
+
+}  // namespace
+
+void register_impact(py::module_& m) {
+  register_impact_result(m);
+  register_impact_model(m);
+  register_quiet_start(m);
+  register_multi_wheel_result(m);
+  register_multi_wheel_model(m);
 }
 
 }  // namespace modalcpp_bindings

@@ -65,11 +65,11 @@ def test_dipped_case_finest_rk4_matches_the_cvode_reference(dipped_model):
                  r"order (\S+)", study.verdict)
     assert m, study.verdict
     assert (m[1] == "converged") == study.converged
-    assert study.converged == (fin.peak_force_error <= study.target and fin.observed_order > 0)
-    for text, value in ((m[2], fin.dt), (m[3], fin.peak_force_error), (m[5], study.target),
+    assert study.converged == (fin.peak_force_error <= study.accuracy and fin.observed_order > 0)
+    for text, value in ((m[2], fin.dt), (m[3], fin.peak_force_error), (m[5], study.accuracy),
                         (m[6], fin.max_force_error), (m[7], fin.observed_order)):
         assert float(text) == pytest.approx(value, rel=5e-3), (text, value)
-    assert (m[4] == "<=") == (fin.peak_force_error <= study.target)
+    assert (m[4] == "<=") == (fin.peak_force_error <= study.accuracy)
 
 
 def test_cvode_error_falls_with_tolerance_on_smooth_case(smooth_model):
@@ -83,7 +83,7 @@ def test_work_precision_and_recommendation(dipped_model):
     wp = mc.accuracy.work_precision(dipped_model, 0.02, dts=[8e-6, 4e-6], rtols=[1e-6, 1e-8],
                                     variants=["adams"])
     assert {p.method for p in wp.points} == {"rk4", "cvode-adams"}
-    rec = mc.accuracy.recommend(wp, 1e-3)
+    rec = wp.recommend(1e-3)
     assert rec.best.found and rec.text
 
 

@@ -10,7 +10,8 @@ import modalcpp
 ROOT = pathlib.Path(__file__).parents[1]
 PACKAGE = pathlib.Path(modalcpp.__file__).parent
 INCLUDE = ROOT / "cpp" / "include" / "modalcpp"
-MODULES = ["core", "modal", "contact", "wheel", "track", "excitation", "impact", "accuracy", "io"]
+MODULES = ["core", "modal", "contact", "wheel", "track", "excitation", "integrate", "impact", "accuracy",
+           "io"]
 
 
 def _package_imports() -> dict[str, set[str]]:
@@ -90,7 +91,7 @@ def test_bindings_mirror_the_modules():
 
 def test_cpp_modules_depend_only_on_modules_above_them():
     """The order of docs/architecture.md's table: a module includes only earlier ones."""
-    order = ["core", "modal", "io", "contact", "wheel", "track", "excitation", "impact",
+    order = ["core", "modal", "io", "contact", "wheel", "track", "excitation", "integrate", "impact",
              "accuracy"]
     assert sorted(order) == sorted(MODULES)
     files = list(INCLUDE.glob("*/*.hpp")) + list((ROOT / "cpp" / "src").glob("*/*.[ch]pp"))

@@ -109,7 +109,7 @@ def test_fe_wheel_in_the_impact_model_rk4_and_cvode(wheel):
     mw = wheel.modal_wheel()
     im = mc.ImpactModel(mw, excitation=mc.DippedJoint(0.02, 0.5, 0.6), speed=120 / 3.6)
     assert im.has_residual_flexibility
-    assert im.residual_flexibility() == mw.residual_flexibility
+    assert im.series_flexibility() == mw.residual_flexibility
     rk4 = im.simulate(0.03, "rk4", dt=1e-6)
     cv = im.simulate(0.03, "cvode", rtol=1e-9)
     assert cv.peak_force == pytest.approx(rk4.peak_force, rel=1e-5)

@@ -58,11 +58,11 @@ def test_limit_matches_numpy_eigenvalues_of_the_jacobian(default_model):
           f"{lim.description}")
     # Eigen's and LAPACK's eigenvalues agree to ~1e-8 here.
     assert lim.dt == pytest.approx(h, rel=1e-7)
-    assert lim.frequency == pytest.approx(abs(lam.imag) / (2 * np.pi), rel=1e-7)
+    assert lim.frequency_hz == pytest.approx(abs(lam.imag) / (2 * np.pi), rel=1e-7)
     assert "wheel mode" in lim.description and lim.wheel_participation > 0.5
-    assert f"the {lim.frequency:.0f} Hz wheel mode" in lim.description
+    assert f"the {lim.frequency_hz:.0f} Hz wheel mode" in lim.description
     # Stiffened by the contact: above the wheel's own top mode (4950 Hz), below 5000 Hz.
-    assert 4950 < lim.frequency < 5000
+    assert 4950 < lim.frequency_hz < 5000
 
 
 def test_limit_of_a_moving_modal_track_uses_its_modes():

@@ -99,11 +99,11 @@ int main(int argc, char** argv) {
     print_notes(wp.notes);
     std::printf("\nrecommendations (cost = rhs evaluations):\n");
     for (double target : {1e-3, 1e-4, 1e-6}) {
-      std::printf("  %s\n", acc::recommend(wp, target).text.c_str());
+      std::printf("  %s\n", wp.recommend(target).text.c_str());
     }
     std::printf("recommendations (cost = wall time):\n");
     for (double target : {1e-3, 1e-4, 1e-6}) {
-      std::printf("  %s\n", acc::recommend(wp, target, acc::CostMeasure::wall_time).text.c_str());
+      std::printf("  %s\n", wp.recommend(target, acc::CostMeasure::wall_time).text.c_str());
     }
 
     // 3. CVODE tolerance studies on the same reference (its grid is reused).

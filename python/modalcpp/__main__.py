@@ -129,7 +129,7 @@ def _accuracy(args: argparse.Namespace) -> int:
     out = pathlib.Path(args.out)
     reference = accuracy.make_reference(model, t_end, args.output_dt, rtol=args.reference_rtol)
     conv = accuracy.convergence_study(model, t_end, args.dts, reference=reference,
-                                      target=args.target)
+                                      accuracy=args.accuracy)
     tols = [accuracy.tolerance_study(model, t_end, args.rtols, variant=v, reference=reference)
             for v in args.variants]
     wp = accuracy.work_precision(model, t_end, args.dts, args.rtols, variants=args.variants,
@@ -149,7 +149,7 @@ def _accuracy(args: argparse.Namespace) -> int:
             print(f"{r.rtol:>12.0e} {r.peak_force_error:>10.2e} {r.peak_error_ratio:>10.2e} "
                   f"{r.rhs_evaluations:>10d}")
     print(conv.verdict)
-    rec = accuracy.recommend(wp, args.target)
+    rec = wp.recommend(args.accuracy)
     print(rec.text)
     rows = _target_runs(model, t_end, args, reference)
     accuracy._write_csv(out / "target_runs.csv", rows)
@@ -159,14 +159,14 @@ def _accuracy(args: argparse.Namespace) -> int:
 
 
 def _target_runs(model, t_end: float, args: argparse.Namespace, reference) -> list[dict]:
-    """recommend(model, --target): simulate(accuracy=--target) with RK4 and each CVODE
+    """recommend(model, --accuracy): simulate(accuracy=--accuracy) with RK4 and each CVODE
     variant on the study's grid; the chosen setting, the estimate, the error against the
     study's reference, the cost."""
     from . import accuracy
 
-    rec = accuracy.recommend(model, args.target, t_end=t_end, output_dt=args.output_dt,
+    rec = accuracy.recommend(model, args.accuracy, t_end=t_end, output_dt=args.output_dt,
                              variants=args.variants)
-    print(f"simulate(accuracy={args.target:g}) (force-history target, estimate checked "
+    print(f"simulate(accuracy={args.accuracy:g}) (force-history target, estimate checked "
           f"against the reference):")
     rows = []
     for run in rec.target_runs:
@@ -280,6 +280,17 @@ def parse_values(text: str, name: str) -> list[float]:
             from None
 
 
+class _Renamed(argparse.Action):
+    """A renamed option: refused with an error that names the new spelling."""
+
+    def __init__(self, option_strings, dest, new: str, **kwargs) -> None:
+        super().__init__(option_strings, dest, nargs="?", **kwargs)
+        self.new = new
+
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        parser.error(f"{option_string}: renamed to {self.new}")
+
+
 class _SweptValues(argparse.Action):
     """Stores the values and remembers the order in which the parameters were given."""
 
@@ -389,7 +400,8 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--rtols", type=float, nargs="+",
                    default=[1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10], help="CVODE tolerances")
     a.add_argument("--variants", nargs="+", choices=("bdf", "adams"), default=["bdf", "adams"])
-    a.add_argument("--target", type=float, default=1e-4,
+    a.add_argument("--target", action=_Renamed, new="--accuracy", help=argparse.SUPPRESS)
+    a.add_argument("--accuracy", type=float, default=1e-4,
                    help="requested relative accuracy: of the peak force for the verdict on "
                         "the studies, of the force history for simulate(accuracy=...) runs")
     a.add_argument("--reference-rtol", type=float, default=1e-12,

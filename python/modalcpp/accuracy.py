@@ -4,8 +4,11 @@
     conv = mc.accuracy.convergence_study(model, t_end, dts=[8e-6, 4e-6, 2e-6, 1e-6])
     tol = mc.accuracy.tolerance_study(model, t_end, rtols=[1e-5, 1e-6, 1e-7, 1e-8])
     wp = mc.accuracy.work_precision(model, t_end, dts=..., rtols=...)
-    mc.accuracy.recommend(wp, target=1e-4).text
+    wp.recommend(accuracy=1e-4).text                          # from the study's data
+    mc.accuracy.recommend(model, 1e-4, t_end=t_end).text      # from runs to the target
     run = mc.accuracy.simulate_to_accuracy(model, t_end, 1e-4, method="rk4")  # run.result
+
+The target is ``accuracy`` everywhere (a relative error).
 
 Errors are relative: force errors are divided by the reference's peak force.
 """
@@ -30,12 +33,24 @@ DEFAULT_DTS = (1.6e-5, 8e-6, 4e-6, 2e-6, 1e-6)
 DEFAULT_RTOLS = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
 
 
-def _impl(model) -> _core.ImpactModel:
+def _impl(model, several: bool = False):
+    """The C++ model of ``model`` (with ``several``: a MultiWheelModel too)."""
     if isinstance(model, ImpactModel):
-        return model._impl
-    if isinstance(model, _core.ImpactModel):
-        return model
+        impl = model._impl
+    else:
+        impl = model
+    if isinstance(impl, _core.ImpactModel) or (several and isinstance(impl, _core.MultiWheelModel)):
+        return impl
+    if isinstance(impl, _core.MultiWheelModel):
+        raise TypeError("model: this study takes a model of one wheel; for several wheels use "
+                        "simulate(accuracy=...) or simulate_to_accuracy")
     raise TypeError(f"model: expected a modalcpp.ImpactModel, got {type(model).__name__}")
+
+
+def _renamed(old: dict, new: str) -> None:
+    """TypeError naming the new spelling when an old keyword was passed."""
+    for name in old:
+        raise TypeError(f"{name}: renamed to {new}")
 
 
 def _result(res, name: str) -> _core.ImpactResult:
@@ -93,14 +108,21 @@ def as_reference(model, t_end: float, result, description: str = "user-supplied 
 
 
 def convergence_study(model, t_end: float, dts: Sequence[float] = DEFAULT_DTS, reference=None,
-                      output_dt: float | None = None, target: float = 1e-6,
-                      split_at_breakpoints: bool = True) -> _acc.ConvergenceStudy:
+                      output_dt: float | None = None, accuracy: float = 1e-6,
+                      split_at_breakpoints: bool = True, **renamed) -> _acc.ConvergenceStudy:
     """RK4 at the strictly decreasing steps ``dts`` (s) against a reference (default: CVODE
     BDF at rtol 1e-12, itself checked by a run at 1e-11). Rows give the relative errors,
     the observed order between successive steps and the cost; ``verdict`` says whether
-    the finest step reaches ``target`` (relative peak-force error)."""
+    the finest step reaches ``accuracy`` (the target relative peak-force error;
+    ``.accuracy`` on the study)."""
+    _renamed({k: v for k, v in renamed.items() if k == "target"}, "accuracy")
+    if renamed:
+        raise TypeError(f"convergence_study: unexpected keyword {next(iter(renamed))!r}")
+    if not isinstance(split_at_breakpoints, (bool, np.bool_)):
+        raise TypeError(f"split_at_breakpoints: expected a bool (True or False), got "
+                        f"{type(split_at_breakpoints).__name__}")
     return _acc.convergence_study(_impl(model), as_scalar(t_end, "t_end"), _list(dts, "dts"),
-                                  reference, output_dt, as_scalar(target, "target"),
+                                  reference, output_dt, as_scalar(accuracy, "accuracy"),
                                   bool(split_at_breakpoints))
 
 
@@ -125,35 +147,41 @@ def work_precision(model, t_end: float, dts: Sequence[float] = DEFAULT_DTS,
                                as_scalar(atol_scale, "atol_scale"))
 
 
-def recommend(wp, target: float, cost: str = "rhs_evaluations", *, t_end: float | None = None,
-              output_dt: float | None = None, variants=("bdf", "adams")):
-    """The RK4 step and the CVODE tolerance that reach ``target`` at the lowest cost
-    (``"rhs_evaluations"`` or ``"wall_time"``).
+def recommend(model=None, accuracy: float | None = None, *, t_end: float | None = None,
+              output_dt: float | None = None, variants=("bdf", "adams"),
+              cost: str = "rhs_evaluations", **renamed):
+    """The RK4 step and the CVODE tolerance that reach ``accuracy`` on the force history
+    (max over the output grid of |F - F_true| / peak) at the lowest cost
+    (``"rhs_evaluations"`` or ``"wall_time"``), from runs to the target: the machinery of
+    ``model.simulate(t_end, accuracy=...)`` (:func:`simulate_to_accuracy`) with RK4 and
+    each CVODE variant of ``variants`` on the grid ``output_dt`` (s; default min(1e-5 s,
+    t_end / 100)). ``.target_runs`` holds the runs that reached it (each with its
+    ``result``, setting, estimate and cost), ``.failures`` says why the others did not.
 
-    ``wp`` a work-precision study: read from its data (``target`` on the relative
-    peak-force error). ``wp`` a model (with ``t_end``): runs :func:`simulate_to_accuracy`
-    (the machinery of ``simulate(accuracy=...)``, ``target`` on the force history) with
-    RK4 and each CVODE variant on the grid ``output_dt``; ``.target_runs`` holds the runs
-    that reached it (each with its ``result``, setting, estimate and cost), ``.failures``
-    says why the others did not."""
-    if isinstance(wp, (ImpactModel, _core.ImpactModel)):
-        if t_end is None:
-            raise TypeError("t_end: required when recommending for a model (the runs to the "
-                            "target need the end time)")
-        return _acc.recommend_for_target(
-            _impl(wp), as_scalar(t_end, "t_end"), as_scalar(target, "target"),
-            None if output_dt is None else as_scalar(output_dt, "output_dt"), list(variants),
-            cost)
-    if t_end is not None or output_dt is not None:
-        raise TypeError("t_end: only with a model (a study's recommendation reads its data)")
-    return _acc.recommend(wp, as_scalar(target, "target"), cost)
+    To read a recommendation from a work-precision study's data instead, use the
+    study's own method, ``work_precision(...).recommend(accuracy, cost)``."""
+    _renamed({k: v for k, v in renamed.items() if k == "target"}, "accuracy")
+    _renamed({k: v for k, v in renamed.items() if k == "wp"}, "model (a study: "
+             "work_precision(...).recommend(accuracy))")
+    if renamed:
+        raise TypeError(f"recommend: unexpected keyword {next(iter(renamed))!r}")
+    if accuracy is None:
+        raise TypeError("accuracy: required (the target relative error of the force history)")
+    if t_end is None:
+        raise TypeError("t_end: required (s, the end time of the runs to the target)")
+    if isinstance(model, _acc.WorkPrecision):
+        raise TypeError("model: got a work-precision study; read its recommendation with "
+                        "study.recommend(accuracy, cost)")
+    return _acc.recommend(
+        _impl(model), as_scalar(t_end, "t_end"), as_scalar(accuracy, "accuracy"),
+        None if output_dt is None else as_scalar(output_dt, "output_dt"), list(variants), cost)
 
 
 def simulate_to_accuracy(model, t_end: float, accuracy: float, method: str = "rk4", *,
                          output_dt: float | None = None, variant: str = "bdf",
                          max_refinements: int = 2, max_rhs_evaluations: float = 5e7,
                          safety: float = 0.5, check_factor: float = 10.0,
-                         split_at_breakpoints: bool = True) -> _acc.TargetRun:
+                         split_at_breakpoints: bool = True):
     """One run that meets ``accuracy`` on the force history (max over the output grid of
     |F - F_true| / peak), with its error estimate: what ``model.simulate(t_end, method,
     accuracy=...)`` does (the same C++ function), returning also the chosen setting
@@ -162,9 +190,17 @@ def simulate_to_accuracy(model, t_end: float, accuracy: float, method: str = "rk
     the run (its ``error_estimate`` set). RK4 estimates by Richardson from the steps dt,
     2 dt, 4 dt; CVODE from rtol against rtol / ``check_factor``. The target is refined
     up to ``max_refinements`` times, the next setting aiming at ``safety`` x accuracy,
-    within ``max_rhs_evaluations``; otherwise ``SolverError`` says what was reached."""
+    within ``max_rhs_evaluations``; otherwise ``SolverError`` says what was reached.
+    Several wheels: a ``MultiWheelTargetRun`` whose estimate is the largest over the
+    wheels (each on its own peak); its ``.result`` is the C++ result (wrap it with
+    ``modalcpp.MultiWheelResult`` for the per-wheel arrays), as ``.result`` of one wheel
+    is a C++ ImpactResult."""
+    if not isinstance(split_at_breakpoints, (bool, np.bool_)):
+        raise TypeError(f"split_at_breakpoints: expected a bool (True or False), got "
+                        f"{type(split_at_breakpoints).__name__}")
     return _acc.run_to_accuracy(
-        _impl(model), as_scalar(t_end, "t_end"), as_scalar(accuracy, "accuracy"), method,
+        _impl(model, several=True), as_scalar(t_end, "t_end"), as_scalar(accuracy, "accuracy"),
+        method,
         None if output_dt is None else as_scalar(output_dt, "output_dt"), variant,
         split_at_breakpoints=bool(split_at_breakpoints),
         max_refinements=as_count(max_refinements, "max_refinements"),

@@ -1,8 +1,10 @@
-"""The wheel/rail impact model (the paper's Example 3) and its results."""
+"""The wheel/rail impact model (the paper's Example 3) with one or several wheels, and its
+results."""
 
 from __future__ import annotations
 
 import json
+import numbers
 import pathlib
 from typing import Literal
 
@@ -15,45 +17,64 @@ from .track import TwoLayerTrack
 from .wheel import HertzContact, ModalWheel
 
 
+class _View:
+    """A read-only array of the C++ result, fetched once and kept: every access returns
+    the same numpy view (``res.time is res.time``), which keeps the result alive."""
+
+    def __set_name__(self, owner, name: str) -> None:
+        self.name = name
+
+    def __get__(self, obj, owner=None):
+        if obj is None:
+            return self
+        views = obj._views
+        v = views.get(self.name)
+        if v is None:
+            v = views[self.name] = getattr(obj._impl, self.name)
+        return v
+
+
+_STATS_KEYS = ("method", "steps", "rhs_evaluations", "jacobian_evaluations",
+               "nonlinear_iterations", "nonlinear_convergence_failures", "error_test_failures",
+               "root_events", "breakpoint_stops", "force_extrema", "last_order", "last_step",
+               "wall_time")
+
+
 class ImpactResult:
-    """Time histories of one simulation (s, N, m; displacements positive down).
+    """Time histories of one simulation of one wheel (s, N, m; displacements positive down).
 
     Attributes: ``time``, ``contact_force``, ``wheel_displacement`` and
     ``rail_displacement`` (at the contact point), ``excitation`` (r at the wheel),
-    ``in_contact`` (bool), ``peak_force`` (N), ``peak_time`` (s),
-    ``contact_loss_intervals`` ((k, 2) array of [t_loss, t_regain] in s), ``stats``
+    ``in_contact`` (bool), each of shape (nt,); ``peak_force`` (N), ``peak_time`` (s);
+    ``contact_loss_intervals`` ((k, 2) array of [t_loss, t_regain] in s); ``stats``
     (solver statistics: steps, rhs_evaluations, jacobian_evaluations, root_events,
-    breakpoint_stops, wall_time, ...), ``error_estimate`` (float: the estimated max over
+    breakpoint_stops, wall_time, ...); ``error_estimate`` (float: the estimated max over
     the output grid of |F - F_true| / peak force, for a run made with ``simulate(...,
-    accuracy=...)``; None otherwise). The arrays are read-only views of the C++ result
-    (no copy per access; copy with ``np.array(...)`` to modify). Pickles with every array
-    and statistic.
+    accuracy=...)``; None otherwise). The arrays are read-only views of the C++ result,
+    the same object on every access (no copy; ``np.array(...)`` gives a writable copy).
+    Pickles with every array and statistic.
     """
 
-    __slots__ = ("_impl",)
+    __slots__ = ("_impl", "_views")
 
     def __init__(self, impl: _core.ImpactResult) -> None:
         self._impl = impl
+        self._views = {}
 
     def __reduce__(self):
         return (ImpactResult, (self._impl,))
 
-    # Read-only views of the C++ result's arrays (no copy on access; each view keeps the
-    # result alive). ``np.array(res.contact_force)`` gives a writable copy.
-    time = property(lambda self: self._impl.time)
-    contact_force = property(lambda self: self._impl.contact_force)
-    wheel_displacement = property(lambda self: self._impl.wheel_displacement)
-    rail_displacement = property(lambda self: self._impl.rail_displacement)
-    excitation = property(lambda self: self._impl.excitation)
-    in_contact = property(lambda self: self._impl.in_contact)
+    time = _View()
+    contact_force = _View()
+    wheel_displacement = _View()
+    rail_displacement = _View()
+    excitation = _View()
+    in_contact = _View()
+    contact_loss_intervals = _View()
     peak_force = property(lambda self: self._impl.peak_force)
     peak_time = property(lambda self: self._impl.peak_time)
     stats = property(lambda self: self._impl.stats)
     error_estimate = property(lambda self: self._impl.error_estimate)
-
-    @property
-    def contact_loss_intervals(self) -> np.ndarray:
-        return np.asarray(self._impl.contact_loss_intervals, dtype=float).reshape(-1, 2)
 
     def spectrum(self, window: Literal["hann", "none"] = "hann") -> tuple[np.ndarray, np.ndarray]:
         """Single-sided amplitude spectrum of the force (mean removed): (frequency Hz,
@@ -74,12 +95,8 @@ class ImpactResult:
         return self._impl.low_pass_peak(as_scalar(cutoff_hz, "cutoff_hz"))
 
     def stats_dict(self) -> dict:
-        s = self.stats
-        keys = ("method", "steps", "rhs_evaluations", "jacobian_evaluations",
-                "nonlinear_iterations", "nonlinear_convergence_failures", "error_test_failures",
-                "root_events", "breakpoint_stops", "force_extrema", "last_order", "last_step",
-                "wall_time")
-        return {k: getattr(s, k) for k in keys}
+        """The solver statistics as a dict (``stats``'s fields)."""
+        return {k: getattr(self.stats, k) for k in _STATS_KEYS}
 
     def summary(self) -> dict:
         """Peak force, contact loss and solver statistics as plain Python values."""
@@ -117,6 +134,66 @@ class ImpactResult:
                 f"method={self.stats.method!r})")
 
 
+class MultiWheelResult:
+    """Time histories of a run of a model built with a sequence of wheels (even of one):
+    ``time`` (s, (nt,)); ``contact_force``, ``wheel_displacement``, ``rail_displacement``,
+    ``excitation``, ``in_contact`` (each (n_wheels, nt), row k wheel k's); ``peak_force``
+    (N) and ``peak_time`` (s), each (n_wheels,); ``contact_loss_intervals`` (a tuple of one
+    (k, 2) array of [t_loss, t_regain] (s) per wheel); ``stats``; ``error_estimate`` (the
+    largest of the wheels' estimates, each relative to its own peak, for a run with
+    ``accuracy=``; None otherwise). Arrays are read-only views of the C++ result, the same
+    object on every access. :meth:`wheel` is one wheel's :class:`ImpactResult` (a copy:
+    its spectrum, low-pass force, summary). Pickles with every array and statistic."""
+
+    __slots__ = ("_impl", "_views")
+
+    def __init__(self, impl: _core.MultiWheelResult) -> None:
+        self._impl = impl
+        self._views = {}
+
+    def __reduce__(self):
+        return (MultiWheelResult, (self._impl,))
+
+    time = _View()
+    contact_force = _View()
+    wheel_displacement = _View()
+    rail_displacement = _View()
+    excitation = _View()
+    in_contact = _View()
+    peak_force = _View()
+    peak_time = _View()
+    contact_loss_intervals = _View()
+    stats = property(lambda self: self._impl.stats)
+    error_estimate = property(lambda self: self._impl.error_estimate)
+    wheel_count = property(lambda self: self._impl.wheel_count,
+                           doc="the number of wheels (rows of the histories)")
+
+    def wheel(self, k: int) -> ImpactResult:
+        """Wheel ``k``'s histories as an :class:`ImpactResult` (a copy)."""
+        return ImpactResult(self._impl.wheel(as_count(k, "k")))
+
+    def spectrum(self, window: Literal["hann", "none"] = "hann") -> tuple[np.ndarray, np.ndarray]:
+        """Frequencies (Hz) and the force amplitude spectrum of every wheel (n_wheels, nf)."""
+        parts = [self.wheel(k).spectrum(window) for k in range(self.wheel_count)]
+        return parts[0][0], np.vstack([a for _, a in parts])
+
+    def low_pass_peak(self, cutoff_hz: float = 100.0) -> np.ndarray:
+        """Each wheel's :meth:`ImpactResult.low_pass_peak` (N), (n_wheels,)."""
+        return np.array([self.wheel(k).low_pass_peak(cutoff_hz) for k in range(self.wheel_count)])
+
+    def stats_dict(self) -> dict:
+        """The solver statistics as a dict (``stats``'s fields)."""
+        return {k: getattr(self.stats, k) for k in _STATS_KEYS}
+
+    def summary(self) -> dict:
+        """Each wheel's :meth:`ImpactResult.summary`."""
+        return {"wheels": [self.wheel(k).summary() for k in range(self.wheel_count)]}
+
+    def __repr__(self) -> str:
+        return (f"MultiWheelResult(wheels={self.wheel_count}, samples={self.time.size}, "
+                f"peak_force={np.array2string(self.peak_force, precision=6)} N)")
+
+
 class _Default:
     """A keyword's default that was not passed (so that ``simulate`` can tell an option
     given for the other method from one left alone). Behaves as its value."""
@@ -130,273 +207,203 @@ class _Default:
         return repr(self.value)
 
 
-class MultiWheelResult:
-    """Time histories of a run with several wheels: ``time`` (s), ``contact_force``,
-    ``wheel_displacement``, ``rail_displacement``, ``excitation`` (each (n_wheels, nt)),
-    ``peak_force``, ``peak_time`` (per wheel), ``contact_loss_intervals`` (a list of
-    (k, 2) arrays, one per wheel), ``stats``; :meth:`wheel` is one wheel's
-    :class:`ImpactResult` (its spectrum, low-pass force, summary)."""
-
-    __slots__ = ("_impl",)
-
-    def __init__(self, impl: _core.MultiWheelResult) -> None:
-        self._impl = impl
-
-    def wheel(self, k: int) -> ImpactResult:
-        return ImpactResult(self._impl.wheels[as_count(k, "k")])
-
-    @property
-    def wheel_count(self) -> int:
-        return len(self._impl.wheels)
-
-    def _stack(self, name: str) -> np.ndarray:
-        return np.vstack([np.asarray(getattr(w, name)) for w in self._impl.wheels])
-
-    time = property(lambda self: np.array(self._impl.wheels[0].time))
-    contact_force = property(lambda self: self._stack("contact_force"))
-    wheel_displacement = property(lambda self: self._stack("wheel_displacement"))
-    rail_displacement = property(lambda self: self._stack("rail_displacement"))
-    excitation = property(lambda self: self._stack("excitation"))
-    in_contact = property(lambda self: self._stack("in_contact").astype(bool))
-    peak_force = property(lambda self: np.array([w.peak_force for w in self._impl.wheels]))
-    peak_time = property(lambda self: np.array([w.peak_time for w in self._impl.wheels]))
-    stats = property(lambda self: self._impl.stats)
-
-    @property
-    def contact_loss_intervals(self) -> list[np.ndarray]:
-        return [self.wheel(k).contact_loss_intervals for k in range(self.wheel_count)]
-
-    def spectrum(self, window: Literal["hann", "none"] = "hann") -> tuple[np.ndarray, np.ndarray]:
-        """Frequencies (Hz) and the force amplitude spectrum of every wheel (n_wheels, nf)."""
-        parts = [self.wheel(k).spectrum(window) for k in range(self.wheel_count)]
-        return parts[0][0], np.vstack([a for _, a in parts])
-
-    def low_pass_peak(self, cutoff_hz: float = 100.0) -> np.ndarray:
-        return np.array([self.wheel(k).low_pass_peak(cutoff_hz) for k in range(self.wheel_count)])
-
-    def summary(self) -> dict:
-        return {"wheels": [self.wheel(k).summary() for k in range(self.wheel_count)]}
-
-    def __repr__(self) -> str:
-        return (f"MultiWheelResult(wheels={self.wheel_count}, samples={self.time.size}, "
-                f"peak_force={np.array2string(self.peak_force, precision=6)} N)")
-
-
-class MultiWheelImpactModel:
-    """Several wheels on one moving modal track (:class:`ImpactModel` with lists builds
-    it): wheel k at rail position ``excitation_origin + start + offsets[k] + speed t``
-    with its own Hertz contact, load and excitation (seen at its own position), the
-    wheels coupled through the rail's modes; quiet start under all the loads together.
-    RK4 and CVODE (a rank-n_wheels Woodbury update in the Newton solve)."""
-
-    def __init__(self, wheel=None, track=None, contact=None, excitation=None, load=1e5,
-                 speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
-        wheels = _as_list(ModalWheel.representative() if wheel is None else wheel)
-        n = _wheel_count(wheel, load, offsets, excitation)
-        if len(wheels) == 1:
-            wheels = wheels * n
-        loads = [as_scalar(w, "load") for w in _as_list(load)]
-        if len(loads) == 1:
-            loads = loads * n
-        exc = _as_list(Excitation() if excitation is None else excitation)
-        if offsets is None:
-            raise ValueError("offsets: give each wheel's position relative to the first (m), "
-                             "e.g. [0.0, -2.5] for a bogie")
-        offs = [as_scalar(o, "offsets") for o in _as_list(offsets)]
-        for name, seq, kind in (("wheel", wheels, _core.ModalWheel),
-                                ("excitation", exc, _core.Excitation)):
-            for v in seq:
-                if not isinstance(v, kind):
-                    raise TypeError(f"{name}: expected a modalcpp {kind.__name__} (or a list "
-                                    f"of them), got {type(v).__name__}")
-        self.wheels, self.loads, self.offsets, self.excitations = wheels, loads, offs, exc
-        self.track = track
-        self.contact = HertzContact() if contact is None else contact
-        if not isinstance(track, _core.ModalTrack):
-            raise TypeError("track: several wheels need a moving modal track (e.g. "
-                            "DiscreteSupportTrack().modal_track()), got "
-                            f"{type(track).__name__}")
-        self._impl = _core.MultiWheelModel(wheels, track, self.contact, exc, loads, offs,
-                                           as_scalar(speed, "speed"), as_scalar(start, "start"))
-
-    speed = property(lambda self: self._impl.speed)
-    start = property(lambda self: self._impl.start)
-    wheel_count = property(lambda self: self._impl.wheel_count)
-    state_size = property(lambda self: self._impl.state_size)
-
-    def __reduce__(self):
-        return (ImpactModel, (self.wheels, self.track, self.contact, self.excitations,
-                              self.loads, self.speed, self.start, self.offsets))
-
-    def simulate(self, t_end: float, method: Literal["rk4", "cvode"] = "rk4", *,
-                 dt: float = _Default(1e-6), output_dt: float | None = None,
-                 split_at_breakpoints: bool = _Default(True),
-                 check_stability: bool = _Default(True),
-                 variant: Literal["bdf", "adams"] = _Default("bdf"),
-                 rtol: float = _Default(1e-8), atol=_Default(None),
-                 max_num_steps: int = _Default(100_000),
-                 max_order: int = _Default(0)) -> MultiWheelResult:
-        """From the quiet start to ``t_end`` (s). ``method="rk4"``: stage by stage, split
-        at every wheel's node crossings and excitation breakpoints (options as
-        :meth:`ImpactModel.simulate`). ``method="cvode"``: CVODE with the Newton systems
-        solved by a rank-n_wheels Woodbury update (O(n) per solve), stops at breakpoints
-        and at each wheel's contact roots; ``output_dt`` is required."""
-        if method not in ("rk4", "cvode"):
-            raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
-        _check_method_options(method, {
-            "dt": dt, "split_at_breakpoints": split_at_breakpoints,
-            "check_stability": check_stability, "variant": variant, "rtol": rtol,
-            "atol": atol, "max_num_steps": max_num_steps, "max_order": max_order})
-        out = None if output_dt is None else as_scalar(output_dt, "output_dt")
-        t_end = as_scalar(t_end, "t_end")
-        if method == "rk4":
-            return MultiWheelResult(self._impl.simulate_rk4(
-                t_end, as_scalar(_value(dt), "dt"), out, bool(_value(split_at_breakpoints)),
-                bool(_value(check_stability))))
-        a = _value(atol)
-        if a is not None:
-            a = as_float_array(a, "atol", (0, 1))
-            a = np.full(self.state_size, float(a)) if a.ndim == 0 else a
-        return MultiWheelResult(self._impl.simulate_cvode(
-            t_end, _value(variant), as_scalar(_value(rtol), "rtol"), a,
-            as_count(_value(max_num_steps), "max_num_steps"), out,
-            as_count(_value(max_order), "max_order")))
-
-    def jacobian(self, t: float, state) -> np.ndarray:
-        """Analytic Jacobian df/dstate (the one CVODE uses)."""
-        return self._impl.jacobian(as_scalar(t, "t"), as_float_array(state, "state", 1))
-
-    def initial_state(self) -> np.ndarray:
-        return self._impl.initial_state()
-
-    def rhs(self, t: float, state) -> np.ndarray:
-        return self._impl.rhs(as_scalar(t, "t"), as_float_array(state, "state", 1))
-
-    def contact_forces(self, t: float, state) -> np.ndarray:
-        """Each wheel's contact force (N) at (t, state)."""
-        return self._impl.contact_forces(as_scalar(t, "t"), as_float_array(state, "state", 1))
-
-    def __repr__(self) -> str:
-        return (f"MultiWheelImpactModel(wheels={self.wheel_count}, offsets={self.offsets}, "
-                f"loads={self.loads}, speed={self.speed:.4g} m/s)")
-
-
 _RK4_ONLY = ("dt", "split_at_breakpoints", "check_stability")
 _CVODE_ONLY = ("variant", "rtol", "atol", "max_num_steps", "max_order", "linear_solver",
                "vector_ops")
 # Chosen by simulate(accuracy=...), so not to be given with it.
-_NOT_WITH_ACCURACY = ("dt", "rtol", "atol", "check_stability")
+_NOT_WITH_ACCURACY = ("dt", "rtol", "atol", "check_stability", "linear_solver", "vector_ops")
+# The type of each option (checked strictly: a str is never a bool, a bool never a number).
+_BOOL_OPTIONS = ("split_at_breakpoints", "check_stability")
+_INT_OPTIONS = ("max_num_steps", "max_order")
+_FLOAT_OPTIONS = ("dt", "rtol", "output_dt", "accuracy")
+_STR_OPTIONS = {"variant": ("bdf", "adams"),
+                "linear_solver": ("structured", "dense", "sundials_dense"),
+                "vector_ops": ("modalcpp", "sundials")}
+_INITIAL_CONDITIONS = ("paper_transform", "rigid_only", "zero_modal")
 
-
-def _check_method_options(method: str, given: dict) -> None:
-    """TypeError naming the first option passed that belongs to the other method."""
-    other, mine = (_CVODE_ONLY, "rk4") if method == "rk4" else (_RK4_ONLY, "cvode")
-    for name in other:
-        if name in given and not isinstance(given[name], _Default):
-            owner = "cvode" if mine == "rk4" else "rk4"
-            raise TypeError(f"{name}: applies to method={owner!r} only, not to "
-                            f"method={mine!r}; drop it or use method={owner!r}")
-
-
-def _check_accuracy_options(given: dict) -> None:
-    """TypeError naming the first option passed that accuracy= chooses itself."""
-    for name in _NOT_WITH_ACCURACY:
-        if not isinstance(given[name], _Default):
-            raise TypeError(f"{name}: cannot be combined with accuracy= (the accuracy target "
-                            f"chooses the step or tolerance and checks it); drop {name} or "
-                            f"accuracy")
-    for name in ("linear_solver", "vector_ops"):
-        if name in given and not isinstance(given[name], _Default):
-            raise TypeError(f"{name}: cannot be combined with accuracy= (its runs use the "
-                            f"default solver); drop {name} or accuracy")
+#: Every option of :meth:`ImpactModel.simulate` (one wheel or several) besides ``t_end``
+#: and ``method``.
+SIMULATE_OPTIONS = ("dt", "output_dt", "variant", "rtol", "atol", "max_num_steps",
+                    "max_order", "split_at_breakpoints", "check_stability",
+                    "initial_condition", "accuracy", "linear_solver", "vector_ops")
 
 
 def _value(x):
     return x.value if isinstance(x, _Default) else x
 
 
+def _check_type(name: str, value) -> None:
+    """TypeError naming the option when ``value`` is not of its type (a default is)."""
+    if isinstance(value, _Default) or value is None and name in ("output_dt", "accuracy",
+                                                                   "atol"):
+        return
+    if name in _BOOL_OPTIONS:
+        if not isinstance(value, (bool, np.bool_)):
+            raise TypeError(f"{name}: expected a bool (True or False), got "
+                            f"{type(value).__name__} {value!r}")
+    elif name in _INT_OPTIONS:
+        as_count(value, name)
+    elif name in _FLOAT_OPTIONS:
+        as_scalar(value, name)
+    elif name in _STR_OPTIONS:
+        if not isinstance(value, str):
+            raise TypeError(f"{name}: expected one of {', '.join(map(repr, _STR_OPTIONS[name]))}, "
+                            f"got {type(value).__name__}")
+    elif name == "atol":
+        as_float_array(value, "atol", (0, 1))
+    elif name == "initial_condition":
+        if not isinstance(value, str):
+            as_float_array(value, "initial_condition", 1)
+
+
+def check_simulate_options(method, options: dict) -> None:
+    """The checks :meth:`ImpactModel.simulate` makes of its options before it looks at the
+    model (the same for one wheel and several): ``method`` is "rk4" or "cvode"; every
+    name is an option (TypeError naming the unknown ones); no option of the other method
+    is given (TypeError naming it), nor one that ``accuracy=`` chooses itself; each value
+    is of its option's type (TypeError naming the option: ``split_at_breakpoints='no'``
+    is refused, not taken as True). ``mc.sweep`` calls it once before any case runs."""
+    if not isinstance(method, str) or method not in ("rk4", "cvode"):
+        raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
+    unknown = [k for k in options if k not in SIMULATE_OPTIONS]
+    if unknown:
+        raise TypeError(f"simulate_options: unknown option {', '.join(map(repr, unknown))}; "
+                        f"ImpactModel.simulate takes {', '.join(SIMULATE_OPTIONS)}")
+    given = {k: v for k, v in options.items() if not isinstance(v, _Default)}
+    other, mine = (_CVODE_ONLY, "rk4") if method == "rk4" else (_RK4_ONLY, "cvode")
+    for name in other:
+        if name in given:
+            owner = "cvode" if mine == "rk4" else "rk4"
+            raise TypeError(f"{name}: applies to method={owner!r} only, not to "
+                            f"method={mine!r}; drop it or use method={owner!r}")
+    if given.get("accuracy") is not None:
+        for name in _NOT_WITH_ACCURACY:
+            if name in given:
+                why = ("the accuracy target chooses the step or tolerance and checks it"
+                       if name not in ("linear_solver", "vector_ops")
+                       else "its runs use the default solver")
+                raise TypeError(f"{name}: cannot be combined with accuracy= ({why}); drop "
+                                f"{name} or accuracy")
+    for name, value in options.items():
+        _check_type(name, value)
+
+
+def _simulate_impl(impl, state_size: int, t_end, method, options: dict):
+    """Runs the C++ model ``impl`` (ImpactModel or MultiWheelModel): its raw result."""
+    check_simulate_options(method, options)
+    o = {k: _value(v) for k, v in options.items()}
+    t_end = as_scalar(t_end, "t_end")
+    out = None if o["output_dt"] is None else as_scalar(o["output_dt"], "output_dt")
+    ic, given = o["initial_condition"], None
+    if not isinstance(ic, str):
+        ic, given = "paper_transform", as_float_array(ic, "initial_condition", 1)
+    if o["accuracy"] is not None:
+        run = _core.accuracy.run_to_accuracy(
+            impl, t_end, as_scalar(o["accuracy"], "accuracy"), method, out, o["variant"],
+            as_count(o["max_num_steps"], "max_num_steps"), as_count(o["max_order"], "max_order"),
+            bool(o["split_at_breakpoints"]), ic, given)
+        return run.result
+    if method == "rk4":
+        return impl.simulate_rk4(t_end, as_scalar(o["dt"], "dt"), out,
+                                 bool(o["split_at_breakpoints"]), ic, given,
+                                 bool(o["check_stability"]))
+    atol = o["atol"]
+    if atol is not None:
+        a = as_float_array(atol, "atol", (0, 1))
+        atol = np.full(state_size, float(a)) if a.ndim == 0 else a
+    return impl.simulate_cvode(t_end, o["variant"], as_scalar(o["rtol"], "rtol"), atol,
+                               as_count(o["max_num_steps"], "max_num_steps"), out,
+                               as_count(o["max_order"], "max_order"), ic, given,
+                               o["linear_solver"], o["vector_ops"])
+
+
+def _is_sequence(value) -> bool:
+    return isinstance(value, (list, tuple, np.ndarray))
+
+
 def _as_list(value) -> list:
-    return list(value) if isinstance(value, (list, tuple)) else [value]
+    return list(value) if _is_sequence(value) else [value]
+
+
+def _built_with_sequences(wheel, load, offsets, excitation) -> bool:
+    return any(_is_sequence(v) for v in (wheel, load, offsets, excitation))
 
 
 def _wheel_count(wheel, load, offsets, excitation) -> int:
-    n = 1
-    for v in (wheel, load, offsets):
-        if isinstance(v, (list, tuple, np.ndarray)):
-            n = max(n, len(v))
-    if isinstance(excitation, (list, tuple)):
-        n = max(n, len(excitation))
-    return n
+    return max([1] + [len(v) for v in (wheel, load, offsets, excitation) if _is_sequence(v)])
 
 
-def _single(value, name: str):
-    """The element of a list of one (a single wheel given as lists)."""
-    if isinstance(value, (list, tuple, np.ndarray)):
-        if len(value) != 1:
-            raise ValueError(f"{name}: give one per wheel, got {len(value)}")
-        return value[0]
+def _per_wheel(value, n: int, name: str) -> list:
+    """One entry per wheel: a sequence of n, or one value (or a sequence of one) for all."""
+    items = _as_list(value)
+    if len(items) == 1:
+        return items * n
+    if len(items) != n:
+        raise ValueError(f"{name}: give one per wheel ({n}) or one for all, got {len(items)}")
+    return items
+
+
+def _checked(name: str, value, kind):
+    if not isinstance(value, kind):
+        raise TypeError(f"{name}: expected a modalcpp {kind.__name__}, got {type(value).__name__}")
     return value
 
 
 class ImpactModel:
-    """A modal wheel on a track through a Hertzian contact, excited by the relative
-    displacement r(x) at the wheel position ``x = start + speed * t``.
+    """Modal wheels on a track through Hertzian contacts, excited by the relative
+    displacement r(x) at each wheel's position ``x = start + offset + speed * t``.
 
     Parameters
     ----------
-    wheel : ModalWheel (default: ``ModalWheel.representative()``)
-    track : LumpedTrack, TwoLayerTrack or EquivalentTrack (default: ``TwoLayerTrack.uic60_medium()``)
-    contact : HertzContact (default: c_h = 9.41e10 N/m^1.5)
-    excitation : Excitation (default: level rail)
-    load : static wheel load W (N), acting at the contact point as in the paper
+    wheel : ModalWheel, or a sequence of them (default: ``ModalWheel.representative()``)
+    track : LumpedTrack, TwoLayerTrack, EquivalentTrack or ModalTrack (default:
+        ``TwoLayerTrack.uic60_medium()``); several wheels need a ModalTrack (e.g.
+        ``DiscreteSupportTrack().modal_track()``), through whose modes they couple
+    contact : HertzContact (default: c_h = 9.41e10 N/m^1.5), shared by the wheels
+    excitation : Excitation (default: level rail), or one per wheel (a wheel flat belongs
+        to one wheel); one is seen by every wheel at its own position
+    load : static wheel load W (N), acting at the contact point as in the paper; or one
+        per wheel
     speed : m/s (default 120 km/h)
-    start : rolling distance (m) of the wheel at t = 0
+    start : rolling distance (m) of the (first) wheel at t = 0
+    offsets : m, each wheel's position relative to the first along the direction of
+        travel (trailing wheels negative; ``offsets[0] = 0``); required for several wheels
 
-    The state starts in static equilibrium under W on the excitation at t = 0, the
-    wheel's modal initial conditions by the paper's transform (so a level rail keeps the
-    force at W).
+    The state starts in static equilibrium under the loads on the excitation at t = 0,
+    the wheels' modal initial conditions by the paper's transform (so a level rail keeps
+    each force at its load).
 
-    Pickles as its parts (wheel, track, contact, excitation, load, speed, start), so an
-    unpickled model simulates bit for bit the same.
+    Given a sequence for ``wheel``, ``load``, ``offsets`` or ``excitation`` (even of one),
+    the model is built per wheel and its results follow (docs/conventions.md, "Shapes of
+    results"): a :class:`MultiWheelResult` with (n_wheels, nt) histories. Otherwise a
+    :class:`ImpactResult` with (nt,) histories. Both models are ``ImpactModel``s with the
+    same ``simulate``; every model has ``wheels``, ``loads``, ``excitations`` and
+    ``offsets`` (one entry per wheel).
 
-    Several wheels on one moving modal track: ``wheel=[w1, w2, ...]``,
-    ``load=[W1, W2, ...]`` (or one for all), ``offsets=[0.0, -2.5, ...]`` (m, each wheel's
-    position relative to the first along the direction of travel, trailing wheels
-    negative) and ``excitation`` one for all (each wheel sees it at its own position) or
-    one per wheel (a wheel flat belongs to one wheel) give a
-    :class:`MultiWheelImpactModel`. A single wheel given as lists of one is this model.
+    Pickles as its parts, so an unpickled model simulates bit for bit the same.
     """
 
     def __new__(cls, wheel=None, track=None, contact=None, excitation=None, load=1e5,
                 speed=120 / 3.6, start=0.0, offsets=None):
-        # Several wheels (lists of more than one wheel, load or offset): the multi-wheel
-        # model on a moving modal track.
-        if cls is ImpactModel and _wheel_count(wheel, load, offsets, excitation) > 1:
-            return MultiWheelImpactModel(wheel, track, contact, excitation, load, speed, start,
-                                         offsets)
+        if cls is ImpactModel and _built_with_sequences(wheel, load, offsets, excitation):
+            return super().__new__(MultiWheelImpactModel)
         return super().__new__(cls)
 
     def __init__(self, wheel: _core.ModalWheel | None = None, track: _core.Track | None = None,
                  contact: _core.HertzContact | None = None,
                  excitation: _core.Excitation | None = None, load: float = 1e5,
                  speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
-        # A single wheel given as lists of one is exactly the single-wheel model.
-        wheel, load, excitation = (_single(wheel, "wheel"), _single(load, "load"),
-                                   _single(excitation, "excitation"))
-        if offsets is not None and [float(o) for o in _as_list(offsets)] != [0.0]:
-            raise ValueError("offsets: must be [0.0] for a single wheel (the offsets are the "
-                             f"wheels' positions relative to the first), got {offsets!r}")
-        self.wheel = ModalWheel.representative() if wheel is None else wheel
-        self.track = TwoLayerTrack.uic60_medium() if track is None else track
-        self.contact = HertzContact() if contact is None else contact
-        self.excitation = Excitation() if excitation is None else excitation
-        for name, value, kind in (("wheel", self.wheel, _core.ModalWheel),
-                                  ("track", self.track, _core.Track),
-                                  ("contact", self.contact, _core.HertzContact),
-                                  ("excitation", self.excitation, _core.Excitation)):
-            if not isinstance(value, kind):
-                raise TypeError(f"{name}: expected a modalcpp {kind.__name__}, got "
-                                f"{type(value).__name__}")
+        if offsets is not None:
+            raise ValueError("offsets: only for a model built per wheel (wheel, load, "
+                             "offsets or excitation given as a sequence)")
+        self.wheel = _checked("wheel", ModalWheel.representative() if wheel is None else wheel,
+                              _core.ModalWheel)
+        self.track = _checked("track", TwoLayerTrack.uic60_medium() if track is None else track,
+                              _core.Track)
+        self.contact = _checked("contact", HertzContact() if contact is None else contact,
+                                _core.HertzContact)
+        self.excitation = _checked("excitation", Excitation() if excitation is None
+                                   else excitation, _core.Excitation)
         self._impl = _core.ImpactModel(self.wheel, self.track, self.contact, self.excitation,
                                        as_scalar(load, "load"), as_scalar(speed, "speed"),
                                        as_scalar(start, "start"))
@@ -405,29 +412,40 @@ class ImpactModel:
         return (ImpactModel, (self.wheel, self.track, self.contact, self.excitation, self.load,
                               self.speed, self.start))
 
-    load = property(lambda self: self._impl.load)
-    speed = property(lambda self: self._impl.speed)
-    start = property(lambda self: self._impl.start)
+    load = property(lambda self: self._impl.load, doc="static wheel load (N)")
+    speed = property(lambda self: self._impl.speed, doc="m/s")
+    start = property(lambda self: self._impl.start, doc="m, the rolling distance at t = 0")
     state_size = property(lambda self: self._impl.state_size)
-    static_compression = property(lambda self: self._impl.static_compression)
+    static_compression = property(lambda self: self._impl.static_compression,
+                                  doc="the static Hertz compression (W / c_h)^(2/3) (m)")
     has_residual_flexibility = property(
         lambda self: self._impl.has_residual_flexibility,
         doc="whether a residual flexibility (wheel or track) acts in series with the contact")
+    wheel_count = property(lambda self: 1, doc="the number of wheels (1)")
+    wheels = property(lambda self: [self.wheel], doc="the wheels (one)")
+    loads = property(lambda self: [self.load], doc="each wheel's static load (N)")
+    excitations = property(lambda self: [self.excitation], doc="each wheel's excitation")
+    offsets = property(lambda self: [0.0], doc="each wheel's position relative to the first (m)")
 
-    def residual_flexibility(self, t: float = 0.0) -> float:
-        """The series flexibility (m/N) at time ``t`` (s): the wheel's r_cc plus the modal
-        track's residual at the contact point x_c(t); 0 without residual flexibilities."""
-        return self._impl.residual_flexibility(as_scalar(t, "t"))
+    def series_flexibility(self, t: float = 0.0) -> float:
+        """The flexibility (m/N) in series with the Hertz spring at time ``t`` (s): the
+        wheel's residual r_cc plus the modal track's residual at the contact point
+        x_c(t); 0 without residual flexibilities."""
+        return self._impl.series_flexibility(as_scalar(t, "t"))
 
     @property
     def rk4_stability_limit(self) -> _core.Rk4StabilityLimit:
         """The RK4 stability limit of the model linearised about its static state
-        (``.dt`` in s, ``.frequency`` in Hz, ``.eigenvalue``, ``.wheel_participation``
-        and ``.description`` of the mode that sets it): the eigenvalues of
-        ``jacobian(0, initial_state())`` (wheel modes, track states and the linearised
-        Hertz stiffness ``contact.linear_stiffness(load)``) against the RK4 stability
-        polynomial. ``simulate(method="rk4")`` refuses a larger ``dt``."""
+        (``.dt`` in s, ``.frequency_hz`` in Hz, ``.eigenvalue`` in 1/s,
+        ``.wheel_participation`` and ``.description`` of the mode that sets it): the
+        eigenvalues of ``jacobian(0, initial_state())`` (wheel modes, track states and the
+        linearised Hertz stiffness ``contact.linear_stiffness(load)``) against the RK4
+        stability polynomial; for several wheels the smallest over the wheels.
+        ``simulate(method="rk4")`` refuses a larger ``dt``."""
         return self._impl.rk4_stability_limit
+
+    def _run(self, t_end, method, options):
+        return ImpactResult(_simulate_impl(self._impl, self.state_size, t_end, method, options))
 
     def simulate(self, t_end: float, method: Literal["rk4", "cvode"] = "rk4", *,
                  dt: float = _Default(1e-6), output_dt: float | None = None,
@@ -441,93 +459,61 @@ class ImpactModel:
                  linear_solver: Literal["structured", "dense", "sundials_dense"] = _Default(
                      "structured"),
                  vector_ops: Literal["modalcpp", "sundials"] = _Default("modalcpp"),
-                 ) -> ImpactResult:
-        """Integrate from t = 0 to ``t_end`` (s).
+                 ):
+        """Integrate from t = 0 to ``t_end`` (s); an :class:`ImpactResult` (one wheel) or
+        a :class:`MultiWheelResult` (a model built per wheel).
 
         ``method="rk4"``: classical fixed-step RK4 with step ``dt`` (s, default 1e-6);
-        steps are split at the excitation's breakpoints unless
-        ``split_at_breakpoints=False``. A ``dt`` beyond ``rk4_stability_limit`` raises
-        ValueError naming the limit and the mode that sets it, unless
-        ``check_stability=False``; either way a run that diverges (non-finite state or a
-        contact force beyond 1000 x the load) raises ``SolverError`` (flag
+        steps are split at the excitation's breakpoints (and a moving track's element
+        nodes) unless ``split_at_breakpoints=False``. A ``dt`` beyond
+        ``rk4_stability_limit`` raises ValueError naming the limit and the mode that sets
+        it, unless ``check_stability=False``; either way a run that diverges (non-finite
+        state or a contact force beyond 1000 x the load) raises ``SolverError`` (flag
         "RK4_DIVERGED").
         ``method="cvode"``: SUNDIALS CVODE (``variant`` "bdf" (default) or "adams") with
-        Newton iterations and the analytic Jacobian, roots on the contact compression and
-        stops at breakpoints; ``rtol`` (default 1e-8), ``atol`` (scalar, per-state vector
-        or None (default): ``default_atol`` of the physical scales, with BDF then run at
-        rtol / 4, never below 1e-9; ``res.stats.cvode_rtol`` says what CVODE got),
-        ``max_num_steps`` (default 100000, CVODE's limit on steps per output interval)
-        and ``max_order`` (default 0: CVODE's) as in CVODE. ``linear_solver``:
-        "structured" (default: the Newton systems solved by their block-plus-rank-one
-        structure, O(n)), "dense" (Eigen's LU of the n x n Newton matrix) or
-        "sundials_dense" (SUNDIALS' dense solver: the reference); ``vector_ops``:
-        "modalcpp" (default: its own serial kernels, bit-identical) or "sundials" (the
-        library's serial N_Vector). These change round-off and speed, not the method.
+        Newton iterations and the analytic Jacobian, roots on each contact compression and
+        stops at breakpoints; ``rtol`` (default 1e-8), ``atol`` (m or m/s per state:
+        scalar, per-state vector or None (default): ``default_atol`` of the physical
+        scales, with BDF then run at rtol / 4, never below 1e-9; ``res.stats.cvode_rtol``
+        says what CVODE got), ``max_num_steps`` (default 100000, CVODE's limit on steps
+        per output interval, also on the driver's CVODE calls per interval) and
+        ``max_order`` (default 0: CVODE's) as in CVODE. ``linear_solver``: "structured"
+        (default: the Newton systems solved by their block-plus-low-rank structure,
+        O(n)), "dense" (Eigen's LU of the n x n Newton matrix) or "sundials_dense"
+        (SUNDIALS' dense solver: the reference); ``vector_ops``: "modalcpp" (default: its
+        own serial kernels, bit-identical) or "sundials" (the library's serial
+        N_Vector). These change round-off and speed, not the method.
         An option of the other method (``rtol`` with RK4, ``dt`` with CVODE, ...) raises
-        TypeError naming it.
+        TypeError naming it; so does an option of the wrong type (``split_at_breakpoints``
+        and ``check_stability`` take a bool, ``max_num_steps`` and ``max_order`` an int).
         ``output_dt``: record on a uniform grid (s); default every step. Output beyond
-        2 GB (samples x 48 bytes) is refused (ValueError naming output_dt). The GIL is
-        released during the integration; Ctrl-C stops it (KeyboardInterrupt within about
-        0.05 s). Raises ``SolverError`` naming the CVODE flag.
+        2 GB (samples x 48 bytes per wheel) is refused (ValueError naming output_dt). The
+        GIL is released during the integration; Ctrl-C stops it (KeyboardInterrupt within
+        about 0.05 s). Raises ``SolverError`` naming the CVODE flag.
         ``initial_condition``: "paper_transform" (the quiet start: the paper's P^T M
         transform of the static state), "rigid_only" (the paper's simplification: the
         rigid displacement only; the same unless the load acts away from the contact, as
         at the hub of an FE wheel), "zero_modal" (all wheel modal coordinates zero), or a
         full state vector of size ``state_size``.
         ``accuracy``: a target for the contact force, the max over the output grid of
-        |F - F_true| divided by the peak force (e.g. 1e-4). The step (RK4) or the
-        tolerance (CVODE, default atol) is chosen to meet it and checked by further runs
-        (RK4: Richardson from the steps dt, 2 dt and 4 dt, returning the run at dt; CVODE:
-        rtol and rtol / 10, returning the tighter run); ``res.error_estimate`` then holds
-        the estimate, <= accuracy, or ``SolverError`` says what was reached (at most two
+        |F - F_true| divided by the peak force (e.g. 1e-4; several wheels: the largest
+        over the wheels, each on its own peak). The step (RK4) or the tolerance (CVODE,
+        default atol) is chosen to meet it and checked by further runs (RK4: Richardson
+        from the steps dt, 2 dt and 4 dt, returning the run at dt; CVODE: rtol and
+        rtol / 10, returning the tighter run); ``res.error_estimate`` then holds the
+        estimate, <= accuracy, or ``SolverError`` says what was reached (at most two
         refinements, at most 5e7 right-hand-side evaluations in all; use
         ``mc.accuracy.simulate_to_accuracy`` to change these or see every run's cost).
         ``output_dt`` defaults to min(1e-5 s, t_end / 100) then. ``dt``, ``rtol``,
-        ``atol`` and ``check_stability`` cannot be given with it (TypeError).
+        ``atol``, ``check_stability``, ``linear_solver`` and ``vector_ops`` cannot be
+        given with it (TypeError).
         """
-        if method not in ("rk4", "cvode"):
-            raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
-        _check_method_options(method, {
-            "dt": dt, "split_at_breakpoints": split_at_breakpoints,
-            "check_stability": check_stability, "variant": variant, "rtol": rtol,
-            "atol": atol, "max_num_steps": max_num_steps, "max_order": max_order,
+        return self._run(t_end, method, {
+            "dt": dt, "output_dt": output_dt, "variant": variant, "rtol": rtol, "atol": atol,
+            "max_num_steps": max_num_steps, "max_order": max_order,
+            "split_at_breakpoints": split_at_breakpoints, "check_stability": check_stability,
+            "initial_condition": initial_condition, "accuracy": accuracy,
             "linear_solver": linear_solver, "vector_ops": vector_ops})
-        if accuracy is not None:
-            _check_accuracy_options({"dt": dt, "rtol": rtol, "atol": atol,
-                                     "check_stability": check_stability,
-                                     "linear_solver": linear_solver,
-                                     "vector_ops": vector_ops})
-        dt, split_at_breakpoints, check_stability = (
-            _value(dt), _value(split_at_breakpoints), _value(check_stability))
-        variant, rtol, atol = _value(variant), _value(rtol), _value(atol)
-        max_num_steps, max_order = _value(max_num_steps), _value(max_order)
-        t_end = as_scalar(t_end, "t_end")
-        out = None if output_dt is None else as_scalar(output_dt, "output_dt")
-        given = None
-        if isinstance(initial_condition, str):
-            ic = initial_condition
-        else:
-            ic = "paper_transform"
-            given = as_float_array(initial_condition, "initial_condition", 1)
-        if accuracy is not None:
-            run = _core.accuracy.run_to_accuracy(
-                self._impl, t_end, as_scalar(accuracy, "accuracy"), method, out, variant,
-                as_count(max_num_steps, "max_num_steps"), as_count(max_order, "max_order"),
-                bool(split_at_breakpoints), ic, given)
-            res = run.result
-        elif method == "rk4":
-            res = self._impl.simulate_rk4(t_end, as_scalar(dt, "dt"), out,
-                                          bool(split_at_breakpoints), ic, given,
-                                          bool(check_stability))
-        else:
-            if atol is not None:
-                a = as_float_array(atol, "atol", (0, 1))
-                atol = np.full(self.state_size, float(a)) if a.ndim == 0 else a
-            res = self._impl.simulate_cvode(t_end, variant, as_scalar(rtol, "rtol"), atol,
-                                            as_count(max_num_steps, "max_num_steps"), out,
-                                            as_count(max_order, "max_order"), ic, given,
-                                            _value(linear_solver), _value(vector_ops))
-        return ImpactResult(res)
 
     # building blocks, for integrator studies and tests
     def initial_state(self, initial_condition: str = "paper_transform") -> np.ndarray:
@@ -548,7 +534,8 @@ class ImpactModel:
         return self._impl.compression(as_scalar(t, "t"), as_float_array(state, "state", 1))
 
     def breakpoint_times(self, t_end: float) -> np.ndarray:
-        """Times (s) in (0, t_end) at which the wheel passes an excitation breakpoint."""
+        """Times (s) in (0, t_end) at which RK4 splits its steps: the wheel passes an
+        excitation breakpoint (or a moving track's element node)."""
         return np.asarray(self._impl.breakpoint_times(as_scalar(t_end, "t_end")))
 
     def default_atol(self, rtol: float) -> np.ndarray:
@@ -558,3 +545,117 @@ class ImpactModel:
     def __repr__(self) -> str:
         return (f"ImpactModel(wheel={self.wheel!r}, track={self.track!r}, contact={self.contact!r}, "
                 f"excitation={self.excitation!r}, load={self.load:g} N, speed={self.speed:.4g} m/s)")
+
+
+class MultiWheelImpactModel(ImpactModel):
+    """An :class:`ImpactModel` built per wheel (``ImpactModel`` with sequences builds it):
+    wheel k at rail position ``excitation_origin + start + offsets[k] + speed t`` with its
+    own load and excitation (seen at its own position), the wheels coupled through the
+    rail's modes; quiet start under all the loads together. ``simulate`` takes every
+    option of the single-wheel model and returns a :class:`MultiWheelResult`. One wheel
+    (sequences of one) runs the single-wheel model underneath, bit for bit, on any track;
+    several need a moving modal track."""
+
+    def __init__(self, wheel=None, track=None, contact=None, excitation=None, load=1e5,
+                 speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
+        n = _wheel_count(wheel, load, offsets, excitation)
+        wheels = _per_wheel(ModalWheel.representative() if wheel is None else wheel, n, "wheel")
+        loads = [as_scalar(w, "load") for w in _per_wheel(load, n, "load")]
+        exc = _per_wheel(Excitation() if excitation is None else excitation, n, "excitation")
+        if offsets is None and n > 1:
+            raise ValueError("offsets: give each wheel's position relative to the first (m), "
+                             "e.g. [0.0, -2.5] for a bogie")
+        offs = [as_scalar(o, "offsets") for o in _as_list(0.0 if offsets is None else offsets)]
+        if len(offs) != n:
+            raise ValueError(f"offsets: give one per wheel ({n}), got {len(offs)}")
+        for name, seq, kind in (("wheel", wheels, _core.ModalWheel),
+                                ("excitation", exc, _core.Excitation)):
+            for v in seq:
+                if not isinstance(v, kind):
+                    raise TypeError(f"{name}: expected a modalcpp {kind.__name__} (or a list "
+                                    f"of them), got {type(v).__name__}")
+        self._wheels, self._loads, self._offsets, self._excitations = wheels, loads, offs, exc
+        self.track = TwoLayerTrack.uic60_medium() if track is None else track
+        self.contact = _checked("contact", HertzContact() if contact is None else contact,
+                                _core.HertzContact)
+        speed, start = as_scalar(speed, "speed"), as_scalar(start, "start")
+        if n == 1:
+            if offs != [0.0]:
+                raise ValueError("offsets: must be [0.0] for a single wheel (the offsets are "
+                                 f"the wheels' positions relative to the first), got {offsets!r}")
+            _checked("track", self.track, _core.Track)
+            self._impl = _core.ImpactModel(wheels[0], self.track, self.contact, exc[0],
+                                           loads[0], speed, start)
+            return
+        if not isinstance(self.track, _core.ModalTrack):
+            raise TypeError("track: several wheels need a moving modal track (e.g. "
+                            "DiscreteSupportTrack().modal_track()), got "
+                            f"{type(self.track).__name__}")
+        self._impl = _core.MultiWheelModel(wheels, self.track, self.contact, exc, loads, offs,
+                                           speed, start)
+
+    wheels = property(lambda self: list(self._wheels), doc="the wheels, one per wheel")
+    loads = property(lambda self: list(self._loads), doc="each wheel's static load (N)")
+    excitations = property(lambda self: list(self._excitations), doc="each wheel's excitation")
+    offsets = property(lambda self: list(self._offsets),
+                       doc="each wheel's position relative to the first (m)")
+    wheel_count = property(lambda self: len(self._wheels), doc="the number of wheels")
+    speed = property(lambda self: self._impl.speed, doc="m/s")
+    start = property(lambda self: self._impl.start, doc="m, the first wheel's rolling distance at t = 0")
+    # The single-wheel names have no one meaning here.
+    wheel = excitation = load = property(lambda self: _no_single(self))
+
+    @property
+    def static_compression(self) -> np.ndarray:
+        """Each wheel's static Hertz compression (W_k / c_h)^(2/3) (m), (n_wheels,)."""
+        return np.array([self.contact.static_compression(w) for w in self._loads])
+
+    @property
+    def has_residual_flexibility(self) -> bool:
+        """Whether a residual flexibility (of a wheel or the track) acts in series with a
+        contact."""
+        if isinstance(self._impl, _core.ImpactModel):
+            return self._impl.has_residual_flexibility
+        return bool(np.any(self._impl.series_flexibilities(0.0) != 0.0))
+
+    def series_flexibility(self, t: float = 0.0) -> np.ndarray:
+        """Each wheel's flexibility (m/N) in series with its Hertz spring at time ``t`` (s):
+        its own residual r_cc plus the modal track's residual at its contact point,
+        (n_wheels,)."""
+        t = as_scalar(t, "t")
+        if isinstance(self._impl, _core.ImpactModel):
+            return np.array([self._impl.series_flexibility(t)])
+        return self._impl.series_flexibilities(t)
+
+    def compression(self, t: float, state) -> np.ndarray:
+        """Each wheel's Hertz compression (m) at (t, state), (n_wheels,)."""
+        t, state = as_scalar(t, "t"), as_float_array(state, "state", 1)
+        if isinstance(self._impl, _core.ImpactModel):
+            return np.array([self._impl.compression(t, state)])
+        return self._impl.compressions(t, state)
+
+    def __reduce__(self):
+        return (ImpactModel, (self._wheels, self.track, self.contact, self._excitations,
+                              self._loads, self.speed, self.start, self._offsets))
+
+    def _run(self, t_end, method, options):
+        res = _simulate_impl(self._impl, self.state_size, t_end, method, options)
+        if isinstance(res, _core.ImpactResult):
+            res = _core.MultiWheelResult(res)
+        return MultiWheelResult(res)
+
+    def contact_forces(self, t: float, state) -> np.ndarray:
+        """Each wheel's contact force (N) at (t, state), (n_wheels,)."""
+        t, state = as_scalar(t, "t"), as_float_array(state, "state", 1)
+        if isinstance(self._impl, _core.ImpactModel):
+            return np.array([self.contact.force(self._impl.compression(t, state))])
+        return self._impl.contact_forces(t, state)
+
+    def __repr__(self) -> str:
+        return (f"MultiWheelImpactModel(wheels={self.wheel_count}, offsets={self.offsets}, "
+                f"loads={self.loads}, speed={self.speed:.4g} m/s)")
+
+
+def _no_single(model):
+    raise AttributeError(f"{type(model).__name__}: built per wheel; use wheels, loads, "
+                         "excitations and offsets (one entry per wheel)")

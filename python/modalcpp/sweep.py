@@ -7,7 +7,6 @@ from __future__ import annotations
 import concurrent.futures
 import dataclasses
 import functools
-import inspect
 import itertools
 import math
 import pickle
@@ -20,7 +19,7 @@ import numpy as np
 
 from . import _core
 from .cases import ImpactCase
-from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
+from .impact import ImpactModel, ImpactResult, MultiWheelResult, check_simulate_options
 from .study_store import StudyStore, jsonable
 
 #: Cut-off (Hz) of the low-pass filter behind the ``p2_force`` metric.
@@ -47,8 +46,6 @@ MULTI_WHEEL_METRICS = {
 DASK_RETRIES = 2
 
 _RESULT_COLUMNS = ("status", "error", "wall_time")
-_SIMULATE_OPTIONS = tuple(p for p in inspect.signature(ImpactModel.simulate).parameters
-                          if p not in ("self", "t_end", "method"))
 
 
 def default_metrics(result: ImpactResult | MultiWheelResult) -> dict[str, float]:
@@ -91,7 +88,7 @@ class _Study:
         else:
             model = self.factory(**params)
             end = self.t_end
-        if not isinstance(model, (ImpactModel, MultiWheelImpactModel)):
+        if not isinstance(model, ImpactModel):
             raise TypeError(f"factory: returned a {type(model).__name__}, not an ImpactModel")
         return model, (end(**params) if callable(end) else end)
 
@@ -207,12 +204,9 @@ def _check(factory, params: list[str], t_end, method: str, metrics, options: dic
                             f"{type(t_end).__name__}")
         if not (math.isfinite(t_end) and t_end > 0):
             raise ValueError(f"t_end: must be positive and finite, got {t_end}")
-    if method not in ("rk4", "cvode"):
-        raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
-    unknown = [k for k in options if k not in _SIMULATE_OPTIONS]
-    if unknown:
-        raise TypeError(f"simulate_options: unknown option {', '.join(map(repr, unknown))}; "
-                        f"ImpactModel.simulate takes {', '.join(_SIMULATE_OPTIONS)}")
+    # The options are checked once here as simulate checks them (names, method, types;
+    # the same for one wheel and several), so that a bad one fails before any case runs.
+    check_simulate_options(method, options)
     metrics = {} if metrics is None else dict(metrics)
     reserved = set(DEFAULT_METRICS) | set(MULTI_WHEEL_METRICS) | set(_RESULT_COLUMNS) | set(params)
     for name, fn in metrics.items():

@@ -7,6 +7,7 @@
 #include "modalcpp/core.hpp"
 #include "modalcpp/excitation.hpp"
 #include "modalcpp/impact.hpp"
+#include "modalcpp/integrate.hpp"
 #include "modalcpp/io.hpp"
 #include "modalcpp/modal.hpp"
 #include "modalcpp/track.hpp"

@@ -1,4 +1,4 @@
-// recommend(model, t_end, target, ...): the cheapest of the runs to an accuracy target
+// recommend(model, t_end, settings, ...): the cheapest of the runs to an accuracy target
 // (run_to_accuracy) with RK4 and each CVODE variant (modalcpp/accuracy/recommend.hpp).
 #include <sstream>
 
@@ -32,10 +32,10 @@ Choice choice_of(const TargetRun& run) {
 
 }  // namespace
 
-Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyTarget& target,
+Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyTarget& settings,
                          const std::vector<CvodeVariant>& variants, CostMeasure cost) {
   Recommendation rec;
-  rec.target = target.accuracy;
+  rec.accuracy = settings.accuracy;
   rec.cost = cost;
   auto cost_of = [&](const Choice& c) {
     return cost == CostMeasure::rhs_evaluations ? static_cast<double>(c.rhs_evaluations)
@@ -43,7 +43,7 @@ Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyT
   };
   auto attempt = [&](TargetMethod method, CvodeVariant variant, const std::string& name,
                      Choice& into) {
-    AccuracyTarget t = target;
+    AccuracyTarget t = settings;
     t.method = method;
     t.variant = variant;
     try {
@@ -70,9 +70,9 @@ Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyT
   }
 
   std::ostringstream s;
-  s << "target " << fmt(target.accuracy)
+  s << "target " << fmt(settings.accuracy)
     << " on the force history (max |F - F_true| / peak), runs to the target "
-       "(simulate_to_accuracy; Python: model.simulate(t_end, method=..., accuracy=target)):";
+       "(simulate_to_accuracy; Python: model.simulate(t_end, method=..., accuracy=...)):";
   for (const TargetRun& run : rec.target_runs) {
     s << " " << setting_of(run) << " (estimate " << fmt(run.error_estimate) << ", "
       << run.rhs_evaluations << " rhs evaluations in " << run.trials.size() << " runs, "

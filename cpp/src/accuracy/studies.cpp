@@ -154,7 +154,7 @@ ConvergenceStudy convergence_study(const ImpactModel& model, double t_end,
                                    const ConvergenceOptions& options) {
   check::positive("t_end", t_end);
   detail::check_dts(dts, t_end);
-  check::positive("options.target", options.target);
+  check::positive("accuracy", options.accuracy);
   const bool given = options.output_dt.has_value();
   const double odt = given ? *options.output_dt : dts.front();
   if (!reference) detail::check_output_dt(given ? "output_dt" : "dts", odt, dts, t_end, !given);
@@ -167,7 +167,7 @@ ConvergenceStudy convergence_study(const ImpactModel& model, double t_end,
   st.output_dt = p.output_dt;
   st.split_at_breakpoints = options.rk4.split_at_breakpoints;
   st.breakpoints_in_window = static_cast<long>(model.breakpoint_times(t_end).size());
-  st.target = options.target;
+  st.accuracy = options.accuracy;
   st.reference = std::move(p.reference);
   st.notes = std::move(p.notes);
   if (st.breakpoints_in_window > 0) {
@@ -243,10 +243,10 @@ ConvergenceStudy convergence_study(const ImpactModel& model, double t_end,
           "on where the peak falls between steps");
     }
     const bool order_ok = std::isfinite(fin.observed_order) && fin.observed_order > 0.0;
-    st.converged = fin.peak_force_error <= st.target && order_ok;
+    st.converged = fin.peak_force_error <= st.accuracy && order_ok;
     v << (st.converged ? "converged" : "not converged") << ": at dt = " << fmt(fin.dt)
       << " s the relative peak-force error is " << fmt(fin.peak_force_error)
-      << (fin.peak_force_error <= st.target ? " <= " : " > ") << "target " << fmt(st.target)
+      << (fin.peak_force_error <= st.accuracy ? " <= " : " > ") << "target " << fmt(st.accuracy)
       << " (max force error " << fmt(fin.max_force_error) << ")";
     if (st.rows.size() < 2) {
       v << "; one run only, no observed order";
@@ -469,13 +469,19 @@ WorkPrecision work_precision(const ImpactModel& model, double t_end, std::vector
   return wp;
 }
 
-Recommendation recommend(const WorkPrecision& wp, double target, CostMeasure cost) {
-  check::positive("target", target);
+Recommendation WorkPrecision::recommend(double accuracy) const {
+  return recommend(accuracy, CostMeasure::rhs_evaluations);
+}
+
+Recommendation WorkPrecision::recommend(double accuracy, CostMeasure cost) const {
+  check::positive("accuracy", accuracy);
+  const WorkPrecision& wp = *this;
+  const double target = accuracy;
   Recommendation rec;
-  rec.target = target;
+  rec.accuracy = accuracy;
   rec.cost = cost;
   const double est = wp.reference.estimated_peak_force_error;
-  rec.reference_resolves_target = est <= target / 10.0;
+  rec.reference_resolves_accuracy = est <= target / 10.0;
 
   auto cost_of = [&](const WorkPrecisionPoint& p) {
     return cost == CostMeasure::rhs_evaluations ? static_cast<double>(p.rhs_evaluations)
@@ -544,13 +550,13 @@ Recommendation recommend(const WorkPrecision& wp, double target, CostMeasure cos
     s << "; cheapest by " << (cost == CostMeasure::rhs_evaluations ? "rhs evaluations" : "wall time")
       << ": " << rec.best.label;
   }
-  if (!rec.reference_resolves_target) {
+  if (!rec.reference_resolves_accuracy) {
     s << " [the reference's estimated peak-force error (" << fmt(est)
       << ") is not below target / 10: this recommendation is not reliable]";
   }
   s << ". These settings come from this study's data; to choose and check a setting for "
        "one run (with an error estimate of the force history), use simulate_to_accuracy "
-       "(accuracy/target.hpp; Python: model.simulate(t_end, method=..., accuracy=target))";
+       "(accuracy/target.hpp; Python: model.simulate(t_end, method=..., accuracy=...))";
   rec.text = s.str();
   return rec;
 }

@@ -43,8 +43,9 @@ void check_target(const AccuracyTarget& t, double t_end) {
                                    fmt(*t.output_dt) + " s");
     }
   }
-  if (t.max_refinements < 0) {
-    check::fail("max_refinements", "must be >= 0, got " + std::to_string(t.max_refinements));
+  if (t.max_refinements < 0 || t.max_refinements > kMaxRefinements) {
+    check::fail("max_refinements", "must be in [0, " + std::to_string(kMaxRefinements) +
+                                       "], got " + std::to_string(t.max_refinements));
   }
   check::positive("max_rhs_evaluations", t.max_rhs_evaluations);
   if (!(t.safety > 0.0 && t.safety <= 1.0)) {
@@ -123,19 +124,28 @@ struct Reached {
   throw SolverError(s.str(), "ACCURACY_NOT_REACHED");
 }
 
-// max |F_a - F_b| over the common grid / a's peak force (a the finer run).
+// max |F_a - F_b| over the common grid / a's peak force (a the finer run); for several
+// wheels the largest over the wheels, each on its own peak.
 double relative_difference(const ImpactResult& fine, const ImpactResult& coarse) {
   return compare(fine, coarse).force.max_rel;
 }
+double relative_difference(const MultiWheelResult& fine, const MultiWheelResult& coarse) {
+  double d = 0.0;
+  for (Eigen::Index k = 0; k < fine.wheel_count(); ++k)
+    d = std::max(d, compare(fine.wheel(k), coarse.wheel(k)).force.max_rel);
+  return d;
+}
 
 // RK4 right-hand-side evaluations of a run at step dt (4 per step; a split step costs 8).
-double rk4_cost(const ImpactModel& model, double t_end, double dt) {
+template <class Model>
+double rk4_cost(const Model& model, double t_end, double dt) {
   const double breakpoints = static_cast<double>(model.breakpoint_times(t_end).size());
   return 4.0 * (std::ceil(t_end / dt * (1.0 - 1e-12)) + breakpoints);
 }
 
-TargetRun finish(TargetRun run, ImpactResult result, double estimate, const Budget& budget,
-                 Clock::time_point t0) {
+template <class Result>
+BasicTargetRun<Result> finish(BasicTargetRun<Result> run, Result result, double estimate,
+                              const Budget& budget, Clock::time_point t0) {
   result.error_estimate = estimate;
   run.result = std::move(result);
   run.error_estimate = estimate;
@@ -144,11 +154,12 @@ TargetRun finish(TargetRun run, ImpactResult result, double estimate, const Budg
   return run;
 }
 
-TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
-                          const AccuracyTarget& t) {
+template <class Model, class Result>
+BasicTargetRun<Result> rk4_to_accuracy(const Model& model, double t_end, double out,
+                                       const AccuracyTarget& t) {
   const Clock::time_point t0 = Clock::now();
   Budget budget(t);
-  TargetRun run;
+  BasicTargetRun<Result> run;
   run.accuracy = t.accuracy;
   run.method = "rk4";
   run.output_dt = out;
@@ -156,11 +167,11 @@ TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
   // Steps out / k; the triple of m is k = m, 2m, 4m (steps 4h, 2h, h with h = out / 4m).
   long m = static_cast<long>(std::ceil(out / std::min(out, 0.5 * limit) * (1.0 - 1e-12)));
   m = std::max(m, 1L);
-  std::map<long, ImpactResult> runs;
+  std::map<long, Result> runs;
   Reached reached;
 
   auto step = [&](long k) { return out / static_cast<double>(k); };
-  auto simulate = [&](long k) -> const ImpactResult& {
+  auto simulate = [&](long k) -> const Result& {
     auto it = runs.find(k);
     if (it != runs.end()) return it->second;
     Rk4Options o;
@@ -172,7 +183,7 @@ TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
     o.initial_condition = t.initial_condition;
     o.initial_state = t.initial_state;
     o.check_stability = true;
-    ImpactResult r;
+    Result r;
     try {
       r = model.simulate_rk4(t_end, o);
     } catch (const Interrupted&) {
@@ -185,7 +196,7 @@ TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
     return runs.emplace(k, std::move(r)).first->second;
   };
 
-  for (;;) {
+  for (;;) {  // at most 1 + max_refinements (<= kMaxRefinements) passes: each makes an estimate
     double predicted = 0.0;
     for (long k : {m, 2 * m, 4 * m})
       if (runs.find(k) == runs.end()) predicted += rk4_cost(model, t_end, step(k));
@@ -195,9 +206,9 @@ TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
                       fmt(step(4 * m)) + " s) would need " + fmt(predicted) +
                       " more right-hand-side evaluations, beyond the cost cap");
     }
-    const ImpactResult& r1 = simulate(m);
-    const ImpactResult& r2 = simulate(2 * m);
-    const ImpactResult& r4 = simulate(4 * m);
+    const Result& r1 = simulate(m);
+    const Result& r2 = simulate(2 * m);
+    const Result& r4 = simulate(4 * m);
     const double d12 = relative_difference(r2, r1);
     const double d24 = relative_difference(r4, r2);
     double p;
@@ -223,7 +234,7 @@ TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
         << fmt(d24) << " / (2^p - 1), observed order p = " << fmt(p) << ", used "
         << fmt(p_use) << ")";
       run.description = s.str();
-      ImpactResult best = runs.at(4 * m);
+      Result best = runs.at(4 * m);
       return finish(std::move(run), std::move(best), estimate, budget, t0);
     }
     if (run.estimates > t.max_refinements) {
@@ -244,19 +255,20 @@ TargetRun rk4_to_accuracy(const ImpactModel& model, double t_end, double out,
   }
 }
 
-TargetRun cvode_to_accuracy(const ImpactModel& model, double t_end, double out,
-                            const AccuracyTarget& t) {
+template <class Model, class Result>
+BasicTargetRun<Result> cvode_to_accuracy(const Model& model, double t_end, double out,
+                                         const AccuracyTarget& t) {
   const Clock::time_point t0 = Clock::now();
   Budget budget(t);
-  TargetRun run;
+  BasicTargetRun<Result> run;
   run.accuracy = t.accuracy;
   run.method = t.variant == CvodeVariant::adams ? "cvode-adams" : "cvode-bdf";
   run.output_dt = out;
-  std::map<double, ImpactResult> runs;
+  std::map<double, Result> runs;
   Reached reached;
   const double cf = t.check_factor;
 
-  auto simulate = [&](double rtol) -> const ImpactResult& {
+  auto simulate = [&](double rtol) -> const Result& {
     auto it = runs.find(rtol);
     if (it != runs.end()) return it->second;
     CvodeOptions o;
@@ -268,7 +280,7 @@ TargetRun cvode_to_accuracy(const ImpactModel& model, double t_end, double out,
     o.max_order = t.max_order;
     o.initial_condition = t.initial_condition;
     o.initial_state = t.initial_state;
-    ImpactResult r;
+    Result r;
     try {
       r = model.simulate_cvode(t_end, o);
     } catch (const Interrupted&) {
@@ -287,10 +299,10 @@ TargetRun cvode_to_accuracy(const ImpactModel& model, double t_end, double out,
   double rtol = std::min(kCvodeLoosestRtol,
                          std::max(t.accuracy / kCvodeFirstRtolRatio, kCvodeTightestFirstRtol));
   rtol = std::max(rtol, kCvodeMinRtol * cf);
-  for (;;) {
+  for (;;) {  // at most 1 + max_refinements (<= kMaxRefinements) passes: each makes an estimate
     const double tight = rtol / cf;
-    const ImpactResult& loose_run = simulate(rtol);
-    const ImpactResult& tight_run = simulate(tight);
+    const Result& loose_run = simulate(rtol);
+    const Result& tight_run = simulate(tight);
     const double estimate = relative_difference(tight_run, loose_run);
     ++run.estimates;
     run.rtol = tight;
@@ -304,7 +316,7 @@ TargetRun cvode_to_accuracy(const ImpactModel& model, double t_end, double out,
         << " <= target " << fmt(t.accuracy) << " (the difference from the run at rtol="
         << fmt(rtol) << ", an estimate of that run's error: conservative for this one)";
       run.description = s.str();
-      ImpactResult best = runs.at(tight);
+      Result best = runs.at(tight);
       return finish(std::move(run), std::move(best), estimate, budget, t0);
     }
     if (run.estimates > t.max_refinements) {
@@ -324,18 +336,34 @@ TargetRun cvode_to_accuracy(const ImpactModel& model, double t_end, double out,
   }
 }
 
+template <class Result, class Model>
+BasicTargetRun<Result> to_accuracy(const Model& model, double t_end, const AccuracyTarget& settings) {
+  check_target(settings, t_end);
+  const double out = settings.output_dt ? *settings.output_dt : std::min(1e-5, t_end / 100.0);
+  return settings.method == TargetMethod::rk4
+             ? rk4_to_accuracy<Model, Result>(model, t_end, out, settings)
+             : cvode_to_accuracy<Model, Result>(model, t_end, out, settings);
+}
+
 }  // namespace
 
-TargetRun run_to_accuracy(const ImpactModel& model, double t_end, const AccuracyTarget& target) {
-  check_target(target, t_end);
-  const double out = target.output_dt ? *target.output_dt : std::min(1e-5, t_end / 100.0);
-  return target.method == TargetMethod::rk4 ? rk4_to_accuracy(model, t_end, out, target)
-                                            : cvode_to_accuracy(model, t_end, out, target);
+TargetRun run_to_accuracy(const ImpactModel& model, double t_end, const AccuracyTarget& settings) {
+  return to_accuracy<ImpactResult>(model, t_end, settings);
+}
+
+MultiWheelTargetRun run_to_accuracy(const MultiWheelModel& model, double t_end,
+                                    const AccuracyTarget& settings) {
+  return to_accuracy<MultiWheelResult>(model, t_end, settings);
 }
 
 ImpactResult simulate_to_accuracy(const ImpactModel& model, double t_end,
-                                  const AccuracyTarget& target) {
-  return run_to_accuracy(model, t_end, target).result;
+                                  const AccuracyTarget& settings) {
+  return run_to_accuracy(model, t_end, settings).result;
+}
+
+MultiWheelResult simulate_to_accuracy(const MultiWheelModel& model, double t_end,
+                                      const AccuracyTarget& settings) {
+  return run_to_accuracy(model, t_end, settings).result;
 }
 
 }  // namespace modalcpp::accuracy

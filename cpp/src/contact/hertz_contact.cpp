@@ -38,7 +38,11 @@ double HertzContact::series_force_solve(double u, double c, double* delta) const
   const double guess = u * (1.0 - a * r / (1.0 + 1.5 * a * r));
   double s = guess > 0.0 ? std::sqrt(guess) : 0.5 * hi;
   if (!(s < hi)) s = hi;
-  for (int it = 0; it < 100; ++it) {
+  // Bounded whatever the input (a NaN or infinite u included): at most
+  // kMaxSeriesIterations steps, far more than the 2-3 the converging Newton needs and
+  // than the ~60 bisections that take the bracket to round-off.
+  constexpr int kMaxSeriesIterations = 100;
+  for (int it = 0; it < kMaxSeriesIterations; ++it) {
     const double h = s * s * (1.0 + a * s) - u;
     if (h == 0.0) break;
     if (h > 0.0) {

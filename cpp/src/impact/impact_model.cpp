@@ -1,5 +1,6 @@
 // ImpactModel: state layout, quiet-start initial state, right-hand side and Jacobian.
-// The integrators live in rk4_integrator.cpp and cvode_integrator.cpp.
+// The integrators live in cpp/src/integrate/ (the model is a ContactSystem, its Run in
+// impact_model_run.cpp).
 #include "modalcpp/impact/impact_model.hpp"
 
 #include <Eigen/LU>
@@ -9,7 +10,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "impact/integrator_common.hpp"
+#include "integrate/recorder.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/core/constants.hpp"
 
@@ -90,7 +91,7 @@ const Rk4StabilityLimit& ImpactModel::rk4_stability_limit() const {
     Eigen::MatrixXd J(n, n);
     // The linearised contact: the Hertz tangent at W, or in series with the residual
     // flexibility at the contact point of t = 0.
-    const double k = series_ ? contact_.series_stiffness(delta0_, residual_flexibility(0.0))
+    const double k = series_ ? contact_.series_stiffness(delta0_, series_flexibility(0.0))
                              : contact_.linear_stiffness(load_);
     jacobian_given_stiffness(0.0, k, J.data(), n);
     c.limit = modalcpp::rk4_stability_limit(J, 2 * n_w_);
@@ -100,20 +101,20 @@ const Rk4StabilityLimit& ImpactModel::rk4_stability_limit() const {
 
 Eigen::Index ImpactModel::state_size() const { return 2 * n_w_ + n_t_; }
 
-double ImpactModel::residual_flexibility(double t) const {
+double ImpactModel::series_flexibility(double t) const {
   if (modal_ && modal_->has_residual_flexibility())
     return wheel_c_ + modal_->residual_at(contact_position(t));
   return wheel_c_;
 }
 
 double ImpactModel::series_force(double t, double u, double* delta) const {
-  return contact_.series_force(u + wheel_offset_, residual_flexibility(t), delta);
+  return contact_.series_force(u + wheel_offset_, series_flexibility(t), delta);
 }
 
 double ImpactModel::contact_stiffness_raw(double t, const double* s,
                                           Excitation::Cursor& cursor) const {
   const double delta = compression_raw(t, s, cursor);
-  return series_ ? contact_.series_stiffness(delta, residual_flexibility(t))
+  return series_ ? contact_.series_stiffness(delta, series_flexibility(t))
                  : contact_.stiffness(delta);
 }
 

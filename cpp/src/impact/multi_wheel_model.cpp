@@ -1,15 +1,24 @@
-// MultiWheelModel: several wheels on one moving modal track, RK4 (multi_wheel_model.hpp).
+// MultiWheelModel: several wheels on one moving modal track (multi_wheel_model.hpp): the
+// state, right-hand side, Jacobian and quiet start. The integrators' view (its Run,
+// tolerances, stability limit) is in multi_wheel_run.cpp.
 #include "modalcpp/impact/multi_wheel_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <mutex>
 #include <sstream>
 
-#include "impact/integrator_common.hpp"
+#include "integrate/recorder.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
+
+// Lazily computed, then immutable; shared by copies of the model (same data).
+struct MultiWheelModel::StabilityCache {
+  std::once_flag once;
+  Rk4StabilityLimit limit;
+};
 
 MultiWheelModel::MultiWheelModel(std::vector<ModalWheel> wheels, const Track& track,
                                  HertzContact contact, std::vector<Excitation> excitations,
@@ -63,6 +72,7 @@ MultiWheelModel::MultiWheelModel(std::vector<ModalWheel> wheels, const Track& tr
   }
   offset_of_.push_back(o);
   n_ = o + 2 * m_;
+  stability_ = std::make_shared<StabilityCache>();
 }
 
 MultiWheelModel::Point MultiWheelModel::contact_point(Eigen::Index k, double t, const double* s,
@@ -95,7 +105,23 @@ MultiWheelModel::Point MultiWheelModel::contact_point(Eigen::Index k, double t, 
   return p;
 }
 
+double MultiWheelModel::contact_stiffness(Eigen::Index k, double t, const double* s,
+                                          const double* phi_r, Excitation::Cursor& cursor) const {
+  const ModalWheel& w = wheels_[static_cast<std::size_t>(k)];
+  const Point p = contact_point(k, t, s, phi_r, cursor);
+  double kc = contact_.stiffness(p.compression);
+  if (w.has_residual_flexibility() || track_->has_residual_flexibility())
+    kc = contact_.series_stiffness(p.compression, w.residual_flexibility() +
+                                                      track_->residual_at(contact_position(k, t)));
+  return kc;
+}
+
 void MultiWheelModel::rhs(double t, const double* s, double* ds, std::vector<double>& work) const {
+  rhs(t, s, ds, work, nullptr, nullptr);
+}
+
+void MultiWheelModel::rhs(double t, const double* s, double* ds, std::vector<double>& work,
+                          std::vector<Excitation::Cursor>* cursors, double* compressions) const {
   const std::size_t nw = wheels_.size();
   const Eigen::Index m = m_;
   if (work.size() < nw * static_cast<std::size_t>(m)) work.resize(nw * static_cast<std::size_t>(m));
@@ -110,10 +136,13 @@ void MultiWheelModel::rhs(double t, const double* s, double* ds, std::vector<dou
   for (std::size_t k = 0; k < nw; ++k) {
     double* phi_r = work.data() + k * static_cast<std::size_t>(m);
     track_->shapes_at(contact_position(static_cast<Eigen::Index>(k), t), phi_r, nullptr);
-    // The excitation is evaluated with a fresh cursor (a cursor only speeds up monotone
-    // sweeps; RK4's stage times are not monotone across wheels).
-    Excitation::Cursor cursor = excitations_[k].make_cursor();
+    // Each wheel's own cursor (a cursor only speeds up the evaluation; any cursor gives
+    // the same numbers), or a fresh one.
+    Excitation::Cursor fresh;
+    if (cursors == nullptr) fresh = excitations_[k].make_cursor();
+    Excitation::Cursor& cursor = cursors != nullptr ? (*cursors)[k] : fresh;
     const Point p = contact_point(static_cast<Eigen::Index>(k), t, s, phi_r, cursor);
+    if (compressions != nullptr) compressions[k] = p.compression;
     const ModalWheel& w = wheels_[k];
     const Eigen::Index o = offset_of_[k], nm = w.mode_count();
     const double* y = s + o;
@@ -162,6 +191,25 @@ double MultiWheelModel::compression(Eigen::Index k, double t, const double* s) c
   return contact_point(k, t, s, phi_r.data(), cursor).compression;
 }
 
+Eigen::VectorXd MultiWheelModel::compressions(double t,
+                                              const Eigen::Ref<const Eigen::VectorXd>& s) const {
+  check::size("s", s.size(), n_, "state_size()");
+  const Eigen::VectorXd sc = s;
+  Eigen::VectorXd d(wheel_count());
+  for (Eigen::Index k = 0; k < wheel_count(); ++k) d[k] = compression(k, t, sc.data());
+  return d;
+}
+
+Eigen::VectorXd MultiWheelModel::series_flexibilities(double t) const {
+  check::finite("t", t);
+  Eigen::VectorXd c(wheel_count());
+  for (Eigen::Index k = 0; k < wheel_count(); ++k) {
+    c[k] = wheels_[static_cast<std::size_t>(k)].residual_flexibility();
+    if (track_->has_residual_flexibility()) c[k] += track_->residual_at(contact_position(k, t));
+  }
+  return c;
+}
+
 void MultiWheelModel::jacobian(double t, const double* s, double* jac, Eigen::Index ld,
                                double* ks, double* phis) const {
   const Eigen::Index n = n_, m = m_, qo = offset_of_.back();
@@ -185,11 +233,7 @@ void MultiWheelModel::jacobian(double t, const double* s, double* jac, Eigen::In
     const double x = contact_position(static_cast<Eigen::Index>(k), t);
     track_->shapes_at(x, phi_r.data(), nullptr);
     Excitation::Cursor cursor = excitations_[k].make_cursor();
-    const Point p = contact_point(static_cast<Eigen::Index>(k), t, s, phi_r.data(), cursor);
-    double kc = contact_.stiffness(p.compression);
-    if (w.has_residual_flexibility() || track_->has_residual_flexibility())
-      kc = contact_.series_stiffness(p.compression,
-                                     w.residual_flexibility() + track_->residual_at(x));
+    const double kc = contact_stiffness(static_cast<Eigen::Index>(k), t, s, phi_r.data(), cursor);
     if (ks != nullptr) ks[k] = kc;
     if (phis != nullptr)
       for (Eigen::Index i = 0; i < m; ++i) phis[k * static_cast<std::size_t>(m) + i] = phi_r[i];
@@ -219,12 +263,13 @@ Eigen::MatrixXd MultiWheelModel::jacobian(double t, const Eigen::Ref<const Eigen
   return jac;
 }
 
-Eigen::VectorXd MultiWheelModel::initial_state() const {
+Eigen::VectorXd MultiWheelModel::initial_state(InitialCondition ic) const {
   const std::size_t nw = wheels_.size();
   Eigen::VectorXd s = Eigen::VectorXd::Zero(n_);
   Eigen::Ref<Eigen::VectorXd> q = s.segment(offset_of_.back(), m_);
   for (std::size_t k = 0; k < nw; ++k)
     q += track_->static_state_at(x0_[k], loads_[k]).head(m_);
+  if (ic == InitialCondition::zero_modal) return s;
   for (std::size_t k = 0; k < nw; ++k) {
     const ModalWheel& w = wheels_[k];
     const double W = loads_[k];
@@ -238,10 +283,19 @@ Eigen::VectorXd MultiWheelModel::initial_state() const {
     }
     const double x_w0 = x_r + r0 + contact_.static_compression(W);
     const Eigen::Index o = offset_of_[k], nm = w.mode_count();
-    s.segment(o, nm) = w.quiet_start_modal(x_w0, W);
+    s.segment(o, nm) = ic == InitialCondition::rigid_only ? w.rigid_displacement_modal(x_w0)
+                                                          : w.quiet_start_modal(x_w0, W);
     s.segment(o + nm, nm) = w.rigid_displacement_modal(speed_ * slope);
   }
   return s;
+}
+
+Eigen::VectorXd MultiWheelModel::initial_state(InitialCondition ic,
+                                               const std::optional<Eigen::VectorXd>& given) const {
+  if (!given) return initial_state(ic);
+  check::size("initial_condition", given->size(), n_, "state_size() of the model");
+  check::finite("initial_condition", *given);
+  return *given;
 }
 
 std::vector<double> MultiWheelModel::breakpoint_times(double t_end) const {
@@ -257,130 +311,20 @@ std::vector<double> MultiWheelModel::breakpoint_times(double t_end) const {
   return detail::times_in_run(std::move(ts), t_end);
 }
 
-MultiWheelResult MultiWheelModel::simulate_rk4(double t_end, const Rk4Options& options) const {
-  check::positive("t_end", t_end);
-  const std::size_t nw = wheels_.size();
-  for (std::size_t k = 0; k < nw; ++k) {
-    const double lo = track_->end_margin(), hi = track_->length() - track_->end_margin();
-    const double a = x0_[k], b = x0_[k] + speed_ * t_end;
-    track_->check_contact_path(a, b, (a >= lo && a <= hi) ? "t_end" : "offsets");
-  }
-  const double dt = options.dt;
-  check::positive("dt", dt);
-  if (dt > t_end) check::fail("dt", "must be <= t_end (" + std::to_string(t_end) + " s)");
-  const long n_steps = std::max(1L, static_cast<long>(std::ceil(t_end / dt - 1e-9)));
-  const bool last_on_grid = std::abs(static_cast<double>(n_steps) * dt - t_end) <= 1e-9 * dt;
-  long stride = 1;
-  bool every_step = true;
-  if (options.output_dt) {
-    const double q = *options.output_dt / dt;
-    const double mm = std::round(q);
-    if (!(*options.output_dt > 0.0) || mm < 1.0 || std::abs(q - mm) > 1e-9 * q)
-      check::fail("output_dt", "must be a positive integer multiple of dt");
-    stride = static_cast<long>(mm);
-    every_step = false;
-  }
-  if (options.check_stability) {
-    for (std::size_t k = 0; k < nw; ++k) {
+const Rk4StabilityLimit& MultiWheelModel::rk4_stability_limit() const {
+  StabilityCache& c = *stability_;
+  std::call_once(c.once, [&] {
+    for (std::size_t k = 0; k < wheels_.size(); ++k) {
       const ImpactModel single(wheels_[k], *track_, contact_, excitations_[k], loads_[k], speed_,
                                start_ + offsets_[k]);
       const Rk4StabilityLimit& lim = single.rk4_stability_limit();
-      if (dt > lim.dt) {
-        std::ostringstream s;
-        s << dt << " s exceeds the RK4 stability limit " << std::setprecision(4) << lim.dt
-          << " s of wheel " << k << " (set by " << lim.description << "); use a smaller dt";
-        check::fail("dt", s.str());
+      if (k == 0 || lim.dt < c.limit.dt) {
+        c.limit = lim;
+        c.limit.description = lim.description + " of wheel " + std::to_string(k);
       }
     }
-  }
-  const detail::WallClock clock;
-  Eigen::VectorXd x = initial_state();
-  const Eigen::Index n = n_;
-  Eigen::VectorXd k1(n), k2(n), k3(n), k4(n), tmp(n);
-  std::vector<double> work(nw * static_cast<std::size_t>(m_));
-  std::vector<double> bps = options.split_at_breakpoints ? breakpoint_times(t_end)
-                                                         : std::vector<double>{};
-  std::vector<detail::Recorder> rec(nw);
-  std::vector<detail::ContactTracker> trackers(nw);
-  std::vector<double> d_last(nw);
-  std::vector<Excitation::Cursor> cursors;
-  for (std::size_t k = 0; k < nw; ++k) cursors.push_back(excitations_[k].make_cursor());
-  const long n_rec = every_step ? n_steps + 1 : (last_on_grid ? n_steps : n_steps - 1) / stride + 1;
-  detail::check_output_size(static_cast<double>(n_rec) * static_cast<double>(nw), every_step,
-                            t_end);
-  auto record = [&](double t, bool track_only) {
-    for (std::size_t k = 0; k < nw; ++k) {
-      double* phi_r = work.data() + k * static_cast<std::size_t>(m_);
-      track_->shapes_at(contact_position(static_cast<Eigen::Index>(k), t), phi_r, nullptr);
-      const Point p = contact_point(static_cast<Eigen::Index>(k), t, x.data(), phi_r, cursors[k]);
-      if (!track_only)
-        rec[k].record(t, ImpactModel::ContactPoint{p.wheel, p.rail, p.excitation, p.compression,
-                                                   p.force});
-      d_last[k] = p.compression;
-    }
-  };
-  for (std::size_t k = 0; k < nw; ++k) rec[k].reserve(static_cast<std::size_t>(n_rec));
-  record(0.0, false);
-  for (std::size_t k = 0; k < nw; ++k) trackers[k].start(0.0, d_last[k]);
-  std::size_t ib = 0;
-  long steps = 0, splits = 0;
-  double t_prev = 0.0;
-  auto rk4_step = [&](double ta, double tb) {
-    const double h = tb - ta;
-    rhs(ta, x.data(), k1.data(), work);
-    tmp = x + 0.5 * h * k1;
-    rhs(ta + 0.5 * h, tmp.data(), k2.data(), work);
-    tmp = x + 0.5 * h * k2;
-    rhs(ta + 0.5 * h, tmp.data(), k3.data(), work);
-    tmp = x + h * k3;
-    rhs(tb, tmp.data(), k4.data(), work);
-    x += (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
-    ++steps;
-    // Contact tracking per wheel at every step end.
-    std::vector<double> before = d_last;
-    record(tb, true);
-    for (std::size_t k = 0; k < nw; ++k) trackers[k].step(t_prev, before[k], tb, d_last[k]);
-    t_prev = tb;
-  };
-  long until = stride;
-  for (long step = 0; step < n_steps; ++step) {
-    const double t0 = static_cast<double>(step) * dt;
-    const double t1 = (step + 1 == n_steps) ? t_end : static_cast<double>(step + 1) * dt;
-    double ta = t0;
-    const double tiny = 1e-9 * (t1 - t0);
-    while (ib < bps.size() && bps[ib] <= ta + tiny) ++ib;
-    while (ib < bps.size() && bps[ib] < t1 - tiny) {
-      rk4_step(ta, bps[ib]);
-      ta = bps[ib];
-      ++ib;
-      ++splits;
-    }
-    rk4_step(ta, t1);
-    if (!x.allFinite()) throw SolverError("RK4 diverged (several wheels): non-finite state",
-                                          "RK4_DIVERGED", t1);
-    const long nn = step + 1;
-    if (every_step) {
-      record(t1, false);
-    } else if (--until == 0) {
-      until = stride;
-      if (nn < n_steps || last_on_grid) record(static_cast<double>(nn) * dt, false);
-    }
-  }
-  MultiWheelResult out;
-  out.wheels.resize(nw);
-  for (std::size_t k = 0; k < nw; ++k) {
-    rec[k].fill(out.wheels[k], /*refine_peak=*/true);
-    trackers[k].finish(t_end);
-    out.wheels[k].contact_loss_intervals = trackers[k].take();
-  }
-  out.stats.method = "rk4";
-  out.stats.steps = steps;
-  out.stats.rhs_evaluations = 4 * steps;
-  out.stats.last_order = 4;
-  out.stats.breakpoint_stops = splits;
-  out.stats.wall_time = clock.seconds();
-  for (std::size_t k = 0; k < nw; ++k) out.wheels[k].stats = out.stats;
-  return out;
+  });
+  return c.limit;
 }
 
 }  // namespace modalcpp

@@ -371,9 +371,9 @@ TEST(AccuracyStudy, WorkPrecisionUsesOneReferenceAndRecommends) {
             wp.points[1].peak_force_error);
 
   for (double target : {1e-4, 1e-6}) {
-    const acc::Recommendation rec = acc::recommend(wp, target);
+    const acc::Recommendation rec = wp.recommend(target);
     std::printf("[ info ] %s\n", rec.text.c_str());
-    EXPECT_TRUE(rec.reference_resolves_target);
+    EXPECT_TRUE(rec.reference_resolves_accuracy);
     ASSERT_TRUE(rec.rk4.found);
     ASSERT_TRUE(rec.cvode.found);
     // Invariants: the choice and every more accurate setting reach the target, and no
@@ -392,7 +392,7 @@ TEST(AccuracyStudy, WorkPrecisionUsesOneReferenceAndRecommends) {
               rec.rk4.rhs_evaluations <= rec.cvode.rhs_evaluations ? rec.rk4.label
                                                                    : rec.cvode.label);
   }
-  const acc::Recommendation none = acc::recommend(wp, 1e-15);
+  const acc::Recommendation none = wp.recommend(1e-15);
   EXPECT_FALSE(none.rk4.found);
   EXPECT_FALSE(none.cvode.found);
   EXPECT_FALSE(none.best.found);
@@ -428,25 +428,25 @@ TEST(AccuracyRecommend, SkipsALuckyCoarseSettingAndPicksTheCheapest) {
       point("cvode-adams", 1e-8, 9e-7, 60, 5e-2),
       point("cvode-adams", 1e-10, 0.0, 0, 0.0, /*failed=*/true),  // says nothing
   };
-  const acc::Recommendation r = acc::recommend(wp, 1e-6);
-  EXPECT_TRUE(r.reference_resolves_target);
+  const acc::Recommendation r = wp.recommend(1e-6);
+  EXPECT_TRUE(r.reference_resolves_accuracy);
   EXPECT_EQ(r.rk4.dt, 1e-6);
   EXPECT_EQ(r.rk4.rhs_evaluations, 400);
   EXPECT_EQ(r.cvode.method, "cvode-adams");
   EXPECT_EQ(r.cvode.rtol, 1e-8);
   EXPECT_EQ(r.best.label, r.cvode.label);
   // By wall time RK4 wins.
-  const acc::Recommendation w = acc::recommend(wp, 1e-6, acc::CostMeasure::wall_time);
+  const acc::Recommendation w = wp.recommend(1e-6, acc::CostMeasure::wall_time);
   EXPECT_EQ(w.rk4.dt, 1e-6);
   EXPECT_EQ(w.cvode.method, "cvode-bdf");
   EXPECT_EQ(w.cvode.rtol, 1e-8);
   EXPECT_EQ(w.best.label, w.rk4.label);
   // An unknown reference error makes the recommendation unreliable, and says so.
   wp.reference.estimated_peak_force_error = acc::kNaN;
-  const acc::Recommendation u = acc::recommend(wp, 1e-6);
-  EXPECT_FALSE(u.reference_resolves_target);
+  const acc::Recommendation u = wp.recommend(1e-6);
+  EXPECT_FALSE(u.reference_resolves_accuracy);
   EXPECT_TRUE(contains(u.text, "not reliable"));
-  expect_invalid([&] { acc::recommend(wp, 0.0); }, "target", "positive");
+  expect_invalid([&] { wp.recommend(0.0); }, "accuracy", "positive");
 }
 
 // ------------------------------------------------------------------ fingerprints, arguments
@@ -490,10 +490,10 @@ TEST(AccuracyArguments, BadArgumentsThrowNamingTheArgument) {
     expect_invalid([&] { acc::convergence_study(m, t_end, {2e-6}, std::nullopt, o); },
                    "output_dt", "integer multiple");
     o.output_dt.reset();
-    o.target = 0.0;
+    o.accuracy = 0.0;
     expect_invalid([&] { acc::convergence_study(m, t_end, {2e-6}, std::nullopt, o); },
-                   "options.target", "positive");
-    o.target = 1e-6;
+                   "accuracy", "positive");
+    o.accuracy = 1e-6;
     o.reference.rtol = 1e-15;
     expect_invalid([&] { acc::convergence_study(m, t_end, {2e-6}, std::nullopt, o); },
                    "reference.rtol", "[1e-14, 1e-1)");

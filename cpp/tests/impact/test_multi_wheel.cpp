@@ -46,11 +46,11 @@ TEST(MultiWheel, OneWheelIsTheImpactModel) {
   o.output_dt = 1e-5;
   const MultiWheelResult a = m.simulate_rk4(0.02, o);
   const ImpactResult b = single.simulate_rk4(0.02, o);
-  ASSERT_EQ(a.wheels.size(), 1u);
-  ASSERT_EQ(a.wheels[0].time.size(), b.time.size());
-  EXPECT_LT((a.wheels[0].contact_force - b.contact_force).cwiseAbs().maxCoeff(),
+  ASSERT_EQ(a.wheel_count(), 1);
+  ASSERT_EQ(a.time.size(), b.time.size());
+  EXPECT_LT((a.wheel(0).contact_force - b.contact_force).cwiseAbs().maxCoeff(),
             1e-9 * b.peak_force);
-  EXPECT_NEAR(a.wheels[0].peak_force, b.peak_force, 1e-9 * b.peak_force);
+  EXPECT_NEAR(a.peak_force[0], b.peak_force, 1e-9 * b.peak_force);
   EXPECT_GT(b.peak_force, 1.5e5);
 }
 
@@ -92,16 +92,20 @@ TEST(MultiWheel, CvodeAgreesWithRk4) {
   c.rtol = 1e-9;
   c.output_dt = 1e-5;
   const MultiWheelResult a = m.simulate_rk4(0.015, o), b = m.simulate_cvode(0.015, c);
-  ASSERT_EQ(b.wheels.size(), 2u);
-  for (std::size_t k = 0; k < 2; ++k) {
-    ASSERT_EQ(a.wheels[k].time.size(), b.wheels[k].time.size());
-    EXPECT_LT((a.wheels[k].contact_force - b.wheels[k].contact_force).cwiseAbs().maxCoeff(),
-              1e-5 * a.wheels[k].peak_force);
+  ASSERT_EQ(b.wheel_count(), 2);
+  ASSERT_EQ(a.time.size(), b.time.size());
+  for (Eigen::Index k = 0; k < 2; ++k) {
+    EXPECT_LT((a.contact_force.row(k) - b.contact_force.row(k)).cwiseAbs().maxCoeff(),
+              1e-5 * a.peak_force[k]);
   }
   EXPECT_GT(b.stats.breakpoint_stops, 0);
-  CvodeOptions bad = c;
-  bad.output_dt.reset();
-  EXPECT_INVALID(m.simulate_cvode(0.015, bad), "output_dt");
+  // Every internal step recorded (no output_dt) is the same integration: the samples at
+  // the output times agree with the run on the grid to its tolerance.
+  CvodeOptions every = c;
+  every.output_dt.reset();
+  const MultiWheelResult e = m.simulate_cvode(0.015, every);
+  EXPECT_GT(e.time.size(), b.time.size());
+  EXPECT_NEAR(e.peak_force[1], b.peak_force[1], 1e-5 * b.peak_force[1]);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ TEST(ResidualFlexibility, CompressionSolvesTheSeriesEquation) {
   for (double t : {0.0, 0.00123, 0.011}) {
     const double x = m.contact_position(t);
     const double c = w.residual_flexibility() + mt.residual_at(x);
-    EXPECT_DOUBLE_EQ(m.residual_flexibility(t), c);
+    EXPECT_DOUBLE_EQ(m.series_flexibility(t), c);
     // The free compression by hand: phi . y + W r_cl - x_r - r.
     Excitation::Cursor cur = m.excitation().make_cursor();
     double slope;
@@ -136,7 +136,7 @@ TEST(ResidualFlexibility, JacobianUsesTheSeriesTangent) {
   const double delta = m.compression(t, s);
   const double kh = m.contact().stiffness(delta);
   const double ks = m.contact_stiffness_raw(t, s.data(), c);
-  EXPECT_NEAR(ks, kh / (1.0 + kh * m.residual_flexibility(t)), 1e-14 * kh);
+  EXPECT_NEAR(ks, kh / (1.0 + kh * m.series_flexibility(t)), 1e-14 * kh);
   EXPECT_LT(ks, kh);
 }
 

@@ -10,7 +10,7 @@
 
 namespace modalcpp::accuracy {
 
-enum class CostMeasure { rhs_evaluations, wall_time };
+enum class CostMeasure : int { rhs_evaluations, wall_time };
 
 struct Choice {
   bool found = false;
@@ -25,13 +25,13 @@ struct Choice {
 };
 
 struct Recommendation {
-  double target = 0.0;              // relative peak-force error asked for
+  double accuracy = 0.0;            // the target: relative peak-force error asked for
   CostMeasure cost = CostMeasure::rhs_evaluations;
   Choice rk4;                       // cheapest qualifying RK4 dt
   Choice cvode;                     // cheapest qualifying CVODE rtol (any variant)
   Choice best;                      // the cheaper of the two
-  // The reference's estimated peak-force error is <= target / 10 (false when unknown).
-  bool reference_resolves_target = false;
+  // The reference's estimated peak-force error is <= accuracy / 10 (false when unknown).
+  bool reference_resolves_accuracy = false;
   std::string text;
   // recommend(model, ...) only: the runs that reached the target (RK4 first, then one per
   // CVODE variant), and "<method>: <message>" for each that did not.
@@ -39,23 +39,23 @@ struct Recommendation {
   std::vector<std::string> failures;
 };
 
-// A point qualifies when its peak_force_error <= target AND every more accurate
-// setting of the same method in the data (smaller dt; tighter rtol of the same
-// variant) does too, so that a lucky cancellation at one coarse setting is not
-// recommended. Among qualifying points the cheapest by `cost` wins. target > 0.
-// This reads a study's data; the text points to simulate_to_accuracy
-// (accuracy/target.hpp), which chooses and checks the setting of one run.
-Recommendation recommend(const WorkPrecision& wp, double target,
-                         CostMeasure cost = CostMeasure::rhs_evaluations);
+// WorkPrecision::recommend(accuracy, cost): a point qualifies when its peak_force_error
+// <= accuracy AND every more accurate setting of the same method in the data (smaller
+// dt; tighter rtol of the same variant) does too, so that a lucky cancellation at one
+// coarse setting is not recommended. Among qualifying points the cheapest by `cost`
+// wins. accuracy > 0. This reads a study's data; the text points to
+// simulate_to_accuracy (accuracy/target.hpp), which chooses and checks the setting of one
+// run.
 
-// The same machinery as simulate_to_accuracy: runs run_to_accuracy(model, t_end, target)
-// with RK4 and with CVODE for each of `variants` (target.method and target.variant are
-// set per run; its other fields apply to all), and recommends the cheapest by `cost`
-// (the whole search's rhs evaluations or wall time) among those that reached the target
-// (the target here is on the force history, TargetRun's definition). A method that does
-// not reach it (SolverError ACCURACY_NOT_REACHED) is listed in `failures`; other errors
-// propagate. reference_resolves_target is false (no reference is involved).
-Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyTarget& target,
+// The same machinery as simulate_to_accuracy: runs run_to_accuracy(model, t_end,
+// settings) with RK4 and with CVODE for each of `variants` (settings.method and
+// settings.variant are set per run; its other fields apply to all), and recommends the
+// cheapest by `cost` (the whole search's rhs evaluations or wall time) among those that
+// reached settings.accuracy (here on the force history, TargetRun's definition). A method
+// that does not reach it (SolverError ACCURACY_NOT_REACHED) is listed in `failures`;
+// other errors propagate. reference_resolves_accuracy is false (no reference is
+// involved).
+Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyTarget& settings,
                          const std::vector<CvodeVariant>& variants = {CvodeVariant::bdf,
                                                                       CvodeVariant::adams},
                          CostMeasure cost = CostMeasure::rhs_evaluations);

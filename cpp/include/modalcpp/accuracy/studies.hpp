@@ -23,7 +23,7 @@ struct ConvergenceOptions {
   // and output_dt are set by the study.
   Rk4Options rk4;
   ReferenceOptions reference;  // default: CVODE BDF rtol 1e-12, checked at 1e-11
-  double target = 1e-6;        // relative peak-force error for the verdict (> 0)
+  double accuracy = 1e-6;      // target relative peak-force error for the verdict (> 0)
 };
 
 struct ConvergenceRow {
@@ -56,8 +56,8 @@ struct ConvergenceStudy {
   long breakpoints_in_window = 0;   // excitation kinks in (0, t_end)
   ReferenceRun reference;
   std::vector<ConvergenceRow> rows; // coarsest first
-  double target = 1e-6;
-  // The finest run's peak_force_error <= target and its observed_order is > 0.
+  double accuracy = 1e-6;           // the target of the verdict
+  // The finest run's peak_force_error <= accuracy and its observed_order is > 0.
   bool converged = false;
   // The finest run's peak or max force error is below the reference's estimated error.
   bool reference_limited = false;
@@ -162,7 +162,15 @@ struct WorkPrecisionPoint {
   std::string failure;
 };
 
+struct Recommendation;
+enum class CostMeasure : int;
+
 struct WorkPrecision {
+  // The cheapest RK4 step and CVODE tolerance of this study's data that reach
+  // `accuracy` (relative peak-force error, > 0) by `cost`: see recommend.hpp.
+  Recommendation recommend(double accuracy, CostMeasure cost) const;
+  Recommendation recommend(double accuracy) const;
+
   double t_end = 0.0;
   double output_dt = 0.0;
   ReferenceRun reference;

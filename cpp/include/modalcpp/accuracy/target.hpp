@@ -33,6 +33,9 @@
 // reached, at which setting and cost, and why it stopped (refinements used up, the
 // cost cap, CVODE's rtol limit 1e-14 for the check run).
 //
+// Several wheels (MultiWheelModel): the same search, the estimate being the largest over
+// the wheels of each wheel's max |F_k - F_k,true| / its own peak force.
+//
 // The estimates are estimates, not bounds (measured against a 16x finer RK4 reference
 // on the shipped cases: docs/accuracy.md, tests/test_accuracy_target.py).
 #include <Eigen/Core>
@@ -43,10 +46,14 @@
 #include "modalcpp/accuracy/compare.hpp"
 #include "modalcpp/impact/impact_model.hpp"
 #include "modalcpp/impact/impact_result.hpp"
+#include "modalcpp/impact/multi_wheel_model.hpp"
 
 namespace modalcpp::accuracy {
 
 enum class TargetMethod { rk4, cvode };
+
+// The most refinements a run to a target may make (each is at least one more run).
+inline constexpr int kMaxRefinements = 50;
 
 struct AccuracyTarget : InterruptOptions {
   // Target: max over the output grid of |F - F_true| / peak force, in (0, 1).
@@ -55,7 +62,8 @@ struct AccuracyTarget : InterruptOptions {
   // The common output grid of all runs (s), 0 < output_dt <= t_end. Default:
   // min(1e-5 s, t_end / 100).
   std::optional<double> output_dt;
-  // Further estimates after the first one when it misses the target (>= 0).
+  // Further estimates after the first one when it misses the target (0 ..
+  // kMaxRefinements).
   int max_refinements = 2;
   // Cap on the right-hand-side evaluations of all runs together (> 0).
   double max_rhs_evaluations = 5e7;
@@ -82,8 +90,9 @@ struct TargetTrial {
   double wall_time = 0.0;     // s
 };
 
-struct TargetRun {
-  ImpactResult result;              // the returned run; result.error_estimate is set
+template <class Result>
+struct BasicTargetRun {
+  Result result;                    // the returned run; result.error_estimate is set
   double accuracy = 0.0;            // the target
   double error_estimate = 0.0;      // = *result.error_estimate
   std::string method;               // "rk4", "cvode-bdf", "cvode-adams"
@@ -98,15 +107,23 @@ struct TargetRun {
   double wall_time = 0.0;           // s, all runs
   std::string description;          // e.g. "rk4 dt=2.5e-06 s: estimate 3.1e-07 (...)"
 };
+// One wheel (ImpactModel) and several (MultiWheelModel: the estimate is the largest of
+// the wheels' estimates, each on its own peak force).
+using TargetRun = BasicTargetRun<ImpactResult>;
+using MultiWheelTargetRun = BasicTargetRun<MultiWheelResult>;
 
 // Runs the model to the accuracy target (see the file comment). InvalidArgument naming
-// the argument on bad input (target.accuracy not in (0, 1) or NaN, output_dt, ...);
-// SolverError "ACCURACY_NOT_REACHED" when the target is not met; SolverError of a run
-// (e.g. CVODE's) and Interrupted propagate.
-TargetRun run_to_accuracy(const ImpactModel& model, double t_end, const AccuracyTarget& target);
+// the argument on bad input (settings.accuracy not in (0, 1) or NaN, output_dt,
+// max_refinements beyond kMaxRefinements, ...); SolverError "ACCURACY_NOT_REACHED" when
+// the target is not met; SolverError of a run (e.g. CVODE's) and Interrupted propagate.
+TargetRun run_to_accuracy(const ImpactModel& model, double t_end, const AccuracyTarget& settings);
+MultiWheelTargetRun run_to_accuracy(const MultiWheelModel& model, double t_end,
+                                    const AccuracyTarget& settings);
 
 // The returned run only: run_to_accuracy(...).result.
 ImpactResult simulate_to_accuracy(const ImpactModel& model, double t_end,
-                                  const AccuracyTarget& target);
+                                  const AccuracyTarget& settings);
+MultiWheelResult simulate_to_accuracy(const MultiWheelModel& model, double t_end,
+                                      const AccuracyTarget& settings);
 
 }  // namespace modalcpp::accuracy

@@ -5,7 +5,7 @@
 // State vector (size 2 n_w + n_t): [y (n_w wheel modal displacements), ydot (n_w),
 // s (n_t track states)]. With x_w = phi . y, x_r = C s, delta = x_w - x_r - r:
 //   y'' = -2 zeta omega y' - omega^2 y + phi (W - f_c(delta)),  s' = A s + B f_c(delta).
-// Displacements are positive DOWN (shared/reference/wheel-rail.md).
+// Displacements are positive DOWN (the wheel toward the rail, the rail into the ground).
 //
 // Initial state (InitialCondition::paper_transform, the default): static equilibrium
 // under W on the excitation at t = 0 ("quiet start"): f_c = W, delta0 = (W/c_h)^(2/3),
@@ -56,32 +56,14 @@
 #include "modalcpp/contact/hertz_contact.hpp"
 #include "modalcpp/excitation/excitation.hpp"
 #include "modalcpp/impact/impact_result.hpp"
-#include "modalcpp/impact/rk4_stability.hpp"
+#include "modalcpp/integrate/contact_system.hpp"
+#include "modalcpp/integrate/rk4_stability.hpp"
+#include "modalcpp/integrate/settings.hpp"
 #include "modalcpp/track/modal_track.hpp"
 #include "modalcpp/track/state_space.hpp"
 #include "modalcpp/wheel/modal_wheel.hpp"
 
 namespace modalcpp {
-
-enum class CvodeVariant { bdf, adams };
-
-// Recorded output is bounded: a run that would record more than kMaxOutputBytes
-// (samples x kBytesPerSample: time, force, wheel and rail displacement, excitation and
-// compression, six doubles per sample) is refused before it starts (InvalidArgument
-// naming output_dt), or, for CVODE recording every internal step (sample count unknown
-// up front), stopped when it gets there (SolverError, flag "OUTPUT_TOO_LARGE").
-inline constexpr double kMaxOutputBytes = 2e9;  // 2 GB
-inline constexpr double kBytesPerSample = 48.0;
-
-// Interrupting a long run (both integrators): `interrupt`, if set, is called at most
-// once every `interrupt_period` seconds of wall time (checked every 256 RK4 steps or
-// CVODE right-hand-side evaluations); when it returns true the run stops with
-// modalcpp::Interrupted (a SolverError with flag "INTERRUPTED" and the time reached).
-// The Python bindings pass one that calls PyErr_CheckSignals, so Ctrl-C stops a run.
-struct InterruptOptions {
-  std::function<bool()> interrupt;
-  double interrupt_period = 0.05;  // s of wall time between polls (0: every check)
-};
 
 // paper_transform: the quiet start described above (default).
 // zero_modal: all wheel modal displacements and velocities zero (track still at its
@@ -91,98 +73,33 @@ struct InterruptOptions {
 //   at the contact point; with the load at the hub it leaves the static deformation out.
 enum class InitialCondition { paper_transform, zero_modal, rigid_only };
 
-struct Rk4Options : InterruptOptions {
-  // s, fixed step (0 < dt <= t_end). Step n ends at (n + 1) dt; the last step is
-  // shortened to land on t_end exactly.
-  double dt = 1e-6;
-  // s; default: every step (including the shortened last one, at t_end). Otherwise it
-  // must be an integer multiple of dt (within 1e-9 relative; InvalidArgument if not) and
-  // samples are taken every output_dt / dt steps, at the step times k output_dt <= t_end
-  // (t_end itself only if it lies on that grid), so the grid is exactly uniform.
-  std::optional<double> output_dt;
-  // A step that would straddle an excitation breakpoint (a kink of r, e.g. the bottom of
-  // a dip) is split into two sub-steps meeting at the breakpoint, so RK4 keeps its order
-  // there. The output grid is unchanged (sub-step ends are not recorded). false: plain
-  // fixed-step RK4 across the kink (as in the paper).
-  bool split_at_breakpoints = true;
-  // true: regular steps use the factored form of the RK4 step (the same map, evaluated
-  // as an affine function of the state and the four stage contact forces; several times
-  // faster, equal to round-off). false: every step evaluates the right-hand side stage
-  // by stage (the textbook form, kept as the reference). The factored form needs a
-  // time-invariant track: with a moving modal track every step is stage by stage
-  // (the option is ignored).
-  bool factored_step = true;
+// The integrators' settings (modalcpp/integrate/settings.hpp: dt, output_dt,
+// split_at_breakpoints, factored_step, check_stability, the interrupt) and where to start.
+struct Rk4Options : Rk4Settings {
   InitialCondition initial_condition = InitialCondition::paper_transform;
   // A full initial state (size state_size(), finite) instead of initial_condition, e.g.
   // wheel modal displacements from another transform of an FE static state.
   std::optional<Eigen::VectorXd> initial_state;
-  // true: a dt beyond rk4_stability_limit() is refused (InvalidArgument naming dt, the
-  // limit and the mode that sets it). false: the run is attempted anyway (to study the
-  // instability); the divergence guard below still stops it.
-  // Divergence guard (always on): a non-finite compression or state, a contact force
-  // beyond kDivergenceLoadFactor times the static load, or a separation beyond
-  // kDivergenceLoadFactor times the static compression (wheel modes growing out of
-  // contact), stops the run with SolverError (flag "RK4_DIVERGED", "RK4 diverged at t =
-  // ... s: ...").
-  bool check_stability = true;
 };
 
-inline constexpr double kDivergenceLoadFactor = 1000.0;
-inline constexpr double kDefaultAtolFactor = 1e-3;  // see ImpactModel::default_atol
-// With atol left empty (the defaults), CVODE BDF runs at kBdfDefaultToleranceFactor x
-// rtol, with default_atol of that tolerance; Adams runs at rtol. On the seven cases of
-// docs/accuracy.md BDF's force-history error at the same tolerances is 2-7 x Adams' (its
-// error constants are larger, and the global error of a lightly damped oscillation
-// accumulates over the run): 40-63 x rtol at rtol 1e-8 without the factor, <= 12 x with
-// it (Adams <= 21 x). The factor never takes CVODE's rtol below kBdfToleranceFloor (nor
-// leaves a requested rtol below it changed): there the default absolute tolerances reach
-// the error test's noise floor (error-test failures multiply, rtol 1e-9 already takes
-// ~10 x the steps of 1e-8). An explicit atol leaves rtol as given.
-// SolverStats::cvode_rtol records the rtol CVODE got.
-inline constexpr double kBdfDefaultToleranceFactor = 0.25;
-inline constexpr double kBdfToleranceFloor = 1e-9;
-inline double default_cvode_rtol(double rtol, CvodeVariant variant) {
-  if (variant != CvodeVariant::bdf) return rtol;
-  return std::max(kBdfDefaultToleranceFactor * rtol, std::min(rtol, kBdfToleranceFloor));
-}
-
-struct CvodeOptions : InterruptOptions {
-  CvodeVariant variant = CvodeVariant::bdf;
-  double rtol = 1e-8;                 // in [1e-14, 1)
-  // Absolute tolerance per state (size state_size(), all > 0); empty: derived from the
-  // physical scales of each state, see ImpactModel::default_atol.
-  std::optional<Eigen::VectorXd> atol;
-  // CVODE mxstep: internal steps allowed while advancing to the next output time (with
-  // output_dt) or, when recording every step, to the next stop (excitation breakpoint,
-  // contact root or t_end). Exceeding it raises SolverError with flag CV_TOO_MUCH_WORK.
-  long max_num_steps = 100000;
-  // s; default: every internal step (plus breakpoints and located roots). With
-  // output_dt the samples are at exact multiples k * output_dt <= t_end.
-  std::optional<double> output_dt;
-  int max_order = 0;                  // 0: CVODE default (5 BDF, 12 Adams)
+// CVODE's settings (modalcpp/integrate/settings.hpp: variant, rtol, atol, max_num_steps,
+// output_dt, max_order, the linear solver and vector kernels, the interrupt) and where to
+// start. With atol left empty, the tolerances are default_atol(default_cvode_rtol(rtol)).
+struct CvodeOptions : CvodeSettings {
   InitialCondition initial_condition = InitialCondition::paper_transform;
-  // The Newton matrix I - gamma J is block diagonal (a 2x2 block per wheel mode, and per
-  // track mode of a moving modal track, or the fixed-point track's own small block) plus
-  // the rank-one contact term, and is solved by block elimination and Sherman-Morrison
-  // (true, default) in O(n) per setup and per solve, for every track: CVODE's Jacobian is
-  // then a SUNMatrix of the few numbers that define it (the contact stiffness, and for a
-  // moving modal track the shapes at the contact point), no n x n matrix.
-  // false: a dense LU of I - gamma J (below; kept as the reference).
-  bool structured_linear_solver = true;
-  // CVODE's vector operations: modalcpp's own serial kernels (true, default; the same
-  // floating-point operations in the same order, so the same numbers bit for bit, with
-  // less overhead per call) or the SUNDIALS library's serial vector (false; the
-  // reference).
-  bool library_vector_ops = true;
-  // Every other model (a dense Newton matrix): factored by Eigen's partial-pivoting LU
-  // (true, default; blocked and vectorised) or by SUNDIALS' dense solver (false; the
-  // reference). The two differ in round-off only.
-  bool eigen_dense_lu = true;
   // As Rk4Options::initial_state.
   std::optional<Eigen::VectorXd> initial_state;
 };
 
-class ImpactModel {
+inline constexpr double kDefaultAtolFactor = 1e-3;  // see ImpactModel::default_atol
+
+namespace detail {
+class ImpactModelRun;
+}
+
+// The model is a ContactSystem (modalcpp/integrate/contact_system.hpp) with one contact:
+// simulate_rk4 and simulate_cvode run the integrators of modalcpp/integrate/ on it.
+class ImpactModel : public ContactSystem {
  public:
   ImpactModel(ModalWheel wheel, const Track& track, HertzContact contact,
               Excitation excitation, double load = 1e5, double speed = 120.0 / 3.6,
@@ -192,7 +109,7 @@ class ImpactModel {
   ImpactResult simulate_cvode(double t_end, const CvodeOptions& options = {}) const;
 
   // Building blocks (public so that tests and integrator studies can use them).
-  Eigen::Index state_size() const;
+  Eigen::Index state_size() const override;
   Eigen::Index wheel_mode_count() const { return n_w_; }
   Eigen::Index track_state_count() const { return n_t_; }
   Eigen::VectorXd initial_state(InitialCondition ic = InitialCondition::paper_transform) const;
@@ -205,15 +122,16 @@ class ImpactModel {
   // Hertz spring k_H = contact.linear_stiffness(load) coupling them (= jacobian(0,
   // initial_state()), the Jacobian at the quiet start), through rk4_stability_limit(J,
   // 2 * wheel_mode_count()). Computed once per model (thread-safe) and shared by copies.
-  const Rk4StabilityLimit& rk4_stability_limit() const;
+  const Rk4StabilityLimit& rk4_stability_limit() const override;
   // Shorthand for initial_state(InitialCondition::zero_modal).
   Eigen::VectorXd initial_state_zero_modal() const;
   // Static contact compression (W / c_h)^(2/3) (m).
   double static_compression() const { return delta0_; }
   // Whether a residual flexibility is in series with the contact (see the file comment),
-  // and the series flexibility r_cc + c_r(x_c(t)) (m/N) at time t.
+  // and the flexibility in series with the Hertz spring at time t (s): the wheel's r_cc
+  // plus the moving modal track's residual c_r(x_c(t)) (m/N; 0 without them).
   bool has_residual_flexibility() const { return series_; }
-  double residual_flexibility(double t) const;
+  double series_flexibility(double t) const;
   // The contact stiffness seen by the state at (t, s): the Hertz tangent, or with a
   // residual flexibility the series tangent k_H / (1 + k_H c) (N/m).
   double contact_stiffness_raw(double t, const double* s, Excitation::Cursor& cursor) const;
@@ -250,7 +168,7 @@ class ImpactModel {
   // frequency of the wheel. Track state j: max over f in {0, 10, 100, 1000, 5000} Hz
   // of |((i w - A)^-1 B W)_j| (its response to a force of size W), with a floor of
   // 1e-6 times the largest of those scales.
-  Eigen::VectorXd default_atol(double rtol) const;
+  Eigen::VectorXd default_atol(double rtol) const override;
 
   const ModalWheel& wheel() const { return wheel_; }
   const TrackStateSpace& track() const { return track_; }
@@ -293,7 +211,24 @@ class ImpactModel {
   // The same for a given contact stiffness k (N/m) instead of the one at s.
   void jacobian_given_stiffness(double t, double k, double* jac, Eigen::Index ld) const;
 
+  // ContactSystem (one contact; modalcpp/integrate/contact_system.hpp): the integrators'
+  // view. Split times: breakpoint_times; stops: the excitation's breakpoints only (the
+  // shapes of a moving modal track are C1 at its element nodes); compression rates: yes;
+  // Newton structure: oscillators (wheel and moving-track modes) or oscillators and the
+  // track's dense block; fixed step: the factored RK4 step.
+  Eigen::Index contact_count() const override { return 1; }
+  ContactInfo contact_info(Eigen::Index k) const override;
+  void check_run(double t_end) const override { check_contact_path(t_end); }
+  std::vector<double> rk4_split_times(double t_end) const override {
+    return breakpoint_times(t_end);
+  }
+  std::vector<double> cvode_stop_times(double t_end) const override;
+  bool has_compression_rates() const override { return true; }
+  NewtonStructure newton_structure() const override;
+  std::unique_ptr<ContactSystem::Run> start_run() const override;
+
  private:
+  friend class detail::ImpactModelRun;
   ModalWheel wheel_;
   TrackStateSpace track_;
   HertzContact contact_;

@@ -2,7 +2,7 @@
 // the case analysis and the per-element expressions of SUNDIALS' nvector_serial.c
 // (6.4 and 7.x are the same here) so that results are identical bit for bit; the
 // reductions keep its sequential summation order.
-#include "impact/cvode_vector_ops.hpp"
+#include "integrate/cvode_vector_ops.hpp"
 
 #include <cmath>
 

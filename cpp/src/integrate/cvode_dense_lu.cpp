@@ -1,12 +1,12 @@
 // Eigen's partial-pivoting LU as a CVODE dense linear solver (see cvode_dense_lu.hpp).
-#include "impact/cvode_dense_lu.hpp"
+#include "integrate/cvode_dense_lu.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
 #include <new>  // std::bad_alloc
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "impact/sundials_compat.hpp"
+#include "integrate/sundials_compat.hpp"
 
 namespace modalcpp::detail {
 namespace {

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <vector>
 
-#include "impact/simd2.hpp"
+#include "integrate/simd2.hpp"
 #include "modalcpp/contact/hertz_contact.hpp"
 #include "modalcpp/track/state_space.hpp"
 

@@ -5,7 +5,8 @@
 // polynomial R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24. The step h is stable for lambda when
 // |R(lambda h')| <= 1 for every 0 < h' <= h; the limit of J is the smallest such bound
 // over its eigenvalues. ImpactModel::rk4_stability_limit applies this to the model
-// linearised about its static state.
+// linearised about its static state; the RK4 integrator (integrators.hpp) refuses a step
+// beyond a system's limit.
 #include <Eigen/Core>
 #include <complex>
 #include <string>
@@ -24,7 +25,7 @@ double rk4_stable_step(std::complex<double> lambda);
 struct Rk4StabilityLimit {
   double dt = 0.0;                    // s, the largest stable step (+inf: none)
   std::complex<double> eigenvalue;    // 1/s, the eigenvalue that sets it
-  double frequency = 0.0;             // Hz, |Im eigenvalue| / (2 pi)
+  double frequency_hz = 0.0;          // Hz, |Im eigenvalue| / (2 pi)
   // Share of the first `wheel_states` states in that eigenvalue's mode, in [0, 1]: the sum
   // of its participation factors |u_i v_i| over them (v the right, u the left
   // eigenvector), over the sum over all states. Scale-free (does not depend on the units

@@ -1,6 +1,6 @@
 // The Jacobian-parameter SUNMatrix for the structured Newton solvers (see
 // cvode_contact_matrix.hpp).
-#include "impact/cvode_contact_matrix.hpp"
+#include "integrate/cvode_contact_matrix.hpp"
 
 #include <algorithm>
 #include <new>

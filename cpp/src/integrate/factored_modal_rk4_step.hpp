@@ -28,8 +28,8 @@
 #include <utility>
 #include <vector>
 
-#include "impact/factored_rk4_step.hpp"
-#include "impact/simd2.hpp"
+#include "integrate/factored_rk4_step.hpp"
+#include "integrate/simd2.hpp"
 #include "modalcpp/contact/hertz_contact.hpp"
 #include "modalcpp/track/modal_track.hpp"
 #include "modalcpp/track/timoshenko_beam.hpp"

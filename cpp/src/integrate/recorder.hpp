@@ -1,72 +1,63 @@
 #pragma once
-// Internal to modalcpp: result recording and contact-loss bookkeeping shared by the RK4
-// and CVODE integrators of ImpactModel. Not installed, not part of the API.
-#include <algorithm>
+// Internal to modalcpp: result recording, contact-loss bookkeeping, wall clock and
+// interrupt polls shared by the RK4 and CVODE integrators (rk4_driver.cpp,
+// cvode_driver.cpp). Not installed, not part of the API.
+#include <Eigen/Core>
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "modalcpp/core/errors.hpp"
-
-#include "modalcpp/impact/impact_model.hpp"
-#include "modalcpp/impact/impact_result.hpp"
+#include "modalcpp/integrate/contact_system.hpp"
+#include "modalcpp/integrate/settings.hpp"
+#include "modalcpp/integrate/trajectory.hpp"
 
 namespace modalcpp::detail {
 
 // The event times ts (s) of a run to t_end: sorted, strictly inside (0, t_end) by more than
 // 1e-12 t_end, and without repeats closer than that.
-inline std::vector<double> times_in_run(std::vector<double> ts, double t_end) {
-  std::sort(ts.begin(), ts.end());
-  std::vector<double> out;
-  const double tol = 1e-12 * t_end;
-  for (double t : ts) {
-    if (!(t > tol && t < t_end - tol)) continue;
-    if (!out.empty() && t - out.back() <= tol) continue;
-    out.push_back(t);
-  }
-  return out;
-}
+std::vector<double> times_in_run(std::vector<double> ts, double t_end);
 
-// Samples of the contact-point quantities. reserve() up front keeps record()
-// allocation-free when the number of samples is known (RK4).
+// Samples of every contact's quantities on one time axis. reserve() up front keeps
+// record() allocation-free when the number of samples is known (RK4).
 class Recorder {
  public:
-  void reserve(std::size_t n) {
-    t_.reserve(n);
-    f_.reserve(n);
-    xw_.reserve(n);
-    xr_.reserve(n);
-    r_.reserve(n);
-    delta_.reserve(n);
-  }
-  void record(const ImpactModel& model, double t, const double* s, Excitation::Cursor& cursor) {
-    record(t, model.contact_point_raw(t, s, cursor));
-  }
-  void record(double t, const ImpactModel::ContactPoint& p) {
+  explicit Recorder(Eigen::Index contacts) : c_(static_cast<std::size_t>(contacts)) {}
+  void reserve(std::size_t n);
+  // One sample: time t and samples[k] for each contact k.
+  void record(double t, const ContactSample* samples) {
     t_.push_back(t);
-    f_.push_back(p.force);
-    xw_.push_back(p.wheel_displacement);
-    xr_.push_back(p.rail_displacement);
-    r_.push_back(p.excitation);
-    delta_.push_back(p.compression);
+    for (std::size_t k = 0; k < c_.size(); ++k) {
+      Columns& c = c_[k];
+      const ContactSample& p = samples[k];
+      c.f.push_back(p.force);
+      c.xw.push_back(p.wheel_displacement);
+      c.xr.push_back(p.rail_displacement);
+      c.r.push_back(p.excitation);
+      c.delta.push_back(p.compression);
+    }
   }
   std::size_t size() const { return t_.size(); }
-  const std::vector<double>& time() const { return t_; }
-  const std::vector<double>& force() const { return f_; }
+  double last_time() const { return t_.back(); }
 
-  // Moves the samples into `out` (time, contact_force, displacements, excitation,
-  // in_contact) and sets the peak from the samples; `refine_peak` fits a parabola
-  // through the largest interior sample and its neighbours (all in contact).
-  void fill(ImpactResult& out, bool refine_peak) const;
+  // Copies the samples into `out` (time, forces, displacements, excitation, in_contact)
+  // and sets each contact's peak from its samples; `refine_peak` fits a parabola through
+  // the largest interior sample and its neighbours (all in contact).
+  void fill(Trajectory& out, bool refine_peak) const;
 
  private:
-  std::vector<double> t_, f_, xw_, xr_, r_, delta_;
+  struct Columns {
+    std::vector<double> f, xw, xr, r, delta;
+  };
+  std::vector<double> t_;
+  std::vector<Columns> c_;
 };
 
-// Contact loss intervals from sign changes of delta (in contact: delta > 0).
+// Contact loss intervals of one contact from sign changes of delta (in contact: delta > 0).
 class ContactTracker {
  public:
   void start(double t0, double delta0) {
@@ -149,16 +140,7 @@ class InterruptPoller {
   long polls() const { return polls_; }
 
  private:
-  void poll(double t) {
-    if (clock_.seconds() - last_ < period_) return;
-    last_ = clock_.seconds();
-    ++polls_;
-    if ((*cb_)()) {
-      std::ostringstream s;
-      s << what_ << " interrupted at t = " << t << " s (the interrupt callback returned true)";
-      throw Interrupted(s.str(), t);
-    }
-  }
+  void poll(double t);
   const std::function<bool()>* cb_;
   double period_;
   std::string what_;
@@ -168,8 +150,9 @@ class InterruptPoller {
   double last_ = 0.0;
 };
 
-// InvalidArgument naming output_dt if `samples` recorded samples exceed kMaxOutputBytes.
-// every_step: output_dt is not set and every step would be recorded.
-void check_output_size(double samples, bool every_step, double t_end);
+// InvalidArgument naming output_dt if `samples` recorded samples of `contacts` contacts
+// exceed kMaxOutputBytes. every_step: output_dt is not set and every step would be
+// recorded.
+void check_output_size(double samples, bool every_step, double t_end, Eigen::Index contacts = 1);
 
 }  // namespace modalcpp::detail

@@ -1,6 +1,6 @@
 // CVODE's Newton matrix for fixed-point tracks by block elimination and Sherman-Morrison
 // (see block_newton.hpp).
-#include "impact/block_newton.hpp"
+#include "integrate/block_newton.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 // RK4 stability polynomial, the stable step of one eigenvalue and the limit of a system
 // matrix (see modalcpp/impact/rk4_stability.hpp).
-#include "modalcpp/impact/rk4_stability.hpp"
+#include "modalcpp/integrate/rk4_stability.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -118,7 +118,7 @@ Rk4StabilityLimit rk4_stability_limit(const Eigen::Ref<const Eigen::MatrixXd>& J
   }
   // Take the eigenvalue with Im >= 0 of a conjugate pair (same limit, same shares).
   out.eigenvalue = ev[best].imag() < 0.0 ? std::conj(ev[best]) : ev[best];
-  out.frequency = std::abs(out.eigenvalue.imag()) / kTwoPi;
+  out.frequency_hz = std::abs(out.eigenvalue.imag()) / kTwoPi;
 
   const Eigen::MatrixXcd Jc = J.cast<cplx>();
   const Eigen::VectorXcd v = inverse_iteration(Jc, out.eigenvalue);
@@ -135,7 +135,7 @@ Rk4StabilityLimit rk4_stability_limit(const Eigen::Ref<const Eigen::MatrixXd>& J
   const char* owner = out.wheel_participation >= 0.5 ? "wheel" : "track";
   const long pct = std::lround(100.0 * out.wheel_participation);
   if (out.eigenvalue.imag() != 0.0) {
-    d << "the " << hz(out.frequency) << " Hz " << owner << " mode (wheel participation "
+    d << "the " << hz(out.frequency_hz) << " Hz " << owner << " mode (wheel participation "
       << pct << " %)";
   } else {
     d << "the non-oscillating " << owner << " mode (eigenvalue " << sig(out.eigenvalue.real(), 3)

@@ -1,6 +1,6 @@
 // The factored RK4 step of a time-invariant track (factored_rk4_step.hpp): its set-up
 // from the stage recursion.
-#include "impact/factored_rk4_step.hpp"
+#include "integrate/factored_rk4_step.hpp"
 
 namespace modalcpp::detail {
 

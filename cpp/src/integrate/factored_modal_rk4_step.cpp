@@ -1,6 +1,6 @@
 // The factored RK4 step on a moving modal track (factored_modal_rk4_step.hpp): its
 // per-mode coefficients from the stage recursion of each 2x2 track block.
-#include "impact/factored_modal_rk4_step.hpp"
+#include "integrate/factored_modal_rk4_step.hpp"
 
 #include <cmath>
 #include <cstring>

@@ -63,7 +63,7 @@ TEST(Rk4Stability, LimitOfBlockDiagonalSystemNamesTheFastestMode) {
   J(3, 2) = -1e6;
   const Rk4StabilityLimit lim = rk4_stability_limit(J, 2);
   EXPECT_NEAR(lim.dt, 2.0 * std::sqrt(2.0) / 1000.0, 1e-12);
-  EXPECT_NEAR(lim.frequency, 1000.0 / kTwoPi, 1e-9);
+  EXPECT_NEAR(lim.frequency_hz, 1000.0 / kTwoPi, 1e-9);
   EXPECT_NEAR(lim.wheel_participation, 0.0, 1e-9);
   EXPECT_NE(lim.description.find("track mode"), std::string::npos) << lim.description;
   const Rk4StabilityLimit lim2 = rk4_stability_limit(J, 4);
@@ -84,7 +84,7 @@ TEST(Rk4Stability, ModelLimitMatchesTwoMassClosedForm) {
   const double w2 = (b + std::sqrt(b * b - 4.0 * M * m * c)) / (2.0 * M * m);
   const Rk4StabilityLimit& lim = model.rk4_stability_limit();
   EXPECT_NEAR(lim.dt, 2.0 * std::sqrt(2.0) / std::sqrt(w2), 1e-9 * lim.dt);
-  EXPECT_NEAR(lim.frequency, std::sqrt(w2) / kTwoPi, 1e-6 * lim.frequency);
+  EXPECT_NEAR(lim.frequency_hz, std::sqrt(w2) / kTwoPi, 1e-6 * lim.frequency_hz);
   // The fast mode is the light rail bouncing on the contact spring: mostly track.
   EXPECT_LT(lim.wheel_participation, 0.5);
   // The same as the limit of the Jacobian at the quiet start.
@@ -197,7 +197,7 @@ TEST(Rk4Stability, ModalTrackLimitComesFromTheTrackModesToo) {
   EXPECT_NE(lim.description.find("track mode"), std::string::npos) << lim.description;
   // Set by the top track mode: near its frequency, and near the undamped bound 2 sqrt 2 /
   // omega (its damping moves the RK4 boundary slightly into the left half plane).
-  EXPECT_NEAR(lim.frequency, w_top / kTwoPi, 0.01 * w_top / kTwoPi);
+  EXPECT_NEAR(lim.frequency_hz, w_top / kTwoPi, 0.01 * w_top / kTwoPi);
   EXPECT_NEAR(lim.dt, 2.0 * std::sqrt(2.0) / w_top, 0.02 * lim.dt);
   const Rk4StabilityLimit again = rk4_stability_limit(m.jacobian(0.0, m.initial_state()),
                                                       2 * m.wheel_mode_count());
