@@ -1,6 +1,7 @@
-"""Several wheels on one moving modal track (issue 14, RK4 only): the quiet start under all
-the loads, a list of one is the single-wheel model bit for bit, a wheel far behind sees
-the single-wheel joint impact, the wheels couple through the rail, bad input."""
+"""Several wheels on one moving modal track (issue 14): the quiet start under all the loads,
+a list of one is the single-wheel model bit for bit (its results shaped (1, nt)), a wheel
+far behind sees the single-wheel joint impact, the wheels couple through the rail, bad
+input. Parity with one wheel: tests/test_multi_wheel_parity.py."""
 
 import pickle
 
@@ -27,7 +28,8 @@ def test_list_of_one_is_the_single_wheel_model_bit_for_bit(track):
     b = mc.ImpactModel(w, track, excitation=e, load=W, speed=V)
     assert isinstance(a, mc.ImpactModel)
     ra, rb = a.simulate(0.004, dt=2e-6), b.simulate(0.004, dt=2e-6)
-    np.testing.assert_array_equal(ra.contact_force, rb.contact_force)
+    assert ra.contact_force.shape == (1, rb.time.size)
+    np.testing.assert_array_equal(ra.contact_force[0], rb.contact_force)
 
 
 def test_quiet_start_under_all_loads(track):
@@ -110,8 +112,6 @@ def test_bad_input(track):
     with pytest.raises(ValueError, match="^load"):
         mc.ImpactModel([w, w, w], track, load=[W, W], offsets=[0.0, -2.5, -5.0])
     m = mc.ImpactModel([w, w], track, offsets=[0.0, -2.5])
-    with pytest.raises(ValueError, match="^output_dt"):
-        m.simulate(0.01, "cvode")
     with pytest.raises(TypeError, match="dt"):
         m.simulate(0.01, "cvode", dt=1e-6, output_dt=1e-5)
     with pytest.raises(ValueError, match="^method"):

@@ -96,7 +96,8 @@ def test_contact_loss_intervals_are_views_in_the_conventions_shape():
     loss = res.contact_loss_intervals
     assert loss.shape == (1, 2) and loss is res.contact_loss_intervals
     assert not loss.flags.writeable and np.shares_memory(loss, res.contact_loss_intervals)
-    assert 0.1 / (80 / 3.6) < loss[0, 0] < loss[0, 1] < 0.012
+    assert 0.075 / (80 / 3.6) < loss[0, 0] < 0.125 / (80 / 3.6)  # lifts off over the flat
+    assert loss[0, 0] < loss[0, 1] < 0.012
     track = mc.DiscreteSupportTrack(bays=30, elements_per_bay=8).modal_track(2000.0)
     w = mc.ModalWheel.representative()
     pair = mc.ImpactModel([w, w], track, excitation=flat, load=[W, W], offsets=[0.0, -2.5],
@@ -150,8 +151,11 @@ def test_simulate_takes_every_option_of_one_wheel(pair):
     assert np.abs(z.contact_force - ref.contact_force).max() > 0.1 * W  # a wrong start
     r = pair.simulate(T_END, dt=1e-6, output_dt=1e-5, initial_condition="rigid_only")
     np.testing.assert_array_equal(r.contact_force, ref.contact_force)  # load at the contact
-    nosplit = pair.simulate(T_END, dt=1e-6, output_dt=1e-5, split_at_breakpoints=False)
-    assert nosplit.stats.breakpoint_stops == 0 and ref.stats.breakpoint_stops > 0
+    # Steps split at the breakpoints (a step grid that does not hit them), or not.
+    split = pair.simulate(T_END, dt=1.1e-6, output_dt=1.1e-5)
+    nosplit = pair.simulate(T_END, dt=1.1e-6, output_dt=1.1e-5, split_at_breakpoints=False)
+    assert nosplit.stats.breakpoint_stops == 0
+    assert split.stats.breakpoint_stops == len(pair.breakpoint_times(T_END)) > 0
 
 
 def test_accuracy_gives_an_honest_error_estimate_as_for_one_wheel(pair):

@@ -146,8 +146,9 @@ Eigen::VectorXd ImpactModel::initial_state(InitialCondition ic) const {
 Eigen::VectorXd ImpactModel::initial_state(InitialCondition ic,
                                            const std::optional<Eigen::VectorXd>& given) const {
   if (!given) return initial_state(ic);
-  check_state_size("initial_state", given->size(), state_size());
-  check::finite("initial_state", *given);
+  // Named as the caller passes it (Python: simulate(initial_condition=<state vector>)).
+  check_state_size("initial_condition", given->size(), state_size());
+  check::finite("initial_condition", *given);
   return *given;
 }
 

@@ -1,5 +1,5 @@
 // RK4 stability polynomial, the stable step of one eigenvalue and the limit of a system
-// matrix (see modalcpp/impact/rk4_stability.hpp).
+// matrix (see modalcpp/integrate/rk4_stability.hpp).
 #include "modalcpp/integrate/rk4_stability.hpp"
 
 #include <Eigen/Eigenvalues>

@@ -103,9 +103,9 @@ TEST(MultiWheel, CvodeAgreesWithRk4) {
   // the output times agree with the run on the grid to its tolerance.
   CvodeOptions every = c;
   every.output_dt.reset();
-  const MultiWheelResult e = m.simulate_cvode(0.015, every);
-  EXPECT_GT(e.time.size(), b.time.size());
-  EXPECT_NEAR(e.peak_force[1], b.peak_force[1], 1e-5 * b.peak_force[1]);
+  const MultiWheelResult ev = m.simulate_cvode(0.015, every);
+  EXPECT_GT(ev.time.size(), b.time.size());
+  EXPECT_NEAR(ev.peak_force[1], b.peak_force[1], 1e-5 * b.peak_force[1]);
 }
 
 }  // namespace

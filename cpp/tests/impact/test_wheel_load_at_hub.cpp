@@ -120,10 +120,10 @@ TEST(WheelLoadAtHub, GivenInitialStateIsUsedAndChecked) {
   const ImpactResult named = model.simulate_rk4(0.005, o);
   EXPECT_EQ((given.contact_force - named.contact_force).cwiseAbs().maxCoeff(), 0.0);
   o.initial_state = Eigen::VectorXd::Zero(3);
-  EXPECT_INVALID(model.simulate_rk4(0.005, o), "initial_state");
+  EXPECT_INVALID(model.simulate_rk4(0.005, o), "initial_condition");
   CvodeOptions co;
   co.initial_state = Eigen::VectorXd::Constant(model.state_size(), NAN);
-  EXPECT_INVALID(model.simulate_cvode(0.005, co), "initial_state");
+  EXPECT_INVALID(model.simulate_cvode(0.005, co), "initial_condition");
 }
 
 TEST(WheelLoadAtHub, UnbalancedLoadOnARigidModeIsRefused) {

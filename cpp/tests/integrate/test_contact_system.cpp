@@ -32,7 +32,7 @@ class HertzImpact final : public ContactSystem {
       : blow_up_(blow_up_after), infinite_atol_(infinite_atol) {
     Eigen::MatrixXd J(2, 2);
     J << 0.0, 1.0, -1.0e6, 0.0;  // linearised about a typical compression: sets the limit
-    limit_ = rk4_stability_limit(J, 2);
+    limit_ = modalcpp::rk4_stability_limit(J, 2);
   }
   Eigen::Index state_size() const override { return 2; }
   Eigen::Index contact_count() const override { return 1; }

@@ -11,7 +11,7 @@
 #include "modalcpp/contact.hpp"
 #include "modalcpp/excitation.hpp"
 #include "modalcpp/impact/impact_model.hpp"
-#include "modalcpp/impact/rk4_stability.hpp"
+#include "modalcpp/integrate/rk4_stability.hpp"
 #include "modalcpp/track.hpp"
 #include "modalcpp/wheel.hpp"
 #include "test_helpers.hpp"
