@@ -616,7 +616,8 @@ class MultiWheelImpactModel(ImpactModel):
         contact."""
         if isinstance(self._impl, _core.ImpactModel):
             return self._impl.has_residual_flexibility
-        return bool(np.any(self._impl.series_flexibilities(0.0) != 0.0))
+        return (any(w.has_residual_flexibility for w in self._wheels)
+                or self.track.has_residual_flexibility)
 
     def series_flexibility(self, t: float = 0.0) -> np.ndarray:
         """Each wheel's flexibility (m/N) in series with its Hertz spring at time ``t`` (s):
