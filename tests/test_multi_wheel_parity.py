@@ -130,19 +130,22 @@ def test_every_result_pickles(pair, single):
 
 def test_simulate_takes_every_option_of_one_wheel(pair):
     ref = pair.simulate(T_END, dt=1e-6, output_dt=1e-5)
-    # CVODE, every linear solver and vector kernel: the same run to its tolerance, the
-    # vector kernels bit for bit.
+    # CVODE against RK4; every linear solver and vector kernel: the same method (the dense
+    # ones to the tolerance, their round-off changes CVODE's steps; over a shorter window:
+    # a 178-state dense LU per Newton setup), the vector kernels bit for bit.
     s = pair.simulate(T_END, "cvode", rtol=1e-9, output_dt=1e-5)
-    d = pair.simulate(T_END, "cvode", rtol=1e-9, output_dt=1e-5, linear_solver="dense")
-    sd = pair.simulate(T_END, "cvode", rtol=1e-9, output_dt=1e-5, linear_solver="sundials_dense")
-    v = pair.simulate(T_END, "cvode", rtol=1e-9, output_dt=1e-5, vector_ops="sundials")
-    np.testing.assert_array_equal(v.contact_force, s.contact_force)
-    for r in (s, d, sd):
-        assert np.abs(r.contact_force - ref.contact_force).max() < 1e-5 * ref.peak_force.max()
+    assert np.abs(s.contact_force - ref.contact_force).max() < 1e-5 * ref.peak_force.max()
+    short = dict(rtol=1e-7, output_dt=1e-5)
+    s7 = pair.simulate(0.004, "cvode", **short)
+    v = pair.simulate(0.004, "cvode", vector_ops="sundials", **short)
+    np.testing.assert_array_equal(v.contact_force, s7.contact_force)
+    for solver in ("dense", "sundials_dense"):
+        d = pair.simulate(0.004, "cvode", linear_solver=solver, **short)
+        assert np.abs(d.contact_force - s7.contact_force).max() < 1e-5 * s7.peak_force.max()
     # Recording every CVODE step.
-    e = pair.simulate(T_END, "cvode", rtol=1e-9)
-    assert e.time.size > s.time.size and e.contact_force.shape == (2, e.time.size)
-    np.testing.assert_allclose(e.peak_force, ref.peak_force, rtol=1e-5)
+    e = pair.simulate(0.004, "cvode", rtol=1e-7)
+    assert e.time.size > s7.time.size and e.contact_force.shape == (2, e.time.size)
+    np.testing.assert_allclose(e.peak_force, s7.peak_force, rtol=1e-5)
     # Initial conditions: by name and as a state vector (the same run).
     z = pair.simulate(T_END, dt=1e-6, output_dt=1e-5, initial_condition="zero_modal")
     zv = pair.simulate(T_END, dt=1e-6, output_dt=1e-5,
