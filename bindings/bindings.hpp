@@ -89,6 +89,7 @@ void register_contact(pybind11::module_& m);
 void register_wheel(pybind11::module_& m);
 void register_track(pybind11::module_& m);
 void register_excitation(pybind11::module_& m);
+void register_integrate(pybind11::module_& m);
 void register_impact(pybind11::module_& m);
 void register_accuracy(pybind11::module_& m);
 void register_acoustics(pybind11::module_& m);
