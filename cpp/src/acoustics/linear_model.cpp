@@ -32,21 +32,10 @@ LinearResponse linear_response(const ImpactModel& model, const Eigen::VectorXd& 
   LinearResponse r;
   r.frequency = f_hz;
   r.wheel = model.wheel().receptance(f_hz);
-  if (const ModalTrack* mt = model.modal_track()) {
-    r.rail = mt->receptance_at(model.contact_position(0.0), f_hz);
-  } else {
-    const TrackStateSpace& ss = model.track();
-    r.rail.resize(f_hz.size());
-    const Eigen::Index n = ss.size();
-    for (Eigen::Index i = 0; i < f_hz.size(); ++i) {
-      const double w = kTwoPi * f_hz[i];
-      Eigen::MatrixXcd a = -ss.A.cast<cd>();
-      a.diagonal().array() += cd(0.0, w);
-      const Eigen::VectorXcd x = a.partialPivLu().solve(ss.B.cast<cd>());
-      r.rail[i] = (ss.C.cast<cd>() * x)(0);
-      (void)n;
-    }
-  }
+  // A moving modal track: its receptance at the contact point of t = 0 (the linear model
+  // is time-invariant); any other track: the state-space receptance at the contact point.
+  const ModalTrack* mt = model.modal_track();
+  r.rail = mt ? mt->receptance(f_hz, model.contact_position(0.0)) : model.track().receptance(f_hz);
   const double kh = model.contact().linear_stiffness(model.load());
   r.contact = Eigen::VectorXcd::Constant(f_hz.size(), cd(1.0 / kh, 0.0));
   r.total = r.wheel + r.rail + r.contact;

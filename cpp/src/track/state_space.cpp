@@ -25,23 +25,26 @@ Eigen::VectorXd solve_static(const TrackStateSpace& ss) {
 
 }  // namespace
 
-Eigen::VectorXcd Track::receptance(const Eigen::VectorXd& f_hz) const {
+Eigen::VectorXcd TrackStateSpace::receptance(const Eigen::VectorXd& f_hz) const {
   check::non_negative("f_hz", f_hz);
-  const TrackStateSpace ss = state_space();
-  const Eigen::Index n = ss.size();
-  const Eigen::MatrixXcd A = ss.A.cast<std::complex<double>>();
-  const Eigen::VectorXcd B = ss.B.cast<std::complex<double>>();
-  const Eigen::RowVectorXcd C = ss.C.cast<std::complex<double>>();
+  const Eigen::Index n = size();
+  const Eigen::MatrixXcd Ac = A.cast<std::complex<double>>();
+  const Eigen::VectorXcd Bc = B.cast<std::complex<double>>();
+  const Eigen::RowVectorXcd Cc = C.cast<std::complex<double>>();
   Eigen::VectorXcd h(f_hz.size());
   Eigen::MatrixXcd M(n, n);
   for (Eigen::Index k = 0; k < f_hz.size(); ++k) {
     const std::complex<double> iw(0.0, kTwoPi * f_hz[k]);
-    M = -A;
+    M = -Ac;
     M.diagonal().array() += iw;
     Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
-    h[k] = (C * lu.solve(B))(0, 0);
+    h[k] = (Cc * lu.solve(Bc))(0, 0);
   }
   return h;
+}
+
+Eigen::VectorXcd Track::receptance(const Eigen::VectorXd& f_hz) const {
+  return state_space().receptance(f_hz);
 }
 
 double Track::static_compliance() const {

@@ -13,6 +13,9 @@ struct TrackStateSpace {
   Eigen::VectorXd B;
   Eigen::RowVectorXd C;
   Eigen::Index size() const { return A.rows(); }
+  /// Complex point receptance C (i w I - A)^-1 B (m/N) at frequencies f_hz (Hz, >= 0), by
+  /// a complex LU per frequency; convention e^{+i w t} (a spring k gives 1/k).
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
 };
 
 class ModalTrack;
