@@ -377,6 +377,11 @@ void pickle_results() {
                        &T::dt, &T::rtol, &T::check_rtol, &T::observed_order, &T::output_dt,
                        &T::estimates, &T::trials, &T::rhs_evaluations, &T::wall_time,
                        &T::description);
+  using MT = acc::MultiWheelTargetRun;
+  add_member_pickle<MT>("MultiWheelTargetRun", &MT::result, &MT::accuracy, &MT::error_estimate,
+                        &MT::method, &MT::dt, &MT::rtol, &MT::check_rtol, &MT::observed_order,
+                        &MT::output_dt, &MT::estimates, &MT::trials, &MT::rhs_evaluations,
+                        &MT::wall_time, &MT::description);
   using Ch = acc::Choice;
   add_member_pickle<Ch>("Choice", &Ch::found, &Ch::label, &Ch::method, &Ch::dt, &Ch::rtol,
                         &Ch::peak_force_error, &Ch::error_estimate, &Ch::rhs_evaluations,

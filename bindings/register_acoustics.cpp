@@ -1,6 +1,7 @@
 // Bindings of the acoustics module: bands and levels, standard spectra, contact filters,
 // radiation, the linear wheel/rail model, equivalent roughness and sound power.
 // Conversion and GIL release only.
+#include <sstream>
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -71,6 +72,16 @@ void register_acoustics(py::module_& m) {
       .def_readonly("nominal_hz", &ac::Bands::nominal)
       .def_readonly("fraction", &ac::Bands::fraction)
       .def_property_readonly("size", &ac::Bands::size)
+      .def("__repr__",
+           [](const ac::Bands& b) {
+             std::ostringstream os;
+             os << "Bands(";
+             if (b.fraction == 1) os << "octave, "; else os << "1/" << b.fraction << " octave, ";
+             os << b.size() << " bands";
+             if (b.size() > 0) os << ", " << b.nominal(0) << " to " << b.nominal(b.size() - 1) << " Hz";
+             os << ")";
+             return os.str();
+           })
       .def(py::pickle(
           [](const ac::Bands& b) {
             return py::make_tuple(b.index, b.centre, b.lower, b.upper, b.nominal, b.fraction);

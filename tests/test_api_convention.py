@@ -213,6 +213,9 @@ def samples() -> dict:
                                       mc.TwoLayerTrack.uic60_medium().receptance(
                                           np.geomspace(20, 2000, 40)))
     out["static_solution"] = fe.solve_static()
+    import modalcpp.acoustics as ac
+    out[ac.BandLevels] = ac.band_levels(np.sin(np.arange(4096) * 0.3), 1e4)
+    out[ac.WavelengthSpectrum] = ac.iso3095_limit()
     return out
 
 
@@ -220,6 +223,7 @@ def samples() -> dict:
 NOT_VALUES = {
     "StudyStore": "a handle on a directory of a running study",
     "ModeSet": "the abstract base of Modes and SparseModes (not used directly)",
+    "ArrayView": "a descriptor (the read-only array property of the wrappers), not a value",
 }
 
 
@@ -239,6 +243,11 @@ def _kind(value) -> str:
         return "numeric"
     if isinstance(value, str):
         return "str"
+    if isinstance(value, tuple) and value and all(isinstance(v, np.ndarray) for v in value):
+        # one array per wheel (MultiWheelResult.contact_loss_intervals: the intervals of
+        # each wheel have their own length): the per-wheel form of one numeric quantity
+        kinds = {_kind(v) for v in value}
+        return kinds.pop() if len(kinds) == 1 else "sequence"
     if isinstance(value, (list, tuple)):
         return "sequence"
     if callable(value):
@@ -413,6 +422,9 @@ def test_old_spellings_are_gone(samples):
 
 # ------------------------------------------------------------------ receptances
 RECEPTANCE_PLACES = ["x", "x_force", "dof_out", "dof_in"]
+#: First parameters of free functions that compute a body's receptance
+#: (``acoustics.transfer_receptance(track, f_hz, x, x_force)``, docs/conventions.md)
+BODIES = {"track", "rail", "wheel", "model", "modes"}
 
 
 def test_receptances_take_the_frequency_first_then_where():
@@ -424,6 +436,8 @@ def test_receptances_take_the_frequency_first_then_where():
         for params in signatures(fn):
             checked += 1
             names = [p.name for p in params]
+            if names and names[0] in BODIES and not inspect.ismethod(fn):
+                names = names[1:]  # a free function of a body: the body, then the method's order
             if not names or names[0] != "f_hz":
                 bad.append(f"{where}({', '.join(names)}): the frequency f_hz first")
                 continue

@@ -75,13 +75,16 @@ def test_every_public_python_name_is_in_the_api_reference():
     listed = set(re.findall(r"^   ([\w.]+)$", _api_page(), re.M))
     listed |= set(re.findall(r"^\.\. data:: (\w+)", _api_page(), re.M))
     missing = [n for n in modalcpp.__all__
-               if n not in listed and n not in ("__version__", "accuracy", "examples")]
+               if n not in listed and n not in ("__version__", "accuracy", "examples", "acoustics")]
     assert not missing, f"docs/api/python.rst does not list {missing}"
     import modalcpp.accuracy as acc
     public = [n for n, v in vars(acc).items() if not n.startswith("_") and callable(v)
               and getattr(v, "__module__", "") == acc.__name__]
     missing = [n for n in public if f"accuracy.{n}" not in listed]
     assert not missing, f"docs/api/python.rst does not list accuracy.{missing}"
+    import modalcpp.acoustics as ac
+    missing = [n for n in ac.__all__ if f"acoustics.{n}" not in listed]
+    assert not missing, f"docs/api/python.rst does not list acoustics.{missing}"
 
 
 def test_every_listed_python_name_exists():

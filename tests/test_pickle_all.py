@@ -26,6 +26,7 @@ import pytest
 import scipy.sparse as sp
 
 import modalcpp as mc
+import modalcpp.acoustics as ac
 from modalcpp import _core
 from modalcpp import accuracy as acc
 from modalcpp import study_store
@@ -72,10 +73,6 @@ BASES = {
     _core.QuietStartRow: importlib.import_module("modalcpp.quiet_start").QuietStartRow,
 }
 
-#: Types whose pickling is the other engineers' work on this round (issue 19: the
-#: multi-wheel model becomes an ImpactModel and its result pickles); strict xfail, so
-#: that the merge of that work turns them into failures to remove from here.
-PENDING = {mc.MultiWheelResult: "the multi-wheel rework (issue 19) makes it pickle"}
 
 # ------------------------------------------------------------------ small examples
 T, DT, ODT = 0.004, 2e-6, 1e-5
@@ -181,7 +178,6 @@ EXAMPLES = {
     _core.TwoLayerTrack: lambda: _fit().track,
     _core.TwoLayerTrack.FitResult: _fit,
     _core.FeStaticSolution: lambda: _fe_wheel().solve_static(1e5),
-    _core.FeResidualFlexibility: lambda: _fe_wheel().residual_flexibility_of(),
     _core.accuracy.SeriesDifference: lambda: acc.compare(_result(), _reference().result).force,
     _core.accuracy.Comparison: lambda: acc.compare(_result(), _reference().result),
     _core.accuracy.ReferenceRun: _reference,
@@ -195,8 +191,21 @@ EXAMPLES = {
         _model(), T, [1e-4, 1e-6], reference=_reference(), output_dt=ODT).rows[0],
     _core.accuracy.WorkPrecision: _work_precision,
     _core.accuracy.WorkPrecisionPoint: lambda: _work_precision().points[-1],
-    _core.accuracy.Recommendation: lambda: acc.recommend(_work_precision(), 1e-3),
-    _core.accuracy.Choice: lambda: acc.recommend(_work_precision(), 1e-3).best,
+    _core.accuracy.Recommendation: lambda: _work_precision().recommend(1e-3),
+    _core.accuracy.Choice: lambda: _work_precision().recommend(1e-3).best,
+    _core.accuracy.MultiWheelTargetRun: lambda: acc.simulate_to_accuracy(
+        _multi_wheel(), 0.001, 1e-2, output_dt=ODT),
+    _core.BandLimit: lambda: _core.BandLimit.max_frequency_hz(3000.0),
+    # acoustics (issue 21)
+    ac.Bands: lambda: ac.third_octave_bands(100.0, 1000.0),
+    ac.BandLevels: lambda: ac.band_levels(np.sin(np.arange(4096) * 0.3), 1e4),
+    ac.WavelengthSpectrum: ac.iso3095_limit,
+    _core.WavelengthTable: _core.iso3095_limit,
+    ac.RoughnessSpectrum: lambda: ac.roughness_levels(
+        np.arange(2000) * 1e-3, 1e-6 * np.sin(np.arange(2000) * 2 * np.pi * 1e-3 / 0.05)),
+    _core.HertzPatch: ac.hertz_patch,
+    _core.LinearResponse: lambda: ac.linear_response(_model(), [100.0, 500.0]),
+    ac.SoundPower: lambda: ac.impact_noise(_result(), _model()),
     _core.accuracy.TargetRun: lambda: acc.simulate_to_accuracy(_model(), T, 1e-3,
                                                                 output_dt=ODT),
     _core.accuracy.TargetTrial: lambda: acc.simulate_to_accuracy(
@@ -288,10 +297,7 @@ def test_the_walk_finds_the_types_and_every_one_has_an_example():
 
 def _params():
     for t in sorted(EXAMPLES, key=lambda t: f"{t.__module__}.{t.__qualname__}"):
-        marks = [pytest.mark.xfail(strict=True, reason=PENDING[t], raises=TypeError)] \
-            if t in PENDING else []
-        yield pytest.param(t, id=f"{t.__module__.replace('modalcpp.', '')}.{t.__qualname__}",
-                           marks=marks)
+        yield pytest.param(t, id=f"{t.__module__.replace('modalcpp.', '')}.{t.__qualname__}")
 
 
 @pytest.mark.parametrize("cls", list(_params()))

@@ -234,7 +234,7 @@ def impact_noise_figure(roughness: dict, limit, power, path) -> pathlib.Path:
     a1.set_xlabel("wavelength (mm)")
     a1.set_ylabel("equivalent roughness (dB re 1 um, per 100 m)")
     a1.set_title("20 mrad dipped joint: equivalent roughness", fontsize=10)
-    a1.legend(fontsize=8)
+    a1.legend(fontsize=8, loc="lower left")
     a1.grid(alpha=0.3, which="both")
     for i, (label, p) in enumerate(power.items()):
         f = p.bands.nominal_hz
@@ -243,6 +243,6 @@ def impact_noise_figure(roughness: dict, limit, power, path) -> pathlib.Path:
     a2.set_xlabel("frequency (Hz, one-third-octave bands)")
     a2.set_ylabel("sound power (dB re 1e-12 W)")
     a2.set_title("Default case, 120 km/h: sound power of rail and wheel", fontsize=10)
-    a2.legend(fontsize=7)
+    a2.legend(fontsize=7, loc="lower center")
     a2.grid(alpha=0.3, which="both")
     return save(fig, path)
