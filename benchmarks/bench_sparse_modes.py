@@ -139,10 +139,21 @@ if which.startswith("modalcpp"):
              "t_solves": sum(float(a[1]) for a in lanczos),
              "t_lanczos": sum(float(a[3]) for a in lanczos),
              "t_sturm": float(sturm.group(2)) if sturm else float("nan")}
-else:
+elif which == "eigsh":
     import scipy.sparse.linalg as spla
     t0, c0 = time.perf_counter(), cpu()
     vals, vecs = spla.eigsh(K, k=n_band, M=M, sigma=-1e-3 * w_cut ** 2, which="LM")
+    dt, dc = time.perf_counter() - t0, cpu() - c0
+    lam = np.sort(vals)
+    extra = {}
+else:  # "eigsh+cholmod": ARPACK with scikit-sparse's CHOLMOD factor of K - sigma M as OPinv
+    import scipy.sparse.linalg as spla
+    from sksparse.cholmod import cholesky
+    t0, c0 = time.perf_counter(), cpu()
+    sigma = -1e-3 * w_cut ** 2
+    factor = cholesky((K - sigma * M).tocsc())
+    opinv = spla.LinearOperator(K.shape, matvec=factor, dtype=np.float64)
+    vals, vecs = spla.eigsh(K, k=n_band, M=M, sigma=sigma, which="LM", OPinv=opinv)
     dt, dc = time.perf_counter() - t0, cpu() - c0
     lam = np.sort(vals)
     extra = {}
@@ -152,13 +163,23 @@ print(json.dumps({"time_s": dt, "cpu_s": dc, "peak_kb": peak, "base_kb": base, *
 """
 
 
-def run_child(which, mfile, kfile, w_cut, n_band, out):
+def run_child(which, mfile, kfile, w_cut, n_band, out, pythonpath=None):
     env = dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1", MKL_NUM_THREADS="1")
+    if pythonpath:
+        env["PYTHONPATH"] = pythonpath + os.pathsep + env.get("PYTHONPATH", "")
     proc = subprocess.run([sys.executable, "-c", CHILD, which, mfile, kfile, repr(w_cut),
                            str(n_band), out], capture_output=True, text=True, env=env)
     if proc.returncode != 0:
         raise RuntimeError(f"{which} failed:\n{proc.stderr}")
     return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def have_sksparse() -> bool:
+    try:
+        import sksparse.cholmod  # noqa: F401
+    except ImportError:
+        return False
+    return True
 
 
 def main(argv=None) -> int:
@@ -180,22 +201,45 @@ def main(argv=None) -> int:
     ap.add_argument("--factorizations", nargs="+", choices=["auto", "cholmod", "simplicial"],
                     default=["auto", "simplicial"],
                     help="modalcpp runs (factorization=...); default: auto and simplicial")
+    ap.add_argument("--baselines", nargs="+", choices=["eigsh", "eigsh+cholmod"],
+                    default=["eigsh", "eigsh+cholmod"],
+                    help="scipy runs: eigsh on SuperLU, and eigsh with scikit-sparse's CHOLMOD "
+                         "factor as OPinv (left out, with a note, when scikit-sparse is "
+                         "missing); the first one listed is the ratios' denominator")
+    ap.add_argument("--before", metavar="DIR",
+                    help="also run the modalcpp package found in DIR (e.g. a copy of another "
+                         "build's installed package) with factorization auto, as 'before'")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="rounds of all runs, interleaved; the table gives the least CPU time "
+                         "of each run and the range of the per-round CPU ratios")
     ap.add_argument("--quick", action="store_true", help="2e3-DOF smoke runs")
     args = ap.parse_args(argv)
     sizes = [2e3] if args.quick else [s for s in args.sizes if not (args.skip_1e6 and s > 2e5)]
+    baselines = list(args.baselines)
+    if "eigsh+cholmod" in baselines and not have_sksparse():
+        print("scikit-sparse is missing (pip install '.[bench]'): no eigsh+cholmod baseline")
+        baselines.remove("eigsh+cholmod")
+    if not baselines:
+        ap.error("no baseline to run")
     info = mc.build_info()
     print(f"machine: {machine()}; load average {os.getloadavg()[0]:.1f} at the start")
     print(f"numpy {np.__version__}, scipy {scipy.__version__}, modalcpp {mc.__version__} "
           f"(CHOLMOD {info['cholmod_version'] or 'absent'}, default sparse factorisation: "
-          f"{info['sparse_factorization']}); one thread each")
+          f"{info['sparse_factorization']}; Sturm counts: {info.get('sturm_factorization', 'eigen simplicial LDL^T')}); "
+          f"one thread each; {args.repeat} round(s)")
+    ref = baselines[0]
     print(f"{'model':>8} {'DOFs':>9} {'modes':>6} {'run':>18} {'time (s)':>9} {'t ratio':>8} "
-          f"{'cpu (s)':>8} {'cpu ratio':>9} "
+          f"{'cpu (s)':>8} {'cpu ratio':>9} {'range':>11} "
+          + "".join(f"{'/' + b:>15}" for b in baselines[1:]) +
           f"{'MB':>6} {'mem ratio':>10} {'max rel df':>11} {'shift s':>8} {'solves':>7} "
           f"{'solves s':>9} {'Lanczos s':>10} {'Sturm s':>8}")
-    print("(modalcpp's profile columns are CPU seconds: the factorisation at the shift, the "
-          "number of shift-invert solves and their time, the whole Lanczos run including them, "
-          "the Sturm count at the cut-off)")
+    print(f"(ratios against {ref}; '/x' columns: CPU ratio against baseline x; modalcpp's "
+          "profile columns are CPU seconds: the factorisation at the shift, the number of "
+          "shift-invert solves and their time, the whole Lanczos run including them, the Sturm "
+          "count at the cut-off)")
     runs = [f"modalcpp:{f}" for f in args.factorizations]
+    if args.before:
+        runs.append("before:auto")
     with tempfile.TemporaryDirectory() as tmp:
         for model in args.models:
             w_cut = 2 * np.pi * F_CUT_HZ[model]
@@ -207,38 +251,50 @@ def main(argv=None) -> int:
                 sp.save_npz(mfile, M)
                 sp.save_npz(kfile, K)
                 del M, K
-                results = {}
-                for run in runs:
-                    results[run] = run_child(run, mfile, kfile, w_cut, 0,
-                                             os.path.join(tmp, f"{len(results)}.npy"))
-                    results[run]["lam"] = np.load(os.path.join(tmp, f"{len(results) - 1}.npy"))
-                # eigsh needs k: give it the band size (from modalcpp's Sturm count).
-                n_band = results[runs[0]]["sturm_count"]
-                theirs = run_child("eigsh", mfile, kfile, w_cut, n_band, os.path.join(tmp, "b.npy"))
-                lb = np.load(os.path.join(tmp, "b.npy"))
+                rounds = []  # one dict per round: run -> result
+                n_band = 0
+                for _ in range(args.repeat):
+                    results = {}
+                    for run in runs + baselines:
+                        out = os.path.join(tmp, f"{len(results)}.npy")
+                        path = args.before if run.startswith("before") else None
+                        child = "modalcpp:" + run.split(":")[1] if ":" in run else run
+                        # eigsh needs k: the band size (from modalcpp's Sturm count).
+                        results[run] = run_child(child, mfile, kfile, w_cut, n_band, out, path)
+                        results[run]["lam"] = np.load(out)
+                        if not n_band and "sturm_count" in results[run]:
+                            n_band = results[run]["sturm_count"]
+                    rounds.append(results)
+                best = {run: min((r[run] for r in rounds), key=lambda x: x["cpu_s"])
+                        for run in runs + baselines}
+                theirs = best[ref]
+                lb = theirs["lam"]
                 mem_b = (theirs["peak_kb"] - theirs["base_kb"]) / 1024
-                print(f"{model:>8} {n:>9d} {lb.size:>6d} {'eigsh':>18} {theirs['time_s']:>9.2f} "
-                      f"{1.0:>8.2f} {theirs['cpu_s']:>8.2f} {1.0:>9.2f} {mem_b:>6.0f} "
-                      f"{1.0:>10.2f}", flush=True)
-                for run in runs:
-                    r = results[run]
+                for run in baselines + runs:
+                    r = best[run]
                     la = r["lam"]
                     df = (np.max(np.abs(np.sqrt(la) - np.sqrt(lb)) / np.sqrt(lb))
                           if la.size == lb.size else np.inf)
                     mem_a = (r["peak_kb"] - r["base_kb"]) / 1024
                     mem_ratio = mem_a / mem_b if mem_b > 0 else float("nan")
-                    name = run.split(":")[1]
-                    print(f"{'':>8} {'':>9} {la.size:>6d} {name:>18} {r['time_s']:>9.2f} "
-                          f"{r['time_s'] / theirs['time_s']:>8.2f} {r['cpu_s']:>8.2f} "
-                          f"{r['cpu_s'] / theirs['cpu_s']:>9.2f} {mem_a:>6.0f} "
-                          f"{mem_ratio:>10.2f} {df:>11.1e} {r['t_shift']:>8.2f} "
-                          f"{r['solves']:>7d} {r['t_solves']:>9.2f} {r['t_lanczos']:>10.2f} "
-                          f"{r['t_sturm']:>8.2f}",
-                          flush=True)
-                    print(f"{'':>27} {r['factorization']}; {r['attempts']} attempt(s), "
-                          f"{r['factorizations']} factorisations, max residual "
-                          f"{r['max_residual']:.1e}, max |P^T M P - I| "
-                          f"{r['max_orthogonality_error']:.1e}", flush=True)
+                    per_round = [x[run]["cpu_s"] / x[ref]["cpu_s"] for x in rounds]
+                    span = f"{min(per_round):.2f}-{max(per_round):.2f}"
+                    others = "".join(f"{r['cpu_s'] / best[b]['cpu_s']:>15.2f}" for b in baselines[1:])
+                    name = run.split(":")[0] if run.startswith("before") else run.split(":")[-1]
+                    head = (f"{model:>8} {n:>9d}" if run == ref else f"{'':>8} {'':>9}")
+                    line = (f"{head} {la.size:>6d} {name:>18} {r['time_s']:>9.2f} "
+                            f"{r['time_s'] / theirs['time_s']:>8.2f} {r['cpu_s']:>8.2f} "
+                            f"{r['cpu_s'] / theirs['cpu_s']:>9.2f} {span:>11} {others}"
+                            f"{mem_a:>6.0f} {mem_ratio:>10.2f} {df:>11.1e}")
+                    if run in runs:
+                        line += (f" {r['t_shift']:>8.2f} {r['solves']:>7d} {r['t_solves']:>9.2f} "
+                                 f"{r['t_lanczos']:>10.2f} {r['t_sturm']:>8.2f}")
+                    print(line, flush=True)
+                    if run in runs:
+                        print(f"{'':>27} {r['factorization']}; {r['attempts']} attempt(s), "
+                              f"{r['factorizations']} factorisations, max residual "
+                              f"{r['max_residual']:.1e}, max |P^T M P - I| "
+                              f"{r['max_orthogonality_error']:.1e}", flush=True)
                 print(f"{'':>27} ({model} at {n} DOFs: {time.perf_counter() - started:.0f} s "
                       f"in all; load average {os.getloadavg()[0]:.1f})", flush=True)
     return 0
