@@ -90,6 +90,23 @@ else()
   message(STATUS "modalcpp: CHOLMOD off (MODALCPP_USE_CHOLMOD=OFF)")
 endif()
 
+# MUMPS, sequential (Debian: libmumps-seq-dev): the Sturm counts of sparse band modes, the
+# inertia of the indefinite K - lambda M by its multifrontal LDL^T (BLAS 3 on the fronts).
+# Without it, Eigen's SimplicialLDLT counts. Licence: CeCILL-C (README).
+option(MODALCPP_USE_MUMPS "Use MUMPS (sequential, CeCILL-C) for the Sturm counts of sparse band modes when found" ON)
+set(MODALCPP_MUMPS OFF)   # what this build uses (recorded in the installed package config)
+if(MODALCPP_USE_MUMPS)
+  include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/modalcppMumps.cmake")
+  if(modalcpp_MUMPS_FOUND)
+    set(MODALCPP_MUMPS ON)
+    message(STATUS "modalcpp: MUMPS (${modalcpp_MUMPS_WHERE})")
+  else()
+    message(STATUS "modalcpp: MUMPS not found (libmumps-seq-dev), Sturm counts through Eigen's SimplicialLDLT")
+  endif()
+else()
+  message(STATUS "modalcpp: MUMPS off (MODALCPP_USE_MUMPS=OFF)")
+endif()
+
 # ---------------------------------------------------------------- the library
 # One folder per concept, the same in cpp/src/ and cpp/include/modalcpp/ (docs/architecture.md).
 set(MODALCPP_MODULES core modal contact wheel track excitation impact accuracy io)
@@ -144,6 +161,16 @@ if(MODALCPP_CHOLMOD)
   endforeach()
   target_link_libraries(modalcpp PRIVATE modalcpp::cholmod)
 endif()
+if(MODALCPP_MUMPS)
+  # The same for MUMPS: MODALCPP_HAVE_MUMPS only for the sources that include core/mumps.hpp.
+  foreach(source IN LISTS MODALCPP_SOURCES)
+    file(STRINGS "${source}" _uses_mumps REGEX "^#include \"core/mumps.hpp\"")
+    if(_uses_mumps)
+      set_property(SOURCE "${source}" APPEND PROPERTY COMPILE_DEFINITIONS MODALCPP_HAVE_MUMPS=1)
+    endif()
+  endforeach()
+  target_link_libraries(modalcpp PRIVATE modalcpp::mumps)
+endif()
 target_compile_features(modalcpp PUBLIC cxx_std_17)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(modalcpp PRIVATE -Wall -Wextra -Wpedantic)
@@ -193,5 +220,6 @@ if(MODALCPP_INSTALL)
   install(FILES "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfig.cmake"
                 "${CMAKE_CURRENT_BINARY_DIR}/modalcppConfigVersion.cmake"
                 "${CMAKE_CURRENT_SOURCE_DIR}/cmake/modalcppCholmod.cmake"
+                "${CMAKE_CURRENT_SOURCE_DIR}/cmake/modalcppMumps.cmake"
           DESTINATION ${MODALCPP_CMAKE_DIR})
 endif()

@@ -53,6 +53,9 @@ void register_core(py::module_& m) {
         d["cholmod"] = b.cholmod;
         d["cholmod_version"] = b.cholmod_version;
         d["sparse_factorization"] = b.sparse_factorization;
+        d["mumps"] = b.mumps;
+        d["mumps_version"] = b.mumps_version;
+        d["sturm_factorization"] = b.sturm_factorization;
         return d;
       },
       "What this build was compiled with: a dict of library versions (modalcpp, SUNDIALS "
@@ -60,7 +63,8 @@ void register_core(py::module_& m) {
       "(lapack, blas), the dense eigensolver solve_modes uses and the library serving "
       "LAPACK at run time (lapack_library), whether CHOLMOD is used (cholmod, cholmod_version; "
       "a build with it is GPL-bound) and what factors sparse band modes by default "
-      "(sparse_factorization).");
+      "(sparse_factorization), whether MUMPS is used (mumps, mumps_version; CeCILL-C) and "
+      "what counts the eigenvalues below a cut-off by default (sturm_factorization).");
 
   py::module_ ex = m.def_submodule("examples", "Small systems from the paper and for tests.");
   ex.def("spring_chain", &modalcpp::examples::spring_chain, "masses"_a, "springs"_a);

@@ -175,7 +175,8 @@ void register_modal(py::module_& m) {
          std::optional<double> max_omega, Eigen::Index ncv, double tolerance,
          int max_iterations, int max_attempts, std::optional<double> shift,
          double rigid_tolerance, std::optional<Eigen::VectorXd> start_vector, int slices,
-         const std::string& factorization) {
+         const std::string& factorization, const std::string& sturm_factorization,
+         Eigen::Index block_size) {
         modalcpp::SparseModeOptions o;
         o.count = count;
         o.max_omega = max_omega;
@@ -188,14 +189,23 @@ void register_modal(py::module_& m) {
         o.start_vector = std::move(start_vector);
         o.slices = slices;
         o.factorization = modalcpp::sparse_factorization_from_string(factorization);
+        o.sturm_factorization = modalcpp::sturm_factorization_from_string(sturm_factorization);
+        o.block_size = block_size;
         return modalcpp::solve_band_modes(M, K, o);
       },
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(), "ncv"_a = 0,
       "tolerance"_a = 1e-12, "max_iterations"_a = 1000, "max_attempts"_a = 4,
       "shift"_a = py::none(), "rigid_tolerance"_a = 1e-10, "start_vector"_a = py::none(),
-      "slices"_a = 0, "factorization"_a = "auto", py::call_guard<py::gil_scoped_release>());
-  m.def("count_eigenvalues_below", &modalcpp::count_eigenvalues_below, "M"_a, "K"_a,
-        "lam"_a, py::call_guard<py::gil_scoped_release>());
+      "slices"_a = 0, "factorization"_a = "auto", "sturm_factorization"_a = "auto",
+      "block_size"_a = 0, py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "count_eigenvalues_below",
+      [](const SparseMatrix& M, const SparseMatrix& K, double lam, const std::string& how) {
+        return modalcpp::count_eigenvalues_below(
+            M, K, lam, modalcpp::sturm_factorization_from_string(how));
+      },
+      "M"_a, "K"_a, "lam"_a, "sturm_factorization"_a = "auto",
+      py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "sparse_to_modal",

@@ -15,7 +15,7 @@ extras="${1:-plot}"
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
 missing=()
-for pkg in libeigen3-dev libsundials-dev libspectra-dev libgtest-dev liblapack-dev libopenblas-dev libsuitesparse-dev ccache cmake g++ python3-venv python3-dev; do
+for pkg in libeigen3-dev libsundials-dev libspectra-dev libgtest-dev liblapack-dev libopenblas-dev libsuitesparse-dev libmumps-seq-dev ccache cmake g++ python3-venv python3-dev; do
   case "$pkg" in
     cmake) command -v cmake >/dev/null 2>&1 && continue ;;
     g++) command -v g++ >/dev/null 2>&1 && continue ;;

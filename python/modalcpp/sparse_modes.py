@@ -147,7 +147,8 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
                        tolerance: float = 1e-12, max_iterations: int = 1000,
                        max_attempts: int = 4, shift: float | None = None,
                        start_vector=None, slices: int = 0,
-                       factorization: str = "auto") -> SparseModes:
+                       factorization: str = "auto", sturm_factorization: str = "auto",
+                       block_size: int = 0) -> SparseModes:
     """Band of modes of sparse (scipy.sparse) M (positive definite) and K (semi-definite).
 
     Exactly one of ``count`` (the lowest modes) and ``max_omega`` (rad/s, all modes up to
@@ -159,11 +160,19 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
     supernodal LL^T when this build has it, ``build_info()["cholmod"]``, and the shift lies
     below the spectrum; else Eigen's SimplicialLDLT), ``"cholmod"`` (the same, ValueError
     without CHOLMOD) or ``"simplicial"`` (Eigen's SimplicialLDLT throughout, the reference);
-    ``report.factorization`` says what ran.
+    ``report.factorization`` says what ran. ``sturm_factorization`` picks what counts the
+    eigenvalues below the cut-off (the inertia of ``K - lambda M``): ``"auto"`` (MUMPS's
+    multifrontal LDL^T when this build has it, ``build_info()["mumps"]``, unless
+    ``factorization="simplicial"``; else Eigen's SimplicialLDLT), ``"mumps"`` (ValueError
+    without MUMPS) or ``"simplicial"``; the log says what counted. ``block_size``: vectors
+    per Lanczos step (0: automatic).
     """
-    if not isinstance(factorization, str):
-        raise TypeError("factorization: must be a string, \"auto\", \"cholmod\" or "
-                        f"\"simplicial\", got {type(factorization).__name__}")
+    for name, value in (("factorization", factorization),
+                        ("sturm_factorization", sturm_factorization)):
+        if not isinstance(value, str):
+            raise TypeError(f"{name}: must be a string, \"auto\", \"cholmod\" (factorization), "
+                            f"\"mumps\" (sturm_factorization) or \"simplicial\", got "
+                            f"{type(value).__name__}")
     Ms, Ks = as_csc(M, "M"), as_csc(K, "K")
     c = None if count is None else as_count(count, "count")
     w = None if max_omega is None else as_scalar(max_omega, "max_omega")
@@ -173,11 +182,17 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
         as_count(max_iterations, "max_iterations"), as_count(max_attempts, "max_attempts"),
         None if shift is None else as_scalar(shift, "shift"),
         as_scalar(rigid_tolerance, "rigid_tolerance"), sv, as_count(slices, "slices"),
-        factorization)
+        factorization, sturm_factorization, as_count(block_size, "block_size"))
     return SparseModes(impl)
 
 
-def count_eigenvalues_below(M, K, lam: float) -> int:
+def count_eigenvalues_below(M, K, lam: float, sturm_factorization: str = "auto") -> int:
     """Number of eigenvalues ``omega^2`` of ``K phi = omega^2 M phi`` below ``lam`` (rad^2/s^2),
-    from the inertia of ``K - lam M`` (Sturm sequence)."""
-    return int(_core.count_eigenvalues_below(as_csc(M, "M"), as_csc(K, "K"), as_scalar(lam, "lam")))
+    from the inertia of ``K - lam M`` (Sturm sequence), by MUMPS's or Eigen's LDL^T as
+    ``sturm_factorization`` says (``"auto"``: MUMPS when built with it, ``"mumps"``,
+    ``"simplicial"``)."""
+    if not isinstance(sturm_factorization, str):
+        raise TypeError("sturm_factorization: must be a string, \"auto\", \"mumps\" or "
+                        f"\"simplicial\", got {type(sturm_factorization).__name__}")
+    return int(_core.count_eigenvalues_below(as_csc(M, "M"), as_csc(K, "K"), as_scalar(lam, "lam"),
+                                             sturm_factorization))

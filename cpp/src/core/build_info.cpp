@@ -8,6 +8,7 @@
 
 #include "core/cholmod.hpp"
 #include "core/lapack.hpp"
+#include "core/mumps.hpp"
 #include "modalcpp/core/version.hpp"
 
 #if defined(MODALCPP_HAVE_LAPACK) && defined(__GLIBC__)
@@ -68,6 +69,13 @@ BuildInfo build_info() {
   b.sparse_factorization = "cholmod supernodal LL^T";
 #else
   b.sparse_factorization = "eigen simplicial LDL^T";
+#endif
+#if defined(MODALCPP_HAVE_MUMPS)
+  b.mumps = true;
+  b.mumps_version = MUMPS_VERSION;
+  b.sturm_factorization = "mumps multifrontal LDL^T";
+#else
+  b.sturm_factorization = "eigen simplicial LDL^T";
 #endif
   return b;
 }

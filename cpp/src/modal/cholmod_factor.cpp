@@ -110,12 +110,12 @@ double CholmodFactor::min_pivot() const {
   return least;
 }
 
-void CholmodFactor::solve(const double* x, double* y) const {
+void CholmodFactor::solve(const double* x, double* y, int columns) const {
   cholmod_common* c = analysis_.common();
   cholmod_dense b{};
   b.nrow = factor_->n;
-  b.ncol = 1;
-  b.nzmax = factor_->n;
+  b.ncol = static_cast<std::size_t>(columns);
+  b.nzmax = factor_->n * static_cast<std::size_t>(columns);
   b.d = factor_->n;
   b.x = const_cast<double*>(x);
   b.z = nullptr;
@@ -124,7 +124,7 @@ void CholmodFactor::solve(const double* x, double* y) const {
   if (!cholmod_solve2(CHOLMOD_A, factor_, &b, nullptr, &x_, nullptr, &y_, &e_, c)) {
     fail("solve", *c);
   }
-  std::memcpy(y, x_->x, factor_->n * sizeof(double));
+  std::memcpy(y, x_->x, factor_->n * static_cast<std::size_t>(columns) * sizeof(double));
 }
 
 }  // namespace modalcpp::detail

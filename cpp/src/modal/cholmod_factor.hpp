@@ -40,8 +40,9 @@ class CholmodFactor {
   bool positive_definite() const { return positive_definite_; }
   // min_i L_ii^2: the smallest pivot (the D of the equivalent LDL^T).
   double min_pivot() const;
-  // y = A^-1 x (length n each, may not alias).
-  void solve(const double* x, double* y) const;
+  // y = A^-1 x for `columns` right-hand sides (n x columns each, column-major, may not
+  // alias); several at once use CHOLMOD's supernodal block solves (BLAS 3).
+  void solve(const double* x, double* y, int columns = 1) const;
 
  private:
   CholmodAnalysis& analysis_;

@@ -1,17 +1,13 @@
 #pragma once
 // Internal: the pieces of shift-invert Lanczos for band modes. Shared by the sparse band-mode
-// solver (sparse_modes.cpp) and the dense band path (dense_lanczos_band.cpp): the
-// M-orthonormal set of modes found (FoundSet), the Ritz pairs of one run (LanczosResult),
-// seeded start vectors, the sign convention (also solve_modes'), the log's clocks. The
-// sparse solver's Spectra run in generalised shift-invert mode (DeflatedShiftInvert,
-// run_lanczos); the dense path runs Spectra in standard form instead (its M products are
-// dense, and the generalised mode takes several per step for its M inner products).
+// solver (sparse_modes.cpp, its Lanczos runs in sparse_lanczos.hpp) and the dense band path
+// (dense_lanczos_band.cpp): the M-orthonormal set of modes found (FoundSet), the Ritz pairs
+// of one run (LanczosResult), seeded start vectors, the sign convention (also solve_modes'),
+// the log's clocks.
 //
-// `Mass` is SparseMatrix or Eigen::MatrixXd (anything with M * v); `Factor` has sigma(),
-// rows() and solve(const double* x, double* y) (y = (K - sigma M)^-1 x).
+// `Mass` is SparseMatrix or Eigen::MatrixXd (anything with M * v).
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -109,77 +105,11 @@ struct FoundSet {
   }
 };
 
-// y = Q (K - sigma M)^-1 x with Q = I - X X^T M the M-orthogonal projector away from the
-// modes already found (deflation; Q = I when X is empty). Spectra forms x = M v itself.
-template <class Factor, class Mass>
-class DeflatedShiftInvert {
- public:
-  using Scalar = double;
-  DeflatedShiftInvert(const Factor& factor, const Mass& M, const Eigen::MatrixXd& X)
-      : factor_(factor), M_(M), X_(X) {}
-  Eigen::Index rows() const { return factor_.rows(); }
-  Eigen::Index cols() const { return factor_.rows(); }
-  void set_shift(double sigma) {
-    if (sigma != factor_.sigma()) throw SolverError("internal: shift does not match factor");
-  }
-  void perform_op(const double* x_in, double* y_out) const {
-    const double cpu0 = thread_cpu_seconds();
-    factor_.solve(x_in, y_out);
-    solve_cpu_ += thread_cpu_seconds() - cpu0;
-    if (X_.cols() == 0) return;
-    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
-    const Eigen::VectorXd My = M_ * y;
-    y -= X_ * (X_.transpose() * My);
-  }
-
-  // CPU time spent in the factor's solves (the rest of the Lanczos time is Spectra's).
-  double solve_cpu() const { return solve_cpu_; }
-
- private:
-  const Factor& factor_;
-  const Mass& M_;
-  const Eigen::MatrixXd& X_;
-  mutable double solve_cpu_ = 0.0;
-};
-
 struct LanczosResult {
   Eigen::VectorXd lambda;
   Eigen::MatrixXd vectors;
   bool converged = false;
   std::string note;
 };
-
-// One Spectra shift-invert run at factor.sigma() for the nev eigenvalues nearest above it,
-// deflated against the M-orthonormal columns of `deflate`, from `start`. BOp is Spectra's
-// product with M (SparseSymMatProd or DenseSymMatProd). Spectra's exceptions become a note.
-template <class BOp, class Factor, class Mass>
-LanczosResult run_lanczos(const Factor& factor, const Mass& M, const Eigen::MatrixXd& deflate,
-                          Eigen::Index nev, Eigen::Index ncv, Eigen::VectorXd start,
-                          int max_iterations, double tolerance) {
-  LanczosResult r;
-  DeflatedShiftInvert<Factor, Mass> op(factor, M, deflate);
-  BOp bop(M);
-  if (deflate.cols() > 0) start -= deflate * (deflate.transpose() * (M * start));
-  try {
-    Spectra::SymGEigsShiftSolver<DeflatedShiftInvert<Factor, Mass>, BOp,
-                                 Spectra::GEigsMode::ShiftInvert>
-        eigs(op, bop, nev, ncv, factor.sigma());
-    eigs.init(start.data());
-    const Stopwatch watch;
-    eigs.compute(Spectra::SortRule::LargestMagn, max_iterations, tolerance,
-                 Spectra::SortRule::SmallestAlge);
-    r.converged = eigs.info() == Spectra::CompInfo::Successful;
-    r.lambda = eigs.eigenvalues();
-    r.vectors = eigs.eigenvectors();
-    std::ostringstream s;
-    s << r.lambda.size() << " of " << nev << " Ritz pairs converged in "
-      << eigs.num_iterations() << " restarts, " << eigs.num_operations() << " solves (cpu "
-      << fmt(op.solve_cpu()) << " s), " << watch.elapsed();
-    r.note = s.str();
-  } catch (const std::exception& e) {
-    r.note = std::string("Spectra failed: ") + e.what();
-  }
-  return r;
-}
 
 }  // namespace modalcpp::detail

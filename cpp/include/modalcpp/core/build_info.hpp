@@ -32,6 +32,13 @@ struct BuildInfo {
   // What factors K - sigma M for solve_band_modes by default: "cholmod supernodal LL^T"
   // or "eigen simplicial LDL^T" (SparseSolveReport::factorization says what ran).
   std::string sparse_factorization;
+  // Built with MUMPS (sequential; CMake option MODALCPP_USE_MUMPS, on when found; licence
+  // CeCILL-C), and its version, e.g. "5.5.1" (empty without it).
+  bool mumps = false;
+  std::string mumps_version;
+  // What counts the eigenvalues below a cut-off (the inertia of K - lambda M) for
+  // solve_band_modes by default: "mumps multifrontal LDL^T" or "eigen simplicial LDL^T".
+  std::string sturm_factorization;
 };
 
 BuildInfo build_info();

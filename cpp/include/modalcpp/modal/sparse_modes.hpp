@@ -1,6 +1,6 @@
 #pragma once
 // A band of modes of a large sparse model, K phi = omega^2 M phi, by shift-invert Lanczos
-// (Spectra's SymGEigsShiftSolver) on a symmetric LDL^T factorisation of K - sigma M, with an
+// (modalcpp's thick-restart block Lanczos) on a factorisation of K - sigma M, with an
 // independent count of the eigenvalues below the cut-off (Sturm sequence: the inertia of
 // K - lambda_c M) so that no mode of the band is missed.
 #include <Eigen/Core>
@@ -18,13 +18,24 @@ namespace modalcpp {
 // LL^T when this build has it (build_info().cholmod) and the shift lies below the spectrum
 // (K - sigma M positive definite, the default shifts), else Eigen's SimplicialLDLT.
 // cholmod: the same, or InvalidArgument("factorization: ...") in a build without CHOLMOD.
-// simplicial: Eigen's SimplicialLDLT for everything (the reference path). The Sturm counts
-// (the inertia of K - lambda M inside the spectrum) always use Eigen's SimplicialLDLT:
-// CHOLMOD's supernodal factor is LL^T only, and its simplicial LDL^T is slower than Eigen's.
+// simplicial: Eigen's SimplicialLDLT for everything (the reference path; the Sturm counts
+// too unless sturm_factorization says otherwise). CHOLMOD's supernodal factor is LL^T
+// only (its simplicial LDL^T is slower than Eigen's), so it never counts: see
+// SturmFactorization.
 enum class SparseFactorization { automatic, cholmod, simplicial };
 
 // "auto", "cholmod" or "simplicial"; InvalidArgument("factorization: ...") otherwise.
 SparseFactorization sparse_factorization_from_string(const std::string& name);
+
+// What counts the eigenvalues below lambda (the inertia of the indefinite K - lambda M, its
+// negative pivots) for the Sturm checks. automatic: MUMPS's multifrontal LDL^T when this
+// build has it (build_info().mumps) and the solves are not factorization = simplicial, else
+// Eigen's SimplicialLDLT. mumps: MUMPS, or InvalidArgument("sturm_factorization: ...") in a
+// build without it. simplicial: Eigen's SimplicialLDLT.
+enum class SturmFactorization { automatic, mumps, simplicial };
+
+// "auto", "mumps" or "simplicial"; InvalidArgument("sturm_factorization: ...") otherwise.
+SturmFactorization sturm_factorization_from_string(const std::string& name);
 
 struct SparseModeOptions {
   // Exactly one of the two must be set.
@@ -33,8 +44,10 @@ struct SparseModeOptions {
   // Lanczos basis size of the first attempt; 0: automatic, max(2 nev + 1, nev + 20),
   // capped at n. A retry doubles it (see max_attempts).
   Eigen::Index ncv = 0;
-  double tolerance = 1e-12;   // Spectra's relative tolerance on the Ritz values
-  int max_iterations = 1000;  // Spectra restarts per attempt
+  double tolerance = 1e-12;   // relative tolerance on the Ritz values of the Lanczos runs
+  int max_iterations = 1000;  // Lanczos restarts per attempt
+  // Vectors per Lanczos step (block Lanczos: one multi-RHS solve per step); 0: automatic.
+  Eigen::Index block_size = 0;
   // Solves allowed before SolverError: the first, then retries with a larger basis and
   // then with more shifts (spectrum slicing) while the Sturm count disagrees.
   int max_attempts = 4;
@@ -54,6 +67,7 @@ struct SparseModeOptions {
   // vector, so results are reproducible. Retries always use their own seeded vectors.
   std::optional<Eigen::VectorXd> start_vector;
   SparseFactorization factorization = SparseFactorization::automatic;
+  SturmFactorization sturm_factorization = SturmFactorization::automatic;
 };
 
 // What the solver did, for the user to read (and for tests to check).
@@ -67,8 +81,11 @@ struct SparseSolveReport {
   // What factored the shift-invert solves: "cholmod supernodal LL^T", "eigen simplicial
   // LDL^T", or both joined by " + " (a shift where K - sigma M was not positive definite);
   // "dense" when the band came from a dense solve; empty when no solve was needed. Sturm
-  // counts: Eigen's LDL^T always.
+  // counts: see sturm_factorization.
   std::string factorization;
+  // What counted the eigenvalues below the cut-off: "mumps multifrontal LDL^T" or "eigen
+  // simplicial LDL^T" (empty when no count was made).
+  std::string sturm_factorization;
   double max_residual = 0.0;      // max_k ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||)
   double max_orthogonality_error = 0.0;  // max |P^T M P - I|
   std::string log;                // one line per attempt: what was done and why
@@ -121,9 +138,11 @@ SparseModes solve_band_modes(const SparseMatrix& mass, const SparseMatrix& stiff
                              const SparseModeOptions& options);
 
 // Number of eigenvalues of K phi = lambda M phi strictly below lambda (Sturm sequence
-// property: the number of negative pivots of the LDL^T factorisation of K - lambda M).
+// property: the number of negative pivots of the LDL^T factorisation of K - lambda M, by
+// MUMPS or Eigen as `how` says; automatic: MUMPS when built with it).
 // SolverError if K - lambda M is numerically singular (lambda is an eigenvalue: move it).
 Eigen::Index count_eigenvalues_below(const SparseMatrix& mass, const SparseMatrix& stiffness,
-                                     double lambda);
+                                     double lambda,
+                                     SturmFactorization how = SturmFactorization::automatic);
 
 }  // namespace modalcpp
