@@ -334,3 +334,44 @@ def test_bad_input_errors_do_not_depend_on_the_factorization(factorization):
     Mr, Kr = ring(40, 10.0)
     with pytest.raises(ValueError, match="^K: must be positive semi-definite"):
         solve_sparse_modes(Mr, Kr - 30.0 * Mr, count=3, factorization=factorization)
+
+
+def test_sturm_counts_by_mumps_and_eigen_equal_scipy_eigh():
+    """The inertia of K - lam M by MUMPS's LDL^T (when built) and Eigen's, against the number
+    of eigenvalues below lam from LAPACK's dense eigh (free-free: K singular; consistent
+    mass; degenerate pairs)."""
+    info = mc.build_info()
+    assert isinstance(info["mumps"], bool)
+    assert bool(info["mumps_version"]) is info["mumps"]
+    assert info["sturm_factorization"] == ("mumps multifrontal LDL^T" if info["mumps"]
+                                           else SIMPLICIAL)
+    hows = ["simplicial", "auto"] + (["mumps"] if info["mumps"] else [])
+    for M, K in (lattice(9, 7), bar(120), ring(90, 0.0), membrane(14)):
+        lam = sla.eigh(K.toarray(), M.toarray(), eigvals_only=True)
+        span = lam[-1] - lam[0]
+        for j in range(1, lam.size, 11):
+            if lam[j] - lam[j - 1] <= 1e-9 * span:
+                continue
+            probe = 0.5 * (lam[j - 1] + lam[j])
+            for how in hows:
+                assert count_eigenvalues_below(M, K, probe, sturm_factorization=how) == j, (how, j)
+    if not info["mumps"]:
+        with pytest.raises(ValueError, match='^sturm_factorization: "mumps" needs a build with MUMPS'):
+            count_eigenvalues_below(M, K, 1.0, sturm_factorization="mumps")
+    with pytest.raises(ValueError, match='^sturm_factorization: must be "auto", "mumps" or '
+                                         '"simplicial"'):
+        solve_sparse_modes(M, K, count=4, sturm_factorization="ldlt")
+    with pytest.raises(TypeError, match="^sturm_factorization: must be a string"):
+        solve_sparse_modes(M, K, count=4, sturm_factorization=2)
+
+
+@pytest.mark.parametrize("block_size", [1, 3, 6])
+def test_block_sizes_match_scipy_eigh(block_size):
+    """Every Lanczos block size gives LAPACK's band (free-free lattice, 3 rigid modes)."""
+    M, K = lattice(16, 12)
+    lam_ref, vec_ref = dense_reference(M, K, 31)
+    cut = np.sqrt(0.5 * (lam_ref[29] + lam_ref[30]))
+    modes = solve_sparse_modes(M, K, max_omega=cut, block_size=block_size)
+    compare(modes, lam_ref[:30], vec_ref[:, :30], M)
+    with pytest.raises(ValueError, match="^block_size: must lie in 0..64"):
+        solve_sparse_modes(M, K, count=30, block_size=65)

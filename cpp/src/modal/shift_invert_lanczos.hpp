@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "modalcpp/core/errors.hpp"
@@ -72,9 +73,18 @@ struct FoundSet {
   // Adds the columns of V (blocked: two passes of block M-orthogonalisation against the
   // set, then Cholesky-QR twice within the block, so column j stays a combination of
   // columns <= j and keeps its Ritz value). Falls back to add() one by one when the block
-  // is (nearly) dependent. Returns the number added.
-  Eigen::Index add_block(const Mass& M, Eigen::MatrixXd V, const Eigen::VectorXd& lam) {
+  // is (nearly) dependent. Returns the number added. `orthonormal`: the columns are
+  // M-orthonormal already (a Lanczos run's Ritz vectors, from its M-orthonormal basis), so
+  // into an empty set they go as they are (the final Rayleigh-Ritz step makes the modes
+  // exactly M-orthonormal in any case).
+  Eigen::Index add_block(const Mass& M, Eigen::MatrixXd V, const Eigen::VectorXd& lam,
+                         bool orthonormal = false) {
     if (V.cols() == 0) return 0;
+    if (orthonormal && X.cols() == 0) {
+      X = std::move(V);
+      lambda.assign(lam.data(), lam.data() + lam.size());
+      return X.cols();
+    }
     for (int pass = 0; pass < 2 && X.cols() > 0; ++pass) {
       const Eigen::MatrixXd MV = M * V;
       V -= X * (X.transpose() * MV);

@@ -62,8 +62,16 @@ BandSolver::BandSolver(const SparseMatrix& M, const SparseMatrix& K, const Spars
       band_known_(o.max_omega.has_value()),
       ncv_last_(o.ncv) {}
 
-// Vectors per Lanczos step: 0 (automatic) is 1.
-Index BandSolver::block_size() const { return o_.block_size > 0 ? o_.block_size : 1; }
+// Vectors per Lanczos step. Automatic: 8 (multi-RHS solves and BLAS 3 Gram-Schmidt; 1e5
+// DOFs measured 25-37 % less CPU time than 1, docs/large_models.md), but 1 for `count`
+// without a shift: its default shift (-1e-8 max K_ii / M_ii) puts the rigid modes' 1/|sigma|
+// some 1e4 times above the band's, and the block method's Ritz values then stagnate at
+// that round-off (measured: 7 of 31 converged in 1000 restarts on the free lattice), where
+// single-vector Lanczos converges.
+Index BandSolver::block_size() const {
+  if (o_.block_size > 0) return o_.block_size;
+  return band_mode_ || o_.shift ? 8 : 1;
+}
 
 // Sturm count with a singular (eigenvalue-hitting) lambda moved up slightly.
 Index BandSolver::sturm(double& lambda) {
@@ -176,7 +184,7 @@ void BandSolver::plain_attempt(Index missing_total) {
   LanczosResult r = run_lanczos(*f0_, M_, found_.X, nev, ncv, start, o_.max_iterations,
                                 o_.tolerance, block_size(), static_cast<std::uint64_t>(attempt_));
   methods_.add(f0_->method());
-  found_.add_block(M_, r.vectors, r.lambda);
+  found_.add_block(M_, r.vectors, r.lambda, /*orthonormal=*/true);
   ncv_last_ = ncv;
   shifts_.push_back(sigma_);
   log_ << "shift " << fmt(sigma_) << ", nev " << nev << ", ncv " << ncv

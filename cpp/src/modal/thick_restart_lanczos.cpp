@@ -228,7 +228,10 @@ ThickRestartResult thick_restart_lanczos(const LanczosOperator& op, const Matrix
     }
     ++out.restarts;
     // Thick restart: keep the k Ritz vectors of largest |theta| and the residual block.
-    const Index k = std::min(mm - b, nev + (mm - nev) / 2);
+    // Half of the unwanted room kept (Wu and Simon's choice for a basis about twice nev),
+    // but room for at least 6 new blocks: a block Krylov space grows by one degree per
+    // block, and too few per cycle stagnate.
+    const Index k = std::min(mm - b, std::max(nev, std::min(nev + (mm - nev) / 2, mm - 6 * b)));
     MatrixXd Yk(mm, k);
     for (Index j = 0; j < k; ++j) Yk.col(j) = es.eigenvectors().col(order[static_cast<std::size_t>(j)]);
     constexpr Index panel = 2048;  // rows at a time: V_k = V Y_k in place, BLAS 3

@@ -129,25 +129,31 @@ TEST(SparseSturm, OptionAndBuildInfo) {
   }
 }
 
-// Every block size gives the dense solver's band: frequencies to 1e-10, M-orthonormal
-// shapes, small residuals (free-free with rigid modes, and degenerate pairs).
+// Every block size gives the dense solver's band (max_omega between the 31st and 32nd
+// frequencies): frequencies to 1e-10, M-orthonormal shapes, small residuals (free-free with
+// rigid modes, and degenerate pairs).
 TEST(SparseSturm, BlockSizesGiveTheDenseBand) {
   const Model lattice = sparse_models::free_lattice(20, 15);  // 600 DOFs, 3 rigid
   const Model ring = sparse_models::ring(400, 50.0);          // degenerate pairs
   for (const Model* md : {&lattice, &ring}) {
-    const VectorXd lam = dense_eigenvalues(*md);
     const Index want = 31;
-    for (Index block : {1, 2, 3, 4, 8}) {
+    ModeSelection sel;
+    sel.count = want;
+    const Modes d = solve_modes(MatrixXd(md->M), MatrixXd(md->K), sel);  // dense, LAPACK
+    sel.count = want + 1;
+    const Modes d1 = solve_modes(MatrixXd(md->M), MatrixXd(md->K), sel);
+    for (Index block : {0, 1, 2, 3, 4, 8}) {
       SparseModeOptions o;
-      o.count = want;
+      o.max_omega = 0.5 * (d1.omega()[want - 1] + d1.omega()[want]);
       o.block_size = block;
       const SparseModes s = solve_band_modes(md->M, md->K, o);
       SCOPED_TRACE("block " + std::to_string(block) + "\n" + s.report().log);
       ASSERT_EQ(s.count(), want);
       for (Index k = 0; k < want; ++k) {
-        const double ref = std::sqrt(std::max(lam[k], 0.0));
-        if (ref < 1e-6) {
+        const double ref = d.omega()[k];
+        if (d.is_rigid()[k]) {
           EXPECT_EQ(s.omega()[k], 0.0);
+          EXPECT_TRUE(s.is_rigid()[k]);
         } else {
           EXPECT_NEAR(s.omega()[k], ref, 1e-10 * ref) << "mode " << k;
         }
