@@ -130,7 +130,7 @@ if which.startswith("modalcpp"):
     num = r"([0-9.e+-]+)"
     shift = re.search(r"^shift [^:]*: [^,]*, " + num + r" s \(cpu " + num, log, re.M)
     lanczos = re.findall(r"([0-9]+) solves \(cpu " + num + r" s\), " + num + r" s \(cpu " + num, log)
-    sturm = re.search(r"simplicial LDL\^T, " + num + r" s \(cpu " + num, log)
+    sturm = re.search(r"^Sturm count: [^\n]*LDL\^T, " + num + r" s \(cpu " + num, log, re.M)
     extra = {"attempts": r.attempts, "factorizations": r.factorizations,
              "factorization": r.factorization, "sturm_count": r.sturm_count,
              "max_residual": r.max_residual, "max_orthogonality_error": r.max_orthogonality_error,

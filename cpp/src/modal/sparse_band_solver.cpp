@@ -63,14 +63,15 @@ BandSolver::BandSolver(const SparseMatrix& M, const SparseMatrix& K, const Spars
       ncv_last_(o.ncv) {}
 
 // Vectors per Lanczos step. Automatic: 8 (multi-RHS solves and BLAS 3 Gram-Schmidt; 1e5
-// DOFs measured 25-37 % less CPU time than 1, docs/large_models.md), but 1 for `count`
-// without a shift: its default shift (-1e-8 max K_ii / M_ii) puts the rigid modes' 1/|sigma|
-// some 1e4 times above the band's, and the block method's Ritz values then stagnate at
-// that round-off (measured: 7 of 31 converged in 1000 restarts on the free lattice), where
-// single-vector Lanczos converges.
+// DOFs measured 25-37 % less CPU time than 1, docs/large_models.md) for a band whose shift
+// lies at least 5e-4 of the cut-off below 0 (the default: 1e-3), else 1. A shift much
+// closer to 0 (`count`'s default, -1e-8 max K_ii / M_ii, or a small user shift) puts the
+// rigid modes' 1 / |sigma| 1e4 times or more above the band's, and the block method's Ritz
+// values then stagnate at that round-off (measured: 7 of 31 converged in 1000 restarts on
+// the free lattice), where single-vector Lanczos converges.
 Index BandSolver::block_size() const {
   if (o_.block_size > 0) return o_.block_size;
-  return band_mode_ || o_.shift ? 8 : 1;
+  return band_mode_ && std::abs(sigma_) >= 5e-4 * cutoff_ ? 8 : 1;
 }
 
 // Sturm count with a singular (eigenvalue-hitting) lambda moved up slightly.

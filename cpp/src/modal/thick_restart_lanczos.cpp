@@ -171,7 +171,10 @@ ThickRestartResult thick_restart_lanczos(const LanczosOperator& op, const Matrix
   MatrixXd W(n, b), BW, C, R;
   VectorXd norm0;
   W.col(0) = start;
-  for (Index i = 1; i < b; ++i) W.col(i) = seeded_vector(n, seed++);
+  // The block's other columns: the start vector times seeded vectors, entry by entry, so
+  // that the start block lies where the start vector does (a start vector that leaves a
+  // part of the model out leaves it out of the block too, as in single-vector Lanczos).
+  for (Index i = 1; i < b; ++i) W.col(i) = start.cwiseProduct(seeded_vector(n, seed++));
   orthogonalise(op, locked, V.leftCols(0), W, BW, C, norm0);
   out.replaced += normalise(op, locked, V.leftCols(0), W, BW, R, norm0, seed);
   V.leftCols(b) = W;

@@ -65,8 +65,9 @@ struct ThickRestartResult {
 };
 
 // The nev eigenpairs of largest |theta| of OP, in the B-orthogonal complement of the
-// B-orthonormal columns of `locked` (deflation), from the Krylov space of `start` (n x 1:
-// the first column of the start block; the others are seeded vectors).
+// B-orthonormal columns of `locked` (deflation), from the block Krylov space of a start
+// block whose first column is `start` and whose others are `start` times seeded vectors,
+// entry by entry (zero where `start` is zero).
 ThickRestartResult thick_restart_lanczos(const LanczosOperator& op, const Eigen::MatrixXd& locked,
                                          const Eigen::VectorXd& start,
                                          const ThickRestartSettings& settings);

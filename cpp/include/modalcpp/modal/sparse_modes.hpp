@@ -47,8 +47,8 @@ struct SparseModeOptions {
   double tolerance = 1e-12;   // relative tolerance on the Ritz values of the Lanczos runs
   int max_iterations = 1000;  // Lanczos restarts per attempt
   // Vectors per Lanczos step (block Lanczos: one multi-RHS solve per step), 0..64; 0:
-  // automatic, 8, or 1 for `count` without a `shift` (its tiny default shift makes block
-  // runs stagnate).
+  // automatic, 8 for max_omega with a shift at least 5e-4 max_omega^2 below 0 (the
+  // default), else 1 (a shift much closer to 0 than the band makes block runs stagnate).
   Eigen::Index block_size = 0;
   // Solves allowed before SolverError: the first, then retries with a larger basis and
   // then with more shifts (spectrum slicing) while the Sturm count disagrees.
