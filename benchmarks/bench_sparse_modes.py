@@ -1,8 +1,10 @@
-"""Sparse band modes: modalcpp (Spectra shift-invert Lanczos with a Sturm count) against
-scipy.sparse.linalg.eigsh(M=..., sigma=..., which="LM") (ARPACK on a SuperLU factorisation)
-on the same matrices, as ratios; modalcpp both with CHOLMOD's supernodal LL^T (when the
-build has it, build_info()["cholmod"]) and with Eigen's SimplicialLDLT (the fallback,
-factorization="simplicial"), so before and after are measured in the same run.
+"""Sparse band modes: modalcpp (its thick-restart block Lanczos in shift-invert mode with a
+Sturm count) against scipy.sparse.linalg.eigsh(M=..., sigma=..., which="LM") on the same
+matrices, as CPU-time ratios, with two baselines: ARPACK on a SuperLU factorisation (plain
+eigsh) and ARPACK with scikit-sparse's CHOLMOD factor as OPinv ("eigsh+cholmod", the `bench`
+extra); modalcpp with CHOLMOD's supernodal LL^T (when the build has it,
+build_info()["cholmod"]) and with Eigen's SimplicialLDLT (factorization="simplicial"), and
+optionally another build's package (--before DIR), so before and after come from one run.
 
     python benchmarks/bench_sparse_modes.py [--sizes 1e4 1e5 1e6] [--skip-1e6]
         [--models plate membrane] [--factorizations auto simplicial] [--quick]
