@@ -47,6 +47,8 @@ def test_round_trip_equivalent_roughness_and_linear_force(wavelength):
     model, res, start = harmonic_run(wavelength)
     assert res.contact_loss_intervals.shape == (0, 2)
     eq = ac.equivalent_roughness(res, model, start_time=start)
+    method = res.equivalent_roughness(model, start_time=start)  # the result's method: the same
+    np.testing.assert_array_equal(method.level_db, eq.level_db)
     k = int(np.argmin(np.abs(np.log(eq.wavelength / wavelength))))
     target = 20 * np.log10(1 / np.sqrt(2))
     err_r = eq.level_db[k] - target

@@ -94,6 +94,37 @@ class ImpactResult:
         low-frequency peak that loads the sleepers and ballast)."""
         return self._impl.low_pass_peak(as_scalar(cutoff_hz, "cutoff_hz"))
 
+    def equivalent_roughness(self, model, *, per_length: float | None = None,
+                             start_time: float = 0.0, accept_loss_of_contact: bool = False):
+        """The equivalent roughness of this run on ``model`` (the model that made it).
+
+        The contact force spectrum times the total receptance of the model's linear wheel,
+        rail and contact, in one-third-octave wavelength bands (dB re 1 um); the same as
+        :func:`modalcpp.acoustics.equivalent_roughness` ``(self, model, ...)``, which
+        documents the method and its sources.
+
+        Parameters
+        ----------
+        model : ImpactModel
+            The model that made this result (its wheel, track, contact, load and speed).
+        per_length : float, optional
+            Track length (m) to spread the event's energy over (e.g. 100 m for CNOSSOS-EU's
+            impact roughness per joint); default: the mean square over the record.
+        start_time : float, default 0.0
+            Start of the analysed record (s).
+        accept_loss_of_contact : bool, default False
+            Analyse a run that lost contact (the linear model does not hold there).
+
+        Returns
+        -------
+        RoughnessSpectrum
+            Wavelength bands (m, longest first) and levels (dB re 1 um).
+        """
+        from . import acoustics
+        return acoustics.equivalent_roughness(self, model, per_length=per_length,
+                                              start_time=start_time,
+                                              accept_loss_of_contact=accept_loss_of_contact)
+
     def stats_dict(self) -> dict:
         """The solver statistics as a dict (``stats``'s fields)."""
         return {k: getattr(self.stats, k) for k in _STATS_KEYS}
