@@ -129,6 +129,12 @@ else()
   add_library(modalcpp ${MODALCPP_SOURCES})
 endif()
 add_library(modalcpp::modalcpp ALIAS modalcpp)
+# A unity build of the library (its sources compiled 8 to a translation unit): much faster
+# clean builds, e.g. the sanitizer stage of CI (scripts/sanitize.sh). Off by default.
+option(MODALCPP_UNITY_BUILD "Compile the library as a unity build (batches of 8 sources)" OFF)
+if(MODALCPP_UNITY_BUILD)
+  set_target_properties(modalcpp PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 target_include_directories(modalcpp PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

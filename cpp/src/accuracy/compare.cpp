@@ -8,12 +8,12 @@
 #include "accuracy/internal.hpp"
 #include "modalcpp/accuracy.hpp"
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp::accuracy {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double relative(double abs_value, double scale) {
   if (abs_value == 0.0) return 0.0;

@@ -9,12 +9,12 @@
 #include "modalcpp/accuracy.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/core/constants.hpp"
 
 namespace modalcpp::accuracy {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 using detail::fmt;
 
 const char* method_name(CvodeVariant v) {

@@ -15,7 +15,6 @@
 namespace modalcpp {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 using cplx = std::complex<double>;
 
 // The first |z| along the direction e^{i theta} (Re < 0) where |R| exceeds 1: scan

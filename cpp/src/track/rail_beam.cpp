@@ -7,6 +7,7 @@
 
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/core/constants.hpp"
+#include "track/outgoing_wave.hpp"
 
 namespace modalcpp {
 
@@ -34,13 +35,7 @@ cd euler_bernoulli(cd EI, cd q) {
   return -cd(1.0, 1.0) / (4.0 * EI * k * k * k);
 }
 
-// sqrt with Re >= 0 and, on the branch cut (Re == 0, undamped waves), Im >= 0, so that
-// lambda = -sqrt(mu) = -i k (k > 0) is the outgoing wave e^{i (w t - k x)} for x > 0.
-cd outgoing_sqrt(cd mu) {
-  cd r = std::sqrt(mu);
-  if (std::real(r) == 0.0 && std::imag(r) < 0.0) r = -r;
-  return r;
-}
+using detail::outgoing_sqrt;
 
 // Timoshenko point receptance (derivation in rail_beam.hpp). For x > 0,
 // w = sum W_j e^{lambda_j x}, psi = sum r_j W_j e^{lambda_j x}, r_j = lambda_j + q/(kGA lambda_j);

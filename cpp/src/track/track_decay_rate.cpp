@@ -9,6 +9,7 @@
 #include "modalcpp/core/constants.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/validation.hpp"
+#include "track/outgoing_wave.hpp"
 
 namespace modalcpp {
 
@@ -25,11 +26,7 @@ void positive_frequencies(const Eigen::VectorXd& f_hz) {
     }
 }
 
-cd outgoing_sqrt(cd mu) {
-  cd r = std::sqrt(mu);
-  if (std::real(r) == 0.0 && std::imag(r) < 0.0) r = -r;
-  return r;
-}
+using detail::outgoing_sqrt;
 
 // Wave exponents and amplitudes (per unit force) of the infinite rail, x >= 0.
 struct Waves {
