@@ -4,7 +4,15 @@ not listed comes after these, by file name."""
 ORDER = [
     "plot_three_dof_transform.py",  # modes and the transform
     "plot_dipped_joint_impact.py",  # the impact model
+    "plot_wheel_flat.py",
     "plot_work_precision.py",  # integrators and accuracy
+    "plot_accuracy_target.py",
+    "plot_fe_wheel_quiet_start.py",  # large models
+    "plot_sleeper_passing.py",
+    "plot_bogie.py",  # several wheels
+    "plot_speed_dip_sweep.py",  # studies
+    "plot_roughness_monte_carlo.py",
+    "plot_impact_noise.py",  # acoustics
 ]
 
 
