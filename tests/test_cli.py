@@ -16,8 +16,8 @@ from sweep_helpers import REFERENCE_RTOL, reference_peak
 
 
 def test_reproduce_writes_all_figures_and_summary(tmp_path):
-    """`reproduce` writes every figure, and its summary gives the numbers the README and
-    docs/large_models.md quote, each to its quoted digits (tests/quoted.py)."""
+    """`reproduce` writes every figure, and its summary gives the numbers the user guide
+    and docs/large_models.md quote, each to its quoted digits (tests/quoted.py)."""
     assert main(["reproduce", "--out", str(tmp_path)]) == 0
     for name in ("fig2_undamped.png", "fig3_damped.png", "fig5_wheel_receptance.png",
                  "fig6_joint_trajectory.png", "fig7_impact_force.png", "summary.json"):
@@ -27,16 +27,16 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
     for example, key in (("Example 2", "example2"), ("Example 1", "example1")):
         for part, k in (("first period", "rms_error_first_cycle"),
                         ("last period", "rms_error_last_cycle")):
-            cells = table_row("README.md", f"{example}, {part}")
+            cells = table_row("guide/modes.md", f"{example}, {part}")
             assert all(rounds_to(v, c) for v, c in zip(s[key][k], cells)), (example, part)
     # Example 3, the default case: RK4 at 1 us, CVODE BDF at rtol 1e-10.
     e3 = s["example3"]
     sentence = "peak force 285.3 kN at 19.24 ms, no loss of contact"
-    assert_quoted(e3["peak_force_N"] / 1e3, "285.3", "README.md", sentence)
+    assert_quoted(e3["peak_force_N"] / 1e3, "285.3", "guide/impact.md", sentence)
     assert rounds_to(e3["peak_time_s"] * 1e3, "19.24")
     assert e3["contact_loss_intervals_s"] == []
     assert ("RK4 (dt = 1 us) and CVODE BDF (rtol 1e-10) agree to better than 1e-6 on the "
-            "peak") in document("README.md")
+            "peak") in document("guide/impact.md")
     assert e3["rk4_vs_cvode_peak_relative_difference"] < 1e-6
     assert e3["runs"]["cvode"]["stats"]["breakpoint_stops"] >= 1
     # the large-model part: the modal track on discrete supports and the FE wheel
@@ -44,24 +44,24 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
                  "fig10_fe_wheel_quiet_start.png"):
         assert (tmp_path / name).stat().st_size > 1000, name
     dt = s["discrete_track"]
-    assert_quoted(dt["modes_up_to_5kHz"], "252", "README.md", "252 modes up to 5 kHz")
-    assert_quoted(dt["pinned_pinned_peak_hz"], "1066", "README.md",
-                  "Pinned-pinned peak 1066 Hz against the 1069 Hz closed-form estimate")
+    assert_quoted(dt["modes_up_to_5kHz"], "252", "large_models.md", "252 modes up to 5 kHz")
     assert rounds_to(dt["pinned_pinned_estimate_hz"], "1069")
     assert_quoted(dt["pinned_pinned_estimate_hz"], "1068.7", "large_models.md", "is 1068.7 Hz")
     assert_quoted(dt["pinned_pinned_peak_hz"], "1066", "large_models.md",
                   "the mid-span receptance peaks at 1066 Hz")
-    assert_quoted(dt["dipped_joint_peak_force_N"] / 1e3, "277.8", "README.md",
-                  "(277.8 against 279.2 kN")
+    assert_quoted(dt["dipped_joint_peak_force_N"] / 1e3, "277.8", "large_models.md",
+                  "peak 277.8 kN on the default discrete track")
     for v, text in (("30 m/s", "50.0"), ("40 m/s", "66.7")):  # spectral resolution 1 / 0.12 s
         line = dt["level_rail_lines"][v]
         assert rounds_to(line["V_over_d_hz"], text)
         assert abs(line["line_hz"] - line["V_over_d_hz"]) <= 1 / 0.12
-    assert_quoted(30 / 0.6, "50.0", "README.md", "(50.0 Hz at 30 m/s, 66.7 Hz at 40 m/s)")
+    for v, text in (("30 m/s", "50.0"), ("40 m/s", "66.7")):
+        assert table_row("large_models.md", v)[:2] == [f"{text} Hz", f"{text} Hz"], v
     bogie = dt["bogie_2_5_m"]  # fig12: two wheels 2.5 m apart over the joint
     assert (tmp_path / bogie["figure"]).stat().st_size > 1000
     sentence = "moves the trailing wheel's force by up to 19.6 kN and its own joint peak by -0.25 %"
-    assert_quoted(bogie["trailing_max_abs_difference_N"] / 1e3, "19.6", "README.md", sentence)
+    assert_quoted(bogie["trailing_max_abs_difference_N"] / 1e3, "19.6", "guide/multi_wheel.md",
+                  sentence)
     assert rounds_to(100 * (bogie["trailing_peak_force_N"] / bogie["trailing_alone_peak_force_N"]
                             - 1), "-0.25")
     st = s["study"]  # fig11: peak force against speed for three dip angles
@@ -70,7 +70,7 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
     assert peaks.shape == (3, 5)
     assert (np.diff(peaks, axis=0) > 0).all() and (np.diff(peaks, axis=1) > 0).all()
     assert st["grid"]["speed_kmh"][2] == 120.0
-    assert_quoted(peaks[0, 2] / 1e3, "193", "README.md",
+    assert_quoted(peaks[0, 2] / 1e3, "193", "guide/studies.md",
                   "at 120 km/h 193, 285 and 377 kN for 10, 20 and 30 mrad")
     assert rounds_to(peaks[1, 2] / 1e3, "285") and rounds_to(peaks[2, 2] / 1e3, "377")
     # The 20 mrad, 120 km/h cell against the independent numpy/scipy model (classical RK4

@@ -115,7 +115,7 @@ def test_the_docs_tolerance_table_row_by_row(case):
 
 
 def test_the_quoted_worst_cases():
-    """The worst cells the README and docs/accuracy.md quote: peak within 5.7 x rtol and
+    """The worst cells docs/accuracy.md quotes: peak within 5.7 x rtol and
     history within 21 x rtol over both variants (BDF 5.6 x / 11.7 x, Adams 5.7 x /
     20.9 x); BDF without the factor misses the history goal on four cases (38-63 x rtol
     at 1e-8); the factor costs 1.4-4.3 times the steps at 1e-8."""
@@ -127,7 +127,7 @@ def test_the_quoted_worst_cases():
     assert "worst: BDF 5.6 x / 11.7 x, Adams 5.7 x / 20.9 x" in accuracy
     for got, text in zip(worst["bdf"] + worst["adams"], ("5.6", "11.7", "5.7", "20.9")):
         assert quoted.rounds_to(got, text), (worst, text)
-    quoted.assert_quoted(max(worst["bdf"][0], worst["adams"][0]), "5.7", "README.md",
+    quoted.assert_quoted(max(worst["bdf"][0], worst["adams"][0]), "5.7", "accuracy.md",
                          "the peak force is within 5.7 x rtol and the force history within "
                          "21 x rtol of a converged reference")
     assert quoted.rounds_to(max(worst["bdf"][1], worst["adams"][1]), "21")

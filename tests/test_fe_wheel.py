@@ -148,8 +148,8 @@ def test_quiet_start_comparison_on_the_shipped_model(model):
                 assert abs(value) < 10 * abs(float(text)) + 1e-300, (method, value, text)
             else:
                 assert rounds_to(value, text), (method, value, text)
-    # ...and the README's sentence on the same three starts.
-    assert_quoted(rows["mass"].max_force_error / 1e3, "14.6", "README.md",
+    # ...and the page's sentence on the same three starts.
+    assert_quoted(rows["mass"].max_force_error / 1e3, "14.6", "fe_wheel.md",
                   "gives 14.6 kN of force disturbance on a level rail with the band's modes "
                   "alone, against 17.8 kN for the unweighted least-squares fit and 22.5 kN")
     assert rounds_to(rows["least_squares"].max_force_error / 1e3, "17.8")

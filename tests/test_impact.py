@@ -41,8 +41,8 @@ def test_default_case_agrees_with_independent_reference(default_runs, which):
     assert rms < 5e-3 * reference["peak_force"]
     # much tighter in fact: same model, independent code
     assert abs(res.peak_force / reference["peak_force"] - 1) < 1e-5
-    # The README quotes both to 0.1 N (the earlier fit's track values).
-    assert_quoted(reference["peak_force"], "289 549.5", "README.md",
+    # docs/guide/impact.md quotes both to 0.1 N (the earlier fit's track values).
+    assert_quoted(reference["peak_force"], "289 549.5", "guide/impact.md",
                   "gives 289 549.5 N and modalcpp 289 549.5 N (RK4 and CVODE, agreement "
                   "better than 1e-5)")
     assert rounds_to(res.peak_force, "289 549.5"), res.peak_force

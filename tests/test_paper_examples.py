@@ -60,28 +60,28 @@ def _numpy_rms_errors(damping: float, t_end: float = 50.0, samples: int = 2001):
 
 @pytest.mark.parametrize("damping, example", [(0.0, "Example 1"), (0.1, "Example 2")])
 def test_the_readme_rms_table_to_its_quoted_digits(damping, example):
-    """README "The paper's examples": the RMS error table (m), every cell, from modalcpp
+    """docs/guide/modes.md "The letter's Examples 1 and 2": the RMS error table (m), every cell, from modalcpp
     and from an independent numpy computation; the natural frequencies and the period."""
     s = paper.three_dof_study(damping=damping)
     w, period, first, last = _numpy_rms_errors(damping)
     for part, ours, theirs in (("first period", s["rms_error_first_cycle"], first),
                                ("last period", s["rms_error_last_cycle"], last)):
-        cells = table_row("README.md", f"{example}, {part}")
+        cells = table_row("guide/modes.md", f"{example}, {part}")
         assert len(cells) == 3
         for mass, (a, b, text) in enumerate(zip(ours, theirs, cells)):
             assert rounds_to(a, text), (example, part, mass, a, text)
             assert rounds_to(b, text), (example, part, mass, b, text)
             assert a == pytest.approx(b, rel=1e-9, abs=1e-15)
-    assert_quoted(s["omega"][0], "0.6622", "README.md",
-                  "Natural frequencies 0.6622, 1.7321, 2.1358 rad/s")
+    assert_quoted(s["omega"][0], "0.6622", "guide/modes.md",
+                  "The natural frequencies are 0.6622, 1.7321 and 2.1358 rad/s")
     for value, text in zip(s["omega"], ("0.6622", "1.7321", "2.1358")):
         assert rounds_to(value, text)
     np.testing.assert_allclose(s["omega"], w, rtol=1e-12)
-    assert_quoted(s["period"], "9.49", "README.md", "period of mode 1 (9.49 s) of a 50 s run")
+    assert_quoted(s["period"], "9.49", "guide/modes.md", "period of mode 1 (9.49 s) of a 50 s run")
 
 
 def test_example2_difference_shrinks_as_vibration_decays():
-    """The README: with damping the error falls by three orders of magnitude; without it
+    """docs/guide/modes.md: with damping the error falls by three orders of magnitude; without it
     it does not decay (the energy difference is conserved)."""
     s = paper.three_dof_study(damping=0.1)
     first, last = s["rms_error_first_cycle"], s["rms_error_last_cycle"]
