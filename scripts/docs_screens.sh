@@ -13,8 +13,9 @@ if ! command -v chromium >/dev/null 2>&1; then
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium fonts-dejavu-core >/dev/null
 fi
 pages=("$@")
-[ ${#pages[@]} -gt 0 ] || pages=(index.html getting_started.html guide/modes.html
-  auto_examples/plot_three_dof_transform.html api/generated/modalcpp.Modes.html api/cpp/modal.html)
+[ ${#pages[@]} -gt 0 ] || pages=(index.html getting_started.html guide/modes.html guide/impact.html
+  auto_examples/index.html auto_examples/plot_three_dof_transform.html auto_examples/plot_bogie.html
+  api/python.html api/generated/modalcpp.ImpactModel.html api/cpp/modal.html api/cpp/impact.html performance.html)
 mkdir -p "$out"
 for page in "${pages[@]}"; do
   name="$(echo "${page%.html}" | tr '/' '_')"
