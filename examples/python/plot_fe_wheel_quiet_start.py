@@ -12,7 +12,7 @@ the axle load at the hub, and computes the wheel's static deformation under it.
 How that deformation is transformed into modal coordinates decides how quiet the start is.
 On a level rail the contact force should stay at the static load W = 100 kN; every start
 below is run with RK4 and its force error ``f_c - W`` drawn
-(:data:`modalcpp.fe_wheel.METHODS`):
+(``modalcpp.fe_wheel.METHODS``):
 
 - ``modal_equilibrium``: the default, the modal static equilibrium under the load;
 - ``mass``: the letter's ``P^T M X0`` of the deformation;
@@ -27,12 +27,18 @@ start is quiet too (:doc:`/fe_wheel`).
 Coarse setting: 10 ms at a step of 2 us (the site's figure runs 30 ms).
 """
 
+import pathlib
+
 import matplotlib.pyplot as plt
 
 import modalcpp as mc
 from modalcpp.quiet_start import quiet_start_comparison
 
-M, K, dofs = mc.load_fe_model("examples/models/disc_wheel")
+# the model's folder, found from anywhere inside the repository
+here = pathlib.Path.cwd()
+folder = next(p / "examples" / "models" / "disc_wheel" for p in (here, *here.parents)
+              if (p / "examples" / "models" / "disc_wheel").is_dir())
+M, K, dofs = mc.load_fe_model(folder)
 comparisons = {}
 for include_residual in (False, True):
     wheel = mc.FeWheel(M, K, dofs["contact"][0], dofs["hub"],

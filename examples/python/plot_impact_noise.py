@@ -2,7 +2,7 @@
 From impact to noise: equivalent roughness and sound power
 ==========================================================
 
-:mod:`modalcpp.acoustics` turns an impact force into noise by the hybrid method of Wu and
+``modalcpp.acoustics`` turns an impact force into noise by the hybrid method of Wu and
 Thompson (J. Sound Vib. 251 (2002) and 267 (2003)): the contact force spectrum over the
 linear model's total receptance (wheel, rail and linearised contact) gives an equivalent
 roughness, in one-third-octave wavelength bands (dB re 1 um), and the same force drives a
