@@ -205,6 +205,7 @@ void register_impact_model(py::module_& m) {
       .def_property_readonly("static_compression", &ImpactModel::static_compression)
       .def_property_readonly("has_residual_flexibility", &ImpactModel::has_residual_flexibility)
       .def("series_flexibility", &ImpactModel::series_flexibility, "t"_a = 0.0)
+      .def("with_excitation", &ImpactModel::with_excitation, "excitation"_a)
       .def_property_readonly("rk4_stability_limit",
                              [](const ImpactModel& model) {
                                py::gil_scoped_release release;  // an eigenproblem (once)

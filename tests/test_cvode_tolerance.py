@@ -2,7 +2,9 @@
 tolerance table (tests/accuracy_target_cases.py), BDF and Adams, rtol 1e-4, 1e-6 and
 1e-8, the peak force is within 10 x rtol of a converged RK4 reference's and the max over
 the 10 us output grid of |F - F_ref|, divided by the peak, is <= 30 x rtol. BDF runs at
-kBdfDefaultToleranceFactor x rtol then (SolverStats.cvode_rtol records it); without the
+kBdfDefaultToleranceFactor x rtol then, and runs longer than kAdamsToleranceLength (Adams)
+or kBdfToleranceLength (BDF) get that tolerance times length / t_end
+(SolverStats.cvode_rtol records it); without the
 factor its force history misses the goal on four of the cases (38-63 x rtol at 1e-8),
 which the last test shows, so the factor is needed, not decoration."""
 
@@ -17,6 +19,9 @@ from accuracy_target_cases import CASES, OUTPUT_DT, REFERENCE_DT, model_and_refe
 
 RTOLS = (1e-4, 1e-6, 1e-8)
 BDF_FACTOR = 0.25  # kBdfDefaultToleranceFactor
+# kBdfToleranceLength, kAdamsToleranceLength (s): longer runs get rtol x length / t_end
+# (tests/test_cvode_length.py)
+BDF_LENGTH, ADAMS_LENGTH = 0.03, 0.01
 
 
 @functools.lru_cache(maxsize=None)
@@ -72,8 +77,10 @@ def test_default_atol_error_tracks_rtol(case, variant, rtol):
     peak_err, hist_err, r = errors(case, variant=variant, rtol=rtol)
     print(f"\n{case}, {variant} rtol {rtol:g}: peak error {peak_err / rtol:.3g} x rtol, "
           f"history {hist_err / rtol:.3g} x rtol, {r.stats.steps} steps")
-    assert r.stats.cvode_rtol == pytest.approx(rtol * (BDF_FACTOR if variant == "bdf" else 1),
-                                               rel=1e-15)
+    t_end = model_and_reference(case)[1]
+    length = BDF_LENGTH if variant == "bdf" else ADAMS_LENGTH
+    expected = rtol * (BDF_FACTOR if variant == "bdf" else 1) * min(1.0, length / t_end)
+    assert r.stats.cvode_rtol == pytest.approx(max(expected, min(rtol, 1e-9)), rel=1e-15)
     assert peak_err <= 10 * rtol
     assert hist_err <= 30 * rtol
 

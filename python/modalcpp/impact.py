@@ -412,6 +412,20 @@ class ImpactModel:
         return (ImpactModel, (self.wheel, self.track, self.contact, self.excitation, self.load,
                               self.speed, self.start))
 
+    def with_excitation(self, excitation: _core.Excitation) -> ImpactModel:
+        """The same model with another ``excitation`` (a roughness sample, a defect of
+        another size), built without repeating the work the excitation does not enter: the
+        RK4 stability limit (an eigenproblem of the linearised model, most of a short
+        case's set-up on a modal track) is computed once for this model and every model
+        derived from it. ``simulate`` gives what ``ImpactModel(wheel, track, contact,
+        excitation, load, speed, start)`` gives, bit for bit."""
+        excitation = _checked("excitation", excitation, _core.Excitation)
+        out = object.__new__(type(self))
+        out.__dict__.update(self.__dict__)
+        out.excitation = excitation
+        out._impl = self._impl.with_excitation(excitation)
+        return out
+
     load = property(lambda self: self._impl.load, doc="static wheel load (N)")
     speed = property(lambda self: self._impl.speed, doc="m/s")
     start = property(lambda self: self._impl.start, doc="m, the rolling distance at t = 0")
@@ -474,8 +488,9 @@ class ImpactModel:
         Newton iterations and the analytic Jacobian, roots on each contact compression and
         stops at breakpoints; ``rtol`` (default 1e-8), ``atol`` (m or m/s per state:
         scalar, per-state vector or None (default): ``default_atol`` of the physical
-        scales, with BDF then run at rtol / 4, never below 1e-9; ``res.stats.cvode_rtol``
-        says what CVODE got), ``max_num_steps`` (default 100000, CVODE's limit on steps
+        scales, with BDF then run at rtol / 4, and a run longer than 10 ms (Adams) or
+        30 ms (BDF) at that times length / t_end, so that the error does not grow with
+        the run; never below 1e-9; ``res.stats.cvode_rtol`` says what CVODE got), ``max_num_steps`` (default 100000, CVODE's limit on steps
         per output interval, also on the driver's CVODE calls per interval) and
         ``max_order`` (default 0: CVODE's) as in CVODE. ``linear_solver``: "structured"
         (default: the Newton systems solved by their block-plus-low-rank structure,
@@ -644,6 +659,11 @@ class MultiWheelImpactModel(ImpactModel):
         if isinstance(res, _core.ImpactResult):
             res = _core.MultiWheelResult(res)
         return MultiWheelResult(res)
+
+    def with_excitation(self, excitation):
+        """Not for a model built per wheel (one excitation per wheel): raises TypeError."""
+        raise TypeError("with_excitation: a model built per wheel has one excitation per "
+                        "wheel; build it again with the new excitations")
 
     def contact_forces(self, t: float, state) -> np.ndarray:
         """Each wheel's contact force (N) at (t, state), (n_wheels,)."""

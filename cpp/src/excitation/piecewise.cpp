@@ -61,14 +61,23 @@ double PiecewiseTerm::eval(double x, std::size_t& hint, double& slope) const {
     i = locate(x);
   } else if (x < starts_[i]) {
     i = (i > 0 && x >= starts_[i - 1]) ? i - 1 : locate(x);
-  } else {
-    // Walk forward a few pieces (monotone sweeps), else binary search.
-    int steps = 0;
-    while (x >= starts_[i + 1] && steps < 4) {
-      ++i;
-      ++steps;
+  } else if (x >= starts_[i + 1]) {
+    // Forward from the hint (monotone sweeps): gallop (bracket [i + 1, i + 1 + 2^k) by
+    // doubling), then bisect inside the bracket. O(log of the distance walked), so a
+    // coarse time step that skips many short pieces costs a few probes near the hint
+    // rather than a search of the whole table; the piece found is the same (unique).
+    std::size_t lo = i + 1;  // starts_[lo] <= x
+    std::size_t width = 1;
+    std::size_t hi = lo + width;  // first candidate with x < starts_[hi]
+    while (hi < n && x >= starts_[hi]) {
+      lo = hi;
+      width *= 2;
+      hi = lo + width;
     }
-    if (x >= starts_[i + 1]) i = locate(x);
+    if (hi > n) hi = n;  // x < starts_[n] here
+    const auto first = starts_.begin() + static_cast<std::ptrdiff_t>(lo);
+    const auto last = starts_.begin() + static_cast<std::ptrdiff_t>(hi);
+    i = static_cast<std::size_t>(std::upper_bound(first, last, x) - starts_.begin()) - 1;
   }
   hint = i;
   return pieces_[i].eval(x, starts_[i], slope);

@@ -84,6 +84,15 @@ ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact cont
   stability_ = std::make_shared<StabilityCache>();
 }
 
+ImpactModel ImpactModel::with_excitation(Excitation excitation) const {
+  // Of the constructor's work only level_ depends on the excitation; the stability cache
+  // (a shared_ptr) is copied, so the limit is computed once for both models.
+  ImpactModel out(*this);
+  out.excitation_ = std::move(excitation);
+  out.level_ = out.excitation_.is_level();
+  return out;
+}
+
 const Rk4StabilityLimit& ImpactModel::rk4_stability_limit() const {
   StabilityCache& c = *stability_;
   std::call_once(c.once, [&] {

@@ -264,7 +264,7 @@ CvodePlan cvode_plan(const ContactSystem& system, double t_end, const CvodeSetti
       }
     }
   } else {
-    rtol = default_cvode_rtol(rtol, o.variant);
+    rtol = default_cvode_rtol(rtol, o.variant, t_end);
     plan.atol = checked_default_atol(system, rtol);
   }
   plan.rtol = rtol;

@@ -314,3 +314,29 @@ TEST(Excitation, BadInputsThrowInvalidArgumentNamingTheArgument) {
   const Excitation rep = Excitation::wheel_flat(0.05, 0.0, false, 0.46, true);
   expect_invalid([&] { rep.breakpoints(0.0, 1e12); }, "x_max");
 }
+
+// A cursor's forward search (a coarse time step skips many pieces of a fine envelope:
+// gallop from the hint, then bisect) finds the piece a cursor-free evaluation finds, so
+// the value and slope are the same bit for bit, for strides from a fraction of a piece to
+// the whole table, forward and, after a jump back, from a stale hint.
+TEST(Excitation, CursorSweepsWithAnyStrideEqualTheCursorFreeEvaluation) {
+  const Excitation dip = Excitation::dipped_joint(0.02, 0.5, 0.6);
+  for (double stride : {1e-7, 3e-6, 1e-5, 6.7e-4, 2e-3, 0.05, 0.4, 1.3}) {
+    Excitation::Cursor c = dip.make_cursor();
+    for (double x = -0.2; x < 1.4; x += stride) {
+      double s_cursor = 0.0;
+      const double r_cursor = dip.evaluate(x, c, s_cursor);
+      EXPECT_EQ(r_cursor, dip.r(x)) << "x = " << x << ", stride " << stride;
+      EXPECT_EQ(s_cursor, dip.slope(x)) << "x = " << x << ", stride " << stride;
+    }
+  }
+  Excitation::Cursor c = dip.make_cursor();
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> pos(0.05, 1.15);
+  for (int i = 0; i < 2000; ++i) {
+    const double x = pos(gen);
+    double s = 0.0;
+    EXPECT_EQ(dip.evaluate(x, c, s), dip.r(x)) << "x = " << x;
+    EXPECT_EQ(s, dip.slope(x)) << "x = " << x;
+  }
+}

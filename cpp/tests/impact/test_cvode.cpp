@@ -291,5 +291,25 @@ TEST(Cvode, BdfDefaultsRunAtAQuarterOfRtolAboveTheFloor) {
   EXPECT_DOUBLE_EQ(m.simulate_cvode(0.01, explicit_atol).stats.cvode_rtol, 1e-6);
 }
 
+TEST(Cvode, LongRunsGetATolerancePerLength) {
+  // default_cvode_rtol(rtol, variant, t_end): x min(1, length / t_end), Adams' length
+  // 10 ms, BDF's 30 ms, never below min(base, 1e-9).
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-6, CvodeVariant::adams, 0.01), 1e-6);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-6, CvodeVariant::adams, 0.04), 2.5e-7);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-6, CvodeVariant::bdf, 0.03), 2.5e-7);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-6, CvodeVariant::bdf, 0.06), 1.25e-7);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-8, CvodeVariant::bdf, 0.3), 1e-9);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-8, CvodeVariant::adams, 1.0), 1e-9);
+  EXPECT_DOUBLE_EQ(default_cvode_rtol(1e-11, CvodeVariant::adams, 1.0), 1e-11);
+  const ImpactModel m = dip_model();
+  CvodeOptions adams, explicit_atol;
+  adams.rtol = explicit_atol.rtol = 1e-6;
+  adams.output_dt = explicit_atol.output_dt = 1e-5;
+  adams.variant = explicit_atol.variant = CvodeVariant::adams;
+  explicit_atol.atol = m.default_atol(1e-6);
+  EXPECT_DOUBLE_EQ(m.simulate_cvode(0.02, adams).stats.cvode_rtol, 5e-7);
+  EXPECT_DOUBLE_EQ(m.simulate_cvode(0.02, explicit_atol).stats.cvode_rtol, 1e-6);
+}
+
 }  // namespace
 }  // namespace modalcpp

@@ -359,5 +359,34 @@ TEST(ImpactResultSpectrum, NeedsAUniformGrid) {
   expect_invalid("time", [&] { sampled(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1)).spectrum(); });
 }
 
+// with_excitation: the derived model runs as a model built from scratch with that
+// excitation, bit for bit (RK4 and CVODE), and shares the stability limit's cache: the
+// limit it returns is the very object the first model computed.
+TEST(ImpactModelWithExcitation, RunsAsAFreshModelAndSharesTheStabilityLimit) {
+  const ImpactModel base = dipped_model();
+  const Rk4StabilityLimit& lim = base.rk4_stability_limit();
+  for (const Excitation& e : {Excitation::step_joint(-1e-3, 0.1), Excitation::gap_joint(0.02, 0.1),
+                              Excitation()}) {
+    const ImpactModel derived = base.with_excitation(e);
+    const ImpactModel fresh(ModalWheel::representative(), default_track(), HertzContact(), e,
+                            1e5, 120.0 / 3.6, 0.0);
+    EXPECT_EQ(&derived.rk4_stability_limit(), &lim);
+    EXPECT_EQ(derived.rk4_stability_limit().dt, fresh.rk4_stability_limit().dt);
+    Rk4Options ro;
+    ro.dt = 2e-5;
+    const ImpactResult a = derived.simulate_rk4(0.01, ro), b = fresh.simulate_rk4(0.01, ro);
+    EXPECT_TRUE((a.contact_force.array() == b.contact_force.array()).all());
+    EXPECT_TRUE((a.excitation.array() == b.excitation.array()).all());
+    CvodeOptions co;
+    co.rtol = 1e-6;
+    const ImpactResult c = derived.simulate_cvode(0.01, co), d = fresh.simulate_cvode(0.01, co);
+    ASSERT_EQ(c.time.size(), d.time.size());
+    EXPECT_TRUE((c.contact_force.array() == d.contact_force.array()).all());
+    EXPECT_EQ(c.peak_force, d.peak_force);
+  }
+  // The base model keeps its own excitation.
+  EXPECT_FALSE(base.excitation().is_level());
+}
+
 }  // namespace
 }  // namespace modalcpp

@@ -105,6 +105,13 @@ class ImpactModel : public ContactSystem {
               Excitation excitation, double load = 1e5, double speed = 120.0 / 3.6,
               double start = 0.0);
 
+  /// The same model with another excitation (a roughness sample, a defect of another
+  /// size): everything the excitation does not enter is shared with this model, in
+  /// particular the RK4 stability limit (the linearisation about the static state does
+  /// not involve r) once either model has computed it. Runs give what a model built
+  /// from scratch with that excitation gives, bit for bit.
+  ImpactModel with_excitation(Excitation excitation) const;
+
   ImpactResult simulate_rk4(double t_end, const Rk4Options& options = {}) const;
   ImpactResult simulate_cvode(double t_end, const CvodeOptions& options = {}) const;
 

@@ -82,11 +82,36 @@ inline double default_cvode_rtol(double rtol, CvodeVariant variant) {
   return std::max(kBdfDefaultToleranceFactor * rtol, std::min(rtol, kBdfToleranceFloor));
 }
 
+// Runs longer than these (s) get a tighter default tolerance, in proportion to their
+// length: CVODE controls the error of each step, so the global error of the lightly
+// damped oscillation after an impact grows about linearly with the time integrated
+// (benchmarks/cvode_length_table.py: the four shipped defects with 1x, 2x and 4x their
+// window after the defect, history error / rtol roughly doubling with each doubling).
+// The lengths are the measured worst growth rates turned into a budget: Adams 2.4 x rtol
+// per ms of run (the 20 mm gap at rtol 1e-8), BDF at rtol / 4 0.75 x rtol per ms (the gap
+// at 1e-6), so that a run of any length stays near 25 x rtol of force-history error.
+// They are calibrated on those cases: the contract for another model rests on the same
+// linear growth, not on a proof.
+inline constexpr double kAdamsToleranceLength = 0.01;  // s
+inline constexpr double kBdfToleranceLength = 0.03;    // s
+
+// The rtol CVODE gets with the default atol for a run to t_end (s): default_cvode_rtol
+// scaled by min(1, length / t_end) (kAdamsToleranceLength, kBdfToleranceLength), never
+// below the floor min(rtol, kBdfToleranceFloor) (the default atol's noise floor).
+inline double default_cvode_rtol(double rtol, CvodeVariant variant, double t_end) {
+  const double length =
+      variant == CvodeVariant::bdf ? kBdfToleranceLength : kAdamsToleranceLength;
+  const double base = default_cvode_rtol(rtol, variant);
+  if (!(t_end > length)) return base;
+  return std::max(base * (length / t_end), std::min(base, kBdfToleranceFloor));
+}
+
 struct CvodeSettings : InterruptOptions {
   CvodeVariant variant = CvodeVariant::bdf;
   double rtol = 1e-8;                 // in [1e-14, 1)
   // Absolute tolerance per state (size state_size(), all finite and > 0); empty: the
-  // system's default_atol(rtol) (see default_cvode_rtol for the rtol it then gets).
+  // system's default_atol(rtol) (see default_cvode_rtol(rtol, variant, t_end) for the
+  // rtol it then gets).
   std::optional<Eigen::VectorXd> atol;
   // CVODE mxstep: internal steps allowed while advancing to the next output time (with
   // output_dt) or, when recording every step, to the next stop (excitation breakpoint,
