@@ -21,6 +21,10 @@ Expected differences, each a behaviour change of the refactor, not round-off:
     are handled as for one wheel, so the loss interval is the located root instead of an
     interpolation between output samples (everything else, the statistics included, is
     bit for bit the same).
+  * CVODE Adams with the default atol on runs longer than 10 ms ("dipped adams",
+    "straight V adams", "step down adams", "gap adams", "flat adams": 12-25 ms): issue 23
+    scales CVODE's rtol by 10 ms / t_end (default_cvode_rtol(rtol, variant, t_end)), so
+    these five runs were re-recorded on branch perf; every other digest is the prep one.
 """
 
 import json
