@@ -75,15 +75,15 @@ def test_dipped_case_finest_rk4_matches_the_cvode_reference(dipped_model):
 
 def test_cvode_error_falls_with_tolerance_on_smooth_case(smooth_model, dipped_model):
     """The README: with the default atol the achieved error tracks rtol, the peak force
-    within 5.7 x rtol (the worst of the seven cases of docs/accuracy.md; measured here:
+    within 5.6 x rtol (the worst of the seven cases of docs/accuracy.md; measured here:
     0.002-0.07 x on the smooth case, 0.008-2.4 x on the dipped joint)."""
-    assert "the peak force is within 5.7 x rtol" in document("README.md")
+    assert "the peak force is within 5.6 x rtol" in document("README.md")
     study = mc.accuracy.tolerance_study(smooth_model, 0.01, rtols=[1e-5, 1e-6, 1e-7, 1e-8])
     errs = [r.peak_force_error for r in study.rows]
     assert all(b < a for a, b in zip(errs, errs[1:])), errs
-    assert all(0 < r.peak_force_error <= 5.7 * r.rtol for r in study.rows), errs
+    assert all(0 < r.peak_force_error <= 5.6 * r.rtol for r in study.rows), errs
     dipped = mc.accuracy.tolerance_study(dipped_model, 0.02, rtols=[1e-5, 1e-6, 1e-7, 1e-8])
-    assert all(0 < r.peak_force_error <= 5.7 * r.rtol for r in dipped.rows), \
+    assert all(0 < r.peak_force_error <= 5.6 * r.rtol for r in dipped.rows), \
         [r.peak_force_error / r.rtol for r in dipped.rows]
 
 

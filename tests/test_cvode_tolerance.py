@@ -122,22 +122,22 @@ def test_the_docs_tolerance_table_row_by_row(case):
 
 
 def test_the_quoted_worst_cases():
-    """The worst cells the README and docs/accuracy.md quote: peak within 5.7 x rtol and
-    history within 21 x rtol over both variants (BDF 5.6 x / 11.7 x, Adams 5.7 x /
-    20.9 x); BDF without the factor misses the history goal on four cases (38-63 x rtol
+    """The worst cells the README and docs/accuracy.md quote: peak within 5.6 x rtol and
+    history within 12 x rtol over both variants (BDF 5.6 x / 11.7 x, Adams 2.7 x / 6.2 x,
+    Adams' runs over 10 ms at rtol x 10 ms / t_end); BDF without the factor misses the history goal on four cases (38-63 x rtol
     at 1e-8); the factor costs 1.4-4.3 times the steps at 1e-8."""
     worst = {}
     for variant in ("bdf", "adams"):
         cells = [cell(c, variant, r) for c in CASES for r in RTOLS]
         worst[variant] = (max(p for p, _, _ in cells), max(h for _, h, _ in cells))
     accuracy = quoted.document("accuracy.md")
-    assert "worst: BDF 5.6 x / 11.7 x, Adams 5.7 x / 20.9 x" in accuracy
-    for got, text in zip(worst["bdf"] + worst["adams"], ("5.6", "11.7", "5.7", "20.9")):
+    assert "worst: BDF 5.6 x / 11.7 x, Adams 2.7 x / 6.2 x" in accuracy
+    for got, text in zip(worst["bdf"] + worst["adams"], ("5.6", "11.7", "2.7", "6.2")):
         assert quoted.rounds_to(got, text), (worst, text)
-    quoted.assert_quoted(max(worst["bdf"][0], worst["adams"][0]), "5.7", "README.md",
-                         "the peak force is within 5.7 x rtol and the force history within "
-                         "21 x rtol of a converged reference")
-    assert quoted.rounds_to(max(worst["bdf"][1], worst["adams"][1]), "21")
+    quoted.assert_quoted(max(worst["bdf"][0], worst["adams"][0]), "5.6", "README.md",
+                         "the peak force is within 5.6 x rtol and the force history within "
+                         "12 x rtol of a converged reference")
+    assert quoted.rounds_to(max(worst["bdf"][1], worst["adams"][1]), "12")
     missed = sorted(cell(c, "bdf", 1e-8, True)[1] for c in CASES
                     if cell(c, "bdf", 1e-8, True)[1] > 30)
     assert len(missed) == 4
