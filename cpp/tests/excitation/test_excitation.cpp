@@ -323,7 +323,11 @@ TEST(Excitation, CursorSweepsWithAnyStrideEqualTheCursorFreeEvaluation) {
   const Excitation dip = Excitation::dipped_joint(0.02, 0.5, 0.6);
   for (double stride : {1e-7, 3e-6, 1e-5, 6.7e-4, 2e-3, 0.05, 0.4, 1.3}) {
     Excitation::Cursor c = dip.make_cursor();
-    for (double x = -0.2; x < 1.4; x += stride) {
+    // At most 20 000 evaluations per stride (fine strides sweep the dip's first part,
+    // from just before it begins at 0.1 m).
+    const double x0 = stride < 0.01 ? 0.09 : -0.2;
+    const double x_end = std::min(1.4, x0 + 2e4 * stride);
+    for (double x = x0; x < x_end; x += stride) {
       double s_cursor = 0.0;
       const double r_cursor = dip.evaluate(x, c, s_cursor);
       EXPECT_EQ(r_cursor, dip.r(x)) << "x = " << x << ", stride " << stride;
