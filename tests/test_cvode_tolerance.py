@@ -2,7 +2,9 @@
 tolerance table (tests/accuracy_target_cases.py), BDF and Adams, rtol 1e-4, 1e-6 and
 1e-8, the peak force is within 10 x rtol of a converged RK4 reference's and the max over
 the 10 us output grid of |F - F_ref|, divided by the peak, is <= 30 x rtol. BDF runs at
-kBdfDefaultToleranceFactor x rtol then (SolverStats.cvode_rtol records it); without the
+kBdfDefaultToleranceFactor x rtol then, and runs longer than kAdamsToleranceLength (Adams)
+or kBdfToleranceLength (BDF) get that tolerance times length / t_end
+(SolverStats.cvode_rtol records it); without the
 factor its force history misses the goal on four of the cases (38-63 x rtol at 1e-8),
 which the last test shows, so the factor is needed, not decoration."""
 
@@ -17,6 +19,9 @@ from accuracy_target_cases import CASES, OUTPUT_DT, REFERENCE_DT, model_and_refe
 
 RTOLS = (1e-4, 1e-6, 1e-8)
 BDF_FACTOR = 0.25  # kBdfDefaultToleranceFactor
+# kBdfToleranceLength, kAdamsToleranceLength (s): longer runs get rtol x length / t_end
+# (tests/test_cvode_length.py)
+BDF_LENGTH, ADAMS_LENGTH = 0.03, 0.01
 
 
 @functools.lru_cache(maxsize=None)
@@ -72,8 +77,10 @@ def test_default_atol_error_tracks_rtol(case, variant, rtol):
     peak_err, hist_err, r = errors(case, variant=variant, rtol=rtol)
     print(f"\n{case}, {variant} rtol {rtol:g}: peak error {peak_err / rtol:.3g} x rtol, "
           f"history {hist_err / rtol:.3g} x rtol, {r.stats.steps} steps")
-    assert r.stats.cvode_rtol == pytest.approx(rtol * (BDF_FACTOR if variant == "bdf" else 1),
-                                               rel=1e-15)
+    t_end = model_and_reference(case)[1]
+    length = BDF_LENGTH if variant == "bdf" else ADAMS_LENGTH
+    expected = rtol * (BDF_FACTOR if variant == "bdf" else 1) * min(1.0, length / t_end)
+    assert r.stats.cvode_rtol == pytest.approx(max(expected, min(rtol, 1e-9)), rel=1e-15)
     assert peak_err <= 10 * rtol
     assert hist_err <= 30 * rtol
 
@@ -115,22 +122,22 @@ def test_the_docs_tolerance_table_row_by_row(case):
 
 
 def test_the_quoted_worst_cases():
-    """The worst cells docs/accuracy.md quotes: peak within 5.7 x rtol and
-    history within 21 x rtol over both variants (BDF 5.6 x / 11.7 x, Adams 5.7 x /
-    20.9 x); BDF without the factor misses the history goal on four cases (38-63 x rtol
+    """The worst cells docs/accuracy.md quotes: peak within 5.6 x rtol and
+    history within 12 x rtol over both variants (BDF 5.6 x / 11.7 x, Adams 2.7 x / 6.2 x,
+    Adams' runs over 10 ms at rtol x 10 ms / t_end); BDF without the factor misses the history goal on four cases (38-63 x rtol
     at 1e-8); the factor costs 1.4-4.3 times the steps at 1e-8."""
     worst = {}
     for variant in ("bdf", "adams"):
         cells = [cell(c, variant, r) for c in CASES for r in RTOLS]
         worst[variant] = (max(p for p, _, _ in cells), max(h for _, h, _ in cells))
     accuracy = quoted.document("accuracy.md")
-    assert "worst: BDF 5.6 x / 11.7 x, Adams 5.7 x / 20.9 x" in accuracy
-    for got, text in zip(worst["bdf"] + worst["adams"], ("5.6", "11.7", "5.7", "20.9")):
+    assert "worst: BDF 5.6 x / 11.7 x, Adams 2.7 x / 6.2 x" in accuracy
+    for got, text in zip(worst["bdf"] + worst["adams"], ("5.6", "11.7", "2.7", "6.2")):
         assert quoted.rounds_to(got, text), (worst, text)
-    quoted.assert_quoted(max(worst["bdf"][0], worst["adams"][0]), "5.7", "accuracy.md",
-                         "the peak force is within 5.7 x rtol and the force history within "
-                         "21 x rtol of a converged reference")
-    assert quoted.rounds_to(max(worst["bdf"][1], worst["adams"][1]), "21")
+    quoted.assert_quoted(max(worst["bdf"][0], worst["adams"][0]), "5.6", "accuracy.md",
+                         "the peak force is within 5.6 x rtol and the force history within "
+                         "12 x rtol of a converged reference")
+    assert quoted.rounds_to(max(worst["bdf"][1], worst["adams"][1]), "12")
     missed = sorted(cell(c, "bdf", 1e-8, True)[1] for c in CASES
                     if cell(c, "bdf", 1e-8, True)[1] > 30)
     assert len(missed) == 4
