@@ -109,7 +109,7 @@ endif()
 
 # ---------------------------------------------------------------- the library
 # One folder per concept, the same in cpp/src/ and cpp/include/modalcpp/ (docs/architecture.md).
-set(MODALCPP_MODULES core modal contact wheel track excitation integrate impact accuracy acoustics io)
+set(MODALCPP_MODULES core modal contact wheel track excitation integrate impact vehicle accuracy acoustics io)
 set(MODALCPP_SOURCES)
 foreach(module IN LISTS MODALCPP_MODULES)
   file(GLOB _module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/${module}/*.cpp")

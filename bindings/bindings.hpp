@@ -91,6 +91,7 @@ void register_track(pybind11::module_& m);
 void register_excitation(pybind11::module_& m);
 void register_integrate(pybind11::module_& m);
 void register_impact(pybind11::module_& m);
+void register_vehicle(pybind11::module_& m);
 void register_accuracy(pybind11::module_& m);
 void register_acoustics(pybind11::module_& m);
 void register_io(pybind11::module_& m);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "simulate.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/impact/impact_model.hpp"
 #include "modalcpp/impact/multi_wheel_model.hpp"
@@ -39,12 +40,6 @@ modalcpp::InitialCondition initial_from_string(const std::string& s) {
       "state vector), got '" + s + "'");
 }
 
-namespace {
-
-using Intervals = std::vector<std::pair<double, double>>;
-static_assert(sizeof(std::pair<double, double>) == 2 * sizeof(double),
-              "contact-loss intervals are viewed as (k, 2) arrays of doubles");
-
 // The CVODE linear solver and vector kernels by name (CvodeSettings'
 // structured_linear_solver, eigen_dense_lu and library_vector_ops).
 void set_solver_options(modalcpp::CvodeOptions& o, const std::string& linear_solver,
@@ -65,6 +60,13 @@ void set_solver_options(modalcpp::CvodeOptions& o, const std::string& linear_sol
   o.library_vector_ops = vector_ops == "modalcpp";  // modalcpp's own kernels
 }
 
+namespace {
+
+using Intervals = std::vector<std::pair<double, double>>;
+static_assert(sizeof(std::pair<double, double>) == 2 * sizeof(double),
+              "contact-loss intervals are viewed as (k, 2) arrays of doubles");
+
+
 modalcpp::SpectrumWindow window_from_string(const std::string& s) {
   if (s == "hann") return modalcpp::SpectrumWindow::hann;
   if (s == "none") return modalcpp::SpectrumWindow::none;
@@ -79,54 +81,6 @@ py::array intervals_view(const Intervals& v, py::handle base) {
                         k > 0 ? &v[0].first : nullptr, k > 0 ? base : py::handle());
   a.attr("setflags")("write"_a = false);
   return std::move(a);
-}
-
-// simulate_rk4 / simulate_cvode of a model (ImpactModel or MultiWheelModel), the same
-// arguments for both.
-template <class Model, class Class>
-void add_simulate(Class& cls) {
-  cls.def(
-         "simulate_rk4",
-         [](const Model& model, double t_end, double dt, std::optional<double> output_dt,
-            bool split_at_breakpoints, const std::string& initial_condition,
-            std::optional<VectorXd> initial_state, bool check_stability) {
-           modalcpp::Rk4Options o;
-           o.dt = dt;
-           o.output_dt = output_dt;
-           o.split_at_breakpoints = split_at_breakpoints;
-           o.initial_condition = initial_from_string(initial_condition);
-           o.initial_state = std::move(initial_state);
-           o.check_stability = check_stability;
-           o.interrupt = python_signal_raised;
-           return interruptible([&] { return model.simulate_rk4(t_end, o); });
-         },
-         "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
-         "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-         "check_stability"_a = true)
-      .def(
-          "simulate_cvode",
-          [](const Model& model, double t_end, const std::string& variant, double rtol,
-             std::optional<VectorXd> atol, long max_num_steps, std::optional<double> output_dt,
-             int max_order, const std::string& initial_condition,
-             std::optional<VectorXd> initial_state, const std::string& linear_solver,
-             const std::string& vector_ops) {
-            modalcpp::CvodeOptions o;
-            set_solver_options(o, linear_solver, vector_ops);
-            o.variant = variant_from_string(variant);
-            o.rtol = rtol;
-            o.atol = std::move(atol);
-            o.max_num_steps = max_num_steps;
-            o.output_dt = output_dt;
-            o.max_order = max_order;
-            o.initial_condition = initial_from_string(initial_condition);
-            o.initial_state = std::move(initial_state);
-            o.interrupt = python_signal_raised;
-            return interruptible([&] { return model.simulate_cvode(t_end, o); });
-          },
-          "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
-          "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
-          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp");
 }
 
 py::tuple impact_result_state(const modalcpp::ImpactResult& r) {

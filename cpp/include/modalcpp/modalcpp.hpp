@@ -12,4 +12,5 @@
 #include "modalcpp/io.hpp"
 #include "modalcpp/modal.hpp"
 #include "modalcpp/track.hpp"
+#include "modalcpp/vehicle.hpp"
 #include "modalcpp/wheel.hpp"

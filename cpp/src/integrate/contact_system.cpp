@@ -27,4 +27,10 @@ void ContactSystem::Run::fixed_step(double, double, double*, double*) {
                     "NOT_AVAILABLE");
 }
 
+void ContactSystem::Run::outputs(double, const double*, double*) {
+  throw SolverError("ContactSystem: outputs called on a system without outputs (output_count() "
+                    "is 0)",
+                    "NOT_AVAILABLE");
+}
+
 }  // namespace modalcpp

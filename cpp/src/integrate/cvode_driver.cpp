@@ -332,6 +332,7 @@ class CvodeRun {
   void* cv_ = nullptr;
   // The loop.
   detail::Recorder rec_;
+  std::vector<double> outputs_;  // the system's own outputs of one sample
   std::vector<detail::ContactTracker> trackers_;
   std::vector<ContactSample> samples_;
   std::vector<double> peak_f_, peak_t_;  // from located extrema
@@ -348,7 +349,8 @@ CvodeRun::CvodeRun(const ContactSystem& system, double t_end, const Eigen::Vecto
                    const CvodeSettings& o, CvodePlan plan)
     : system_(system), t_end_(t_end), x0_(x0), o_(o), plan_(std::move(plan)),
       n_(system.state_size()), p_(system.contact_count()), system_run_(system.start_run()),
-      poller_(o, "CVODE (" + plan_.method + ")"), rec_(p_),
+      poller_(o, "CVODE (" + plan_.method + ")"), rec_(p_, system.output_count()),
+      outputs_(static_cast<std::size_t>(system.output_count())),
       trackers_(static_cast<std::size_t>(p_)), samples_(static_cast<std::size_t>(p_)),
       peak_f_(static_cast<std::size_t>(p_), -1.0), peak_t_(static_cast<std::size_t>(p_), 0.0) {
   call_.run = system_run_.get();
@@ -442,7 +444,8 @@ void CvodeRun::record_output(double t) {
   const double* s = state();
   for (Eigen::Index k = 0; k < p_; ++k)
     samples_[static_cast<std::size_t>(k)] = system_run_->sample(k, t, s);
-  rec_.record(t, samples_.data());
+  if (!outputs_.empty()) system_run_->outputs(t, s, outputs_.data());
+  rec_.record(t, samples_.data(), outputs_.data());
 }
 
 void CvodeRun::restart(double t0) {

@@ -24,6 +24,7 @@ std::vector<double> times_in_run(std::vector<double> ts, double t_end) {
 
 void Recorder::reserve(std::size_t n) {
   t_.reserve(n);
+  o_.reserve(n * no_);
   for (Columns& c : c_) {
     c.f.reserve(n);
     c.xw.reserve(n);
@@ -60,6 +61,10 @@ void Recorder::fill(Trajectory& out, bool refine_peak) const {
   out.in_contact.resize(p, n);
   out.peak_force = Eigen::VectorXd::Zero(p);
   out.peak_time = Eigen::VectorXd::Constant(p, n > 0 ? t_[0] : 0.0);
+  const Eigen::Index no = static_cast<Eigen::Index>(no_);
+  out.outputs.resize(no, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < no; ++j) out.outputs(j, i) = o_[static_cast<std::size_t>(i * no + j)];
   for (Eigen::Index k = 0; k < p; ++k) {
     const Columns& c = c_[static_cast<std::size_t>(k)];
     using Row = Eigen::Map<const Eigen::RowVectorXd>;

@@ -26,11 +26,16 @@ std::vector<double> times_in_run(std::vector<double> ts, double t_end);
 // record() allocation-free when the number of samples is known (RK4).
 class Recorder {
  public:
-  explicit Recorder(Eigen::Index contacts) : c_(static_cast<std::size_t>(contacts)) {}
+  // contacts: the system's contact count; outputs: its output_count() (own quantities,
+  // recorded when record() gets them).
+  explicit Recorder(Eigen::Index contacts, Eigen::Index outputs = 0)
+      : c_(static_cast<std::size_t>(contacts)), no_(static_cast<std::size_t>(outputs)) {}
   void reserve(std::size_t n);
-  // One sample: time t and samples[k] for each contact k.
-  void record(double t, const ContactSample* samples) {
+  // One sample: time t, samples[k] for each contact k, and the system's own outputs
+  // (output count doubles; ignored when the count is 0).
+  void record(double t, const ContactSample* samples, const double* outputs = nullptr) {
     t_.push_back(t);
+    if (no_ > 0) o_.insert(o_.end(), outputs, outputs + no_);
     for (std::size_t k = 0; k < c_.size(); ++k) {
       Columns& c = c_[k];
       const ContactSample& p = samples[k];
@@ -55,6 +60,8 @@ class Recorder {
   };
   std::vector<double> t_;
   std::vector<Columns> c_;
+  std::size_t no_ = 0;
+  std::vector<double> o_;  // sample-major: no_ outputs per sample
 };
 
 // Contact loss intervals of one contact from sign changes of delta (in contact: delta > 0).

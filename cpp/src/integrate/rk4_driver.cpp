@@ -159,7 +159,8 @@ class Rk4Run {
          const Rk4Settings& settings, double t_end)
       : p_(system.contact_count()), n_(system.state_size()), grid_(grid), t_end_(t_end),
         run_(system.start_run()), x_(x0), work_(static_cast<std::size_t>(5 * n_)),
-        rec_(p_), trackers_(static_cast<std::size_t>(p_)),
+        rec_(p_, system.output_count()), outputs_(static_cast<std::size_t>(system.output_count())),
+        trackers_(static_cast<std::size_t>(p_)),
         d_last_(static_cast<std::size_t>(p_)), d_start_(static_cast<std::size_t>(p_)),
         samples_(static_cast<std::size_t>(p_)), guard_(system, grid.dt),
         poller_(settings, "RK4") {
@@ -277,7 +278,8 @@ class Rk4Run {
   void record(double t, double t_state) {
     for (Eigen::Index k = 0; k < p_; ++k)
       samples_[static_cast<std::size_t>(k)] = run_->sample(k, t_state, x_.data());
-    rec_.record(t, samples_.data());
+    if (!outputs_.empty()) run_->outputs(t_state, x_.data(), outputs_.data());
+    rec_.record(t, samples_.data(), outputs_.data());
   }
 
   const Eigen::Index p_, n_;
@@ -290,6 +292,7 @@ class Rk4Run {
   std::size_t ib_ = 0;
   bool fixed_ = false;
   detail::Recorder rec_;
+  std::vector<double> outputs_;  // the system's own outputs of one sample
   std::vector<detail::ContactTracker> trackers_;
   std::vector<double> d_last_, d_start_;  // compressions at t_last_, at a step's start
   std::vector<ContactSample> samples_;

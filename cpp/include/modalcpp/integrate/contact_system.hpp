@@ -36,6 +36,9 @@
 //   newton_structure()                    optional: the block structure of the Jacobian
 //                                         (below); default: dense (Run::jacobian only)
 //   start_run()                           a new Run (one per integration)
+//   output_count()                        optional: how many quantities of its own the
+//                                         model records with every sample (default 0;
+//                                         Run::outputs, Trajectory::outputs)
 //
 // and its Run, at a time t (s) and a full state s (state_size() doubles):
 //
@@ -47,6 +50,9 @@
 //   jacobian(t, s, jac, ld)               the dense df/ds, column-major, leading dim ld
 //   newton_data(t, s, data)               the time-varying numbers of newton_structure()
 //   use_fixed_step(dt), fixed_step(...)   optional: a faster exact form of one RK4 step
+//   outputs(t, s, out)                    the model's own output_count() quantities
+//                                         (e.g. a vehicle's suspension forces), recorded
+//                                         with the contacts' samples
 //
 // Everything must be deterministic: the same (t, s) gives the same numbers whatever was
 // evaluated before (a cache may only return what it would compute). Values must be
@@ -162,6 +168,9 @@ class ContactSystem {
   virtual NewtonStructure newton_structure() const { return {}; }
   /// A new run: the evaluation state of one integration (one thread).
   virtual std::unique_ptr<Run> start_run() const = 0;
+  /// Number of the model's own quantities recorded with every sample (Run::outputs into
+  /// Trajectory::outputs); default 0.
+  virtual Eigen::Index output_count() const { return 0; }
 };
 
 /// The per-run evaluation state of a ContactSystem (see the file comment).
@@ -190,6 +199,9 @@ class ContactSystem::Run {
   /// state at ta) advanced in place, the compressions at (ta, s) into `compressions`.
   /// It must give the classical RK4 step to round-off.
   virtual void fixed_step(double ta, double tb, double* s, double* compressions);
+  /// The system's output_count() own quantities at (t, s) into out; only called when
+  /// output_count() > 0. No allocation.
+  virtual void outputs(double t, const double* s, double* out);
 };
 
 }  // namespace modalcpp

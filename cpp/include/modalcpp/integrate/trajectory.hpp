@@ -32,6 +32,9 @@ struct Trajectory {
   /// the compression between steps, located by linear interpolation; CVODE: roots.
   std::vector<std::vector<std::pair<double, double>>> contact_loss_intervals;
   SolverStats stats;
+  /// The system's own recorded quantities (ContactSystem::output_count() rows, one column
+  /// per sample; 0 rows by default), e.g. a vehicle's suspension forces.
+  ContactMatrix outputs;
 };
 
 }  // namespace modalcpp
