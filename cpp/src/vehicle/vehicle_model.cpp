@@ -3,6 +3,7 @@
 // vehicle_run.cpp.
 #include "modalcpp/vehicle/vehicle_model.hpp"
 
+#include <mutex>
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
@@ -42,6 +43,12 @@ const Vehicle& on_the_rail(const Vehicle& v, const Track& track, double start) {
 }
 
 }  // namespace
+
+// Lazily computed, then immutable; shared by copies of the model.
+struct VehicleModel::StabilityCache {
+  std::once_flag once;
+  Rk4StabilityLimit limit;
+};
 
 VehicleModel::VehicleModel(Vehicle vehicle, const Track& track, HertzContact contact,
                            std::vector<Excitation> excitations, double speed, double start)
@@ -217,6 +224,17 @@ Eigen::VectorXd VehicleModel::initial_state(InitialCondition ic,
   check::size("initial_condition", given->size(), n_, "state_size() of the model");
   check::finite("initial_condition", *given);
   return *given;
+}
+
+const Rk4StabilityLimit& VehicleModel::rk4_stability_limit() const {
+  StabilityCache& c = *stability_;
+  std::call_once(c.once, [&] {
+    const Eigen::VectorXd x0 = initial_state();
+    const Eigen::MatrixXd J = jacobian(0.0, x0);
+    // The wheels' states first (the rest: the rail's and the vehicle's).
+    c.limit = modalcpp::rk4_stability_limit(J, mw_.state_size() - 2 * mw_.track().mode_count());
+  });
+  return c.limit;
 }
 
 }  // namespace modalcpp

@@ -45,12 +45,6 @@ class VehicleRun final : public ContactSystem::Run {
 
 }  // namespace
 
-// Lazily computed, then immutable; shared by copies of the model.
-struct VehicleModel::StabilityCache {
-  std::once_flag once;
-  Rk4StabilityLimit limit;
-};
-
 std::unique_ptr<ContactSystem::Run> VehicleModel::start_run() const {
   return std::make_unique<VehicleRun>(*this);
 }
@@ -91,17 +85,6 @@ void VehicleModel::outputs(const double* s, double* out) const {
     for (Eigen::Index j = 0; j < nv_; ++j) oa[j] -= B(r, j) * dS;
   }
   for (Eigen::Index j = 0; j < nv_; ++j) oa[j] /= vehicle_.dof_masses()[j];
-}
-
-const Rk4StabilityLimit& VehicleModel::rk4_stability_limit() const {
-  StabilityCache& c = *stability_;
-  std::call_once(c.once, [&] {
-    const Eigen::VectorXd x0 = initial_state();
-    const Eigen::MatrixXd J = jacobian(0.0, x0);
-    // The wheels' states first (the rest: the rail's and the vehicle's).
-    c.limit = modalcpp::rk4_stability_limit(J, mw_.state_size() - 2 * mw_.track().mode_count());
-  });
-  return c.limit;
 }
 
 Eigen::VectorXd VehicleModel::default_atol(double rtol) const {

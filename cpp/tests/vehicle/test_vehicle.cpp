@@ -22,6 +22,12 @@ ModalWheel rigid_wheel(double mass = 906.5) {
   return ModalWheel(mass, Eigen::VectorXd(0), Eigen::VectorXd(0), Eigen::VectorXd(0));
 }
 
+// The largest step <= cap below half the model's RK4 limit that divides output_dt.
+double step_for(const ContactSystem& m, double cap, double output_dt) {
+  const double h = std::min(cap, 0.5 * m.rk4_stability_limit().dt);
+  return output_dt / std::ceil(output_dt / h - 1e-9);
+}
+
 const ModalTrack& long_track() {  // 45 bays (27 m), 800 Hz band, origin 24.5 m
   static const ModalTrack mt =
       DiscreteSupportTrack(RailProperties::uic60(), SupportProperties::medium_pads(), 45, 4)
@@ -104,8 +110,8 @@ TEST(VehicleModel, StaticsOnALevelRailRk4AndCvode) {
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(f0[k], W[k], 1e-9 * W[k]);
   EXPECT_LT(m.rhs(0.0, s0).tail(12).cwiseAbs().maxCoeff(), 1e-12);
   Rk4Options o;
-  o.dt = 2e-5;
   o.output_dt = 1e-2;
+  o.dt = step_for(m, 2e-5, *o.output_dt);
   const VehicleResult r = m.simulate_rk4(1.0, o);
   CvodeOptions c;
   c.output_dt = 1e-2;
@@ -161,8 +167,8 @@ TEST(VehicleModel, BogiePassingAJointRk4AgreesWithCvode) {
   const Rk4StabilityLimit& lim = m.rk4_stability_limit();
   EXPECT_GT(lim.dt, 0.0);
   Rk4Options o;
-  o.dt = std::min(2e-6, 0.5 * lim.dt);
   o.output_dt = 1e-5;
+  o.dt = step_for(m, 2e-6, *o.output_dt);
   const VehicleResult a = m.simulate_rk4(0.12, o);
   CvodeOptions c;
   c.rtol = 1e-7;
@@ -188,7 +194,6 @@ TEST(VehicleModel, SoftSuspensionTendsToTheConstantLoadModel) {
   const Excitation e = Excitation::dipped_joint(0.02, 0.5, 0.4);
   const std::vector<ModalWheel> wheels{ModalWheel::representative(), ModalWheel::representative()};
   Rk4Options o;
-  o.dt = 2e-6;
   o.output_dt = 1e-5;
   double last = 0.0;
   for (double scale : {1.0, 1e-2, 1e-4}) {
@@ -200,6 +205,7 @@ TEST(VehicleModel, SoftSuspensionTendsToTheConstantLoadModel) {
     const MultiWheelModel ref(wheels, short_track(), HertzContact(), {e},
                               {v.static_wheel_loads()[0], v.static_wheel_loads()[1]},
                               v.offsets(), 120.0 / 3.6, -0.2);
+    o.dt = step_for(m, 2e-6, *o.output_dt);
     const VehicleResult a = m.simulate_rk4(0.1, o);
     const MultiWheelResult b = ref.simulate_rk4(0.1, o);
     const double dev = (a.contact_force - b.contact_force).cwiseAbs().maxCoeff() / b.peak_force.maxCoeff();
@@ -211,6 +217,33 @@ TEST(VehicleModel, SoftSuspensionTendsToTheConstantLoadModel) {
     last = dev;
   }
   EXPECT_LT(last, 5e-3);
+}
+
+// The same limit for a quarter vehicle, primary and secondary together.
+TEST(VehicleModel, SoftQuarterVehicleTendsToTheConstantLoadModel) {
+  const VehicleParameters p = VehicleParameters::manchester_benchmark();
+  const Excitation e = Excitation::dipped_joint(0.02, 0.5, 0.4);
+  const ModalWheel w = ModalWheel::representative();
+  Rk4Options o;
+  o.output_dt = 1e-5;
+  std::vector<double> devs;
+  for (double scale : {1.0, 1e-3}) {
+    const Vehicle v = Vehicle::quarter(w, p.bogie_mass / 2, p.body_mass / 4,
+                                       scale * p.primary_stiffness, scale * p.primary_damping,
+                                       scale * p.secondary_stiffness / 2,
+                                       scale * p.secondary_damping / 2);
+    const VehicleModel m(v, short_track(), HertzContact(), {e}, 120.0 / 3.6, -0.2);
+    const ImpactModel ref(w, short_track(), HertzContact(), e, v.static_wheel_loads()[0],
+                          120.0 / 3.6, -0.2);
+    o.dt = step_for(m, 2e-6, *o.output_dt);
+    const VehicleResult a = m.simulate_rk4(0.05, o);
+    const ImpactResult b = ref.simulate_rk4(0.05, o);
+    devs.push_back((a.contact_force.row(0).transpose() - b.contact_force).cwiseAbs().maxCoeff() /
+                   b.peak_force);
+  }
+  EXPECT_GT(devs[0], 1e-3);
+  EXPECT_LT(devs[1], 5e-3);
+  EXPECT_LT(devs[1], 0.1 * devs[0]);
 }
 
 }  // namespace
