@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "modalcpp/core/validation.hpp"
 #include "modalcpp/vehicle/vehicle.hpp"
 #include "modalcpp/vehicle/vehicle_model.hpp"
 #include "simulate.hpp"
@@ -168,6 +169,17 @@ void register_model(py::module_& m) {
            "t"_a, "state"_a)
       .def("contact_forces", &VehicleModel::contact_forces, "t"_a, "state"_a)
       .def("primary_forces", &VehicleModel::primary_forces, "state"_a)
+      .def("compressions",
+           [](const VehicleModel& m, double t, const Eigen::VectorXd& s) {
+             modalcpp::check::size("state", s.size(), m.state_size(), "state_size()");
+             return m.wheels_on_track().compressions(t, s.head(m.vehicle_offset()));
+           },
+           "t"_a, "state"_a)
+      .def("series_flexibilities",
+           [](const VehicleModel& m, double t) {
+             return m.wheels_on_track().series_flexibilities(t);
+           },
+           "t"_a)
       .def("default_atol", &VehicleModel::default_atol, "rtol"_a);
 }
 
