@@ -123,7 +123,7 @@ def test_bad_input_names_the_parameter(track, params):
     with pytest.raises(ValueError, match="^bogie_mass:"):
         mc.Vehicle.quarter(rigid_wheel(), -1.0, 100.0, 1e6, 0.0, 1e5, 0.0)
     full = mc.Vehicle.full([rigid_wheel()] * 4, params)
-    with pytest.raises(ValueError, match="^vehicle:.*wheel 3"):
+    with pytest.raises(ValueError, match="^vehicle:.*wheel 2"):
         mc.ImpactModel(vehicle=full, track=track)
     b = mc.Vehicle.bogie([rigid_wheel()] * 2, params, body_load=1e4)
     with pytest.raises(ValueError, match="^start:"):

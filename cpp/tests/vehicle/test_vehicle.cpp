@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 
 #include "modalcpp/contact.hpp"
 #include "modalcpp/excitation.hpp"
@@ -93,41 +94,50 @@ TEST(Vehicle, BadInputNamesTheParameter) {
                  "track");
   const std::string m = modalcpp_test::invalid_argument_message(
       [&] { VehicleModel(v, short_track(), HertzContact(), {Excitation()}, 30.0); });
-  EXPECT_NE(m.find("wheel 3"), std::string::npos) << m;
+  EXPECT_NE(m.find("wheel 2"), std::string::npos) << m;
 }
 
 // The whole vehicle on a level rail: every contact force is the static share of the
-// weight at t = 0 and stays so for 1 s (slow enough for the sleepers' passing to be quasi-
-// static; the vehicle is statically determinate, so its loads do not depend on the rail's
-// deflection under each wheel).
+// weight at t = 0 and stays so for 1 s. The vehicle is statically determinate, so its
+// loads do not depend on the rail's deflection under each wheel; what moves them is
+// dynamic: at t = 0 the wheels start to follow the slope of the rail's static deflection
+// along the track, a velocity step V dz/dx that excites the suspension modes by about
+// sqrt(k m) V dz/dx (measured: 1.5e-7 of the load at 1 mm/s, proportional to V). At
+// 1 um/s that is below 1e-9 of the load.
 TEST(VehicleModel, StaticsOnALevelRailRk4AndCvode) {
   const VehicleParameters p = VehicleParameters::manchester_benchmark();
   const Vehicle v = Vehicle::full({rigid_wheel(), rigid_wheel(), rigid_wheel(), rigid_wheel()}, p);
-  const VehicleModel m(v, long_track(), HertzContact(), {Excitation()}, 1e-3);
-  const Eigen::VectorXd s0 = m.initial_state();
-  const Eigen::VectorXd f0 = m.contact_forces(0.0, s0);
-  const Eigen::VectorXd W = v.static_wheel_loads();
-  for (int k = 0; k < 4; ++k) EXPECT_NEAR(f0[k], W[k], 1e-9 * W[k]);
-  EXPECT_LT(m.rhs(0.0, s0).tail(12).cwiseAbs().maxCoeff(), 1e-12);
-  Rk4Options o;
-  o.output_dt = 1e-2;
-  o.dt = step_for(m, 2e-5, *o.output_dt);
-  const VehicleResult r = m.simulate_rk4(1.0, o);
-  CvodeOptions c;
-  c.output_dt = 1e-2;
-  const VehicleResult rc = m.simulate_cvode(1.0, c);
-  for (const VehicleResult* res : {&r, &rc}) {
-    ASSERT_EQ(res->contact_force.rows(), 4);
-    ASSERT_EQ(res->primary_force.rows(), 4);
-    ASSERT_EQ(res->secondary_force.rows(), 2);
-    ASSERT_EQ(res->vehicle_displacement.rows(), 6);
-    for (int k = 0; k < 4; ++k) {
-      const double dev = (res->contact_force.row(k).array() - W[k]).abs().maxCoeff();
-      EXPECT_LT(dev, 1e-9 * W[k]) << res->stats.method << " wheel " << k;
-      const double P0 = v.static_primary_forces()[k];
-      EXPECT_LT((res->primary_force.row(k).array() - P0).abs().maxCoeff(), 1e-9 * W[k]);
+  for (const double speed : {1e-6, 1e-3}) {
+    const double tol = speed < 1e-5 ? 1e-9 : 1e-6;  // relative to the load
+    const VehicleModel m(v, long_track(), HertzContact(), {Excitation()}, speed);
+    const Eigen::VectorXd s0 = m.initial_state();
+    const Eigen::VectorXd f0 = m.contact_forces(0.0, s0);
+    const Eigen::VectorXd W = v.static_wheel_loads();
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(f0[k], W[k], 1e-9 * W[k]);
+    EXPECT_LT(m.rhs(0.0, s0).tail(12).cwiseAbs().maxCoeff(), 1e-12);
+    Rk4Options o;
+    o.output_dt = 1e-2;
+    o.dt = step_for(m, 2e-5, *o.output_dt);
+    const VehicleResult r = m.simulate_rk4(1.0, o);
+    CvodeOptions c;
+    c.output_dt = 1e-2;
+    const VehicleResult rc = m.simulate_cvode(1.0, c);
+    for (const VehicleResult* res : {&r, &rc}) {
+      ASSERT_EQ(res->contact_force.rows(), 4);
+      ASSERT_EQ(res->primary_force.rows(), 4);
+      ASSERT_EQ(res->secondary_force.rows(), 2);
+      ASSERT_EQ(res->vehicle_displacement.rows(), 6);
+      ASSERT_EQ(res->time.size(), 101);
+      for (int k = 0; k < 4; ++k) {
+        const double dev = (res->contact_force.row(k).array() - W[k]).abs().maxCoeff();
+        EXPECT_LT(dev, tol * W[k]) << res->stats.method << " wheel " << k << " speed " << speed;
+        const double P0 = v.static_primary_forces()[k];
+        EXPECT_LT((res->primary_force.row(k).array() - P0).abs().maxCoeff(), tol * W[k]);
+        std::printf("statics %s V=%g m/s wheel %d: max |f - W| / W = %.2e\n",
+                    res->stats.method.c_str(), speed, k, dev / W[k]);
+      }
+      EXPECT_NEAR(res->secondary_force(0, 0), 8000.0 * 9.81, 1e-6);
     }
-    EXPECT_NEAR(res->secondary_force(0, 0), 8000.0 * 9.81, 1e-6);
   }
 }
 
@@ -175,6 +185,11 @@ TEST(VehicleModel, BogiePassingAJointRk4AgreesWithCvode) {
   c.output_dt = 1e-5;
   const VehicleResult b = m.simulate_cvode(0.12, c);
   ASSERT_EQ(a.time.size(), b.time.size());
+  std::printf("bogie at 120 km/h: RK4 limit %.3g s (%s), dt %.3g s; peaks %.6g, %.6g N; "
+              "max |rk4 - cvode| %.3g, %.3g N\n", lim.dt, lim.description.c_str(), o.dt,
+              a.peak_force[0], a.peak_force[1],
+              (a.contact_force.row(0) - b.contact_force.row(0)).cwiseAbs().maxCoeff(),
+              (a.contact_force.row(1) - b.contact_force.row(1)).cwiseAbs().maxCoeff());
   for (int k = 0; k < 2; ++k) {
     EXPECT_GT(a.peak_force[k], 1.2 * v.static_wheel_loads()[k]);  // the joint is felt
     EXPECT_LT((a.contact_force.row(k) - b.contact_force.row(k)).cwiseAbs().maxCoeff(),
@@ -209,6 +224,7 @@ TEST(VehicleModel, SoftSuspensionTendsToTheConstantLoadModel) {
     const VehicleResult a = m.simulate_rk4(0.1, o);
     const MultiWheelResult b = ref.simulate_rk4(0.1, o);
     const double dev = (a.contact_force - b.contact_force).cwiseAbs().maxCoeff() / b.peak_force.maxCoeff();
+    std::printf("soft bogie: k_p x %g: max |f - f_const| / peak = %.2e\n", scale, dev);
     if (scale == 1.0) {
       EXPECT_GT(dev, 1e-3);  // the real suspension makes a difference
     } else {
@@ -241,6 +257,7 @@ TEST(VehicleModel, SoftQuarterVehicleTendsToTheConstantLoadModel) {
     devs.push_back((a.contact_force.row(0).transpose() - b.contact_force).cwiseAbs().maxCoeff() /
                    b.peak_force);
   }
+  std::printf("soft quarter: x1 %.2e, x1e-3 %.2e\n", devs[0], devs[1]);
   EXPECT_GT(devs[0], 1e-3);
   EXPECT_LT(devs[1], 5e-3);
   EXPECT_LT(devs[1], 0.1 * devs[0]);
