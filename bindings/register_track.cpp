@@ -154,9 +154,11 @@ void register_track(py::module_& m) {
   using modalcpp::Track;
   using release = py::call_guard<py::gil_scoped_release>;
   py::class_<ModalTrack, Track>(m, "ModalTrack")
-      .def(py::init<VectorXd, VectorXd, MatrixXd, double, double, double, double, MatrixXd>(),
+      .def(py::init<VectorXd, VectorXd, MatrixXd, double, double, double, double, MatrixXd,
+                    std::optional<modalcpp::RailProperties>>(),
            "omega"_a, "damping"_a, "rail_shapes"_a, "element_length"_a, "shear_parameter"_a,
-           "excitation_origin"_a, "end_margin"_a = 0.0, "residual_band"_a = MatrixXd())
+           "excitation_origin"_a, "end_margin"_a = 0.0, "residual_band"_a = MatrixXd(),
+           "rail"_a = py::none())
       .def(py::init<const ModalTrack&>(), "other"_a)
       .def_property_readonly("mode_count", &ModalTrack::mode_count)
       .def_property_readonly("omega", &ModalTrack::omega)
@@ -179,17 +181,23 @@ void register_track(py::module_& m) {
       .def(
           "residual_at_scalar", [](const ModalTrack& t, double x) { return t.residual_at(x); },
           "x"_a)
+      .def_property_readonly("rail", &ModalTrack::rail)
+      .def_property_readonly("has_interior_inertia", &ModalTrack::has_interior_inertia)
+      .def(
+          "interior_flexibility_at_scalar",
+          [](const ModalTrack& t, double x) { return t.interior_flexibility_at(x); }, "x"_a)
       .def(py::pickle(
           [](const ModalTrack& t) {
             return py::make_tuple(t.omega(), t.damping(), t.rail_shapes(), t.element_length(),
                                   t.shear_parameter(), t.excitation_origin(), t.end_margin(),
-                                  t.residual_band());
+                                  t.residual_band(), t.rail());
           },
           [](const py::tuple& t) {
-            if (t.size() != 8) throw std::runtime_error("ModalTrack: invalid pickle state");
+            if (t.size() != 9) throw std::runtime_error("ModalTrack: invalid pickle state");
             return ModalTrack(t[0].cast<VectorXd>(), t[1].cast<VectorXd>(),
                               t[2].cast<MatrixXd>(), t[3].cast<double>(), t[4].cast<double>(),
-                              t[5].cast<double>(), t[6].cast<double>(), t[7].cast<MatrixXd>());
+                              t[5].cast<double>(), t[6].cast<double>(), t[7].cast<MatrixXd>(),
+                              t[8].cast<std::optional<modalcpp::RailProperties>>());
           }));
 
   using modalcpp::DiscreteSupportTrack;
@@ -231,6 +239,8 @@ void register_track(py::module_& m) {
       .def("residual_band", &DiscreteSupportTrack::residual_band, "omega"_a, "shapes"_a,
            release())
       .def("static_flexibility", &DiscreteSupportTrack::static_flexibility, "x"_a, release())
+      .def("beam_static_flexibility", &DiscreteSupportTrack::beam_static_flexibility, "x"_a,
+           release())
       .def("modal_track",
            py::overload_cast<double>(&DiscreteSupportTrack::modal_track, py::const_),
            "max_frequency_hz"_a, release())

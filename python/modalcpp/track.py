@@ -144,13 +144,22 @@ class ModalTrack(_core.ModalTrack):
     L^2) of the elements (0: Euler-Bernoulli); ``excitation_origin`` (m, the rail
     position of the excitation's x = 0); ``end_margin`` (m, how close to a rail end the
     contact point may come); ``residual_band`` (None, or (2 nodes, 4): the residual static
-    flexibility of the modes above the band, see :meth:`residual_at`). Usually built by
+    flexibility of the modes above the band, see :meth:`residual_at`); ``rail`` (None, or
+    the :class:`RailProperties` the modes were computed with): the element-interior
+    corrections, which make the contact point see the continuous Timoshenko beam rather
+    than the mesh: the static one :meth:`interior_flexibility_at` in :meth:`residual_at`,
+    and the elements' interior inertia to first order in omega^2 in the shapes
+    (:meth:`shapes_at`: ``(N(x) + omega_k^2 D(x))^T U_k`` inside an element); its shear
+    parameter at ``element_length`` must be ``shear_parameter``. Usually built by
     :meth:`DiscreteSupportTrack.modal_track`. Pickles through the compiled class (its
-    modes, shapes, excitation origin and residual band).
+    modes, shapes, excitation origin, residual band and rail).
     """
 
     def __init__(self, omega, damping, rail_shapes, element_length: float, shear_parameter: float,
-                 excitation_origin: float, end_margin: float = 0.0, residual_band=None) -> None:
+                 excitation_origin: float, end_margin: float = 0.0, residual_band=None,
+                 rail: _core.RailProperties | None = None) -> None:
+        if rail is not None and not isinstance(rail, _core.RailProperties):
+            raise TypeError(f"rail: expected RailProperties or None, got {type(rail).__name__}")
         w = as_float_array(omega, "omega", 1)
         shapes = as_float_array(rail_shapes, "rail_shapes", 2)
         band = (np.zeros((0, 0)) if residual_band is None
@@ -159,13 +168,24 @@ class ModalTrack(_core.ModalTrack):
                          as_scalar(element_length, "element_length"),
                          as_scalar(shear_parameter, "shear_parameter"),
                          as_scalar(excitation_origin, "excitation_origin"),
-                         as_scalar(end_margin, "end_margin"), band)
+                         as_scalar(end_margin, "end_margin"), band, rail)
 
     def residual_at(self, x: float) -> float:
         """The residual static flexibility (m/N) of the contact point at rail position
-        ``x`` (m): N(x)^T (K^-1 - P Omega^-2 P^T) N(x), exact per element; 0 without a
-        residual band."""
+        ``x`` (m), in series with the contact in :class:`ImpactModel`: what the modes miss
+        of the beam's static point flexibility: N(x)^T (K^-1 - P Omega^-2 P^T) N(x) of the
+        residual band; with a ``rail`` plus :meth:`interior_flexibility_at` and (with the
+        band) less the share of the interior inertia term in the modal static part; 0
+        without band and rail."""
         return self.residual_at_scalar(as_scalar(x, "x"))
+
+    def interior_flexibility_at(self, x: float) -> float:
+        """The element-interior correction (m/N) at rail position ``x`` (m): the static
+        deflection under a unit point load at x of the Timoshenko element holding x,
+        clamped at its nodes (what its shape functions cannot represent; 0 at the nodes),
+        ``L^3 s (Phi^2 + Phi (1 + s) + 4 s^2) / (12 E I (1 + Phi))`` with ``s = xi (1 -
+        xi)``; 0 without a ``rail``."""
+        return self.interior_flexibility_at_scalar(as_scalar(x, "x"))
 
     @classmethod
     def _wrap(cls, t: _core.ModalTrack) -> ModalTrack:
@@ -185,7 +205,8 @@ class ModalTrack(_core.ModalTrack):
     def receptance_at(self, x: float, f_hz) -> np.ndarray:
         """Modal point receptance (m/N) at rail position ``x`` (m), at ``f_hz`` (Hz), plus
         the residual flexibility :meth:`residual_at` when the track carries one (then its
-        0 Hz value is the FE model's static flexibility)."""
+        0 Hz value is the continuous beam's static flexibility,
+        :meth:`DiscreteSupportTrack.beam_static_flexibility`)."""
         return self.receptance_at_array(as_scalar(x, "x"),
                                         np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))))
 
@@ -248,8 +269,10 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         """The modes up to ``max_frequency_hz`` (Hz) as a :class:`ModalTrack`; the default
         ``excitation_origin`` is mid-span of bay ``bays // 4`` (m).
         ``residual_flexibility`` (default True): the track carries the residual static
-        flexibility of the modes above the band, exact per element, so that its static
-        receptance is the FE model's anywhere (:meth:`ModalTrack.residual_at`)."""
+        flexibility of the modes above the band, exact per element, and the
+        element-interior correction, so that its static receptance is the continuous
+        beam's anywhere, whatever the mesh (:meth:`ModalTrack.residual_at`,
+        :meth:`beam_static_flexibility`)."""
         fmax = as_scalar(max_frequency_hz, "max_frequency_hz")
         if not isinstance(residual_flexibility, (bool, np.bool_)):
             raise TypeError("residual_flexibility: expected True or False, got "
@@ -261,6 +284,12 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
     def static_flexibility(self, x: float) -> float:
         """The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at ``x`` (m)."""
         return super().static_flexibility(as_scalar(x, "x"))
+
+    def beam_static_flexibility(self, x: float) -> float:
+        """The continuous Timoshenko rail's static point flexibility (m/N) at ``x`` (m) on
+        these supports: :meth:`static_flexibility` plus the element-interior correction
+        (:meth:`ModalTrack.interior_flexibility_at`); the same on every mesh."""
+        return super().beam_static_flexibility(as_scalar(x, "x"))
 
     def __reduce__(self):
         return (DiscreteSupportTrack, (self.rail, self.support, self.bays, self.elements_per_bay))

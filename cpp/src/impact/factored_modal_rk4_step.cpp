@@ -220,6 +220,7 @@ FactoredModalRk4Step::FactoredModalRk4Step(const Eigen::VectorXd& phi,
       contact_(contact),
       series_(series),
       has_track_residual_(track.has_residual_flexibility()),
+      rows_only_(!track.has_interior_inertia()),
       wheel_c_(wheel_c),
       wheel_offset_(wheel_offset) {
   const Eigen::Index m = m_;

@@ -67,7 +67,7 @@ class FactoredModalRk4Step {
     double* __restrict q = s + nw2_;
     double* __restrict p = q + m;
     double dt[4], b31, b41, b42;
-    if (xi_a >= -kXiTol && xi_b <= 1.0 + kXiTol) {
+    if (rows_only_ && xi_a >= -kXiTol && xi_b <= 1.0 + kXiTol) {
       // The step lies in element e.
       if (e != element_) enter_element(e);
       double na[4], nm[4], nb[4];
@@ -199,6 +199,9 @@ class FactoredModalRk4Step {
   double le_ = 0.0, shear_ = 0.0;  // the track's element length and shear parameter
   HertzContact contact_;
   bool series_ = false, has_track_residual_ = false;
+  // The shapes are N(x)^T of the element's four nodal rows (the fast path's premise);
+  // false with the track's interior inertia term: then always through shapes_at.
+  bool rows_only_ = true;
   double wheel_c_ = 0.0, wheel_offset_ = 0.0;
   std::vector<double> coef_;  // kCoefCount x m
   // The mode-independent coefficients (checked so in the constructor).

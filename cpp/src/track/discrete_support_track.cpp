@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/track/timoshenko_interior.hpp"
 #ifdef MODALCPP_DENSE_TRACK_MODES
 #include "modalcpp/modal/modes.hpp"
 #endif
@@ -218,6 +219,16 @@ double DiscreteSupportTrack::static_flexibility(double x) const {
   return nx.dot(static_deflection(x, 1.0));
 }
 
+double DiscreteSupportTrack::beam_static_flexibility(double x) const {
+  const double fe = static_flexibility(x);  // checks x
+  const double le = element_length();
+  const double u = x / le;
+  const double e = std::min(std::floor(u), static_cast<double>(node_count() - 2));
+  const double xi = std::min(1.0, std::max(0.0, u - e));
+  return fe + timoshenko_interior_flexibility(xi, le, shear_parameter(),
+                                              rail_.youngs_modulus * rail_.second_moment, nullptr);
+}
+
 Eigen::MatrixXd DiscreteSupportTrack::residual_band(const Eigen::VectorXd& omega,
                                                     const Eigen::MatrixXd& shapes) const {
   const Eigen::Index n = dof_count(), nodes = node_count(), rows = 2 * nodes;
@@ -280,10 +291,17 @@ ModalTrack DiscreteSupportTrack::modal_track(double max_frequency_hz, double exc
     zeta[k] = e / (2.0 * w2);
   }
   const Eigen::Index rail_rows = 2 * node_count();
+  // The residual band of K^-1 - P Omega^-2 P^T and the rail for the element-interior
+  // corrections: together the contact point sees the continuous beam, not the mesh.
   Eigen::MatrixXd residual;
-  if (residual_flexibility) residual = residual_band(modes.omega(), p);
+  std::optional<RailProperties> rail;
+  if (residual_flexibility) {
+    residual = residual_band(modes.omega(), p);
+    rail = rail_;
+  }
   return ModalTrack(modes.omega(), zeta, p.topRows(rail_rows), element_length(),
-                    shear_parameter(), excitation_origin, 3.0 * spacing(), std::move(residual));
+                    shear_parameter(), excitation_origin, 3.0 * spacing(), std::move(residual),
+                    std::move(rail));
 }
 
 std::string DiscreteSupportTrack::describe() const {

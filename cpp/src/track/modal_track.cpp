@@ -8,25 +8,24 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/track/discrete_support_track.hpp"
 #include "modalcpp/track/timoshenko_beam.hpp"
 #include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
-namespace {
-}
-
 ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
                        Eigen::MatrixXd rail_shapes, double element_length,
                        double shear_parameter, double excitation_origin, double end_margin,
-                       Eigen::MatrixXd residual_band)
+                       Eigen::MatrixXd residual_band, std::optional<RailProperties> rail)
     : omega_(std::move(omega)),
       zeta_(std::move(damping)),
       shapes_(std::move(rail_shapes)),
       residual_(std::move(residual_band)),
       le_(element_length),
       shear_(shear_parameter),
-      margin_(end_margin) {
+      margin_(end_margin),
+      rail_(std::move(rail)) {
   const Eigen::Index m = omega_.size();
   if (m == 0) check::fail("omega", "is empty: give at least one mode");
   check::finite("omega", omega_);
@@ -54,7 +53,53 @@ ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
                                        std::to_string(residual_.cols()) + " (or be empty)");
     check::finite("residual_band", residual_);
   }
+  if (rail_) set_up_interior_corrections();
   set_excitation_origin(excitation_origin);
+}
+
+void ModalTrack::set_up_interior_corrections() {
+  rail_->validate();
+  const TimoshenkoSection section = rail_section(*rail_);
+  const double phi = timoshenko_shear_parameter(section, le_);
+  if (!(std::abs(phi - shear_) <= 1e-9 * std::max(phi, 1e-300))) {
+    std::ostringstream s;
+    s << "is " << shear_ << " but the rail's section gives " << phi << " for element_length "
+      << le_ << " m: give the rail the modes were computed with";
+    check::fail("shear_parameter", s.str());
+  }
+  ei_ = section.youngs_modulus * section.second_moment;
+  inertia_ = timoshenko_interior_inertia(section, le_);
+  // The term is first order in omega^2: kept for the modes whose omega_k^2 (D_0 + D_2)(1/2)
+  // (the clamped element's mid deflection under its own uniform inertia, per unit nodal
+  // motion) is at most kInteriorInertiaLimit, about a third of the element's own clamped
+  // frequency; 0 for the modes above (a mesh too coarse for them). With the default mesh
+  // (elements_per_bay_for) it is about 0.005 at the band's top: every mode keeps it.
+  double d[4];
+  inertia_.evaluate(0.5, d, nullptr);
+  const double mid = d[0] + d[2];
+  w2_ = omega_.array().square().matrix();
+  for (Eigen::Index k = 0; k < w2_.size(); ++k)
+    if (!(w2_[k] * mid <= kInteriorInertiaLimit)) w2_[k] = 0.0;
+  if (residual_.size() == 0) return;
+  // B1 = sum_k (a_k / omega_k^2) U_k U_k^T, B2 = sum_k (a_k^2 / omega_k^2) U_k U_k^T with
+  // a_k = w2_[k] (omega_k^2 or 0), in the band layout of residual_.
+  const Eigen::Index rows = shapes_.rows();
+  b1_ = Eigen::MatrixXd::Zero(rows, 4);
+  b2_ = Eigen::MatrixXd::Zero(rows, 4);
+  const Eigen::VectorXd a1 = (w2_.array() / omega_.array().square()).matrix();
+  const Eigen::VectorXd a2 = (w2_.array().square() / omega_.array().square()).matrix();
+  const Eigen::MatrixXd s1 = shapes_ * a1.asDiagonal(), s2 = shapes_ * a2.asDiagonal();
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const Eigen::Index base = r - r % 2;
+    for (Eigen::Index b = 0; b < 4 && base + b < rows; ++b) {
+      b1_(r, b) = s1.row(r).dot(shapes_.row(base + b));
+      b2_(r, b) = s2.row(r).dot(shapes_.row(base + b));
+    }
+  }
+}
+
+Eigen::Index ModalTrack::interior_inertia_mode_count() const {
+  return (w2_.array() > 0.0).count();
 }
 
 double ModalTrack::length() const { return static_cast<double>(elements_) * le_; }
@@ -100,6 +145,19 @@ void ModalTrack::shapes_at(double x, double* phi, double* dphi_dx) const {
   const double* __restrict r1 = r0 + m;
   const double* __restrict r2 = r1 + m;
   const double* __restrict r3 = r2 + m;
+  if (rail_) {  // phi_k = (N + omega_k^2 D)^T U_k
+    double d[4], dd[4];
+    inertia_.evaluate(xi, d, dphi_dx ? dd : nullptr);
+    const double* __restrict w2 = w2_.data();
+    for (Eigen::Index k = 0; k < m; ++k)
+      phi[k] = ((n[0] * r0[k] + n[1] * r1[k]) + (n[2] * r2[k] + n[3] * r3[k])) +
+               w2[k] * ((d[0] * r0[k] + d[1] * r1[k]) + (d[2] * r2[k] + d[3] * r3[k]));
+    if (dphi_dx)
+      for (Eigen::Index k = 0; k < m; ++k)
+        dphi_dx[k] = ((dn[0] * r0[k] + dn[1] * r1[k]) + (dn[2] * r2[k] + dn[3] * r3[k])) +
+                     w2[k] * ((dd[0] * r0[k] + dd[1] * r1[k]) + (dd[2] * r2[k] + dd[3] * r3[k]));
+    return;
+  }
   for (Eigen::Index k = 0; k < m; ++k)
     phi[k] = (n[0] * r0[k] + n[1] * r1[k]) + (n[2] * r2[k] + n[3] * r3[k]);
   if (dphi_dx)
@@ -126,6 +184,8 @@ double ModalTrack::displacement_at(double x, const double* q, const double* qd, 
   const double* __restrict r1 = r0 + m;
   const double* __restrict r2 = r1 + m;
   const double* __restrict r3 = r2 + m;
+  if (rail_) return displacement_with_inertia(e, xi, n, want_rate ? dn : nullptr, q, qd, speed,
+                                              rate);
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
   for (Eigen::Index k = 0; k < m; ++k) {
     a += r0[k] * q[k];
@@ -148,6 +208,57 @@ double ModalTrack::displacement_at(double x, const double* q, const double* qd, 
   return x_r;
 }
 
+// displacement_at with the interior inertia term: sum_k (N + omega_k^2 D)^T U_k q_k, as
+// the element rows' dot products with q and with omega^2 q (and the same for qd).
+double ModalTrack::displacement_with_inertia(Eigen::Index e, double xi, const double* n,
+                                             const double* dn, const double* q,
+                                             const double* qd, double speed,
+                                             double* rate) const {
+  const Eigen::Index m = omega_.size();
+  const double* __restrict r0 = rows_.data() + (2 * e) * m;
+  const double* __restrict r1 = r0 + m;
+  const double* __restrict r2 = r1 + m;
+  const double* __restrict r3 = r2 + m;
+  const double* __restrict w2 = w2_.data();
+  double d[4], dd[4];
+  inertia_.evaluate(xi, d, dn ? dd : nullptr);
+  double s[4] = {0.0, 0.0, 0.0, 0.0}, t[4] = {0.0, 0.0, 0.0, 0.0};  // rows . q, rows . w2 q
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const double wq = w2[k] * q[k];
+    s[0] += r0[k] * q[k];
+    s[1] += r1[k] * q[k];
+    s[2] += r2[k] * q[k];
+    s[3] += r3[k] * q[k];
+    t[0] += r0[k] * wq;
+    t[1] += r1[k] * wq;
+    t[2] += r2[k] * wq;
+    t[3] += r3[k] * wq;
+  }
+  const double x_r = ((n[0] * s[0] + n[1] * s[1]) + (n[2] * s[2] + n[3] * s[3])) +
+                     ((d[0] * t[0] + d[1] * t[1]) + (d[2] * t[2] + d[3] * t[3]));
+  if (dn != nullptr) {
+    double sv[4] = {0.0, 0.0, 0.0, 0.0}, tv[4] = {0.0, 0.0, 0.0, 0.0};
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const double wv = w2[k] * qd[k];
+      sv[0] += r0[k] * qd[k];
+      sv[1] += r1[k] * qd[k];
+      sv[2] += r2[k] * qd[k];
+      sv[3] += r3[k] * qd[k];
+      tv[0] += r0[k] * wv;
+      tv[1] += r1[k] * wv;
+      tv[2] += r2[k] * wv;
+      tv[3] += r3[k] * wv;
+    }
+    double v = 0.0, slope = 0.0;
+    for (int l = 0; l < 4; ++l) {
+      v += n[l] * sv[l] + d[l] * tv[l];
+      slope += dn[l] * s[l] + dd[l] * t[l];
+    }
+    *rate = v + speed * slope;
+  }
+  return x_r;
+}
+
 void ModalTrack::add_force_at(double x, double f, double* dqd) const {
   double xi;
   const Eigen::Index e = locate(x, xi);
@@ -159,6 +270,16 @@ void ModalTrack::add_force_at(double x, double f, double* dqd) const {
   const double* __restrict r2 = r1 + m;
   const double* __restrict r3 = r2 + m;
   const double f0 = f * n[0], f1 = f * n[1], f2 = f * n[2], f3 = f * n[3];
+  if (rail_) {
+    double d[4];
+    inertia_.evaluate(xi, d, nullptr);
+    const double g0 = f * d[0], g1 = f * d[1], g2 = f * d[2], g3 = f * d[3];
+    const double* __restrict w2 = w2_.data();
+    for (Eigen::Index k = 0; k < m; ++k)
+      dqd[k] += ((f0 * r0[k] + f1 * r1[k]) + (f2 * r2[k] + f3 * r3[k])) +
+                w2[k] * ((g0 * r0[k] + g1 * r1[k]) + (g2 * r2[k] + g3 * r3[k]));
+    return;
+  }
   for (Eigen::Index k = 0; k < m; ++k)
     dqd[k] += (f0 * r0[k] + f1 * r1[k]) + (f2 * r2[k] + f3 * r3[k]);
 }
@@ -176,11 +297,18 @@ std::vector<double> ModalTrack::kinks(double x0, double x1) const {
   return out;
 }
 
-double ModalTrack::residual_at(double x, double* slope) const {
-  if (residual_.size() == 0) {
+double ModalTrack::interior_flexibility_at(double x, double* slope) const {
+  if (!rail_) {
     if (slope != nullptr) *slope = 0.0;
     return 0.0;
   }
+  double xi;
+  locate(x, xi);
+  return timoshenko_interior_flexibility(xi, le_, shear_, ei_, slope);
+}
+
+double ModalTrack::residual_at(double x, double* slope) const {
+  if (residual_.size() == 0) return interior_flexibility_at(x, slope);
   double xi;
   const Eigen::Index e = locate(x, xi);
   double n[4], dn[4];
@@ -200,6 +328,42 @@ double ModalTrack::residual_at(double x, double* slope) const {
     for (int b = 0; b < 4; ++b) gn += g[a][b] * n[b];
     c += n[a] * gn;
     if (slope != nullptr) dc += 2.0 * dn[a] * gn;
+  }
+  if (rail_) {
+    // The element-interior corrections, in the same element: + g (statics), and - (2 N^T
+    // B1 D + D^T B2 D), the interior inertia's share of the modal static flexibility
+    // sum_k phi_k^2 / omega_k^2 of the shapes (N + omega_k^2 D)^T U_k.
+    double dg = 0.0;
+    c += timoshenko_interior_flexibility(xi, le_, shear_, ei_, slope != nullptr ? &dg : nullptr);
+    dc += dg;
+    double d[4], dd[4];
+    inertia_.evaluate(xi, d, slope != nullptr ? dd : nullptr);
+    double h1[4][4], h2[4][4];
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 4; ++b) {
+        h1[a][b] = b1_(r + a, b);
+        h2[a][b] = b2_(r + a, b);
+      }
+    for (int a = 2; a < 4; ++a) {
+      for (int b = 0; b < 2; ++b) {
+        h1[a][b] = h1[b][a];
+        h2[a][b] = h2[b][a];
+      }
+      for (int b = 2; b < 4; ++b) {
+        h1[a][b] = b1_(r + a, b - 2);
+        h2[a][b] = b2_(r + a, b - 2);
+      }
+    }
+    for (int a = 0; a < 4; ++a) {
+      double bd = 0.0, bn = 0.0, cd = 0.0;
+      for (int b = 0; b < 4; ++b) {
+        bd += h1[a][b] * d[b];
+        bn += h1[a][b] * n[b];
+        cd += h2[a][b] * d[b];
+      }
+      c -= 2.0 * n[a] * bd + d[a] * cd;
+      if (slope != nullptr) dc -= 2.0 * (dn[a] * bd + dd[a] * bn + dd[a] * cd);
+    }
   }
   if (slope != nullptr) *slope = dc;
   return c;
@@ -252,7 +416,11 @@ std::string ModalTrack::describe() const {
   s << "ModalTrack(" << mode_count() << " modes, " << omega_[0] / kTwoPi << "-"
     << omega_[mode_count() - 1] / kTwoPi << " Hz, rail " << length() << " m in "
     << elements_ << " elements of " << le_ << " m, excitation origin " << origin_ << " m"
-    << (residual_.size() != 0 ? ", residual flexibility" : "") << ")";
+    << (residual_.size() != 0 ? ", residual flexibility" : "")
+    << (rail_ ? ", element-interior corrections (interior inertia on " +
+                    std::to_string(interior_inertia_mode_count()) + " modes)"
+              : std::string())
+    << ")";
   return s.str();
 }
 

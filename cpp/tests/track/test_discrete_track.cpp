@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <iostream>
+#include <vector>
 
 #include "modalcpp/modal/modes.hpp"
 #include "modalcpp/track/discrete_support_track.hpp"
@@ -117,7 +118,12 @@ TEST(DiscreteTrack, ModalReceptanceMatchesDirectWithUniformLossFactor) {
   SupportProperties s = SupportProperties::medium_pads();
   s.pad_loss_factor = s.ballast_loss_factor = 0.02;
   const DiscreteSupportTrack t(r, s, 20, 6);
-  const ModalTrack mt = t.modal_track(20000.0);
+  // The FE model's modes and residual band, without the element-interior corrections (the
+  // direct receptance is the FE model's, which ripples inside the elements).
+  const ModalTrack full = t.modal_track(20000.0);
+  const ModalTrack mt(full.omega(), full.damping(), full.rail_shapes(), full.element_length(),
+                      full.shear_parameter(), full.excitation_origin(), full.end_margin(),
+                      full.residual_band());
   for (Eigen::Index k = 0; k < mt.mode_count(); ++k) EXPECT_NEAR(mt.damping()[k], 0.01, 1e-9);
   const Eigen::VectorXd f = logspace(30.0, 2000.0, 120);
   for (double x : {6.3, 6.0, 6.17}) {
@@ -159,11 +165,15 @@ TEST(DiscreteTrack, ModalReceptanceOfTheDefaultTrackAwayFromHeavyDamping) {
 }
 
 // q0 = W phi(x) / omega^2 is P^T M X0 of the FE static deflection X0 = K^-1 F (to the
-// accuracy of the eigenvectors), and its truncation error at the contact point is small.
+// accuracy of the eigenvectors), and its truncation error at the contact point is small:
+// for the FE model's shapes (no interior inertia term; with it, q0 is the static state
+// under the corrected force distribution, and with the residual the rail's deflection
+// under the load is the beam's: checked at the end).
 TEST(DiscreteTrack, ModalStaticStateIsTheMassWeightedTransform) {
   const DiscreteSupportTrack t = short_track(20);
   const double fmax = 5000.0;
-  const ModalTrack mt = t.modal_track(fmax);
+  const ModalTrack corrected = t.modal_track(fmax);
+  const ModalTrack mt = t.modal_track(fmax, t.default_excitation_origin(), false);
   SparseModeOptions opt;
   opt.max_omega = 2.0 * 3.14159265358979323846 * fmax;
   const SparseModes modes = solve_band_modes(t.mass(), t.stiffness(), opt);
@@ -180,6 +190,9 @@ TEST(DiscreteTrack, ModalStaticStateIsTheMassWeightedTransform) {
               << modal << " m, truncation error " << (modal - exact) / exact << "\n";
     EXPECT_LT(modal, exact);  // the truncated modal sum misses only positive terms
     EXPECT_NEAR(modal / exact, 1.0, 0.05);
+    const Eigen::VectorXd qc = corrected.static_state_at(x, W).head(mt.mode_count());
+    EXPECT_NEAR(corrected.shapes_at(x).dot(qc) + corrected.residual_at(x) * W,
+                t.beam_static_flexibility(x) * W, 1e-9 * exact);
   }
 }
 
@@ -187,18 +200,23 @@ TEST(DiscreteTrack, ModalStaticStateIsTheMassWeightedTransform) {
 // track's static receptance at the contact point equals the FE model's N^T K^-1 N
 // (independently: one sparse static solve per position) anywhere along a bay; without
 // it the band alone is 0.8 % short. The issue's goal is 0.05 %.
+// (With the element-interior corrections, on by default with the residual, the target is
+// the continuous beam's flexibility, beam_static_flexibility: the FE one plus the static
+// interior correction; the tests below check that against the mesh.)
 TEST(DiscreteTrack, ResidualFlexibilityMakesTheStaticReceptanceTheFeOne) {
   const DiscreteSupportTrack t;  // the default 60-bay track
   const ModalTrack on = t.modal_track(5000.0, t.default_excitation_origin(), true);
   const ModalTrack off = t.modal_track(5000.0, t.default_excitation_origin(), false);
   EXPECT_TRUE(on.has_residual_flexibility());
+  EXPECT_TRUE(on.has_interior_inertia());
   EXPECT_FALSE(off.has_residual_flexibility());
+  EXPECT_FALSE(off.has_interior_inertia());
   const Eigen::VectorXd f0 = Eigen::VectorXd::Zero(1);
   double worst_on = 0.0, worst_off = 0.0, best_off = 1.0;
   const double x0 = 15.0 * t.spacing();  // bay 15, sleeper to sleeper, 97 positions
   for (int i = 0; i <= 96; ++i) {
     const double x = x0 + t.spacing() * i / 96.0;
-    const double fe = t.static_flexibility(x);
+    const double fe = t.beam_static_flexibility(x);
     const double e_on = std::abs(on.receptance_at(x, f0)[0].real() / fe - 1.0);
     const double e_off = std::abs(off.receptance_at(x, f0)[0].real() / fe - 1.0);
     worst_on = std::max(worst_on, e_on);
@@ -221,16 +239,130 @@ TEST(DiscreteTrack, ResidualFlexibilityMakesTheStaticReceptanceTheFeOne) {
   EXPECT_NEAR(slope, (on.residual_at(x + h) - on.residual_at(x - h)) / (2.0 * h),
               1e-5 * std::abs(c) / t.element_length());
   EXPECT_EQ(off.residual_at(x), 0.0);
-  // At dynamic frequencies the residual adds the same real constant to the modal sum.
+  // At a node (no interior terms there) the residual adds the same real constant to the
+  // modal sum at every frequency.
   const Eigen::VectorXd fz = Eigen::VectorXd::LinSpaced(3, 100.0, 2000.0);
-  const Eigen::VectorXcd h_on = on.receptance_at(x, fz), h_off = off.receptance_at(x, fz);
+  const double xn = x0 + 7.0 * t.element_length();
+  const double cn = on.residual_at(xn);
+  const Eigen::VectorXcd h_on = on.receptance_at(xn, fz), h_off = off.receptance_at(xn, fz);
   for (Eigen::Index i = 0; i < fz.size(); ++i) {
-    EXPECT_NEAR((h_on[i] - h_off[i]).real(), c, 1e-12 * std::abs(h_off[i]));
-    EXPECT_EQ(h_on[i].imag(), h_off[i].imag());
+    EXPECT_NEAR((h_on[i] - h_off[i]).real(), cn, 1e-12 * std::abs(h_off[i]));
+    EXPECT_NEAR(h_on[i].imag(), h_off[i].imag(), 1e-13 * std::abs(h_off[i]));
   }
   EXPECT_INVALID(ModalTrack(on.omega(), on.damping(), on.rail_shapes(), on.element_length(),
                             on.shear_parameter(), 9.0, 0.0, Eigen::MatrixXd::Zero(4, 4)),
                  "residual_band");
+}
+
+// Issue 25: the static receptance under the load is the continuous beam's on every mesh.
+// Along one bay (121 positions, most of them inside elements), 20 bays: the modal track's
+// 0 Hz receptance at 12 and 24 elements per bay (modes up to 3 kHz, the residual and the
+// interior corrections) against beam_static_flexibility on a 96-element mesh; without the
+// interior corrections (the FE model, which the residual band alone reproduces) the
+// coarse meshes are off by the issue's 0.1-0.6 %. The issue's goal is 0.005 %; the full
+// measurement (241 positions, 12-96 against 192) is benchmarks/mesh_lines_table.py.
+DiscreteSupportTrack track20(int epb) {
+  return DiscreteSupportTrack(RailProperties::uic60(), SupportProperties::medium_pads(), 20, epb);
+}
+
+TEST(DiscreteTrack, StaticReceptanceUnderTheLoadIsTheBeamsOnEveryMesh) {
+  const DiscreteSupportTrack fine = track20(96);
+  const double x0 = 5.0 * fine.spacing();
+  std::vector<double> xs, ref;
+  for (int i = 0; i <= 120; ++i) {
+    xs.push_back(x0 + fine.spacing() * i / 120.0);
+    ref.push_back(fine.beam_static_flexibility(xs.back()));
+  }
+  const Eigen::VectorXd f0 = Eigen::VectorXd::Zero(1);
+  for (int epb : {12, 24}) {
+    const DiscreteSupportTrack t = track20(epb);
+    const ModalTrack mt = t.modal_track(3000.0);
+    double worst = 0.0, worst_fe = 0.0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      worst = std::max(worst, std::abs(mt.receptance_at(xs[i], f0)[0].real() / ref[i] - 1.0));
+      worst_fe = std::max(worst_fe, std::abs(t.static_flexibility(xs[i]) / ref[i] - 1.0));
+    }
+    std::cout << epb << " elements per bay: static receptance against the 96-element beam "
+              << worst << " (the FE model's: " << worst_fe << ")\n";
+    RecordProperty("static_receptance_error_epb" + std::to_string(epb), std::to_string(worst));
+    EXPECT_LT(worst, 5e-5);   // the issue's 0.005 %
+    EXPECT_LT(worst, 1e-8);   // exact: round-off only
+    EXPECT_GT(worst_fe, 1e-3);  // what the mesh alone gives (0.27 % at 24, 0.54 % at 12)
+  }
+  // The beam's flexibility is smooth across element nodes: its slope does not jump there
+  // (the FE model's jumps by about 2 / (kappa G A): the shear springs of the interior
+  // correction at the two sides of a node).
+  const DiscreteSupportTrack t = track20(12);
+  const ModalTrack mt = t.modal_track(3000.0);
+  const double xn = x0 + 5.0 * t.element_length(), h = 1e-7;
+  const RailProperties r = RailProperties::uic60();
+  const double kga = r.shear_coefficient * r.shear_modulus * r.area;
+  auto beam_slope = [&](double a, double b) {
+    return (t.beam_static_flexibility(b) - t.beam_static_flexibility(a)) / (b - a);
+  };
+  auto fe_slope = [&](double a, double b) {
+    return (t.static_flexibility(b) - t.static_flexibility(a)) / (b - a);
+  };
+  const double jump_beam = beam_slope(xn, xn + h) - beam_slope(xn - h, xn);
+  const double jump_fe = fe_slope(xn, xn + h) - fe_slope(xn - h, xn);
+  EXPECT_NEAR(jump_fe, -2.0 / kga, 0.02 * 2.0 / kga);
+  EXPECT_LT(std::abs(jump_beam), 1e-3 * 2.0 / kga);
+  // The model's own slope (residual_at's, for CVODE's rate of compression) by central
+  // differences inside an element.
+  double slope = 0.0;
+  const double xi = xn + 0.37 * t.element_length();
+  const double c = mt.residual_at(xi, &slope);
+  EXPECT_NEAR(slope, (mt.residual_at(xi + 1e-6) - mt.residual_at(xi - 1e-6)) / 2e-6,
+              1e-5 * c / t.element_length());
+}
+
+// The interior inertia term: inside an element the dynamic receptance of the continuous
+// beam varies smoothly with x; that of the mesh ripples with the element (the shape
+// functions are static solutions, the modes are not). Ripple = the residual of a cubic
+// fit over two elements, relative to the mean; at 24 elements per bay, 1 and 2 kHz. The
+// comparison: the same modes and residual with the static interior correction alone.
+double ripple(const std::vector<double>& xs, const std::vector<double>& v) {
+  const Eigen::Index n = static_cast<Eigen::Index>(xs.size());
+  Eigen::MatrixXd A(n, 4);
+  Eigen::VectorXd b(n);
+  const double xm = 0.5 * (xs.front() + xs.back()), w = xs.back() - xs.front();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double u = (xs[static_cast<std::size_t>(i)] - xm) / w;
+    A.row(i) << 1.0, u, u * u, u * u * u;
+    b[i] = v[static_cast<std::size_t>(i)];
+  }
+  const Eigen::VectorXd r = b - A * A.colPivHouseholderQr().solve(b);
+  return (r.maxCoeff() - r.minCoeff()) / b.cwiseAbs().mean();
+}
+
+TEST(DiscreteTrack, InteriorInertiaRemovesTheElementRippleOfTheDynamicReceptance) {
+  const DiscreteSupportTrack t = track20(24);
+  const ModalTrack with = t.modal_track(5000.0);
+  const ModalTrack band(with.omega(), with.damping(), with.rail_shapes(), with.element_length(),
+                        with.shear_parameter(), with.excitation_origin(), with.end_margin(),
+                        with.residual_band());
+  const double le = t.element_length();
+  const double e0 = std::floor(5.25 * t.spacing() / le) * le;
+  std::vector<double> xs;
+  for (int i = 0; i <= 20; ++i) xs.push_back(e0 + le * i / 10.0);
+  for (double f : {1000.0, 2000.0}) {
+    const Eigen::VectorXd fz = Eigen::VectorXd::Constant(1, f);
+    std::vector<double> a, b;
+    for (double x : xs) {
+      a.push_back(std::abs(with.receptance_at(x, fz)[0]));
+      b.push_back(std::abs(band.receptance_at(x, fz)[0] + with.interior_flexibility_at(x)));
+    }
+    const double ra = ripple(xs, a), rb = ripple(xs, b);
+    std::cout << f << " Hz, 24 elements per bay: receptance ripple " << ra
+              << " with the interior inertia, " << rb << " with the static correction alone\n";
+    EXPECT_GT(rb, 1e-3);       // the mesh's ripple (1.6e-3 at 1 kHz, 7e-3 at 2 kHz)
+    EXPECT_LT(ra, rb / 20.0);  // measured 5e-4 and 2e-2 of it
+  }
+  // A shear parameter that does not belong to the rail is refused.
+  EXPECT_INVALID(ModalTrack(with.omega(), with.damping(), with.rail_shapes(),
+                            with.element_length(), 1.1 * with.shear_parameter(),
+                            with.excitation_origin(), 0.0, {}, RailProperties::uic60()),
+                 "shear_parameter");
 }
 
 // Mesh convergence: the track's natural frequencies up to the band's top against a

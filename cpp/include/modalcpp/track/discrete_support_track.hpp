@@ -104,9 +104,11 @@ class DiscreteSupportTrack {
   // must stay that far from the rail ends in ImpactModel).
   // residual_flexibility (default true): the track carries the residual static
   // flexibility of the modes above the band, K^-1 - P Omega^-2 P^T, exactly per element
-  // (ModalTrack's residual band, from residual_band() below), so that its static
-  // receptance at any rail position is the FE model's N(x)^T K^-1 N(x); false: the
-  // band's modes only.
+  // (ModalTrack's residual band, from residual_band() below), and the rail for the
+  // element-interior corrections (ModalTrack's rail: statics exact, dynamics to first
+  // order in omega^2 inside the elements), so that its static receptance at any rail
+  // position is the continuous beam's, beam_static_flexibility(x), independent of the
+  // mesh; false: the band's modes only, interpolated with the shape functions.
   ModalTrack modal_track(double max_frequency_hz, double excitation_origin,
                          bool residual_flexibility = true) const;
   ModalTrack modal_track(double max_frequency_hz) const {
@@ -118,6 +120,11 @@ class DiscreteSupportTrack {
   Eigen::MatrixXd residual_band(const Eigen::VectorXd& omega, const Eigen::MatrixXd& shapes) const;
   // The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at rail position x.
   double static_flexibility(double x) const;
+  // The continuous Timoshenko rail's static point flexibility (m/N) at rail position x on
+  // these supports: static_flexibility(x) plus the element-interior correction
+  // timoshenko_interior_flexibility of the element holding x (exact, see there: the same
+  // value on every mesh).
+  double beam_static_flexibility(double x) const;
 
   std::string describe() const;
 

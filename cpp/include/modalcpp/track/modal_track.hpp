@@ -4,17 +4,21 @@
 //   x_r = sum_k phi_k(x_c(t)) q_k,
 // with phi_k(x) the k-th mass-normalised mode shape of the rail at rail position x
 // (interpolated inside each rail element with the element's own shape functions from the
-// nodal displacement and rotation), f the contact force pushing the rail down and x_r the
+// nodal displacement and rotation; with a rail, plus the element's interior inertia term,
+// see the constructor), f the contact force pushing the rail down and x_r the
 // rail displacement under the wheel (m, positive down). States [q (m), q' (m)].
 //
 // In ImpactModel the contact point is x_c(t) = excitation_origin() + start + V t: the
 // excitation's coordinate x = start + V t measured along the rail from
 // excitation_origin() (m, rail coordinate of the excitation's x = 0).
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "modalcpp/track/rail_beam.hpp"
 #include "modalcpp/track/state_space.hpp"
+#include "modalcpp/track/timoshenko_interior.hpp"
 
 namespace modalcpp {
 
@@ -37,9 +41,20 @@ class ModalTrack : public Track {
   // to node i + 1; zero for the last node). That is all an element needs: the contact
   // point's residual flexibility at x in element e is N(x)^T G_res[e] N(x), exact for the
   // FE model (no tabulation). DiscreteSupportTrack::modal_track computes it.
+  // rail (optional; empty: none): the rail's section, for the element-interior corrections
+  // (timoshenko_interior.hpp), which make the contact point see the continuous Timoshenko
+  // beam rather than the mesh: (1) statics, interior_flexibility_at(x), added to
+  // residual_at(x); (2) dynamics to first order in omega^2: inside an element the mode
+  // shapes are phi_k(x) = (N(x) + omega_k^2 D(x))^T U_k (shapes_at and every kernel; for
+  // the modes well below the elements' own frequency, interior_inertia_mode_count), and
+  // residual_at then also subtracts what these shapes add to the modal static
+  // flexibility, so that the static receptance stays the beam's. Its shear parameter at
+  // element_length must be shear_parameter (to 1e-9). DiscreteSupportTrack::modal_track
+  // gives both the residual band and the rail (or neither).
   ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping, Eigen::MatrixXd rail_shapes,
              double element_length, double shear_parameter, double excitation_origin,
-             double end_margin = 0.0, Eigen::MatrixXd residual_band = {});
+             double end_margin = 0.0, Eigen::MatrixXd residual_band = {},
+             std::optional<RailProperties> rail = std::nullopt);
 
   Eigen::Index mode_count() const { return omega_.size(); }
   const Eigen::VectorXd& omega() const { return omega_; }
@@ -75,16 +90,35 @@ class ModalTrack : public Track {
   // rail).
   Eigen::Index locate(double x, double& xi) const;
 
-  // The residual flexibility (m/N) of the contact point at rail position x (0 without a
-  // residual band), and its slope d/dx (m/N/m) if slope != null. No allocation.
-  bool has_residual_flexibility() const { return residual_.size() != 0; }
+  // The track's residual flexibility (m/N) at the contact point at rail position x: what
+  // the band's modes miss of the static point flexibility, in series with the contact in
+  // ImpactModel (every consumer takes it from here): the residual band's
+  // N(x)^T G_res[e] N(x), with a rail the interior_flexibility_at(x) and, with both, less
+  // the interior inertia's share of the modal static part (2 N^T B1 D + D^T B2 D, B1 =
+  // sum_k U_k U_k^T and B2 = sum_k omega_k^2 U_k U_k^T of the element); 0 without band
+  // and rail. Its slope d/dx (m/N/m) if slope != null. No allocation.
+  bool has_residual_flexibility() const { return residual_.size() != 0 || rail_.has_value(); }
   const Eigen::MatrixXd& residual_band() const { return residual_; }
   double residual_at(double x, double* slope = nullptr) const;
+  // The rail of the interior corrections (empty: none) and the static one alone (m/N) at
+  // x with its slope (m/N/m) if slope != null: timoshenko_interior_flexibility of the
+  // element holding x (0 at the nodes; 0 everywhere without a rail).
+  const std::optional<RailProperties>& rail() const { return rail_; }
+  // Whether the shapes carry the interior inertia term (a rail is given): the shapes
+  // inside an element are then not N(x)^T of the nodal rows alone.
+  bool has_interior_inertia() const { return rail_.has_value(); }
+  // The modes that carry it: those with omega_k^2 (D_0 + D_2)(1/2) <= 0.1 (first order in
+  // omega^2: the modes well below the elements' own clamped frequency; all of them on a
+  // mesh of DiscreteSupportTrack::elements_per_bay_for the band); 0 without a rail.
+  Eigen::Index interior_inertia_mode_count() const;
+  static constexpr double kInteriorInertiaLimit = 0.1;
+  double interior_flexibility_at(double x, double* slope = nullptr) const;
 
   // Time-invariant views at a fixed rail position x (a stationary load):
   TrackStateSpace state_space_at(double x) const;
-  // The modal sum, plus residual_at(x) when the track has a residual band (then its 0 Hz
-  // value is the FE model's static flexibility).
+  // The modal sum, plus residual_at(x) (then, with the residual band and the rail, its
+  // 0 Hz value is the continuous beam's static flexibility; with the band alone the FE
+  // model's).
   Eigen::VectorXcd receptance_at(double x, const Eigen::VectorXd& f_hz) const;
   // Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
   // (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
@@ -102,6 +136,17 @@ class ModalTrack : public Track {
   Eigen::MatrixXd residual_;  // (2 nodes) x 4 band of G_res, or empty
   double le_ = 0.0, shear_ = 0.0, origin_ = 0.0, margin_ = 0.0;
   Eigen::Index elements_ = 0;
+  // The interior corrections (with a rail): E I, the inertia polynomials, omega^2 per
+  // mode, and with a residual band the bands of B1, B2 (layout of residual_).
+  std::optional<RailProperties> rail_;
+  double ei_ = 0.0;
+  TimoshenkoInteriorInertia inertia_;
+  Eigen::VectorXd w2_;
+  Eigen::MatrixXd b1_, b2_;
+  void set_up_interior_corrections();
+  double displacement_with_inertia(Eigen::Index e, double xi, const double* n,
+                                   const double* dn, const double* q, const double* qd,
+                                   double speed, double* rate) const;
 };
 
 }  // namespace modalcpp
