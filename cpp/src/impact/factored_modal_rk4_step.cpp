@@ -52,9 +52,12 @@ struct OutputArgs {
   double *pm, *pb;
   const double *nm, *nb;
   double m2p;
+  const double *w2, *dm, *db;  // the track's interior inertia term (Inertia = true only)
 };
 
-template <class V>
+// Inertia: the shapes carry the track's interior inertia term, phi = sum_l (n_l + w2_k
+// d_l) R_l (false: the loop as it was, operation for operation).
+template <class V, bool Inertia>
 MODALCPP_KERNEL void in_element_outputs(const OutputArgs& a, double* dt) {
   const Eigen::Index m = a.m;
   const double* __restrict r0 = a.r0;
@@ -84,11 +87,27 @@ MODALCPP_KERNEL void in_element_outputs(const OutputArgs& a, double* dt) {
             nb3 = vsplat<V>(nb[3]);
     const V c2 = vsplat<V>(m2p);
     V a1 = vsplat<V>(0.0), a2 = a1, a3 = a1, a4 = a1;
+    V dm0{}, dm1{}, dm2{}, dm3{}, db0{}, db1{}, db2{}, db3{};
+    if constexpr (Inertia) {
+      dm0 = vsplat<V>(a.dm[0]);
+      dm1 = vsplat<V>(a.dm[1]);
+      dm2 = vsplat<V>(a.dm[2]);
+      dm3 = vsplat<V>(a.dm[3]);
+      db0 = vsplat<V>(a.db[0]);
+      db1 = vsplat<V>(a.db[1]);
+      db2 = vsplat<V>(a.db[2]);
+      db3 = vsplat<V>(a.db[3]);
+    }
     for (; k + w <= m; k += w) {
       const V x0 = vload<V>(r0 + k), x1 = vload<V>(r1 + k), x2 = vload<V>(r2 + k),
               x3 = vload<V>(r3 + k);
-      const V fm = (nm0 * x0 + nm1 * x1) + (nm2 * x2 + nm3 * x3);
-      const V fb = (nb0 * x0 + nb1 * x1) + (nb2 * x2 + nb3 * x3);
+      V fm = (nm0 * x0 + nm1 * x1) + (nm2 * x2 + nm3 * x3);
+      V fb = (nb0 * x0 + nb1 * x1) + (nb2 * x2 + nb3 * x3);
+      if constexpr (Inertia) {
+        const V wk = vload<V>(a.w2 + k);
+        fm += wk * ((dm0 * x0 + dm1 * x1) + (dm2 * x2 + dm3 * x3));
+        fb += wk * ((db0 * x0 + db1 * x1) + (db2 * x2 + db3 * x3));
+      }
       vstore<V>(pm + k, fm);
       vstore<V>(pb + k, fb);
       const V qk = vload<V>(q + k), pk = vload<V>(p + k);
@@ -104,8 +123,14 @@ MODALCPP_KERNEL void in_element_outputs(const OutputArgs& a, double* dt) {
   }
 #endif
   for (; k < m; ++k) {
-    const double fm = (nm[0] * r0[k] + nm[1] * r1[k]) + (nm[2] * r2[k] + nm[3] * r3[k]);
-    const double fb = (nb[0] * r0[k] + nb[1] * r1[k]) + (nb[2] * r2[k] + nb[3] * r3[k]);
+    double fm = (nm[0] * r0[k] + nm[1] * r1[k]) + (nm[2] * r2[k] + nm[3] * r3[k]);
+    double fb = (nb[0] * r0[k] + nb[1] * r1[k]) + (nb[2] * r2[k] + nb[3] * r3[k]);
+    if constexpr (Inertia) {
+      const double* dm = a.dm;
+      const double* db = a.db;
+      fm += a.w2[k] * ((dm[0] * r0[k] + dm[1] * r1[k]) + (dm[2] * r2[k] + dm[3] * r3[k]));
+      fb += a.w2[k] * ((db[0] * r0[k] + db[1] * r1[k]) + (db[2] * r2[k] + db[3] * r3[k]));
+    }
     pm[k] = fm;
     pb[k] = fb;
     a1s += pa[k] * q[k];
@@ -171,18 +196,25 @@ MODALCPP_KERNEL void modal_update(const UpdateArgs& a) {
 }
 
 #ifdef MODALCPP_V2D
-void outputs_default(const OutputArgs& a, double* dt) { in_element_outputs<v2d>(a, dt); }
+void outputs_default(const OutputArgs& a, double* dt) {
+  if (a.w2 != nullptr) return in_element_outputs<v2d, true>(a, dt);
+  in_element_outputs<v2d, false>(a, dt);
+}
 void update_default(const UpdateArgs& a) { modal_update<v2d>(a); }
 #if defined(__x86_64__) || defined(__i386__)
 #define MODALCPP_AVX_KERNELS 1
 __attribute__((target("avx"))) void outputs_avx(const OutputArgs& a, double* dt) {
-  in_element_outputs<v4d>(a, dt);
+  if (a.w2 != nullptr) return in_element_outputs<v4d, true>(a, dt);
+  in_element_outputs<v4d, false>(a, dt);
 }
 __attribute__((target("avx"))) void update_avx(const UpdateArgs& a) { modal_update<v4d>(a); }
 #endif
 #else
 struct NoVector {};
-void outputs_default(const OutputArgs& a, double* dt) { in_element_outputs<NoVector>(a, dt); }
+void outputs_default(const OutputArgs& a, double* dt) {
+  if (a.w2 != nullptr) return in_element_outputs<NoVector, true>(a, dt);
+  in_element_outputs<NoVector, false>(a, dt);
+}
 void update_default(const UpdateArgs& a) { modal_update<NoVector>(a); }
 #endif
 
@@ -220,7 +252,6 @@ FactoredModalRk4Step::FactoredModalRk4Step(const Eigen::VectorXd& phi,
       contact_(contact),
       series_(series),
       has_track_residual_(track.has_residual_flexibility()),
-      rows_only_(!track.has_interior_inertia()),
       wheel_c_(wheel_c),
       wheel_offset_(wheel_offset) {
   const Eigen::Index m = m_;
@@ -303,16 +334,22 @@ FactoredModalRk4Step::FactoredModalRk4Step(const Eigen::VectorXd& phi,
   for (double v : coef_) finite = finite && std::isfinite(v);
   structured_ = exact_zeros && uniform && finite;
   rows_.assign(static_cast<std::size_t>(4 * m), 0.0);
+  if (track.has_interior_inertia()) {
+    inertia_ = &track.interior_inertia();
+    w2_ = track.interior_inertia_weights().data();
+  }
   avx_ = cpu_has_avx();
 }
 
 void FactoredModalRk4Step::track_outputs_in_element(const double* q, const double* p,
                                                     const double* nm, const double* nb,
+                                                    const double* dm, const double* db,
                                                     double* dt) {
   const Eigen::Index m = m_;
   const OutputArgs a{m,         rows_.data(),     rows_.data() + m, rows_.data() + 2 * m,
                      rows_.data() + 3 * m, phi_a_, q, p, coef(kM3q), coef(kM3p), coef(kM4q),
-                     coef(kM4p), phi_m_, phi_b_, nm, nb, m2p_};
+                     coef(kM4p), phi_m_, phi_b_, nm, nb, m2p_,
+                     dm != nullptr ? w2_ : nullptr, dm, db};
 #ifdef MODALCPP_AVX_KERNELS
   if (avx_) return outputs_avx(a, dt);
 #endif
@@ -348,6 +385,19 @@ void FactoredModalRk4Step::enter_element(Eigen::Index e) {
       }
       gram_[l][j] = gram_[j][l] = g;
       gram41_[l][j] = gram41_[j][l] = g41;
+      if (inertia_ == nullptr) continue;
+      double h1 = 0.0, h2 = 0.0, h41_1 = 0.0, h41_2 = 0.0;
+      for (Eigen::Index k = 0; k < m; ++k) {
+        const double r1 = rl[k] * rj[k] * w2_[k], r2 = r1 * w2_[k];
+        h1 += r1;
+        h2 += r2;
+        h41_1 += r1 * n41[k];
+        h41_2 += r2 * n41[k];
+      }
+      gram1_[l][j] = gram1_[j][l] = h1;
+      gram2_[l][j] = gram2_[j][l] = h2;
+      gram41_1_[l][j] = gram41_1_[j][l] = h41_1;
+      gram41_2_[l][j] = gram41_2_[j][l] = h41_2;
     }
   }
   element_ = e;

@@ -22,7 +22,10 @@
 // rows R_l, so the shape products are 4x4 quadratic forms of the element's Gram matrices
 // sum_k R_l[k] R_l'[k] (times (N_ij)_q, which is mode-independent for (3,1) and (4,2)),
 // formed once per element, and phi_m, phi_b come out of the dot-product pass from the
-// same four rows. Otherwise (a step across a node) the shapes and products per step.
+// same four rows. With the track's interior inertia term (ModalTrack's rail) phi(x) =
+// sum_l (N_l + w2_k D_l) R_l: the pass adds w2_k sum_l D_l R_l[k], the products take
+// the Gram matrices weighted by w2 and w2^2 as well. Otherwise (a step across a node)
+// the shapes and products per step.
 #include <Eigen/Core>
 #include <algorithm>
 #include <utility>
@@ -67,18 +70,31 @@ class FactoredModalRk4Step {
     double* __restrict q = s + nw2_;
     double* __restrict p = q + m;
     double dt[4], b31, b41, b42;
-    if (rows_only_ && xi_a >= -kXiTol && xi_b <= 1.0 + kXiTol) {
+    if (xi_a >= -kXiTol && xi_b <= 1.0 + kXiTol) {
       // The step lies in element e.
       if (e != element_) enter_element(e);
       double na[4], nm[4], nb[4];
       timoshenko_displacement_shapes(std::max(0.0, xi_a), le_, shear_, na, nullptr);
       timoshenko_displacement_shapes(xi_m, le_, shear_, nm, nullptr);
       timoshenko_displacement_shapes(std::min(1.0, xi_b), le_, shear_, nb, nullptr);
-      if (!reuse_a) element_shapes(na, phi_a_);
-      track_outputs_in_element(q, p, nm, nb, dt);
-      b31 = n31_ * quadratic(gram_, nm, na);
-      b41 = quadratic(gram41_, nb, na);
-      b42 = n42_ * quadratic(gram_, nb, nm);
+      if (inertia_ != nullptr) {
+        // The track's interior inertia term: phi = sum_l (n_l + w2_k d_l) R_l.
+        double da[4], dm[4], db[4];
+        inertia_->evaluate(std::max(0.0, xi_a), da, nullptr);
+        inertia_->evaluate(xi_m, dm, nullptr);
+        inertia_->evaluate(std::min(1.0, xi_b), db, nullptr);
+        if (!reuse_a) element_shapes(na, da, phi_a_);
+        track_outputs_in_element(q, p, nm, nb, dm, db, dt);
+        b31 = n31_ * product(gram_, gram1_, gram2_, nm, dm, na, da);
+        b41 = product(gram41_, gram41_1_, gram41_2_, nb, db, na, da);
+        b42 = n42_ * product(gram_, gram1_, gram2_, nb, db, nm, dm);
+      } else {
+        if (!reuse_a) element_shapes(na, nullptr, phi_a_);
+        track_outputs_in_element(q, p, nm, nb, nullptr, nullptr, dt);
+        b31 = n31_ * quadratic(gram_, nm, na);
+        b41 = quadratic(gram41_, nb, na);
+        b42 = n42_ * quadratic(gram_, nb, nm);
+      }
     } else {
       if (!reuse_a) track_.shapes_at(x_a, phi_a_, nullptr);
       track_.shapes_at(x_m, phi_m_, nullptr);
@@ -143,24 +159,43 @@ class FactoredModalRk4Step {
     return acc;
   }
 
+  // sum_k phi_u[k] phi_v[k] (times the weights of G) for phi = sum_l (n_l + w2_k d_l) R_l:
+  // n_u^T G0 n_v + n_u^T G1 d_v + d_u^T G1 n_v + d_u^T G2 d_v (Gi: the weights w2^i).
+  static double product(const double (&g0)[4][4], const double (&g1)[4][4],
+                        const double (&g2)[4][4], const double* nu, const double* du,
+                        const double* nv, const double* dv) {
+    return (quadratic(g0, nu, nv) + quadratic(g2, du, dv)) +
+           (quadratic(g1, nu, dv) + quadratic(g1, du, nv));
+  }
+
   // Element e's shape rows (contiguous per DOF) and Gram matrices (once per element).
   void enter_element(Eigen::Index e);
 
-  // phi = sum_l n_l R_l of the current element, as ModalTrack::shapes_at sums it.
-  void element_shapes(const double* n, double* __restrict phi) const {
+  // phi = sum_l n_l R_l of the current element, as ModalTrack::shapes_at sums it (with
+  // d != null: plus w2_k sum_l d_l R_l, the track's interior inertia term).
+  void element_shapes(const double* n, const double* d, double* __restrict phi) const {
     const Eigen::Index m = m_;
     const double* __restrict r0 = rows_.data();
     const double* __restrict r1 = r0 + m;
     const double* __restrict r2 = r1 + m;
     const double* __restrict r3 = r2 + m;
+    if (d != nullptr) {
+      const double* __restrict w2 = w2_;
+      for (Eigen::Index k = 0; k < m; ++k)
+        phi[k] = ((n[0] * r0[k] + n[1] * r1[k]) + (n[2] * r2[k] + n[3] * r3[k])) +
+                 w2[k] * ((d[0] * r0[k] + d[1] * r1[k]) + (d[2] * r2[k] + d[3] * r3[k]));
+      return;
+    }
     for (Eigen::Index k = 0; k < m; ++k)
       phi[k] = (n[0] * r0[k] + n[1] * r1[k]) + (n[2] * r2[k] + n[3] * r3[k]);
   }
 
   // In the current element: phi_m, phi_b from its rows (stored for the update) and
-  // dt_i = phi_i . (M_i s)_q (the loop: in_element_outputs in the .cpp).
+  // dt_i = phi_i . (M_i s)_q (the loop: in_element_outputs in the .cpp); dm, db: the
+  // interior inertia term's coefficients at x_m, x_b (null without it).
   void track_outputs_in_element(const double* q, const double* p, const double* nm,
-                                const double* nb, double* dt);
+                                const double* nb, const double* dm, const double* db,
+                                double* dt);
   // Any stage positions (phi_a_, phi_m_, phi_b_ filled): dt_i = phi_i . (M_i s)_q and the
   // shape products b31, b41, b42.
   void track_outputs(const double* __restrict q, const double* __restrict p, double* dt,
@@ -199,9 +234,10 @@ class FactoredModalRk4Step {
   double le_ = 0.0, shear_ = 0.0;  // the track's element length and shear parameter
   HertzContact contact_;
   bool series_ = false, has_track_residual_ = false;
-  // The shapes are N(x)^T of the element's four nodal rows (the fast path's premise);
-  // false with the track's interior inertia term: then always through shapes_at.
-  bool rows_only_ = true;
+  // The track's interior inertia term (null without): its polynomials and the per-mode
+  // weights w2 (ModalTrack::interior_inertia, interior_inertia_weights).
+  const TimoshenkoInteriorInertia* inertia_ = nullptr;
+  const double* w2_ = nullptr;
   double wheel_c_ = 0.0, wheel_offset_ = 0.0;
   std::vector<double> coef_;  // kCoefCount x m
   // The mode-independent coefficients (checked so in the constructor).
@@ -216,6 +252,8 @@ class FactoredModalRk4Step {
   std::vector<double> rows_;   // 4 x m: its nodal shape rows R_l[k]
   double gram_[4][4] = {};     // sum_k R_l[k] R_l'[k]
   double gram41_[4][4] = {};   // sum_k R_l[k] R_l'[k] (N_41,k)_q
+  // With the interior inertia term: the same weighted by w2_k and w2_k^2.
+  double gram1_[4][4] = {}, gram2_[4][4] = {}, gram41_1_[4][4] = {}, gram41_2_[4][4] = {};
   bool avx_ = false;  // the loops' AVX build runs (the CPU has it)
   bool structured_ = false;
 };

@@ -80,21 +80,62 @@ void ModalTrack::set_up_interior_corrections() {
   w2_ = omega_.array().square().matrix();
   for (Eigen::Index k = 0; k < w2_.size(); ++k)
     if (!(w2_[k] * mid <= kInteriorInertiaLimit)) w2_[k] = 0.0;
-  if (residual_.size() == 0) return;
-  // B1 = sum_k (a_k / omega_k^2) U_k U_k^T, B2 = sum_k (a_k^2 / omega_k^2) U_k U_k^T with
-  // a_k = w2_[k] (omega_k^2 or 0), in the band layout of residual_.
-  const Eigen::Index rows = shapes_.rows();
-  b1_ = Eigen::MatrixXd::Zero(rows, 4);
-  b2_ = Eigen::MatrixXd::Zero(rows, 4);
-  const Eigen::VectorXd a1 = (w2_.array() / omega_.array().square()).matrix();
-  const Eigen::VectorXd a2 = (w2_.array().square() / omega_.array().square()).matrix();
-  const Eigen::MatrixXd s1 = shapes_ * a1.asDiagonal(), s2 = shapes_ * a2.asDiagonal();
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const Eigen::Index base = r - r % 2;
-    for (Eigen::Index b = 0; b < 4 && base + b < rows; ++b) {
-      b1_(r, b) = s1.row(r).dot(shapes_.row(base + b));
-      b2_(r, b) = s2.row(r).dot(shapes_.row(base + b));
+  set_up_residual_polynomials();
+}
+
+// residual_at with a rail, per element a polynomial in xi of degree 14:
+//   c(xi) = N^T G N + g - 2 N^T B1 D - D^T B2 D
+// with G the element's 4x4 block of the residual band (0 without one), g the static
+// interior flexibility, and (with the band) B1 = sum_k (a_k / omega_k^2) U_k U_k^T,
+// B2 = sum_k (a_k^2 / omega_k^2) U_k U_k^T (a_k = w2_[k]: omega_k^2 or 0) of the element:
+// the modal static flexibility sum_k phi_k^2 / omega_k^2 of the shapes (N + a_k D)^T U_k
+// is N^T (sum_k U_k U_k^T / omega_k^2) N + 2 N^T B1 D + D^T B2 D, and the residual is what
+// it misses of the beam's N^T K^-1 N + g.
+void ModalTrack::set_up_residual_polynomials() {
+  using Poly = std::array<double, kResidualTerms>;
+  const std::array<std::array<double, 4>, 4> nc = timoshenko_displacement_shape_coefficients(le_, shear_);
+  auto accumulate = [](Poly& out, double w, const double* p, int np, const double* q, int nq) {
+    for (int i = 0; i < np; ++i)
+      for (int j = 0; j < nq; ++j) out[i + j] += w * p[i] * q[j];
+  };
+  // g(xi) = c s ((Phi^2 + Phi) + Phi s + 4 s^2), s = xi - xi^2.
+  Poly g{};
+  {
+    const double c = le_ * le_ * le_ / (12.0 * ei_ * (1.0 + shear_)), ph = shear_;
+    const double s1[3] = {0.0, 1.0, -1.0};
+    Poly s2{}, s3{};
+    accumulate(s2, 1.0, s1, 3, s1, 3);
+    accumulate(s3, 1.0, s2.data(), 5, s1, 3);
+    for (int j = 0; j < 7; ++j)
+      g[j] = c * ((ph * ph + ph) * (j < 3 ? s1[j] : 0.0) + ph * s2[j] + 4.0 * s3[j]);
+  }
+  const Eigen::Index elements = elements_;
+  residual_poly_.assign(static_cast<std::size_t>(elements * kResidualTerms), 0.0);
+  Eigen::MatrixXd s1, s2;
+  if (residual_.size() != 0) {
+    const Eigen::VectorXd a1 = (w2_.array() / omega_.array().square()).matrix();
+    const Eigen::VectorXd a2 = (w2_.array().square() / omega_.array().square()).matrix();
+    s1 = shapes_ * a1.asDiagonal();
+    s2 = shapes_ * a2.asDiagonal();
+  }
+  for (Eigen::Index e = 0; e < elements; ++e) {
+    Poly c = g;
+    if (residual_.size() != 0) {
+      const Eigen::Index r = 2 * e;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) {
+          const Eigen::Index ra = r + a, rb = r + b;
+          // G(r + a, r + b) from the band (rows of node e, then node e + 1's own block).
+          const double gab = a < 2 ? residual_(ra, b)
+                                   : (b < 2 ? residual_(rb, a) : residual_(ra, b - 2));
+          const double h1 = s1.row(ra).dot(shapes_.row(rb));
+          const double h2 = s2.row(ra).dot(shapes_.row(rb));
+          accumulate(c, gab, nc[a].data(), 4, nc[b].data(), 4);
+          accumulate(c, -2.0 * h1, nc[a].data(), 4, inertia_.coef[b].data(), 8);
+          accumulate(c, -h2, inertia_.coef[a].data(), 8, inertia_.coef[b].data(), 8);
+        }
     }
+    std::copy(c.begin(), c.end(), residual_poly_.begin() + e * kResidualTerms);
   }
 }
 
@@ -308,7 +349,22 @@ double ModalTrack::interior_flexibility_at(double x, double* slope) const {
 }
 
 double ModalTrack::residual_at(double x, double* slope) const {
-  if (residual_.size() == 0) return interior_flexibility_at(x, slope);
+  if (rail_) {  // the element's polynomial (set_up_interior_corrections)
+    double xi;
+    const Eigen::Index e = locate(x, xi);
+    const double* c = residual_poly_.data() + e * kResidualTerms;
+    double v = c[kResidualTerms - 1], dv = (kResidualTerms - 1) * v;
+    for (int j = kResidualTerms - 2; j >= 1; --j) {
+      v = v * xi + c[j];
+      dv = dv * xi + j * c[j];
+    }
+    if (slope != nullptr) *slope = dv / le_;
+    return v * xi + c[0];
+  }
+  if (residual_.size() == 0) {
+    if (slope != nullptr) *slope = 0.0;
+    return 0.0;
+  }
   double xi;
   const Eigen::Index e = locate(x, xi);
   double n[4], dn[4];
@@ -328,42 +384,6 @@ double ModalTrack::residual_at(double x, double* slope) const {
     for (int b = 0; b < 4; ++b) gn += g[a][b] * n[b];
     c += n[a] * gn;
     if (slope != nullptr) dc += 2.0 * dn[a] * gn;
-  }
-  if (rail_) {
-    // The element-interior corrections, in the same element: + g (statics), and - (2 N^T
-    // B1 D + D^T B2 D), the interior inertia's share of the modal static flexibility
-    // sum_k phi_k^2 / omega_k^2 of the shapes (N + omega_k^2 D)^T U_k.
-    double dg = 0.0;
-    c += timoshenko_interior_flexibility(xi, le_, shear_, ei_, slope != nullptr ? &dg : nullptr);
-    dc += dg;
-    double d[4], dd[4];
-    inertia_.evaluate(xi, d, slope != nullptr ? dd : nullptr);
-    double h1[4][4], h2[4][4];
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 4; ++b) {
-        h1[a][b] = b1_(r + a, b);
-        h2[a][b] = b2_(r + a, b);
-      }
-    for (int a = 2; a < 4; ++a) {
-      for (int b = 0; b < 2; ++b) {
-        h1[a][b] = h1[b][a];
-        h2[a][b] = h2[b][a];
-      }
-      for (int b = 2; b < 4; ++b) {
-        h1[a][b] = b1_(r + a, b - 2);
-        h2[a][b] = b2_(r + a, b - 2);
-      }
-    }
-    for (int a = 0; a < 4; ++a) {
-      double bd = 0.0, bn = 0.0, cd = 0.0;
-      for (int b = 0; b < 4; ++b) {
-        bd += h1[a][b] * d[b];
-        bn += h1[a][b] * n[b];
-        cd += h2[a][b] * d[b];
-      }
-      c -= 2.0 * n[a] * bd + d[a] * cd;
-      if (slope != nullptr) dc -= 2.0 * (dn[a] * bd + dd[a] * bn + dd[a] * cd);
-    }
   }
   if (slope != nullptr) *slope = dc;
   return c;

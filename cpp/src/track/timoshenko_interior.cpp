@@ -61,6 +61,15 @@ Poly clamped_deflection(const Poly& q, const Poly& m, double L, double ei, doubl
 
 }  // namespace
 
+std::array<std::array<double, 4>, 4> timoshenko_displacement_shape_coefficients(double length,
+                                                                                double phi) {
+  const double c = 1.0 / (1.0 + phi), L = length;
+  return {{{c * (1.0 + phi), -c * phi, -3.0 * c, 2.0 * c},
+           {0.0, c * L * (1.0 + 0.5 * phi), -c * L * (2.0 + 0.5 * phi), c * L},
+           {0.0, c * phi, 3.0 * c, -2.0 * c},
+           {0.0, -0.5 * c * L * phi, -c * L * (1.0 - 0.5 * phi), c * L}}};
+}
+
 TimoshenkoInteriorInertia timoshenko_interior_inertia(const TimoshenkoSection& section,
                                                       double length) {
   const double phi = timoshenko_shear_parameter(section, length);  // checks both
@@ -70,11 +79,7 @@ TimoshenkoInteriorInertia timoshenko_interior_inertia(const TimoshenkoSection& s
   const double rho_a = section.density * section.area;
   const double rho_i = section.density * section.second_moment;
   const double c = 1.0 / (1.0 + phi);
-  // The shape functions' coefficients (timoshenko_beam.hpp), xi^0..xi^3.
-  const double nw[4][4] = {{c * (1.0 + phi), -c * phi, -3.0 * c, 2.0 * c},
-                           {0.0, c * L * (1.0 + 0.5 * phi), -c * L * (2.0 + 0.5 * phi), c * L},
-                           {0.0, c * phi, 3.0 * c, -2.0 * c},
-                           {0.0, -0.5 * c * L * phi, -c * L * (1.0 - 0.5 * phi), c * L}};
+  const std::array<std::array<double, 4>, 4> nw = timoshenko_displacement_shape_coefficients(L, phi);
   const double nt[4][4] = {{0.0, -6.0 * c / L, 6.0 * c / L, 0.0},
                            {c * (1.0 + phi), -c * (4.0 + phi), 3.0 * c, 0.0},
                            {0.0, 6.0 * c / L, -6.0 * c / L, 0.0},

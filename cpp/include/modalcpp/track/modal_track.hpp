@@ -111,6 +111,11 @@ class ModalTrack : public Track {
   // omega^2: the modes well below the elements' own clamped frequency; all of them on a
   // mesh of DiscreteSupportTrack::elements_per_bay_for the band); 0 without a rail.
   Eigen::Index interior_inertia_mode_count() const;
+  // Its polynomials D (of every element: the mesh is uniform) and the per-mode weights
+  // (rad^2/s^2): omega_k^2 for the modes that carry it, 0 for the others (empty without a
+  // rail). For kernels that form the shapes themselves (the factored RK4 step).
+  const TimoshenkoInteriorInertia& interior_inertia() const { return inertia_; }
+  const Eigen::VectorXd& interior_inertia_weights() const { return w2_; }
   static constexpr double kInteriorInertiaLimit = 0.1;
   double interior_flexibility_at(double x, double* slope = nullptr) const;
 
@@ -137,13 +142,15 @@ class ModalTrack : public Track {
   double le_ = 0.0, shear_ = 0.0, origin_ = 0.0, margin_ = 0.0;
   Eigen::Index elements_ = 0;
   // The interior corrections (with a rail): E I, the inertia polynomials, omega^2 per
-  // mode, and with a residual band the bands of B1, B2 (layout of residual_).
+  // mode, and residual_at as a polynomial per element.
   std::optional<RailProperties> rail_;
   double ei_ = 0.0;
   TimoshenkoInteriorInertia inertia_;
   Eigen::VectorXd w2_;
-  Eigen::MatrixXd b1_, b2_;
+  static constexpr int kResidualTerms = 15;  // degree 14 in xi
+  std::vector<double> residual_poly_;        // elements x kResidualTerms, with a rail
   void set_up_interior_corrections();
+  void set_up_residual_polynomials();
   double displacement_with_inertia(Eigen::Index e, double xi, const double* n,
                                    const double* dn, const double* q, const double* qd,
                                    double speed, double* rate) const;

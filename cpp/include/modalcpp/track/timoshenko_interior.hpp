@@ -67,6 +67,11 @@ struct TimoshenkoInteriorInertia {
   }
 };
 
+// The displacement shape functions of timoshenko_beam.hpp as polynomials in xi:
+// N_l(xi) = sum_j c[l][j] xi^j, j = 0..3, for element length L (m) and shear parameter Phi.
+std::array<std::array<double, 4>, 4> timoshenko_displacement_shape_coefficients(double length,
+                                                                                double phi);
+
 // The polynomials D_l of an element of length L (m, > 0) of `section`: the clamped
 // element's static equations (above) integrated exactly for the polynomial loads, the
 // two constants of integration left by w(0) = theta(0) = 0 fixed by w(1) = theta(1) = 0.
