@@ -59,7 +59,7 @@ def static_table(quick: bool) -> None:
         modal = "(skipped)"
         if not quick or epb <= 48:
             mt = tr.modal_track(5000.0)
-            h0 = np.array([mt.receptance_at(x, 0.0)[0].real for x in xs])
+            h0 = np.array([mt.receptance(0.0, x=x)[0].real for x in xs])
             modal = f"{np.abs(h0 / ref - 1).max() * 100:.2g} %"
         print(f"   {epb:7d} | {np.abs(fe / ref_fe - 1).max() * 100:.3g} % | {modal} | "
               f"{np.abs(beam / ref - 1).max() * 100:.2g} %")

@@ -122,6 +122,12 @@ def test_band_matches_scipy_eigsh_shift_invert():
     np.testing.assert_allclose(modes.omega[flexible] ** 2, lam[:n_band][flexible], rtol=1e-8)
     assert np.all(modes.frequency_hz <= f_max)
     np.testing.assert_allclose(modes.frequency_hz, modes.omega / (2 * np.pi))
+    # The band in Hz is the band up to max_omega = 2 pi f (the C++ converts it): the same
+    # modes bit for bit, through solve_sparse_modes too (it took only max_omega before).
+    by_omega = solve_sparse_modes(M, K, max_omega=2 * np.pi * f_max)
+    by_hz = solve_sparse_modes(M, K, max_frequency_hz=f_max)
+    np.testing.assert_array_equal(by_hz.omega, by_omega.omega)
+    np.testing.assert_array_equal(by_hz.omega, modes.omega)
 
 
 def test_degenerate_ring_pairs_match_closed_form_and_dense_subspaces():
@@ -188,9 +194,11 @@ def test_transforms_and_receptance_match_numpy():
     zeta = 0.03
     H = sum(P[5, k] * P[17, k] / (modes.omega[k] ** 2 - w ** 2 + 2j * zeta * modes.omega[k] * w)
             for k in range(9))
-    np.testing.assert_allclose(modes.receptance(5, 17, f, damping=zeta), H, rtol=1e-12)
+    np.testing.assert_allclose(modes.receptance(f, 5, 17, damping=zeta), H, rtol=1e-12)
     with pytest.raises(ValueError, match="dof_out"):
-        modes.receptance(200, 0, f)
+        modes.receptance(f, 200, 0)
+    with pytest.raises(TypeError, match="^dof_in"):  # the 0.1 order (dof_out, dof_in, f_hz)
+        modes.receptance(5, 17, f)
 
 
 def test_free_free_refuses_stiffness_transform():
@@ -229,8 +237,10 @@ def test_bad_input_is_named():
         mc.solve_modes(M.astype(complex), K, count=3)
     with pytest.raises(TypeError, match="ncv"):
         mc.solve_modes(M.toarray(), K.toarray(), count=3, ncv=10)
-    with pytest.raises(ValueError, match="^max_frequency_hz:"):
+    with pytest.raises(TypeError, match="^max_omega: give either max_omega or max_frequency_hz"):
         mc.solve_modes(M, K, max_omega=1.0, max_frequency_hz=1.0)
+    with pytest.raises(TypeError, match="^max_omega: give either"):
+        solve_sparse_modes(M, K, max_omega=1.0, max_frequency_hz=1.0)
     with pytest.raises(ValueError, match="^start_vector:"):
         mc.solve_modes(M, K, count=3, start_vector=np.ones(3))
 
@@ -334,3 +344,44 @@ def test_bad_input_errors_do_not_depend_on_the_factorization(factorization):
     Mr, Kr = ring(40, 10.0)
     with pytest.raises(ValueError, match="^K: must be positive semi-definite"):
         solve_sparse_modes(Mr, Kr - 30.0 * Mr, count=3, factorization=factorization)
+
+
+def test_sturm_counts_by_mumps_and_eigen_equal_scipy_eigh():
+    """The inertia of K - lam M by MUMPS's LDL^T (when built) and Eigen's, against the number
+    of eigenvalues below lam from LAPACK's dense eigh (free-free: K singular; consistent
+    mass; degenerate pairs)."""
+    info = mc.build_info()
+    assert isinstance(info["mumps"], bool)
+    assert bool(info["mumps_version"]) is info["mumps"]
+    assert info["sturm_factorization"] == ("mumps multifrontal LDL^T" if info["mumps"]
+                                           else SIMPLICIAL)
+    hows = ["simplicial", "auto"] + (["mumps"] if info["mumps"] else [])
+    for M, K in (lattice(9, 7), bar(120), ring(90, 0.0), membrane(14)):
+        lam = sla.eigh(K.toarray(), M.toarray(), eigvals_only=True)
+        span = lam[-1] - lam[0]
+        for j in range(1, lam.size, 11):
+            if lam[j] - lam[j - 1] <= 1e-9 * span:
+                continue
+            probe = 0.5 * (lam[j - 1] + lam[j])
+            for how in hows:
+                assert count_eigenvalues_below(M, K, probe, sturm_factorization=how) == j, (how, j)
+    if not info["mumps"]:
+        with pytest.raises(ValueError, match='^sturm_factorization: "mumps" needs a build with MUMPS'):
+            count_eigenvalues_below(M, K, 1.0, sturm_factorization="mumps")
+    with pytest.raises(ValueError, match='^sturm_factorization: must be "auto", "mumps" or '
+                                         '"simplicial"'):
+        solve_sparse_modes(M, K, count=4, sturm_factorization="ldlt")
+    with pytest.raises(TypeError, match="^sturm_factorization: must be a string"):
+        solve_sparse_modes(M, K, count=4, sturm_factorization=2)
+
+
+@pytest.mark.parametrize("block_size", [1, 3, 6])
+def test_block_sizes_match_scipy_eigh(block_size):
+    """Every Lanczos block size gives LAPACK's band (free-free lattice, 3 rigid modes)."""
+    M, K = lattice(16, 12)
+    lam_ref, vec_ref = dense_reference(M, K, 31)
+    cut = np.sqrt(0.5 * (lam_ref[29] + lam_ref[30]))
+    modes = solve_sparse_modes(M, K, max_omega=cut, block_size=block_size)
+    compare(modes, lam_ref[:30], vec_ref[:, :30], M)
+    with pytest.raises(ValueError, match="^block_size: must lie in 0..64"):
+        solve_sparse_modes(M, K, count=30, block_size=65)

@@ -5,7 +5,7 @@ The numerics are in C++ (Eigen, SUNDIALS CVODE); this package converts arguments
 adds figures, file formats and the command line ``python -m modalcpp``.
 """
 
-from . import accuracy, examples
+from . import accuracy, acoustics, examples
 from .cases import ImpactCase
 from .dask_cluster import DASK_CONFIG, local_cluster
 from ._core import SolverError, __version__, build_info
@@ -14,6 +14,7 @@ from .fe_wheel import FeWheel, load_fe_model
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat, roughness_profile
 from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
 from .quiet_start import quiet_start_comparison
+from .study_store import StoreWarning
 from .sweep import sweep
 from .sparse_modes import SolveReport, SparseModes, count_eigenvalues_below
 from .track import (
@@ -59,11 +60,13 @@ __all__ = [
     "SolverError",
     "SparseModes",
     "StepJoint",
+    "StoreWarning",
     "SupportProperties",
     "TwoLayerTrack",
     "WheelFlat",
     "__version__",
     "accuracy",
+    "acoustics",
     "build_info",
     "count_eigenvalues_below",
     "examples",

@@ -2,7 +2,8 @@
 // modalcpp track module: tracks seen from the contact point: lumped, two-layer and
 // equivalent (rational) tracks and their fit, infinite rail receptances, the Timoshenko
 // rail element and what it misses inside an element, the discretely supported rail and
-// its moving modal track.
+// its moving modal track, track decay rates.
+#include "modalcpp/track/decay_rate.hpp"
 #include "modalcpp/track/discrete_support_track.hpp"
 #include "modalcpp/track/equivalent_track.hpp"
 #include "modalcpp/track/lumped_track.hpp"

@@ -13,6 +13,9 @@ struct TrackStateSpace {
   Eigen::VectorXd B;
   Eigen::RowVectorXd C;
   Eigen::Index size() const { return A.rows(); }
+  /// Complex point receptance C (i w I - A)^-1 B (m/N) at frequencies f_hz (Hz, >= 0), by
+  /// a complex LU per frequency; convention e^{+i w t} (a spring k gives 1/k).
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
 };
 
 class ModalTrack;
@@ -29,8 +32,9 @@ class Track {
 
   // Complex point receptance (m/N) at frequencies f_hz (Hz, >= 0), by a complex LU of
   // (i w I - A) per frequency. Convention e^{+i w t}: a spring k gives 1/k. At 0 Hz a
-  // track without static stiffness (singular A) gives a non-finite value.
-  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
+  // track without static stiffness (singular A) gives a non-finite value. ModalTrack
+  // overrides it (its modal sum plus the residual flexibility at the excitation origin).
+  virtual Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
   // Static compliance x_r / f (m/N) = -C A^-1 B. SolverError if A is singular (a track
   // without static stiffness, e.g. an EquivalentTrack with a0 = 0).
   double static_compliance() const;
