@@ -21,6 +21,12 @@ Expected differences, each a behaviour change of the refactor, not round-off:
     are handled as for one wheel, so the loss interval is the located root instead of an
     interpolation between output samples (everything else, the statistics included, is
     bit for bit the same).
+
+Re-recorded, a behaviour change of the model, not of the engine: the runs on the discrete
+track ("modal track *", "bogie *", listed in DISCRETE_TRACK below) were recorded again on
+branch mesh (issue 25), because ``DiscreteSupportTrack.modal_track`` now gives the track
+its rail's element-interior corrections (the contact point sees the continuous beam, not
+the mesh). Every other digest is the one recorded on prep 9011a2b, unchanged.
 """
 
 import json
@@ -33,6 +39,11 @@ import engine_baseline as eb
 BASELINE = json.loads(eb.BASELINE.read_text())["runs"]
 
 # run -> the fields that differ by design (see the module docstring): "stats" or a wheel.
+# The runs on the discrete track, re-recorded for issue 25 (see the module docstring).
+DISCRETE_TRACK = ("modal track rk4", "modal track bdf", "modal track adams",
+                  "modal track bdf dense", "bogie rk4", "bogie bdf", "bogie adams",
+                  "bogie flat rk4", "bogie flat bdf")
+
 CHANGED = {
     "bogie rk4": {"stats": ("last_step",)},
     "bogie flat rk4": {"stats": ("last_step",)},
