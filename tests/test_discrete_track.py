@@ -96,9 +96,13 @@ def test_modal_track_frequencies_and_damping_equal_scipy_eigh(small):
     zeta = (0.01 * np.einsum("ik,ij,jk->k", P, Kr, P) + 0.25 * np.einsum("ik,ij,jk->k", P, Kp, P)
             + 1.0 * np.einsum("ik,ij,jk->k", P, Kb, P)) / (2 * w2[keep])
     np.testing.assert_allclose(mt.damping, zeta, rtol=1e-6)
-    # Shapes at a rail point: equal up to sign per mode.
+    # Shapes at a rail point: equal up to sign per mode, for the track without the
+    # element-interior corrections (with them the shapes inside an element carry the
+    # interior inertia term, issue 25).
     nx = load_vector(3.17, M.shape[0], (M.shape[0] - 11) // 2, L, phi)
-    np.testing.assert_allclose(np.abs(mt.shapes_at(3.17)), np.abs(nx @ P), rtol=1e-6, atol=1e-9)
+    fe_only = small.modal_track(3000.0, include_residual=False)
+    np.testing.assert_allclose(np.abs(fe_only.shapes_at(3.17)), np.abs(nx @ P), rtol=1e-6,
+                               atol=1e-9)
     assert isinstance(mt, ModalTrack)
     assert mt.excitation_origin == pytest.approx(small.default_excitation_origin)
 
