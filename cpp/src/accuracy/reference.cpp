@@ -143,6 +143,12 @@ std::uint64_t model_fingerprint(const ImpactModel& model) {
     h.real(mt->shear_parameter());
     h.real(mt->excitation_origin());
     h.real(mt->end_margin());
+    if (const auto& rail = mt->rail()) {  // the element-interior corrections (issue 25)
+      h.bytes("rail", 4);
+      for (double v : {rail->youngs_modulus, rail->shear_modulus, rail->density, rail->area,
+                       rail->second_moment, rail->shear_coefficient})
+        h.real(v);
+    }
   }
   h.real(model.contact().c_h());
   h.real(model.load());

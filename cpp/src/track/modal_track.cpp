@@ -8,25 +8,24 @@
 #include <sstream>
 
 #include "modalcpp/core/validation.hpp"
+#include "modalcpp/track/discrete_support_track.hpp"
 #include "modalcpp/track/timoshenko_beam.hpp"
 #include "modalcpp/core/constants.hpp"
 
 namespace modalcpp {
 
-namespace {
-}
-
 ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
                        Eigen::MatrixXd rail_shapes, double element_length,
                        double shear_parameter, double excitation_origin, double end_margin,
-                       Eigen::MatrixXd residual_band)
+                       Eigen::MatrixXd residual_band, std::optional<RailProperties> rail)
     : omega_(std::move(omega)),
       zeta_(std::move(damping)),
       shapes_(std::move(rail_shapes)),
       residual_(std::move(residual_band)),
       le_(element_length),
       shear_(shear_parameter),
-      margin_(end_margin) {
+      margin_(end_margin),
+      rail_(std::move(rail)) {
   const Eigen::Index m = omega_.size();
   if (m == 0) check::fail("omega", "is empty: give at least one mode");
   check::finite("omega", omega_);
@@ -54,7 +53,94 @@ ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
                                        std::to_string(residual_.cols()) + " (or be empty)");
     check::finite("residual_band", residual_);
   }
+  if (rail_) set_up_interior_corrections();
   set_excitation_origin(excitation_origin);
+}
+
+void ModalTrack::set_up_interior_corrections() {
+  rail_->validate();
+  const TimoshenkoSection section = rail_section(*rail_);
+  const double phi = timoshenko_shear_parameter(section, le_);
+  if (!(std::abs(phi - shear_) <= 1e-9 * std::max(phi, 1e-300))) {
+    std::ostringstream s;
+    s << "is " << shear_ << " but the rail's section gives " << phi << " for element_length "
+      << le_ << " m: give the rail the modes were computed with";
+    check::fail("shear_parameter", s.str());
+  }
+  ei_ = section.youngs_modulus * section.second_moment;
+  inertia_ = timoshenko_interior_inertia(section, le_);
+  // The term is first order in omega^2: kept for the modes whose omega_k^2 (D_0 + D_2)(1/2)
+  // (the clamped element's mid deflection under its own uniform inertia, per unit nodal
+  // motion) is at most kInteriorInertiaLimit, about a third of the element's own clamped
+  // frequency; 0 for the modes above (a mesh too coarse for them). With the default mesh
+  // (elements_per_bay_for) it is about 0.005 at the band's top: every mode keeps it.
+  double d[4];
+  inertia_.evaluate(0.5, d, nullptr);
+  const double mid = d[0] + d[2];
+  w2_ = omega_.array().square().matrix();
+  for (Eigen::Index k = 0; k < w2_.size(); ++k)
+    if (!(w2_[k] * mid <= kInteriorInertiaLimit)) w2_[k] = 0.0;
+  set_up_residual_polynomials();
+}
+
+// residual_at with a rail, per element a polynomial in xi of degree 14:
+//   c(xi) = N^T G N + g - 2 N^T B1 D - D^T B2 D
+// with G the element's 4x4 block of the residual band (0 without one), g the static
+// interior flexibility, and (with the band) B1 = sum_k (a_k / omega_k^2) U_k U_k^T,
+// B2 = sum_k (a_k^2 / omega_k^2) U_k U_k^T (a_k = w2_[k]: omega_k^2 or 0) of the element:
+// the modal static flexibility sum_k phi_k^2 / omega_k^2 of the shapes (N + a_k D)^T U_k
+// is N^T (sum_k U_k U_k^T / omega_k^2) N + 2 N^T B1 D + D^T B2 D, and the residual is what
+// it misses of the beam's N^T K^-1 N + g.
+void ModalTrack::set_up_residual_polynomials() {
+  using Poly = std::array<double, kResidualTerms>;
+  const std::array<std::array<double, 4>, 4> nc = timoshenko_displacement_shape_coefficients(le_, shear_);
+  auto accumulate = [](Poly& out, double w, const double* p, int np, const double* q, int nq) {
+    for (int i = 0; i < np; ++i)
+      for (int j = 0; j < nq; ++j) out[i + j] += w * p[i] * q[j];
+  };
+  // g(xi) = c s ((Phi^2 + Phi) + Phi s + 4 s^2), s = xi - xi^2.
+  Poly g{};
+  {
+    const double c = le_ * le_ * le_ / (12.0 * ei_ * (1.0 + shear_)), ph = shear_;
+    const double s1[3] = {0.0, 1.0, -1.0};
+    Poly s2{}, s3{};
+    accumulate(s2, 1.0, s1, 3, s1, 3);
+    accumulate(s3, 1.0, s2.data(), 5, s1, 3);
+    for (int j = 0; j < 7; ++j)
+      g[j] = c * ((ph * ph + ph) * (j < 3 ? s1[j] : 0.0) + ph * s2[j] + 4.0 * s3[j]);
+  }
+  const Eigen::Index elements = elements_;
+  residual_poly_.assign(static_cast<std::size_t>(elements * kResidualTerms), 0.0);
+  Eigen::MatrixXd s1, s2;
+  if (residual_.size() != 0) {
+    const Eigen::VectorXd a1 = (w2_.array() / omega_.array().square()).matrix();
+    const Eigen::VectorXd a2 = (w2_.array().square() / omega_.array().square()).matrix();
+    s1 = shapes_ * a1.asDiagonal();
+    s2 = shapes_ * a2.asDiagonal();
+  }
+  for (Eigen::Index e = 0; e < elements; ++e) {
+    Poly c = g;
+    if (residual_.size() != 0) {
+      const Eigen::Index r = 2 * e;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) {
+          const Eigen::Index ra = r + a, rb = r + b;
+          // G(r + a, r + b) from the band (rows of node e, then node e + 1's own block).
+          const double gab = a < 2 ? residual_(ra, b)
+                                   : (b < 2 ? residual_(rb, a) : residual_(ra, b - 2));
+          const double h1 = s1.row(ra).dot(shapes_.row(rb));
+          const double h2 = s2.row(ra).dot(shapes_.row(rb));
+          accumulate(c, gab, nc[a].data(), 4, nc[b].data(), 4);
+          accumulate(c, -2.0 * h1, nc[a].data(), 4, inertia_.coef[b].data(), 8);
+          accumulate(c, -h2, inertia_.coef[a].data(), 8, inertia_.coef[b].data(), 8);
+        }
+    }
+    std::copy(c.begin(), c.end(), residual_poly_.begin() + e * kResidualTerms);
+  }
+}
+
+Eigen::Index ModalTrack::interior_inertia_mode_count() const {
+  return (w2_.array() > 0.0).count();
 }
 
 double ModalTrack::length() const { return static_cast<double>(elements_) * le_; }
@@ -100,6 +186,19 @@ void ModalTrack::shapes_at(double x, double* phi, double* dphi_dx) const {
   const double* __restrict r1 = r0 + m;
   const double* __restrict r2 = r1 + m;
   const double* __restrict r3 = r2 + m;
+  if (rail_) {  // phi_k = (N + omega_k^2 D)^T U_k
+    double d[4], dd[4];
+    inertia_.evaluate(xi, d, dphi_dx ? dd : nullptr);
+    const double* __restrict w2 = w2_.data();
+    for (Eigen::Index k = 0; k < m; ++k)
+      phi[k] = ((n[0] * r0[k] + n[1] * r1[k]) + (n[2] * r2[k] + n[3] * r3[k])) +
+               w2[k] * ((d[0] * r0[k] + d[1] * r1[k]) + (d[2] * r2[k] + d[3] * r3[k]));
+    if (dphi_dx)
+      for (Eigen::Index k = 0; k < m; ++k)
+        dphi_dx[k] = ((dn[0] * r0[k] + dn[1] * r1[k]) + (dn[2] * r2[k] + dn[3] * r3[k])) +
+                     w2[k] * ((dd[0] * r0[k] + dd[1] * r1[k]) + (dd[2] * r2[k] + dd[3] * r3[k]));
+    return;
+  }
   for (Eigen::Index k = 0; k < m; ++k)
     phi[k] = (n[0] * r0[k] + n[1] * r1[k]) + (n[2] * r2[k] + n[3] * r3[k]);
   if (dphi_dx)
@@ -126,6 +225,8 @@ double ModalTrack::displacement_at(double x, const double* q, const double* qd, 
   const double* __restrict r1 = r0 + m;
   const double* __restrict r2 = r1 + m;
   const double* __restrict r3 = r2 + m;
+  if (rail_) return displacement_with_inertia(e, xi, n, want_rate ? dn : nullptr, q, qd, speed,
+                                              rate);
   double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
   for (Eigen::Index k = 0; k < m; ++k) {
     a += r0[k] * q[k];
@@ -148,6 +249,57 @@ double ModalTrack::displacement_at(double x, const double* q, const double* qd, 
   return x_r;
 }
 
+// displacement_at with the interior inertia term: sum_k (N + omega_k^2 D)^T U_k q_k, as
+// the element rows' dot products with q and with omega^2 q (and the same for qd).
+double ModalTrack::displacement_with_inertia(Eigen::Index e, double xi, const double* n,
+                                             const double* dn, const double* q,
+                                             const double* qd, double speed,
+                                             double* rate) const {
+  const Eigen::Index m = omega_.size();
+  const double* __restrict r0 = rows_.data() + (2 * e) * m;
+  const double* __restrict r1 = r0 + m;
+  const double* __restrict r2 = r1 + m;
+  const double* __restrict r3 = r2 + m;
+  const double* __restrict w2 = w2_.data();
+  double d[4], dd[4];
+  inertia_.evaluate(xi, d, dn ? dd : nullptr);
+  double s[4] = {0.0, 0.0, 0.0, 0.0}, t[4] = {0.0, 0.0, 0.0, 0.0};  // rows . q, rows . w2 q
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const double wq = w2[k] * q[k];
+    s[0] += r0[k] * q[k];
+    s[1] += r1[k] * q[k];
+    s[2] += r2[k] * q[k];
+    s[3] += r3[k] * q[k];
+    t[0] += r0[k] * wq;
+    t[1] += r1[k] * wq;
+    t[2] += r2[k] * wq;
+    t[3] += r3[k] * wq;
+  }
+  const double x_r = ((n[0] * s[0] + n[1] * s[1]) + (n[2] * s[2] + n[3] * s[3])) +
+                     ((d[0] * t[0] + d[1] * t[1]) + (d[2] * t[2] + d[3] * t[3]));
+  if (dn != nullptr) {
+    double sv[4] = {0.0, 0.0, 0.0, 0.0}, tv[4] = {0.0, 0.0, 0.0, 0.0};
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const double wv = w2[k] * qd[k];
+      sv[0] += r0[k] * qd[k];
+      sv[1] += r1[k] * qd[k];
+      sv[2] += r2[k] * qd[k];
+      sv[3] += r3[k] * qd[k];
+      tv[0] += r0[k] * wv;
+      tv[1] += r1[k] * wv;
+      tv[2] += r2[k] * wv;
+      tv[3] += r3[k] * wv;
+    }
+    double v = 0.0, slope = 0.0;
+    for (int l = 0; l < 4; ++l) {
+      v += n[l] * sv[l] + d[l] * tv[l];
+      slope += dn[l] * s[l] + dd[l] * t[l];
+    }
+    *rate = v + speed * slope;
+  }
+  return x_r;
+}
+
 void ModalTrack::add_force_at(double x, double f, double* dqd) const {
   double xi;
   const Eigen::Index e = locate(x, xi);
@@ -159,6 +311,16 @@ void ModalTrack::add_force_at(double x, double f, double* dqd) const {
   const double* __restrict r2 = r1 + m;
   const double* __restrict r3 = r2 + m;
   const double f0 = f * n[0], f1 = f * n[1], f2 = f * n[2], f3 = f * n[3];
+  if (rail_) {
+    double d[4];
+    inertia_.evaluate(xi, d, nullptr);
+    const double g0 = f * d[0], g1 = f * d[1], g2 = f * d[2], g3 = f * d[3];
+    const double* __restrict w2 = w2_.data();
+    for (Eigen::Index k = 0; k < m; ++k)
+      dqd[k] += ((f0 * r0[k] + f1 * r1[k]) + (f2 * r2[k] + f3 * r3[k])) +
+                w2[k] * ((g0 * r0[k] + g1 * r1[k]) + (g2 * r2[k] + g3 * r3[k]));
+    return;
+  }
   for (Eigen::Index k = 0; k < m; ++k)
     dqd[k] += (f0 * r0[k] + f1 * r1[k]) + (f2 * r2[k] + f3 * r3[k]);
 }
@@ -176,7 +338,29 @@ std::vector<double> ModalTrack::kinks(double x0, double x1) const {
   return out;
 }
 
+double ModalTrack::interior_flexibility_at(double x, double* slope) const {
+  if (!rail_) {
+    if (slope != nullptr) *slope = 0.0;
+    return 0.0;
+  }
+  double xi;
+  locate(x, xi);
+  return timoshenko_interior_flexibility(xi, le_, shear_, ei_, slope);
+}
+
 double ModalTrack::residual_at(double x, double* slope) const {
+  if (rail_) {  // the element's polynomial (set_up_interior_corrections)
+    double xi;
+    const Eigen::Index e = locate(x, xi);
+    const double* c = residual_poly_.data() + e * kResidualTerms;
+    double v = c[kResidualTerms - 1], dv = (kResidualTerms - 1) * v;
+    for (int j = kResidualTerms - 2; j >= 1; --j) {
+      v = v * xi + c[j];
+      dv = dv * xi + j * c[j];
+    }
+    if (slope != nullptr) *slope = dv / le_;
+    return v * xi + c[0];
+  }
   if (residual_.size() == 0) {
     if (slope != nullptr) *slope = 0.0;
     return 0.0;
@@ -252,7 +436,11 @@ std::string ModalTrack::describe() const {
   s << "ModalTrack(" << mode_count() << " modes, " << omega_[0] / kTwoPi << "-"
     << omega_[mode_count() - 1] / kTwoPi << " Hz, rail " << length() << " m in "
     << elements_ << " elements of " << le_ << " m, excitation origin " << origin_ << " m"
-    << (residual_.size() != 0 ? ", residual flexibility" : "") << ")";
+    << (residual_.size() != 0 ? ", residual flexibility" : "")
+    << (rail_ ? ", element-interior corrections (interior inertia on " +
+                    std::to_string(interior_inertia_mode_count()) + " modes)"
+              : std::string())
+    << ")";
   return s.str();
 }
 
