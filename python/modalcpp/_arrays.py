@@ -17,7 +17,12 @@ def as_float_array(value, name: str, ndim: int | tuple[int, ...] | None = None) 
         raise TypeError(f"{name}: expected a real numeric array-like, got None")
     if isinstance(value, (str, bytes)):
         raise TypeError(f"{name}: expected a real numeric array-like, got {type(value).__name__}")
-    arr = np.asarray(value)
+    try:
+        arr = np.asarray(value)
+    except ValueError:  # a ragged nesting of sequences
+        raise ValueError(
+            f"{name}: expected a rectangular array (every row of the same length), got a "
+            f"ragged {type(value).__name__}") from None
     if arr.dtype == object:
         try:
             arr = arr.astype(np.float64)
@@ -31,12 +36,27 @@ def as_float_array(value, name: str, ndim: int | tuple[int, ...] | None = None) 
     if not (np.issubdtype(arr.dtype, np.number) or arr.dtype == np.bool_):
         raise TypeError(f"{name}: expected a real numeric array-like, got dtype {arr.dtype}")
     arr = np.asarray(arr, dtype=np.float64)
+    if arr.ndim and not (arr.flags.c_contiguous or arr.flags.f_contiguous):
+        # A strided view (a zero-stride broadcast, a reversed or stepped slice): a compact
+        # copy, which the compiled functions take.
+        arr = np.ascontiguousarray(arr)
     if ndim is not None:
         allowed = (ndim,) if isinstance(ndim, int) else ndim
         if arr.ndim not in allowed:
             want = " or ".join(f"{d}-D" for d in allowed)
             raise ValueError(f"{name}: must be {want}, got an array of shape {arr.shape}")
     return arr
+
+
+def renamed(err: Exception, names: dict[str, str]) -> Exception:
+    """``err`` with its leading argument name replaced by the caller's spelling (e.g. the
+    C++ ``contact`` of ``with_residual_flexibility`` as ``residual_flexibility`` of
+    ``from_modes``); unchanged if it names none of ``names``."""
+    text = str(err)
+    for old, new in names.items():
+        if text.startswith(old + ":"):
+            return type(err)(new + text[len(old):])
+    return err
 
 
 def as_scalar(value, name: str) -> float:

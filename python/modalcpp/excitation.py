@@ -2,6 +2,13 @@
 
 Sign convention: r > 0 when the wheel centre must go DOWN to stay in contact (a dip, a
 flat); a rail profile z(x) is positive UP. x is the rolling distance along the rail (m).
+
+Ranges of validity (ValueError naming the parameter, its value and the range): every
+position (of a joint or flat, the samples ``x`` of a profile or trajectory) within
++-1e6 m (1000 km: double precision resolves x to 1.2e-10 m there; joints and flats are
+evaluated relative to their own position, so they keep their shape everywhere in the
+range); ``wheel_radius`` in [0.05, 2] m; profile heights ``z`` and trajectory values
+``r`` within +-0.1 m. Each class states its own.
 """
 
 from __future__ import annotations
@@ -56,7 +63,8 @@ class Excitation(_core.Excitation):
         """Trajectory of a rigid wheel of radius ``wheel_radius`` (m) over the rail surface
         ``z(x)`` (m, positive up; piecewise linear between samples, held at its end
         values): the exact upper envelope of circles ``h = max z(xi) + sqrt(R^2 - (x-xi)^2)``,
-        ``r = R - h``. O(n); 10^5 samples take milliseconds."""
+        ``r = R - h``. O(n); 10^5 samples take milliseconds. Ranges: ``|x|`` <= 1e6 m,
+        ``|z|`` <= 0.1 m, ``wheel_radius`` in [0.05, 2] m."""
         args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(z, "z", 1)),
                 as_scalar(wheel_radius, "wheel_radius"))
         return cls._built(_core.Excitation.from_rail_profile(*args),
@@ -67,7 +75,8 @@ class Excitation(_core.Excitation):
                         kink_tolerance: float = 1e-9) -> Excitation:
         """A trajectory r(x) (m) given by samples, held at its end values outside them.
         ``interpolation="linear"`` (kinks where the slope changes by more than
-        ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline)."""
+        ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline). Ranges:
+        ``|x|`` <= 1e6 m, ``|r|`` <= 0.1 m, ``kink_tolerance`` in [0, pi] rad."""
         args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(r, "r", 1)),
                 interpolation, as_scalar(kink_tolerance, "kink_tolerance"))
         return cls._built(_core.Excitation.from_trajectory(*args),
@@ -75,7 +84,9 @@ class Excitation(_core.Excitation):
 
     @classmethod
     def harmonic(cls, amplitude: float, wavelength: float, phase: float = 0.0) -> Excitation:
-        """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)`` (m, m, rad)."""
+        """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)`` (m, m, rad).
+        Ranges: ``|amplitude|`` <= 0.1 m, ``wavelength`` in [1e-3, 1e4] m, ``|phase|`` <=
+        1e3 rad."""
         args = (as_scalar(amplitude, "amplitude"), as_scalar(wavelength, "wavelength"),
                 as_scalar(phase, "phase"))
         return cls._built(_core.Excitation.harmonic(*args), (Excitation.harmonic, args))
@@ -120,6 +131,9 @@ class DippedJoint(Excitation):
 
     parabolic: ``z = -d (1 - |x - x_j| / L)^2``, ``d = total_angle L / 4``;
     straight: a V, ``z = -d (1 - |x - x_j| / L)``, ``d = total_angle L / 2``.
+
+    Ranges: ``total_angle`` in [0, 0.1] rad (5-30 mrad are studied), ``half_length`` in
+    [0.01, 10] m, ``|position|`` <= 1e6 m, ``wheel_radius`` in [0.05, 2] m.
     """
 
     def __init__(self, total_angle: float, half_length: float, position: float,
@@ -151,7 +165,10 @@ class DippedJoint(Excitation):
 
 
 class StepJoint(Excitation):
-    """The rail surface steps by ``height`` (m; > 0 up, < 0 down) at ``position`` (m)."""
+    """The rail surface steps by ``height`` (m; > 0 up, < 0 down) at ``position`` (m).
+
+    Ranges: ``|height|`` <= 0.03 m (a step beyond the flange height derails rather than
+    impacts), ``|position|`` <= 1e6 m, ``wheel_radius`` in [0.05, 2] m."""
 
     def __init__(self, height: float, position: float, wheel_radius: float = 0.46) -> None:
         self.height = as_scalar(height, "height")
@@ -168,7 +185,10 @@ class StepJoint(Excitation):
 
 
 class GapJoint(Excitation):
-    """An open gap of ``width`` (m, < 2 R) centred at ``position`` (m), too deep to touch."""
+    """An open gap of ``width`` (m) centred at ``position`` (m), too deep to touch.
+
+    Ranges: ``width`` in [1e-4, wheel_radius] m, ``|position|`` <= 1e6 m,
+    ``wheel_radius`` in [0.05, 2] m."""
 
     def __init__(self, width: float, position: float, wheel_radius: float = 0.46) -> None:
         self.width = as_scalar(width, "width")
@@ -191,6 +211,10 @@ class WheelFlat(Excitation):
     (0.68 mm for 50 mm on R = 0.46 m). Rounded: the worn cosine shape through the
     envelope (the wheel bridges its middle, so r stays below the flat's depth).
     ``repeat=True``: once per wheel revolution (2 pi R).
+
+    Ranges: ``length`` in [1e-4, wheel_radius] m (the chord never reaches the diameter;
+    flats over ~60-100 mm take a wheel out of service), ``|position|`` <= 1e6 m,
+    ``wheel_radius`` in [0.05, 2] m.
     """
 
     def __init__(self, length: float, position: float, rounded: bool = False,

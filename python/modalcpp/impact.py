@@ -193,6 +193,7 @@ class MultiWheelImpactModel:
                  speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
         wheels = _as_list(ModalWheel.representative() if wheel is None else wheel)
         n = _wheel_count(wheel, load, offsets, excitation)
+        _check_multi_wheel_track(track, wheel, load, offsets, excitation)
         if len(wheels) == 1:
             wheels = wheels * n
         loads = [as_scalar(w, "load") for w in _as_list(load)]
@@ -212,10 +213,6 @@ class MultiWheelImpactModel:
         self.wheels, self.loads, self.offsets, self.excitations = wheels, loads, offs, exc
         self.track = track
         self.contact = HertzContact() if contact is None else contact
-        if not isinstance(track, _core.ModalTrack):
-            raise TypeError("track: several wheels need a moving modal track (e.g. "
-                            "DiscreteSupportTrack().modal_track()), got "
-                            f"{type(track).__name__}")
         self._impl = _core.MultiWheelModel(wheels, track, self.contact, exc, loads, offs,
                                            as_scalar(speed, "speed"), as_scalar(start, "start"))
 
@@ -329,6 +326,24 @@ def _wheel_count(wheel, load, offsets, excitation) -> int:
     return n
 
 
+def _check_multi_wheel_track(track, wheel, load, offsets, excitation) -> None:
+    """Several wheels need a moving modal track: the error names the argument that asked
+    for several wheels (and the track, when one was given)."""
+    if isinstance(track, _core.ModalTrack):
+        return
+    name, count = next((nm, len(v)) for nm, v in (("wheel", wheel), ("load", load),
+                                                  ("offsets", offsets),
+                                                  ("excitation", excitation))
+                       if isinstance(v, (list, tuple, np.ndarray)) and len(v) > 1)
+    need = ("several wheels need a moving modal track (e.g. "
+            "DiscreteSupportTrack().modal_track()), for they couple through its modes")
+    if track is None:
+        raise ValueError(f"{name}: has {count} entries (one per wheel), but {need}; pass "
+                         f"track=... or a single {name} for one wheel")
+    raise TypeError(f"track: {need}, got {type(track).__name__} ({name} has {count} "
+                    f"entries, one per wheel); give a single {name} for one wheel")
+
+
 def _single(value, name: str):
     """The element of a list of one (a single wheel given as lists)."""
     if isinstance(value, (list, tuple, np.ndarray)):
@@ -348,9 +363,10 @@ class ImpactModel:
     track : LumpedTrack, TwoLayerTrack or EquivalentTrack (default: ``TwoLayerTrack.uic60_medium()``)
     contact : HertzContact (default: c_h = 9.41e10 N/m^1.5)
     excitation : Excitation (default: level rail)
-    load : static wheel load W (N), acting at the contact point as in the paper
-    speed : m/s (default 120 km/h)
-    start : rolling distance (m) of the wheel at t = 0
+    load : static wheel load W (N), acting at the contact point as in the paper; range of
+        validity [1, 1e6] N
+    speed : m/s (default 120 km/h); range of validity [1e-3, 200] m/s
+    start : rolling distance (m) of the wheel at t = 0; within +-1e6 m
 
     The state starts in static equilibrium under W on the excitation at t = 0, the
     wheel's modal initial conditions by the paper's transform (so a level rail keeps the
@@ -509,6 +525,11 @@ class ImpactModel:
         else:
             ic = "paper_transform"
             given = as_float_array(initial_condition, "initial_condition", 1)
+            if given.size != self.state_size or not np.isfinite(given).all():
+                raise ValueError(f"initial_condition: a state vector must hold {self.state_size} "
+                                 f"finite values (state_size), got {given.size}"
+                                 + ("" if given.size != self.state_size else
+                                    " with NaN or infinity"))
         if accuracy is not None:
             run = _core.accuracy.run_to_accuracy(
                 self._impl, t_end, as_scalar(accuracy, "accuracy"), method, out, variant,

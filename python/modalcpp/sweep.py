@@ -10,6 +10,7 @@ import functools
 import inspect
 import itertools
 import math
+import numbers
 import pickle
 import sys
 import time
@@ -128,12 +129,24 @@ def run_case(study: _Study, params: dict) -> dict:
         result = model.simulate(end, study.method, **study.options)
         values = default_metrics(result)
         for name, fn in study.metrics.items():
-            values[name] = float(fn(result))
+            values[name] = _metric_value(name, fn(result))
         status, error = "ok", ""
     except Exception as e:  # noqa: BLE001 - every case error is data
         values, status, error = {}, "failed", f"{type(e).__name__}: {e}"
     return {"metrics": values, "status": status, "error": error,
             "wall_time": time.perf_counter() - t0}
+
+
+def _metric_value(name: str, value) -> float:
+    """A metric's value as a float: a real number (Python or numpy), not a string or a bool
+    that ``float`` would silently turn into one."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.ndarray)):
+        raise TypeError(f"metrics: {name!r} returned {type(value).__name__} {value!r}, not a "
+                        "number; return a float")
+    if isinstance(value, np.ndarray) and (value.ndim != 0 or value.dtype.kind not in "iuf"):
+        raise TypeError(f"metrics: {name!r} returned an array of shape {value.shape} and dtype "
+                        f"{value.dtype}, not a number; return a float")
+    return float(value)
 
 
 def _lost(e: BaseException) -> dict:
@@ -147,6 +160,9 @@ def _lost(e: BaseException) -> dict:
 def _cases(grid) -> tuple[list[dict], list[str]]:
     """The cases of ``grid`` and the parameter names (in first-seen order)."""
     if isinstance(grid, dict):
+        if not grid:
+            raise ValueError("grid: is empty; give at least one parameter and its values, e.g. "
+                             "{'speed_kmh': [80, 120]} (a single case: [{}] or {'load': [1e5]})")
         names = list(grid)
         values = []
         for k in names:
@@ -155,12 +171,16 @@ def _cases(grid) -> tuple[list[dict], list[str]]:
                 raise TypeError(f"grid: {k!r} must be a sequence of values, got "
                                 f"{type(v).__name__}; write [{v!r}] for a single value")
             values.append(list(v))
+            if not values[-1]:
+                raise ValueError(f"grid: {k!r} has no values; give at least one")
         cases = [dict(zip(names, combo)) for combo in itertools.product(*values)]
     elif isinstance(grid, (list, tuple)):
         for i, c in enumerate(grid):
             if not isinstance(c, dict):
                 raise TypeError(f"grid: case {i} must be a dict of parameters, got "
                                 f"{type(c).__name__}")
+        if not grid:
+            raise ValueError("grid: holds no cases; give at least one dict of parameters")
         cases = [dict(c) for c in grid]
         names = list(dict.fromkeys(k for c in cases for k in c))
     else:
@@ -310,7 +330,8 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         parameters override.
     grid : a dict ``name -> sequence`` (the Cartesian product, row-major in the dict's
         order: the last name varies fastest) or a list of dicts (explicit cases, e.g.
-        Monte Carlo samples).
+        Monte Carlo samples); at least one case (an empty grid, or a name with no values,
+        raises ValueError naming grid).
     t_end : seconds, a callable ``t_end(**params)``, or None with an ImpactCase factory
         (each case's own ``duration()``).
     method, simulate_options : passed to :meth:`ImpactModel.simulate` (``dt``,
@@ -330,7 +351,8 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
     progress : a tqdm bar on stderr (done/total, failures, time left); silent if False.
     metrics : ``name -> callable(ImpactResult) -> float``, added to
         :data:`DEFAULT_METRICS` (``peak_force`` N, ``peak_time`` s, ``min_force`` N,
-        ``contact_loss_time`` s, ``p2_force`` N).
+        ``contact_loss_time`` s, ``p2_force`` N). A metric must return a real number (a
+        string or a bool fails its case with a TypeError naming the metric).
 
     Returns a pandas DataFrame, one row per case in grid order: the parameters, the
     metrics (NaN for a failed case), ``status`` ("ok" or "failed"), ``error`` ("Type:

@@ -15,7 +15,11 @@ def _receptance(track: _core.Track, f_hz) -> np.ndarray:
 
 
 class LumpedTrack(_core.LumpedTrack):
-    """One mass (kg) on a spring (N/m) and a viscous damper (N s/m) to ground."""
+    """One mass (kg) on a spring (N/m) and a viscous damper (N s/m) to ground.
+
+    Ranges of validity (ValueError naming the parameter, its value and the range):
+    ``mass`` in [1, 1e5] kg, ``stiffness`` in [1e5, 1e12] N/m, ``damping`` in [0, 1e8]
+    N s/m."""
 
     def __init__(self, mass: float, stiffness: float, damping: float) -> None:
         super().__init__(as_scalar(mass, "mass"), as_scalar(stiffness, "stiffness"),
@@ -35,7 +39,9 @@ class LumpedTrack(_core.LumpedTrack):
 class EquivalentTrack(_core.EquivalentTrack):
     """The paper's fourth-order equivalent track in its general rational form
     ``sum a_k x^(k) = sum b_k f^(k)`` (``a = [a0..an]``, ``b = [b0..bm]``, ``m < n``),
-    realised as a balanced state-space system."""
+    realised as a balanced state-space system. The realisation must be finite and stable
+    (every pole with Re s <= 1e-8 x the largest |pole|: a passive track; a free mass's
+    poles at 0 are allowed), else ValueError naming ``a``."""
 
     def __init__(self, a, b) -> None:
         super().__init__(as_float_array(a, "a", 1), as_float_array(b, "b", 1))
@@ -56,6 +62,8 @@ class TwoLayerTrack(_core.TwoLayerTrack):
 
     Parameters: ``rail_mass`` (kg), ``pad_stiffness`` (N/m), ``pad_damping`` (N s/m),
     ``sleeper_mass`` (kg), ``ballast_stiffness`` (N/m), ``ballast_damping`` (N s/m).
+    Ranges of validity (ValueError naming the parameter): masses in [1, 1e5] kg,
+    stiffnesses in [1e5, 1e12] N/m, dampings in [0, 1e8] N s/m.
     """
 
     def __init__(self, rail_mass: float, pad_stiffness: float, pad_damping: float,
@@ -145,7 +153,10 @@ class ModalTrack(_core.ModalTrack):
     position of the excitation's x = 0); ``end_margin`` (m, how close to a rail end the
     contact point may come); ``residual_band`` (None, or (2 nodes, 4): the residual static
     flexibility of the modes above the band, see :meth:`residual_at`). Usually built by
-    :meth:`DiscreteSupportTrack.modal_track`. Pickles through the compiled class (its
+    :meth:`DiscreteSupportTrack.modal_track`. Ranges of validity (ValueError naming the
+    parameter): ``omega`` in [2 pi 0.1, 2 pi 1e5] rad/s, ``damping`` in [0, 1],
+    ``|rail_shapes|`` <= 1e3 (per sqrt(kg)), ``element_length`` in [1e-4, 10] m. In
+    :class:`ImpactModel` the rail must be longer than twice ``end_margin``. Pickles through the compiled class (its
     modes, shapes, excitation origin and residual band).
     """
 
@@ -210,6 +221,14 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
     ``ballast_stiffness``) are ``scipy.sparse`` matrices. :meth:`receptance` is the
     direct frequency-domain solution with hysteretic damping (the reference);
     :meth:`modal_track` is the band of modes with modal-strain-energy damping.
+
+    Ranges of validity (ValueError naming ``rail.<member>`` or ``support.<member>``):
+    ``youngs_modulus`` [1e9, 1e12] Pa, ``shear_modulus`` [1e8, 1e12] Pa, ``density``
+    [500, 2e4] kg/m^3, ``area`` [1e-4, 0.1] m^2, ``second_moment`` [1e-8, 1e-2] m^4,
+    ``shear_coefficient`` [0.01, 1], loss factors [0, 2]; ``pad_stiffness`` and
+    ``ballast_stiffness`` [1e5, 1e12] N/m, ``sleeper_mass`` [1, 1e4] kg,
+    ``sleeper_spacing`` [0.1, 5] m; ``bays`` >= 4 (>= 7 to run an :class:`ImpactModel`:
+    the modal track keeps the contact point 3 bays from each rail end).
     """
 
     def __init__(self, rail: _core.RailProperties | None = None,
@@ -246,7 +265,8 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
                     excitation_origin: float | None = None,
                     residual_flexibility: bool = True) -> ModalTrack:
         """The modes up to ``max_frequency_hz`` (Hz) as a :class:`ModalTrack`; the default
-        ``excitation_origin`` is mid-span of bay ``bays // 4`` (m).
+        ``excitation_origin`` is mid-span of bay ``max(bays // 4, 3)`` (m), beyond the end
+        margin of 3 bays.
         ``residual_flexibility`` (default True): the track carries the residual static
         flexibility of the modes above the band, exact per element, so that its static
         receptance is the FE model's anywhere (:meth:`ModalTrack.residual_at`)."""

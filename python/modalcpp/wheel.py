@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, as_scalar
+from ._arrays import as_float_array, as_scalar, renamed
 from ._fe_args import fe_wheel_impl
 
 #: The representative wheel's flexible radial modes (NOT a measured wheel):
@@ -23,6 +23,10 @@ class ModalWheel(_core.ModalWheel):
     (omega = 0, shape ``1/sqrt(mass)``) plus flexible radial modes of natural frequency
     ``frequencies_hz`` (Hz), modal mass ``modal_masses`` (kg; shape ``1/sqrt(m_n)``) and
     damping ratio ``damping`` (-, scalar or one per mode).
+
+    Ranges of validity (ValueError naming the parameter, its value and the range):
+    ``mass`` in [1, 1e5] kg, ``frequencies_hz`` in [1, 1e5] Hz, ``modal_masses`` in
+    [1e-2, 1e12] kg, ``damping`` in [0, 1].
 
     Attributes: ``omega`` (rad/s, mode 0 rigid), ``contact_shapes`` (m/sqrt(kg)),
     ``damping``, ``is_rigid``, ``mode_count``.
@@ -53,7 +57,13 @@ class ModalWheel(_core.ModalWheel):
         must balance on the rigid modes. ``residual_flexibility`` (m/N, >= 0) and
         ``load_residual_flexibility`` (m/N; None: equal to ``residual_flexibility``, a
         load at the contact point): the static flexibility of the modes above the band,
-        see :meth:`with_residual_flexibility`."""
+        see :meth:`with_residual_flexibility`.
+
+        Ranges of validity (ValueError naming the parameter): ``omega`` exactly 0 (a rigid
+        mode) or in [2 pi, 2 pi 1e5] rad/s (1 Hz to 100 kHz); ``|contact_shapes|`` and
+        ``|load_shapes|`` <= 10 m/sqrt(kg), the rigid-body mass 1 / sum(phi_r^2) over the
+        rigid modes in [1, 1e5] kg; ``damping`` in [0, 1]; ``residual_flexibility`` in
+        [0, 1e-6] m/N, ``load_residual_flexibility`` in [-1e-6, 1e-6] m/N."""
         om = as_float_array(omega, "omega", 1)
         z = as_float_array(damping, "damping", (0, 1))
         z = np.full(om.size, float(z)) if z.ndim == 0 else z
@@ -67,7 +77,11 @@ class ModalWheel(_core.ModalWheel):
         rl = rc if load_residual_flexibility is None else as_scalar(
             load_residual_flexibility, "load_residual_flexibility")
         if rc != 0.0 or rl != 0.0:
-            impl = impl.with_residual_flexibility(rc, rl)
+            try:
+                impl = impl.with_residual_flexibility(rc, rl)
+            except ValueError as err:
+                raise renamed(err, {"contact": "residual_flexibility",
+                                    "load": "load_residual_flexibility"}) from None
         return cls._wrap(impl)
 
     def with_residual_flexibility(self, contact: float, load: float | None = None) -> ModalWheel:
@@ -75,7 +89,8 @@ class ModalWheel(_core.ModalWheel):
         ``contact`` r_cc (m/N, >= 0, the contact point's displacement per unit contact
         force) and ``load`` r_cl (m/N, per unit load at the load DOFs; None: equal to
         ``contact``, a load at the contact point). In :class:`ImpactModel` it acts in
-        series with the Hertz spring; :meth:`receptance` includes r_cc."""
+        series with the Hertz spring; :meth:`receptance` includes r_cc. Ranges: ``contact``
+        in [0, 1e-6] m/N, ``load`` in [-1e-6, 1e-6] m/N."""
         c = as_scalar(contact, "contact")
         cl = c if load is None else as_scalar(load, "load")
         return ModalWheel._wrap(_core.ModalWheel.with_residual_flexibility(self, c, cl))
@@ -123,7 +138,8 @@ class ModalWheel(_core.ModalWheel):
 class HertzContact(_core.HertzContact):
     """Non-linear Hertzian spring ``f = c_h delta^1.5`` for ``delta > 0``, else 0 (Eq. 29).
 
-    ``c_h`` in N/m^1.5; the default 9.41e10 is steel on steel with a 0.46 m wheel and a
+    ``c_h`` in N/m^1.5, range of validity [1e8, 1e13] (a polymer tyre to stiffer than
+    any engineering pair); the default 9.41e10 is steel on steel with a 0.46 m wheel and a
     0.30 m rail-head radius.
     """
 

@@ -8,7 +8,9 @@
 
 namespace modalcpp {
 
-HertzContact::HertzContact(double c_h) : c_h_(c_h) { check::positive("c_h", c_h); }
+HertzContact::HertzContact(double c_h) : c_h_(c_h) {
+  check::in_range("c_h", c_h, ranges::hertz_constant);
+}
 
 Eigen::VectorXd HertzContact::force(const Eigen::Ref<const Eigen::VectorXd>& delta) const {
   return delta.unaryExpr([this](double d) { return force(d); });

@@ -48,6 +48,50 @@ void non_negative(const std::string& name, const Eigen::Ref<const Eigen::VectorX
   }
 }
 
+namespace {
+// A value as people read it (6 significant digits), with all 17 when those would print it
+// equal to a bound it is outside of.
+std::string format_number(double v, double lo, double hi) {
+  auto fmt = [](double x, int digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << x;
+    return s.str();
+  };
+  const std::string shortv = fmt(v, 6);
+  if ((shortv == fmt(lo, 6) && v != lo) || (shortv == fmt(hi, 6) && v != hi)) return fmt(v, 17);
+  return shortv;
+}
+
+std::string with_unit(const std::string& number, const char* unit) {
+  return (unit == nullptr || *unit == '\0') ? number : number + " " + unit;
+}
+
+[[noreturn]] void out_of_range(const std::string& name, double value, const PhysicalRange& r,
+                               const std::string& where) {
+  std::ostringstream s;
+  s << "must be in [" << format_number(r.lo, r.lo, r.hi) << ", "
+    << format_number(r.hi, r.lo, r.hi) << "]" << ((r.unit && *r.unit) ? " " : "")
+    << (r.unit ? r.unit : "") << " (" << r.what << "), got "
+    << with_unit(format_number(value, r.lo, r.hi), r.unit) << where;
+  fail(name, s.str());
+}
+}  // namespace
+
+void in_range(const std::string& name, double value, const PhysicalRange& r) {
+  finite(name, value);
+  if (!(value >= r.lo && value <= r.hi)) out_of_range(name, value, r, "");
+}
+
+void in_range(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v,
+              const PhysicalRange& r) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!(v[i] >= r.lo && v[i] <= r.hi)) {
+      out_of_range(name, v[i], r, " at index " + std::to_string(i));
+    }
+  }
+}
+
 void square(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a) {
   if (a.rows() != a.cols() || a.rows() == 0) {
     std::ostringstream s;

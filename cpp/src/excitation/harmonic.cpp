@@ -22,9 +22,9 @@ void HarmonicTerm::append_breakpoints(std::vector<double>& /*out*/) const {}
 }  // namespace excitation_detail
 
 Excitation Excitation::harmonic(double amplitude, double wavelength, double phase) {
-  check::finite("amplitude", amplitude);
-  check::positive("wavelength", wavelength);
-  check::finite("phase", phase);
+  check::in_range("amplitude", amplitude, ranges::harmonic_amplitude);
+  check::in_range("wavelength", wavelength, ranges::wavelength);
+  check::in_range("phase", phase, ranges::phase);
   Excitation e;
   e.terms_.push_back(
       std::make_shared<const excitation_detail::HarmonicTerm>(amplitude, wavelength, phase));

@@ -17,13 +17,15 @@ namespace {
 constexpr double kSagTolerance = 1e-11;
 constexpr double kMaxSamplesPerFlank = 200000.0;
 
-void check_radius(double wheel_radius) { check::positive("wheel_radius", wheel_radius); }
+void check_radius(double wheel_radius) {
+  check::in_range("wheel_radius", wheel_radius, ranges::wheel_radius);
+}
 
 void check_dipped_joint(double total_angle, double half_length, double position,
                         JointShape shape) {
-  check::non_negative("total_angle", total_angle);
-  check::positive("half_length", half_length);
-  check::finite("position", position);
+  check::in_range("total_angle", total_angle, ranges::dip_angle);
+  check::in_range("half_length", half_length, ranges::dip_half_length);
+  check::in_range("position", position, ranges::position);
   if (shape != JointShape::parabolic && shape != JointShape::straight) {
     check::fail("shape", "must be JointShape::parabolic or JointShape::straight");
   }
@@ -60,7 +62,8 @@ Excitation Excitation::dipped_joint(double total_angle, double half_length, doub
                                     JointShape shape, double wheel_radius) {
   check_dipped_joint(total_angle, half_length, position, shape);
   check_radius(wheel_radius);
-  const double L = half_length, xj = position;
+  // Built around x = 0 and placed at `position` (local coordinates, see PiecewiseTerm).
+  const double L = half_length, xj = 0.0;
   const double d = dip_depth(total_angle, half_length, shape);
   std::vector<double> x, z;
   double min_jump = 0.0;  // slope jumps reported as breakpoints (see below)
@@ -92,48 +95,49 @@ Excitation Excitation::dipped_joint(double total_angle, double half_length, doub
     min_jump = 4.0 * kappa * L / static_cast<double>(n);
   }
   Excitation e;
-  e.terms_.push_back(excitation_detail::rail_profile_envelope(x, z, wheel_radius, min_jump));
+  e.terms_.push_back(
+      excitation_detail::rail_profile_envelope(x, z, wheel_radius, min_jump, position));
   return e;
 }
 
 Excitation Excitation::step_joint(double height, double position, double wheel_radius) {
   check::finite("height", height);
-  check::finite("position", position);
+  check::in_range("position", position, ranges::position);
   check_radius(wheel_radius);
+  check::in_range("height", height, ranges::step_height);
   if (!(std::fabs(height) < wheel_radius)) {
     std::ostringstream s;
     s << "must be smaller in magnitude than wheel_radius (" << wheel_radius << "), got "
       << height << "; the wheel cannot roll over such a step";
     check::fail("height", s.str());
   }
-  // A vertical wall at `position` (allowed inside the envelope builder).
-  const std::vector<double> x = {position, position};
+  // A vertical wall at `position` (allowed inside the envelope builder), built at 0.
+  const std::vector<double> x = {0.0, 0.0};
   const std::vector<double> z = {0.0, height};
   Excitation e;
   if (height != 0.0) {
-    e.terms_.push_back(excitation_detail::rail_profile_envelope(x, z, wheel_radius));
+    e.terms_.push_back(
+        excitation_detail::rail_profile_envelope(x, z, wheel_radius, 0.0, position));
   }
   return e;
 }
 
 Excitation Excitation::gap_joint(double width, double position, double wheel_radius) {
-  check::positive("width", width);
-  check::finite("position", position);
+  check::in_range("position", position, ranges::position);
   check_radius(wheel_radius);
-  if (!(width < 2.0 * wheel_radius)) {
-    std::ostringstream s;
-    s << "must be smaller than the wheel diameter 2 * wheel_radius = "
-      << 2.0 * wheel_radius << ", got " << width << "; the wheel would fall in";
-    check::fail("width", s.str());
-  }
+  check::in_range("width", width,
+                  PhysicalRange{ranges::kMinFeatureLength, wheel_radius, "m",
+                                "a gap's width: 0.1 mm to the wheel radius; the wheel would "
+                                "fall into a wider opening"});
   // Walls down to 10 R: the wheel (reaching R - sqrt(R^2 - width^2/4) < R below the
   // rail top) never touches the bottom.
-  const double xl = position - 0.5 * width, xr = position + 0.5 * width;
+  const double xl = -0.5 * width, xr = 0.5 * width;  // built at 0, placed at position
   const double deep = -10.0 * wheel_radius;
   const std::vector<double> x = {xl, xl, xr, xr};
   const std::vector<double> z = {0.0, deep, deep, 0.0};
   Excitation e;
-  e.terms_.push_back(excitation_detail::rail_profile_envelope(x, z, wheel_radius));
+  e.terms_.push_back(
+      excitation_detail::rail_profile_envelope(x, z, wheel_radius, 0.0, position));
   return e;
 }
 

@@ -19,12 +19,13 @@ PeriodicTerm::PeriodicTerm(TermPtr base, double centre, double period)
 }
 
 double PeriodicTerm::eval(double x, std::size_t& hint, double& slope) const {
-  const double k = std::floor((x - centre_) / period_ + 0.5);
-  return base_->eval(x - k * period_, hint, slope);
+  const double u = x - centre_;
+  const double k = std::floor(u / period_ + 0.5);
+  return base_->eval(u - k * period_, hint, slope);
 }
 
 void PeriodicTerm::append_breakpoints(std::vector<double>& out) const {
-  out.insert(out.end(), base_breakpoints_.begin(), base_breakpoints_.end());
+  for (const double b : base_breakpoints_) out.push_back(centre_ + b);
 }
 
 void PeriodicTerm::append_breakpoints(double x_min, double x_max,
@@ -38,7 +39,8 @@ void PeriodicTerm::append_breakpoints(double x_min, double x_max,
       << " breakpoints at a time";
     check::fail("x_max", s.str());
   }
-  for (const double b : base_breakpoints_) {
+  for (const double b_local : base_breakpoints_) {
+    const double b = centre_ + b_local;
     const double k_lo = std::ceil((x_min - b) / period_);
     const double k_hi = std::floor((x_max - b) / period_);
     for (double k = k_lo; k <= k_hi; k += 1.0) {

@@ -29,10 +29,11 @@ double Piece::eval(double x, double start, double& slope) const {
 }
 
 PiecewiseTerm::PiecewiseTerm(std::vector<double> starts, std::vector<Piece> pieces,
-                             std::vector<double> breakpoints)
+                             std::vector<double> breakpoints, double origin)
     : starts_(std::move(starts)),
       pieces_(std::move(pieces)),
-      breakpoints_(std::move(breakpoints)) {
+      breakpoints_(std::move(breakpoints)),
+      origin_(origin) {
   double slope = 0.0;
   r_begin_ = pieces_.front().eval(starts_.front(), starts_.front(), slope);
   const std::size_t last = pieces_.size() - 1;
@@ -45,7 +46,8 @@ std::size_t PiecewiseTerm::locate(double x) const {
   return static_cast<std::size_t>(it - starts_.begin()) - 1;
 }
 
-double PiecewiseTerm::eval(double x, std::size_t& hint, double& slope) const {
+double PiecewiseTerm::eval(double x_global, std::size_t& hint, double& slope) const {
+  const double x = x_global - origin_;  // exact for origin_ == 0
   const std::size_t n = pieces_.size();
   if (!(x >= starts_[0])) {
     slope = 0.0;
@@ -75,7 +77,7 @@ double PiecewiseTerm::eval(double x, std::size_t& hint, double& slope) const {
 }
 
 void PiecewiseTerm::append_breakpoints(std::vector<double>& out) const {
-  out.insert(out.end(), breakpoints_.begin(), breakpoints_.end());
+  for (const double b : breakpoints_) out.push_back(origin_ + b);
 }
 
 }  // namespace excitation_detail

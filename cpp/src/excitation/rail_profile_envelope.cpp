@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "excitation/terms.hpp"
+#include "modalcpp/core/validation.hpp"
 
 namespace modalcpp::excitation_detail {
 namespace {
@@ -82,7 +83,7 @@ class EnvelopeBuilder {
   }
 
   std::shared_ptr<const PiecewiseTerm> build(double clip_lo, double clip_hi,
-                                             double min_slope_jump) const;
+                                             double min_slope_jump, double origin) const;
 
  private:
   double h(const Element& e, double x) const {
@@ -236,7 +237,8 @@ double EnvelopeBuilder::crossover(int a, int b) const {
 }
 
 std::shared_ptr<const PiecewiseTerm> EnvelopeBuilder::build(double clip_lo, double clip_hi,
-                                                           double min_slope_jump) const {
+                                                           double min_slope_jump,
+                                                           double origin) const {
   struct Entry {
     int seg;
     double from;
@@ -280,6 +282,13 @@ std::shared_ptr<const PiecewiseTerm> EnvelopeBuilder::build(double clip_lo, doub
     }
   }
 
+  // No piece: the profile and its extension by 2 R collapsed onto one abscissa in double
+  // precision (coordinates ~1e16 times R). The factories refuse such positions (the range
+  // of validity), so this guards the builder rather than reports an input.
+  if (out.empty()) {
+    check::fail("x", "the rail profile's extent vanishes in double precision (positions too "
+                     "far from the origin for the wheel radius); move it nearer to x = 0");
+  }
   std::vector<double> starts;
   std::vector<Piece> pieces;
   std::vector<double> breakpoints;
@@ -318,7 +327,7 @@ std::shared_ptr<const PiecewiseTerm> EnvelopeBuilder::build(double clip_lo, doub
   }
   starts.push_back(out.back().hi);
   return std::make_shared<const PiecewiseTerm>(std::move(starts), std::move(pieces),
-                                               std::move(breakpoints));
+                                               std::move(breakpoints), origin);
 }
 
 }  // namespace
@@ -326,7 +335,8 @@ std::shared_ptr<const PiecewiseTerm> EnvelopeBuilder::build(double clip_lo, doub
 std::shared_ptr<const PiecewiseTerm> rail_profile_envelope(const std::vector<double>& x,
                                                            const std::vector<double>& z,
                                                            double wheel_radius,
-                                                           double min_slope_jump) {
+                                                           double min_slope_jump,
+                                                           double origin) {
   const double R = wheel_radius;
   // Extend the profile level by 2R at both ends: beyond R from the data the envelope is
   // then the level offset z_end + R, and we clip at 1.5 R (held constant outside).
@@ -340,7 +350,7 @@ std::shared_ptr<const PiecewiseTerm> rail_profile_envelope(const std::vector<dou
   xe.push_back(x.back() + 2.0 * R);
   ze.push_back(z.back());
   const EnvelopeBuilder builder(xe, ze, R);
-  return builder.build(x.front() - 1.5 * R, x.back() + 1.5 * R, min_slope_jump);
+  return builder.build(x.front() - 1.5 * R, x.back() + 1.5 * R, min_slope_jump, origin);
 }
 
 }  // namespace modalcpp::excitation_detail

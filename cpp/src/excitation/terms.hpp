@@ -47,17 +47,21 @@ struct Piece {
 
 // Contiguous analytic pieces on [starts.front(), starts.back()], held at the end values
 // (slope 0) outside. starts has pieces.size() + 1 strictly increasing entries.
+// Local coordinates: starts, pieces and breakpoints are relative to `origin` (m), and a
+// query x is evaluated at u = x - origin, so a feature built around 0 and placed at its
+// position keeps its shape wherever x is representable (x - origin is exact near the
+// feature); origin = 0 keeps the samples' own coordinates (bit for bit).
 class PiecewiseTerm final : public ExcitationTerm {
  public:
   PiecewiseTerm(std::vector<double> starts, std::vector<Piece> pieces,
-                std::vector<double> breakpoints);
+                std::vector<double> breakpoints, double origin = 0.0);
 
   double eval(double x, std::size_t& hint, double& slope) const override;
   void append_breakpoints(std::vector<double>& out) const override;
 
   std::size_t piece_count() const { return pieces_.size(); }
-  double x_begin() const { return starts_.front(); }
-  double x_end() const { return starts_.back(); }
+  double x_begin() const { return origin_ + starts_.front(); }
+  double x_end() const { return origin_ + starts_.back(); }
 
  private:
   std::size_t locate(double x) const;  // i with starts_[i] <= x < starts_[i + 1]
@@ -65,6 +69,7 @@ class PiecewiseTerm final : public ExcitationTerm {
   std::vector<double> starts_;
   std::vector<Piece> pieces_;
   std::vector<double> breakpoints_;
+  double origin_ = 0.0;
   double r_begin_ = 0.0, r_end_ = 0.0;
 };
 
@@ -91,9 +96,9 @@ class NewFlatTerm final : public ExcitationTerm {
   double radius_, beta_, position_, half_span_;
 };
 
-// base(x) repeated with period `period` around `centre`: x is reduced into
-// [centre - period/2, centre + period/2) before evaluating `base`, whose features must
-// lie inside that interval (and which must be level, at the same value, at its ends).
+// base repeated with period `period` around `centre`: base is built around 0 (its
+// features inside [-period/2, period/2), level at the same value at both ends), and x is
+// evaluated as base(u - k period), u = x - centre, k the nearest whole number of periods.
 class PeriodicTerm final : public ExcitationTerm {
  public:
   PeriodicTerm(TermPtr base, double centre, double period);
@@ -116,10 +121,13 @@ class PeriodicTerm final : public ExcitationTerm {
 // max(1e-12 (1 + |slope|), min_slope_jump); callers sampling a smooth curve pass a
 // min_slope_jump above the angle between consecutive chords, so that only the kinks of
 // the continuous curve's envelope are reported.
+// The profile's x are in the term's local coordinates: the term is placed at `origin`
+// (see PiecewiseTerm).
 std::shared_ptr<const PiecewiseTerm> rail_profile_envelope(const std::vector<double>& x,
                                                            const std::vector<double>& z,
                                                            double wheel_radius,
-                                                           double min_slope_jump = 0.0);
+                                                           double min_slope_jump = 0.0,
+                                                           double origin = 0.0);
 
 }  // namespace excitation_detail
 }  // namespace modalcpp

@@ -24,9 +24,12 @@ bool kinks(double sl, double sr, double tolerance) {
 Excitation Excitation::from_trajectory(const Eigen::VectorXd& x, const Eigen::VectorXd& r,
                                        Interpolation interpolation, double kink_tolerance) {
   check::increasing("x", x, 2);
+  check::in_range("x", x, ranges::position);
   check::size("r", r.size(), x.size(), "one value per sample of x");
   check::finite("r", r);
-  check::non_negative("kink_tolerance", kink_tolerance);
+  check::in_range("r", r, ranges::profile_height);
+  check::in_range("kink_tolerance", kink_tolerance,
+                  PhysicalRange{0.0, kPi, "rad", "a slope change's angle"});
   if (interpolation != Interpolation::linear && interpolation != Interpolation::cubic) {
     check::fail("interpolation", "must be Interpolation::linear or Interpolation::cubic");
   }
@@ -102,9 +105,11 @@ Excitation Excitation::from_trajectory(const Eigen::VectorXd& x, const Eigen::Ve
 Excitation Excitation::from_rail_profile(const Eigen::VectorXd& x, const Eigen::VectorXd& z,
                                          double wheel_radius) {
   check::increasing("x", x, 2);
+  check::in_range("x", x, ranges::position);
   check::size("z", z.size(), x.size(), "one height per sample of x");
   check::finite("z", z);
-  check::positive("wheel_radius", wheel_radius);
+  check::in_range("z", z, ranges::profile_height);
+  check::in_range("wheel_radius", wheel_radius, ranges::wheel_radius);
   Excitation e;
   e.terms_.push_back(
       excitation_detail::rail_profile_envelope(to_std(x), to_std(z), wheel_radius));

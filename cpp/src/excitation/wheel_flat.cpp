@@ -40,19 +40,20 @@ void NewFlatTerm::append_breakpoints(std::vector<double>& out) const {
 
 Excitation Excitation::wheel_flat(double length, double position, bool rounded,
                                   double wheel_radius, bool repeat) {
-  check::positive("length", length);
-  check::finite("position", position);
-  check::positive("wheel_radius", wheel_radius);
+  check::finite("length", length);
+  check::in_range("position", position, ranges::position);
+  check::in_range("wheel_radius", wheel_radius, ranges::wheel_radius);
   const double R = wheel_radius;
-  if (length > 2.0 * R) {
-    std::ostringstream s;
-    s << "must not exceed the wheel diameter 2 * wheel_radius = " << 2.0 * R << ", got "
-      << length;
-    check::fail("length", s.str());
-  }
+  check::in_range("length", length,
+                  PhysicalRange{ranges::kMinFeatureLength, R, "m",
+                                "a wheel flat's chord: 0.1 mm to the wheel radius; the "
+                                "chord can never reach the diameter"});
+  // Built around 0 (local coordinates), then placed at `position`: directly (the new
+  // flat's own offset, the rounded flat's envelope origin) or by the periodic term.
+  const double at = repeat ? 0.0 : position;
   excitation_detail::TermPtr term;
   if (!rounded) {
-    term = std::make_shared<const excitation_detail::NewFlatTerm>(length, position, R);
+    term = std::make_shared<const excitation_detail::NewFlatTerm>(length, at, R);
   } else {
     // z = -(d/2)(1 - cos(2 pi u / l)), 0 <= u <= l, d the depth of a new flat of the
     // same chord. Maximum curvature (d/2)(2 pi / l)^2: uniform chords with sag below
@@ -63,21 +64,21 @@ Excitation Excitation::wheel_flat(double length, double position, bool rounded,
     const double n_needed = length * std::sqrt(kappa / (8.0 * 1e-11));
     const long n = static_cast<long>(std::ceil(std::min(std::max(n_needed, 64.0), 400000.0)));
     std::vector<double> x(static_cast<std::size_t>(n + 1)), z(x.size());
-    const double x0 = position - 0.5 * length;
+    const double x0 = -0.5 * length;
     for (long i = 0; i <= n; ++i) {
       const double u = length * static_cast<double>(i) / static_cast<double>(n);
       x[static_cast<std::size_t>(i)] = x0 + u;
       const double sh = std::sin(0.5 * k * u);  // (1 - cos a)/2 = sin^2(a/2)
       z[static_cast<std::size_t>(i)] = -d * sh * sh;
     }
-    x.back() = position + 0.5 * length;
+    x.back() = 0.5 * length;
     z.front() = 0.0;
     z.back() = 0.0;
     // Only kinks of the continuous shape's envelope (the contact jumping across the
     // middle, where the flat is more curved than the wheel) are breakpoints, not the
     // slope steps kappa * dx between chords of the sampled cosine.
     const double min_jump = 4.0 * kappa * (length / static_cast<double>(n));
-    term = excitation_detail::rail_profile_envelope(x, z, R, min_jump);
+    term = excitation_detail::rail_profile_envelope(x, z, R, min_jump, at);
   }
   if (repeat) {
     term = std::make_shared<const excitation_detail::PeriodicTerm>(

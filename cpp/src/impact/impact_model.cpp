@@ -20,6 +20,35 @@ void check_state_size(const char* name, Eigen::Index actual, Eigen::Index expect
   if (actual != expected) check::size(name, actual, expected, "state_size() of the model");
 }
 
+// The track's state space as the caller passed it (a Track subclass of their own may
+// return anything): errors name `track`, the argument.
+void check_track_state_space(const TrackStateSpace& ss) {
+  const Eigen::Index n = ss.A.rows();
+  if (n == 0 || ss.A.cols() != n || ss.B.size() != n || ss.C.size() != n) {
+    std::ostringstream s;
+    s << "has an inconsistent state space: A is " << ss.A.rows() << " x " << ss.A.cols()
+      << ", B has " << ss.B.size() << " and C " << ss.C.size()
+      << " entries (A must be square and non-empty, B and C one entry per state)";
+    check::fail("track", s.str());
+  }
+  if (!ss.A.allFinite() || !ss.B.allFinite() || !ss.C.allFinite()) {
+    check::fail("track", "has a state space (A, B, C) with NaN or infinity; check its "
+                         "parameters");
+  }
+}
+
+// A moving modal track must leave room for the contact point between its end margins.
+void check_room_for_contact(const ModalTrack& mt) {
+  if (!(mt.length() > 2.0 * mt.end_margin())) {
+    std::ostringstream s;
+    s << "is too short for a moving contact point: its rail of " << mt.length()
+      << " m less an end margin of " << mt.end_margin()
+      << " m at each end leaves no room; use a longer track (a DiscreteSupportTrack needs "
+         "at least 7 bays for its margins of 3 bays) or a smaller end_margin";
+    check::fail("track", s.str());
+  }
+}
+
 }  // namespace
 
 // Lazily computed, then immutable; shared by copies of the model (same data).
@@ -37,10 +66,11 @@ ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact cont
       load_(load),
       speed_(speed),
       start_(start) {
-  check::positive("load", load);
-  check::positive("speed", speed);
-  check::finite("start", start);
+  check::in_range("load", load, ranges::wheel_load);
+  check::in_range("speed", speed, ranges::speed);
+  check::in_range("start", start, ranges::position);
   if (const ModalTrack* mt = track.as_modal()) {
+    check_room_for_contact(*mt);
     modal_ = std::make_shared<const ModalTrack>(*mt);
     m_ = modal_->mode_count();
     track_w2_ = modal_->omega().array().square().matrix();
@@ -55,12 +85,7 @@ ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact cont
     check::fail("start", msg.str());
   }
 
-  check::square("track.A", track_.A);
-  check::finite("track.A", track_.A);
-  check::size("track.B", track_.B.size(), track_.A.rows(), "rows of the track's A");
-  check::size("track.C", track_.C.size(), track_.A.rows(), "rows of the track's A");
-  check::finite("track.B", track_.B);
-  check::finite("track.C", track_.C);
+  check_track_state_space(track_);
 
   n_w_ = wheel_.mode_count();
   n_t_ = track_.size();
@@ -72,7 +97,10 @@ ImpactModel::ImpactModel(ModalWheel wheel, const Track& track, HertzContact cont
   two_zeta_omega_ = (2.0 * wheel_.damping().array() * wheel_.omega().array()).matrix();
 
   s0_ = modal_ ? modal_->static_state_at(x_origin_, load_) : track.static_state(load_);
-  check::finite("track static state", s0_);
+  if (!s0_.allFinite()) {
+    check::fail("track", "has a non-finite static state under the load (a singular or "
+                         "overflowing state matrix); check its parameters");
+  }
   CA_ = track_.C * track_.A;
   CB_ = track_.C.dot(track_.B);
   delta0_ = contact_.static_compression(load_);

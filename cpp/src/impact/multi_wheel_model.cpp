@@ -37,13 +37,20 @@ MultiWheelModel::MultiWheelModel(std::vector<ModalWheel> wheels, const Track& tr
               "one per wheel");
   check::size("offsets", static_cast<Eigen::Index>(offsets_.size()),
               static_cast<Eigen::Index>(nw), "one per wheel");
-  for (double w : loads_) check::positive("load", w);
-  for (double o : offsets_) check::finite("offsets", o);
+  for (double w : loads_) check::in_range("load", w, ranges::wheel_load);
+  for (double o : offsets_) check::in_range("offsets", o, ranges::position);
   if (offsets_[0] != 0.0)
     check::fail("offsets", "offsets[0] must be 0 (the offsets are the wheels' positions "
                            "relative to the first), got " + std::to_string(offsets_[0]));
-  check::positive("speed", speed_);
-  check::finite("start", start_);
+  check::in_range("speed", speed_, ranges::speed);
+  check::in_range("start", start_, ranges::position);
+  if (!(track_->length() > 2.0 * track_->end_margin())) {
+    std::ostringstream msg;
+    msg << "is too short for moving contact points: its rail of " << track_->length()
+        << " m less an end margin of " << track_->end_margin()
+        << " m at each end leaves no room; use a longer track or a smaller end_margin";
+    check::fail("track", msg.str());
+  }
   m_ = track_->mode_count();
   w2_ = track_->omega().array().square().matrix();
   c_ = (2.0 * track_->damping().array() * track_->omega().array()).matrix();

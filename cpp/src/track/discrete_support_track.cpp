@@ -21,6 +21,9 @@ namespace modalcpp {
 namespace {
 using Triplet = Eigen::Triplet<double, int>;
 
+// The modal track's end margin, in sleeper bays (see modal_track()).
+constexpr double kEndMarginBays = 3.0;
+
 SparseMatrix from_triplets(Eigen::Index n, const std::vector<Triplet>& t) {
   SparseMatrix a(n, n);
   a.setFromTriplets(t.begin(), t.end());
@@ -142,7 +145,8 @@ std::vector<double> DiscreteSupportTrack::sleeper_positions() const {
   return x;
 }
 double DiscreteSupportTrack::default_excitation_origin() const {
-  return (std::floor(bays_ / 4.0) + 0.5) * spacing();
+  // Bay floor(bays / 4), but never inside the modal track's end margin of 3 bays.
+  return (std::max(std::floor(bays_ / 4.0), kEndMarginBays) + 0.5) * spacing();
 }
 
 SparseMatrix DiscreteSupportTrack::stiffness() const {
@@ -283,7 +287,8 @@ ModalTrack DiscreteSupportTrack::modal_track(double max_frequency_hz, double exc
   Eigen::MatrixXd residual;
   if (residual_flexibility) residual = residual_band(modes.omega(), p);
   return ModalTrack(modes.omega(), zeta, p.topRows(rail_rows), element_length(),
-                    shear_parameter(), excitation_origin, 3.0 * spacing(), std::move(residual));
+                    shear_parameter(), excitation_origin, kEndMarginBays * spacing(),
+                    std::move(residual));
 }
 
 std::string DiscreteSupportTrack::describe() const {

@@ -1,5 +1,6 @@
 // EquivalentTrack: sum_k a_k x^(k) = sum_k b_k f^(k) realised as a well-scaled
 // state-space system (frequency-scaled companion form, then diagonal balancing).
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 
@@ -60,6 +61,29 @@ void balance(TrackStateSpace& ss) {
   }
 }
 
+// The realisation must be finite (coefficients spanning more than double precision give
+// an overflowing frequency scale) and stable: a passive track's receptance has its poles
+// in the closed left half-plane (a pole on the axis, e.g. a free mass, is allowed).
+void check_realisation(const TrackStateSpace& ss) {
+  if (!ss.A.allFinite() || !ss.B.allFinite() || !ss.C.allFinite()) {
+    check::fail("a", "gives a non-finite state-space realisation: the coefficients span "
+                     "more orders of magnitude than double precision represents; rescale them "
+                     "(SI units: N/m, N s/m, kg)");
+  }
+  const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(ss.A, false).eigenvalues();
+  const double radius = poles.cwiseAbs().maxCoeff();
+  for (Eigen::Index k = 0; k < poles.size(); ++k) {
+    if (poles[k].real() > 1e-8 * radius) {
+      std::ostringstream s;
+      s << "gives an unstable track: its receptance has a pole at s = " << poles[k].real()
+        << (poles[k].imag() < 0 ? " - " : " + ") << std::abs(poles[k].imag())
+        << "i 1/s, in the right half-plane (a passive track's poles have Re s <= 0); check "
+           "the signs of a";
+      check::fail("a", s.str());
+    }
+  }
+}
+
 }  // namespace
 
 EquivalentTrack::EquivalentTrack(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
@@ -114,6 +138,7 @@ EquivalentTrack::EquivalentTrack(const Eigen::VectorXd& a, const Eigen::VectorXd
   const double cmax = ss_.C.cwiseAbs().maxCoeff();
   ss_.C /= cmax;
   ss_.B *= cmax;
+  check_realisation(ss_);
 }
 
 TrackStateSpace EquivalentTrack::state_space() const { return ss_; }

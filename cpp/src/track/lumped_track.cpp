@@ -6,18 +6,22 @@
 
 namespace modalcpp {
 
+namespace {
+void check_lumped(double mass, double stiffness, double damping) {
+  check::in_range("mass", mass, ranges::track_mass);
+  check::in_range("stiffness", stiffness, ranges::track_stiffness);
+  check::in_range("damping", damping, ranges::track_damping);
+}
+}  // namespace
+
 LumpedTrack::LumpedTrack(double mass_, double stiffness_, double damping_)
     : mass(mass_), stiffness(stiffness_), damping(damping_) {
-  check::positive("mass", mass);
-  check::positive("stiffness", stiffness);
-  check::non_negative("damping", damping);
+  check_lumped(mass, stiffness, damping);
 }
 
 TrackStateSpace LumpedTrack::state_space() const {
   // The members are public: check again in case they were changed after construction.
-  check::positive("mass", mass);
-  check::positive("stiffness", stiffness);
-  check::non_negative("damping", damping);
+  check_lumped(mass, stiffness, damping);
   TrackStateSpace ss;
   ss.A.resize(2, 2);
   ss.A << 0.0, 1.0, -stiffness / mass, -damping / mass;

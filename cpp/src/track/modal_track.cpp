@@ -34,14 +34,20 @@ ModalTrack::ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping,
     if (!(omega_[k] > 0.0))
       check::fail("omega", "must be > 0 (a track mode has stiffness), got " +
                                std::to_string(omega_[k]) + " at index " + std::to_string(k));
+  const PhysicalRange omega_range{kTwoPi * ranges::track_frequency.lo,
+                                  kTwoPi * ranges::track_frequency.hi, "rad/s",
+                                  "a track mode's natural frequency, 0.1 Hz to 100 kHz"};
+  check::in_range("omega", omega_, omega_range);
   check::size("damping", zeta_.size(), m, "the number of modes (size of omega)");
-  check::non_negative("damping", zeta_);
+  check::in_range("damping", zeta_, ranges::damping_ratio);
   check::size("rail_shapes", shapes_.cols(), m, "the number of modes (columns)");
   if (shapes_.rows() < 4 || shapes_.rows() % 2 != 0)
     check::fail("rail_shapes", "must have an even number >= 4 of rows (w, theta per rail node), got " +
                                    std::to_string(shapes_.rows()));
   check::finite("rail_shapes", shapes_);
-  check::positive("element_length", le_);
+  check::in_range("rail_shapes", Eigen::Map<const Eigen::VectorXd>(shapes_.data(), shapes_.size()),
+                  ranges::rail_shape);
+  check::in_range("element_length", le_, ranges::element_length);
   check::non_negative("shear_parameter", shear_);
   check::non_negative("end_margin", margin_);
   elements_ = shapes_.rows() / 2 - 1;

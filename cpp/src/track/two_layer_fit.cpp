@@ -6,6 +6,7 @@
 #include <complex>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -204,7 +205,15 @@ TwoLayerTrack::FitResult fit_from(const std::vector<Vec6>& starts, const Eigen::
     ph_sq += r[2 * i + 1] * r[2 * i + 1];
   }
   const Vec6 p = best.logp.array().exp();
-  return TwoLayerTrack::FitResult{from_params(p), kDbPerNeper * std::sqrt(mag_sq / double(n)),
+  std::optional<TwoLayerTrack> track;
+  try {
+    track.emplace(from_params(p));
+  } catch (const InvalidArgument& e) {
+    // The best fit left the physical ranges: the target is not a track's receptance.
+    check::fail("receptance", std::string("is not a two-layer track's: its best fit has ") +
+                                  e.what() + "; check the units (m/N) and the frequencies (Hz)");
+  }
+  return TwoLayerTrack::FitResult{*track, kDbPerNeper * std::sqrt(mag_sq / double(n)),
                                   kDbPerNeper * mag_max, std::sqrt(ph_sq / double(n)),
                                   best.iterations};
 }

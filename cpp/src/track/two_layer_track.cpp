@@ -10,12 +10,12 @@ namespace modalcpp {
 namespace {
 
 void check_two_layer(double m_r, double k_p, double c_p, double m_s, double k_b, double c_b) {
-  check::positive("rail_mass", m_r);
-  check::positive("pad_stiffness", k_p);
-  check::non_negative("pad_damping", c_p);
-  check::positive("sleeper_mass", m_s);
-  check::positive("ballast_stiffness", k_b);
-  check::non_negative("ballast_damping", c_b);
+  check::in_range("rail_mass", m_r, ranges::track_mass);
+  check::in_range("pad_stiffness", k_p, ranges::track_stiffness);
+  check::in_range("pad_damping", c_p, ranges::track_damping);
+  check::in_range("sleeper_mass", m_s, ranges::track_mass);
+  check::in_range("ballast_stiffness", k_b, ranges::track_stiffness);
+  check::in_range("ballast_damping", c_b, ranges::track_damping);
 }
 
 }  // namespace

@@ -67,7 +67,7 @@ VectorXd checked_damping(const VectorXd& damping, Index modes) {
       << modes << "), got size " << damping.size();
     check::fail("damping", s.str());
   }
-  check::non_negative("damping", damping);
+  check::in_range("damping", damping, ranges::damping_ratio);
   return damping.size() == 1 ? VectorXd::Constant(modes, damping[0]) : damping;
 }
 
@@ -77,7 +77,7 @@ SparseModes solve_checked(const SparseMatrix& mass, const SparseMatrix& stiffnes
   // Cheap index checks before the (expensive) solve.
   checked_dof("contact_dof", contact_dof, mass.rows());
   checked_load_dofs(load_dofs, contact_dof, mass.rows());
-  check::positive("max_frequency_hz", max_frequency_hz);
+  check::in_range("max_frequency_hz", max_frequency_hz, ranges::wheel_frequency);
   SparseModeOptions options;
   options.max_omega = kTwoPi * max_frequency_hz;
   return solve_band_modes(mass, stiffness, options);
@@ -123,7 +123,14 @@ ModalWheel wheel_of(const SparseModes& modes, Index contact, const std::vector<I
          "shares) balance";
     check::fail("load_dofs", s.str());
   }
-  return ModalWheel::from_modes(modes.omega(), phi, damping, psi);
+  try {
+    return ModalWheel::from_modes(modes.omega(), phi, damping, psi);
+  } catch (const InvalidArgument& e) {
+    // The modes' ranges (a wheel's mass, frequencies, shapes) come from the FE matrices.
+    check::fail("mass", std::string("and stiffness give modes outside a wheel's ranges of "
+                                    "validity (") + e.what() +
+                            "); check the FE model's units (kg, N/m, m)");
+  }
 }
 
 MatrixXd rigid_shapes(const SparseModes& modes) {

@@ -11,13 +11,19 @@
 namespace modalcpp {
 
 namespace {
-void check_positive_entries(const std::string& name, const Eigen::VectorXd& v) {
-  check::finite(name, v);
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!(v[i] > 0.0)) {
+
+// A flexible mode's omega (rad/s) must lie in the range of wheel frequencies; a rigid
+// one is exactly 0.
+void check_flexible_omega(const Eigen::VectorXd& omega) {
+  const double lo = kTwoPi * ranges::wheel_frequency.lo, hi = kTwoPi * ranges::wheel_frequency.hi;
+  for (Eigen::Index i = 0; i < omega.size(); ++i) {
+    if (omega[i] != 0.0 && !(omega[i] >= lo && omega[i] <= hi)) {
       std::ostringstream s;
-      s << "must be positive, got " << v[i] << " at index " << i;
-      check::fail(name, s.str());
+      s << "must be exactly 0 (a rigid mode) or in [" << lo << ", " << hi
+        << "] rad/s (" << ranges::wheel_frequency.lo << " to " << ranges::wheel_frequency.hi
+        << " Hz, " << ranges::wheel_frequency.what << "), got " << omega[i]
+        << " rad/s at index " << i << "; set rigid-body modes to exactly 0";
+      check::fail("omega", s.str());
     }
   }
 }
@@ -26,14 +32,14 @@ void check_positive_entries(const std::string& name, const Eigen::VectorXd& v) {
 
 ModalWheel::ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
                        const Eigen::VectorXd& modal_masses, const Eigen::VectorXd& damping) {
-  check::positive("mass", mass);
-  check_positive_entries("frequencies_hz", frequencies_hz);
+  check::in_range("mass", mass, ranges::wheel_mass);
+  check::in_range("frequencies_hz", frequencies_hz, ranges::wheel_frequency);
   check::size("modal_masses", modal_masses.size(), frequencies_hz.size(),
               "one per entry of frequencies_hz");
-  check_positive_entries("modal_masses", modal_masses);
+  check::in_range("modal_masses", modal_masses, ranges::wheel_modal_mass);
   check::size("damping", damping.size(), frequencies_hz.size(),
               "one per entry of frequencies_hz");
-  check::non_negative("damping", damping);
+  check::in_range("damping", damping, ranges::damping_ratio);
 
   const Eigen::Index n = frequencies_hz.size() + 1;
   omega_.resize(n);
@@ -57,10 +63,12 @@ ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
     check::fail("omega", "must hold at least one mode (a rigid one, omega == 0)");
   }
   check::non_negative("omega", omega);
+  check_flexible_omega(omega);
   check::size("contact_shapes", contact_shapes.size(), omega.size(), "one per mode in omega");
   check::finite("contact_shapes", contact_shapes);
+  check::in_range("contact_shapes", contact_shapes, ranges::wheel_shape);
   check::size("damping", damping.size(), omega.size(), "one per mode in omega");
-  check::non_negative("damping", damping);
+  check::in_range("damping", damping, ranges::damping_ratio);
 
   double rigid_sq = 0.0;
   Eigen::Index rigid_count = 0;
@@ -80,6 +88,16 @@ ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
                 "is zero for every rigid mode (omega == 0); a rigid mode must move the "
                 "contact point");
   }
+  // The rigid modes' shapes at the contact point carry the body's mass: for a free body
+  // translating, sum phi_r^2 = 1 / mass.
+  if (!(1.0 / rigid_sq >= ranges::wheel_mass.lo && 1.0 / rigid_sq <= ranges::wheel_mass.hi)) {
+    std::ostringstream s;
+    s << "give a rigid-body mass 1 / sum(phi_r^2) = " << 1.0 / rigid_sq
+      << " kg at the contact point (sum over the rigid modes, omega == 0), outside ["
+      << ranges::wheel_mass.lo << ", " << ranges::wheel_mass.hi << "] kg ("
+      << ranges::wheel_mass.what << "); check the mass normalisation of the shapes";
+    check::fail("contact_shapes", s.str());
+  }
 
   ModalWheel w;
   w.omega_ = omega;
@@ -96,6 +114,7 @@ ModalWheel ModalWheel::from_modes(const Eigen::VectorXd& omega,
   ModalWheel w = from_modes(omega, contact_shapes, damping);
   check::size("load_shapes", load_shapes.size(), omega.size(), "one per mode in omega");
   check::finite("load_shapes", load_shapes);
+  check::in_range("load_shapes", load_shapes, ranges::wheel_shape);
   const double scale = contact_shapes.cwiseAbs().maxCoeff();
   for (Eigen::Index i = 0; i < omega.size(); ++i) {
     if (omega[i] == 0.0 && std::abs(load_shapes[i] - contact_shapes[i]) > 1e-8 * scale) {
@@ -187,9 +206,8 @@ Eigen::VectorXd ModalWheel::quiet_start_modal(double x_w0, double load) const {
 }
 
 ModalWheel ModalWheel::with_residual_flexibility(double contact, double load) const {
-  check::finite("contact", contact);
-  check::non_negative("contact", contact);
-  check::finite("load", load);
+  check::in_range("contact", contact, ranges::residual_flexibility);
+  check::in_range("load", load, ranges::load_residual_flexibility);
   ModalWheel w = *this;
   w.r_cc_ = contact;
   w.r_cl_ = load;

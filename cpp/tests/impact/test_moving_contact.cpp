@@ -256,6 +256,29 @@ TEST(MovingContact, ContactPathMustStayOnTheRail) {
                  "start");  // off the rail altogether: at construction
 }
 
+// Issue 24: a 10-bay track (6 m, end margins of 1.8 m) used to put its default origin
+// at 1.5 m, inside the margin, so that its own default start could not run. Its origin is
+// now mid-span of bay 3 (2.1 m) and the run goes; a track too short for its margins
+// (6 bays: 3.6 m = 2 x 1.8 m) is refused at construction, naming track.
+TEST(MovingContact, AShortTrackRunsFromItsDefaultStart) {
+  const ModalTrack mt =
+      DiscreteSupportTrack(RailProperties::uic60(), SupportProperties::medium_pads(), 10, 6)
+          .modal_track(2000.0);
+  EXPECT_DOUBLE_EQ(mt.excitation_origin(), 2.1);
+  const ImpactModel m(ModalWheel::representative(), mt, HertzContact(),
+                      Excitation::dipped_joint(0.02, 0.2, 0.3), 1e5, 30.0);
+  Rk4Options o;
+  o.dt = 2e-6;
+  const ImpactResult r = m.simulate_rk4(0.02, o);  // 0.6 m: from 2.1 to 2.7 m
+  EXPECT_GT(r.peak_force, 1e5);
+  const ModalTrack too_short =
+      DiscreteSupportTrack(RailProperties::uic60(), SupportProperties::medium_pads(), 6, 6)
+          .modal_track(2000.0);
+  EXPECT_INVALID(ImpactModel(ModalWheel::representative(), too_short, HertzContact(),
+                             Excitation(), 1e5, 30.0),
+                 "track");
+}
+
 // A step beyond the RK4 stability limit (the wheel's 4950 Hz mode stiffened by the
 // contact: omega dt = 3.11 > 2 sqrt 2 at dt = 1e-4 s) is refused, naming dt and the limit,
 // instead of running into a diverged answer.

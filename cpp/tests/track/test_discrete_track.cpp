@@ -26,7 +26,9 @@ TEST(DiscreteTrack, LayoutAndMatrices) {
   EXPECT_EQ(t.dof_count(), 2 * 61 + 11);
   EXPECT_EQ(t.sleeper_dof(0), 122);
   EXPECT_DOUBLE_EQ(t.length(), 6.0);
-  EXPECT_DOUBLE_EQ(t.default_excitation_origin(), 2.5 * 0.6);
+  // Bay floor(10 / 4) = 2 would lie inside the end margin of 3 bays: bay 3 instead.
+  EXPECT_DOUBLE_EQ(t.default_excitation_origin(), 3.5 * 0.6);
+  EXPECT_DOUBLE_EQ(short_track(20).default_excitation_origin(), 5.5 * 0.6);  // unchanged
   const Eigen::MatrixXd M = Eigen::MatrixXd(t.mass()), K = Eigen::MatrixXd(t.stiffness());
   EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
   EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-12 * K.cwiseAbs().maxCoeff());

@@ -149,8 +149,10 @@ Eigen::VectorXd numerator_polynomial(const TrackStateSpace& ss, const Eigen::Vec
 TEST(TwoLayerTrack, RationalCoefficientsFromTheStateSpace) {
   // Derive the rational form from the physical state space (independent of the
   // coefficient formulas in equivalent()) and compare: a = a4 det(sI - A), b = a4 N(s).
+  // The third: other proportions (a light rail on a heavy, stiff sleeper; was a toy of
+  // O(1) values outside the physical ranges of issue 24).
   for (const TwoLayerTrack& t : {real_track(), light_track(),
-                                 TwoLayerTrack(2.0, 3.0, 0.5, 7.0, 11.0, 0.25)}) {
+                                 TwoLayerTrack(20.0, 3.0e8, 5.0e3, 700.0, 1.1e9, 2.5e4)}) {
     const TrackStateSpace ss = t.state_space();
     const Eigen::VectorXd c = characteristic_polynomial(ss.A);
     const Eigen::VectorXd num = numerator_polynomial(ss, c);

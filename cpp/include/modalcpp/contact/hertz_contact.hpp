@@ -8,7 +8,8 @@ namespace modalcpp {
 
 class HertzContact {
  public:
-  // c_h in N/m^1.5; 9.41e10 is steel on steel, R_wheel 0.46 m, R_rail head 0.30 m.
+  /// c_h in N/m^1.5; 9.41e10 is steel on steel, R_wheel 0.46 m, R_rail head 0.30 m.
+  /// Range of validity [1e8, 1e13] N/m^1.5 (core/ranges.hpp; InvalidArgument naming c_h).
   explicit HertzContact(double c_h = 9.41e10);
 
   double c_h() const { return c_h_; }

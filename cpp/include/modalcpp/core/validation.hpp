@@ -5,6 +5,7 @@
 #include <string>
 
 #include "modalcpp/core/errors.hpp"
+#include "modalcpp/core/ranges.hpp"
 
 namespace modalcpp::check {
 
@@ -21,6 +22,12 @@ void symmetric(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>&
                double rtol = 1e-10);
 void size(const std::string& name, Eigen::Index actual, Eigen::Index expected,
           const std::string& expected_what);
+// Inside the closed range [r.lo, r.hi] and finite, else InvalidArgument
+//   "<name>: must be in [lo, hi] <unit> (<what>), got <value> <unit>".
+void in_range(const std::string& name, double value, const PhysicalRange& r);
+// Every entry inside r (the message names the first one outside and its index).
+void in_range(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v,
+              const PhysicalRange& r);
 // 1-D array of finite values, non-empty.
 void times(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& t);
 // Strictly increasing, finite, at least `min_size` samples.

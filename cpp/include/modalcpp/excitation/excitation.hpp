@@ -17,6 +17,12 @@ enum class JointShape { parabolic, straight };
 // Opaque piecewise/analytic term; defined in cpp/src/excitation*.cpp.
 struct ExcitationTerm;
 
+/// Ranges of validity of every factory (core/ranges.hpp; InvalidArgument naming the
+/// argument, its value and the range): positions (joint and flat positions, the samples
+/// x of a profile or trajectory) |x| <= 1e6 m; wheel_radius in [0.05, 2] m; rail profile
+/// heights z and trajectory values r |.| <= 0.1 m. Joints and flats are built around 0
+/// and evaluated relative to their position, so they keep their shape (to round-off in
+/// x itself) everywhere in that range.
 class Excitation {
  public:
   // A level rail: r = 0 everywhere, no breakpoints.
@@ -29,6 +35,7 @@ class Excitation {
   // breakpoints inside). A slope change is measured as |atan(s_right) - atan(s_left)|;
   // the ends are breakpoints when the end slope kinks against the held level (slope 0).
   // Throws InvalidArgument (x, r, kink_tolerance, interpolation) on bad input.
+  /// Ranges: |x| <= 1e6 m, |r| <= 0.1 m, kink_tolerance in [0, pi] rad.
   static Excitation from_trajectory(const Eigen::VectorXd& x, const Eigen::VectorXd& r,
                                     Interpolation interpolation = Interpolation::linear,
                                     double kink_tolerance = 1e-9);
@@ -43,10 +50,12 @@ class Excitation {
   // jumps by more than 1e-12 (1 + |slope|) (concave corners, bridging contacts, a
   // landing); the tangential joins of an offset segment and the arc around its own
   // corner are not. Throws InvalidArgument (x, z, wheel_radius) on bad input.
+  /// Ranges: |x| <= 1e6 m, |z| <= 0.1 m, wheel_radius in [0.05, 2] m.
   static Excitation from_rail_profile(const Eigen::VectorXd& x, const Eigen::VectorXd& z,
                                       double wheel_radius);
 
-  // Smooth roughness r(x) = amplitude * sin(2 pi x / wavelength + phase).
+  /// Smooth roughness r(x) = amplitude * sin(2 pi x / wavelength + phase). Ranges:
+  /// |amplitude| <= 0.1 m, wavelength in [1e-3, 1e4] m, |phase| <= 1e3 rad.
   static Excitation harmonic(double amplitude, double wavelength, double phase = 0.0);
 
   // Rail joints, built as rail profiles and passed through from_rail_profile.
@@ -57,7 +66,9 @@ class Excitation {
   // The straight V is exact (3 corners). The parabola is sampled with uniform chords of
   // sag <= 1e-11 m (so r is within 1e-11 m of the continuous parabola's envelope), and
   // only kinks of the continuous shape's envelope are breakpoints (the one at the
-  // bottom), not the tiny slope steps between chords. total_angle >= 0.
+  // bottom), not the tiny slope steps between chords.
+  /// Ranges: total_angle in [0, 0.1] rad, half_length in [0.01, 10] m, |position| <=
+  /// 1e6 m, wheel_radius in [0.05, 2] m.
   static Excitation dipped_joint(double total_angle, double half_length, double position,
                                  JointShape shape = JointShape::parabolic,
                                  double wheel_radius = 0.46);
@@ -70,17 +81,22 @@ class Excitation {
   // be below wheel_radius. Up: an arc around the top corner from where it rises above
   // the level (a breakpoint) to the upper level, r = -height after. Down: an arc around
   // the corner until it lands on the lower level (a breakpoint). height = 0: level.
+  /// Ranges: |height| <= 0.03 m (below the flange height), |position| <= 1e6 m,
+  /// wheel_radius in [0.05, 2] m.
   static Excitation step_joint(double height, double position, double wheel_radius = 0.46);
-  // An open gap of `width` (m, 0 < width < 2 wheel_radius) centred at `position`, too
-  // deep for the wheel to touch: arcs around both corners meeting at a breakpoint in
-  // the middle, where r = R - sqrt(R^2 - width^2/4).
+  /// An open gap of `width` (m) centred at `position`, too deep for the wheel to touch:
+  /// arcs around both corners meeting at a breakpoint in the middle, where
+  /// r = R - sqrt(R^2 - width^2/4). Ranges: width in [1e-4, wheel_radius] m, |position|
+  /// <= 1e6 m, wheel_radius in [0.05, 2] m.
   static Excitation gap_joint(double width, double position, double wheel_radius = 0.46);
   // A wheel flat of chord `length` (m) whose centre meets the rail at rolling distance
   // `position`. New flat (rounded = false): exact chord geometry, the centre pivots
   // about the flat's corners, depth R - sqrt(R^2 - l^2/4). Rounded: the worn
   // cosine shape z = -(d/2)(1 - cos(2 pi s / l)) on the wheel, through the envelope.
   // With repeat = true it recurs every wheel circumference 2 pi R.
-  // 0 < length <= 2 wheel_radius. New flat: one breakpoint, at `position` (the slope
+  /// Ranges: length in [1e-4, wheel_radius] m (the chord never reaches the diameter),
+  /// |position| <= 1e6 m, wheel_radius in [0.05, 2] m.
+  // New flat: one breakpoint, at `position` (the slope
   // jumps from +sin(beta) to -sin(beta), beta = asin(l / 2R)), r = 0 for
   // |x - position| >= R beta. Rounded: the cosine dip is applied as a rail profile under
   // the wheel; its middle is more curved than the wheel, so the wheel bridges it, r

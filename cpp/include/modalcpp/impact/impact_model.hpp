@@ -184,6 +184,11 @@ struct CvodeOptions : InterruptOptions {
 
 class ImpactModel {
  public:
+  /// Ranges of validity (core/ranges.hpp; InvalidArgument naming the argument, its value
+  /// and the range): load W in [1, 1e6] N, speed V in [1e-3, 200] m/s, |start| <= 1e6 m.
+  /// The parts carry their own ranges (wheel, track, contact, excitation). A moving modal
+  /// track must be longer than twice its end margin (InvalidArgument naming track), and
+  /// the contact point at t = 0 must lie on its rail (naming start).
   ImpactModel(ModalWheel wheel, const Track& track, HertzContact contact,
               Excitation excitation, double load = 1e5, double speed = 120.0 / 3.6,
               double start = 0.0);

@@ -41,9 +41,11 @@ struct MultiWheelResult {
 
 class MultiWheelModel {
  public:
-  // wheels, excitations, loads (N, > 0), offsets (m, offsets[0] == 0, finite): one per
-  // wheel (excitations may hold a single one, shared by all the wheels); track: a
-  // moving modal track (InvalidArgument naming track otherwise); speed > 0; start finite.
+  /// wheels, excitations, loads (N), offsets (m, offsets[0] == 0): one per wheel
+  /// (excitations may hold a single one, shared by all the wheels); track: a moving modal
+  /// track longer than twice its end margin (InvalidArgument naming track otherwise).
+  /// Ranges of validity (core/ranges.hpp): loads in [1, 1e6] N, speed in [1e-3, 200] m/s,
+  /// |start| and |offsets| <= 1e6 m.
   MultiWheelModel(std::vector<ModalWheel> wheels, const Track& track, HertzContact contact,
                   std::vector<Excitation> excitations, std::vector<double> loads,
                   std::vector<double> offsets, double speed, double start = 0.0);

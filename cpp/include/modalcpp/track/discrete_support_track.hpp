@@ -76,8 +76,11 @@ class DiscreteSupportTrack {
   Eigen::Index dof_count() const;                              // n
   Eigen::Index sleeper_dof(int j) const;                       // 2 nodes + j
   std::vector<double> sleeper_positions() const;               // m, j d
-  // Default excitation origin: mid-span of bay floor(bays / 4) (the first third),
-  // (floor(bays / 4) + 0.5) d (m).
+  /// Default excitation origin: mid-span of bay floor(bays / 4) (the first third), but at
+  /// least of bay 3 so that it lies beyond the modal track's end margin of 3 bays:
+  /// (max(floor(bays / 4), 3) + 0.5) d (m). A track of 7 bays or more can then run
+  /// ImpactModel from its default start; a shorter one has no room between its end margins
+  /// and ImpactModel refuses it (InvalidArgument naming track).
   double default_excitation_origin() const;
 
   // Sparse matrices (full symmetric storage): M (kg), K = K_rail + K_pad + K_ballast (N/m).

@@ -18,6 +18,9 @@ namespace modalcpp {
 // diagonal balancing of A, then a scalar state scaling so that max |C_i| = 1. The n
 // states are not physical: only x_r = C s is, and each state has the magnitude of a
 // displacement (m), B carries the compliance.
+/// Validity: a and b finite, a realisation that is finite and stable (every pole with
+/// Re s <= 1e-8 times the largest |pole|: a passive track; poles on the axis, such as a
+/// free mass, are allowed); InvalidArgument naming a otherwise.
 class EquivalentTrack : public Track {
  public:
   EquivalentTrack(const Eigen::VectorXd& a, const Eigen::VectorXd& b);

@@ -8,9 +8,10 @@
 
 namespace modalcpp {
 
-// One mass on a spring and a viscous damper to ground. States [x, v].
-// mass, stiffness > 0, damping >= 0 (checked on construction and in state_space(), since
-// the members are public).
+/// One mass on a spring and a viscous damper to ground. States [x, v].
+/// Ranges of validity (core/ranges.hpp): mass in [1, 1e5] kg, stiffness in [1e5, 1e12]
+/// N/m, damping in [0, 1e8] N s/m (checked on construction and in state_space(), since
+/// the members are public; InvalidArgument naming the member, its value and the range).
 class LumpedTrack : public Track {
  public:
   LumpedTrack(double mass, double stiffness, double damping);

@@ -30,6 +30,9 @@ class ModalTrack : public Track {
   // point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
   // point near a free rail end would see the end, not a track).
   // rail_shapes needs at least 2 nodes (4 rows); every input finite.
+  /// Ranges of validity (core/ranges.hpp; InvalidArgument naming the argument, its value
+  /// and the range): omega in [2 pi 0.1, 2 pi 1e5] rad/s, damping in [0, 1],
+  /// |rail_shapes| <= 1e3 (per sqrt(kg)), element_length in [1e-4, 10] m.
   // residual_band (optional; empty: none): the residual static flexibility of the modes
   // above the band, G_res = K^-1 - P Omega^-2 P^T restricted to the rail DOFs, in band
   // storage, same rows as rail_shapes, 4 columns: residual_band(r, j) = G_res(r, 2 i + j)

@@ -13,8 +13,10 @@ namespace modalcpp {
 // States [x_r, v_r, x_s, v_s] (m, m/s, positive down); f pushes the rail down:
 //   m_r x_r'' = f - k_p (x_r - x_s) - c_p (v_r - v_s)
 //   m_s x_s'' = k_p (x_r - x_s) + c_p (v_r - v_s) - k_b x_s - c_b v_s.
-// Masses and stiffnesses > 0, dampings >= 0 (checked on construction, in state_space()
-// and in equivalent()). The rational form (equivalent()) is
+/// Ranges of validity (core/ranges.hpp; checked on construction, in state_space() and in
+/// equivalent()): rail_mass and sleeper_mass in [1, 1e5] kg, pad_stiffness and
+/// ballast_stiffness in [1e5, 1e12] N/m, pad_damping and ballast_damping in [0, 1e8] N s/m.
+/// fit() raises InvalidArgument naming receptance when its best fit leaves them. The rational form (equivalent()) is
 //   a = [k_p k_b, c_p k_b + c_b k_p, m_r (k_p + k_b) + m_s k_p + c_p c_b,
 //        m_r (c_p + c_b) + m_s c_p, m_r m_s],  b = [k_p + k_b, c_p + c_b, m_s].
 class TwoLayerTrack : public Track {

@@ -44,9 +44,12 @@ class FeWheel {
   // load_dofs: where W acts (distinct, in [0, n)); empty: at the contact DOF (the paper's
   //   simplification: no static deformation). load_weights: the share of W at each load DOF
   //   (finite, summing to 1 within 1e-12); empty: equal shares.
-  // max_frequency_hz: the band, modes with f <= max_frequency_hz (Hz, > 0).
-  // damping: modal damping ratio (-, >= 0), one value for every mode or one per mode of
-  //   the band (rigid modes included, their value is unused).
+  // max_frequency_hz: the band, modes with f <= max_frequency_hz (Hz, in [1, 1e5]).
+  // damping: modal damping ratio (-, in [0, 1]), one value for every mode or one per mode
+  //   of the band (rigid modes included, their value is unused).
+  /// The band's modes must lie in ModalWheel's ranges (a rigid-body mass of 1-1e5 kg,
+  /// flexible modes of 1 Hz-100 kHz, |shapes| <= 10 m/sqrt(kg) at the contact and load):
+  /// InvalidArgument naming mass (the FE matrices) otherwise.
   // residual_flexibility: give the modal wheel the residual static flexibility of the
   //   modes above the band (ModalWheel::with_residual_flexibility, computed by
   //   residual_flexibility_of below; true by default); false: the band's modes only.

@@ -10,24 +10,29 @@ namespace modalcpp {
 
 class ModalWheel {
  public:
-  // One rigid-body mode (omega = 0, phi = 1/sqrt(mass)) plus flexible radial modes of
-  // natural frequency frequencies_hz (Hz), modal mass modal_masses (kg; phi =
-  // 1/sqrt(modal_mass)) and damping ratio damping (-). The three vectors have equal
-  // length (zero flexible modes is allowed: a rigid wheel). mass, frequencies and modal
-  // masses must be > 0, damping >= 0, all finite (InvalidArgument otherwise).
+  /// One rigid-body mode (omega = 0, phi = 1/sqrt(mass)) plus flexible radial modes of
+  /// natural frequency frequencies_hz (Hz), modal mass modal_masses (kg; phi =
+  /// 1/sqrt(modal_mass)) and damping ratio damping (-). The three vectors have equal
+  /// length (zero flexible modes is allowed: a rigid wheel). Ranges of validity
+  /// (core/ranges.hpp; InvalidArgument naming the argument, its value and the range):
+  /// mass in [1, 1e5] kg, frequencies_hz in [1, 1e5] Hz, modal_masses in [1e-2, 1e12] kg,
+  /// damping in [0, 1].
   ModalWheel(double mass, const Eigen::VectorXd& frequencies_hz,
              const Eigen::VectorXd& modal_masses, const Eigen::VectorXd& damping);
 
-  // Modes solved elsewhere (e.g. solve_modes on an FE model, read at the contact DOF):
-  // omega (rad/s, >= 0), contact_shapes (phi at the contact point), damping ratios.
-  // At least one mode must be rigid (omega == 0): it carries the static displacement, and
-  // the rigid modes must not all have phi == 0. The damping ratio of a rigid mode is
-  // ignored (its modal damping term 2 zeta omega is zero) but must still be >= 0.
+  /// Modes solved elsewhere (e.g. solve_modes on an FE model, read at the contact DOF):
+  /// omega (rad/s), contact_shapes (phi at the contact point, m/sqrt(kg)), damping ratios.
+  /// At least one mode must be rigid (omega == 0): it carries the static displacement, and
+  /// the rigid modes must not all have phi == 0. The damping ratio of a rigid mode is
+  /// ignored (its modal damping term 2 zeta omega is zero) but must still be in range.
+  /// Ranges of validity: omega exactly 0 (rigid) or in [2 pi, 2 pi 1e5] rad/s (1 Hz to
+  /// 100 kHz), |contact_shapes| <= 10 m/sqrt(kg), the rigid-body mass 1 / sum(phi_r^2)
+  /// over the rigid modes in [1, 1e5] kg, damping in [0, 1].
   static ModalWheel from_modes(const Eigen::VectorXd& omega,
                                const Eigen::VectorXd& contact_shapes,
                                const Eigen::VectorXd& damping);
-  // The same with the load acting elsewhere: load_shapes psi (one per mode) is the
-  // mass-normalised shape where W acts (for a load shared by several DOFs, their
+  /// The same with the load acting elsewhere: load_shapes psi (one per mode, |psi| <= 10
+  /// m/sqrt(kg)) is the mass-normalised shape where W acts (for a load shared by several DOFs, their
   // weighted sum). W at the load and W at the contact must balance on the rigid modes
   // (|psi_n - phi_n| <= 1e-8 max |phi| for every rigid mode), otherwise the quiet start
   // would accelerate the body: InvalidArgument naming load_shapes.
@@ -61,7 +66,8 @@ class ModalWheel {
   // (inertia-relief) flexibility G_el that the flexible modes of the band do not carry.
   // In ImpactModel the contact point then moves by residual_displacement(W, f) =
   // W r_cl - f r_cc on top of phi . y (see impact_model.hpp). FeWheel computes them.
-  // Returns a copy with these values; InvalidArgument unless contact >= 0 and both finite.
+  /// Returns a copy with these values; ranges of validity: contact in [0, 1e-6] m/N,
+  /// load in [-1e-6, 1e-6] m/N (InvalidArgument naming contact or load otherwise).
   ModalWheel with_residual_flexibility(double contact, double load) const;
   double residual_flexibility() const { return r_cc_; }        // m/N
   double load_residual_flexibility() const { return r_cl_; }   // m/N

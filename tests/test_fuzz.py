@@ -1,0 +1,84 @@
+"""The fuzz suite of issue 24: hypothesis-generated constructors of every public type,
+``simulate`` options (RK4 and CVODE, short runs) and ``sweep`` grids and metrics, each case
+in a worker process under a wall-clock watchdog (tests/fuzz_harness.py), so that a crash
+or a hang is caught and reported, not fatal to pytest.
+
+The test fails on any crash, hang, silent acceptance of an input outside its documented
+range, or NaN/infinite result from inputs inside their ranges. The budget is fixed and
+derandomized (the same cases every run); ``scripts/fuzz.py`` runs a larger random one and
+prints the table of outcomes.
+"""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+
+import fuzz_harness as fh
+
+# Cases per kind: about 90 s of CPU in all on this project's 2-core CI machine (measured
+# by scripts/fuzz.py, which prints the CPU time per kind).
+BUDGET = {
+    "modal_wheel": 60, "from_modes": 60, "hertz": 20, "lumped": 30, "two_layer": 30,
+    "equivalent": 60, "discrete_track": 25, "modal_track": 40, "excitation": 150,
+    "excitation_sum": 40, "impact_model": 60, "simulate": 90, "sweep": 25,
+}
+# Seconds a case may take before it counts as a hang (the worker is killed): cases take
+# milliseconds to a second; the margin covers a loaded machine.
+TIMEOUT = 30.0
+
+
+@pytest.fixture(scope="module")
+def harness():
+    h = fh.Harness(timeout=TIMEOUT)
+    yield h
+    h.close()
+
+
+def run_kind(harness, name: str, examples: int) -> list:
+    before = len(harness.failures)
+
+    @settings(max_examples=examples, deadline=None, derandomize=True, database=None,
+              phases=(Phase.explicit, Phase.generate),
+              suppress_health_check=list(HealthCheck))
+    @given(params=fh.case_strategy(name))
+    def run(params):
+        harness.run(name, params)
+
+    run()
+    return harness.failures[before:]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(BUDGET))
+def test_fuzz_kind(harness, name):
+    failures = run_kind(harness, name, BUDGET[name])
+    tried = sum(harness.by_kind.get(name, {}).values())
+    assert tried >= BUDGET[name] // 2, f"only {tried} cases of {name} ran"
+    report = "\n".join(f"{outcome}: {params!r}\n    {why}" for _, outcome, params, why in failures)
+    assert not failures, f"{len(failures)} failing cases of {name}:\n{report}"
+
+
+def test_harness_classifies_a_crash_and_a_hang():
+    """The watchdog itself: a worker that dies is a crash, one that does not answer a hang,
+    and the harness goes on with a fresh worker."""
+    h = fh.Harness(timeout=2.0)
+    try:
+        assert h.run("hertz", {"c_h": 9.41e10}) == ("ok", "")
+        assert h.run("hertz", {"c_h": 1e20})[0] == "clear error"
+        assert h.run("hertz", {"c_h": float("nan")})[0] == "clear error"
+        # An unknown kind: the worker reports the KeyError and goes on.
+        h.proc.stdin.write('{"kind": "no such kind", "params": {}}\n')
+        h.proc.stdin.flush()
+        assert h._read(10.0)["type"] == "KeyError"
+        # Crash: the worker killed by a signal while running a case.
+        h.proc.send_signal(9)
+        assert h.run("hertz", {"c_h": 9.41e10})[0] == "crash"
+        assert h.run("hertz", {"c_h": 9.41e10}) == ("ok", "")
+        # Hang: a worker that stops answering.
+        h.proc.send_signal(19)  # SIGSTOP
+        assert h.run("hertz", {"c_h": 9.41e10})[0] == "hang"
+        assert h.run("hertz", {"c_h": 9.41e10}) == ("ok", "")
+        assert h.counts["crash"] == 1 and h.counts["hang"] == 1
+    finally:
+        h.close()
