@@ -57,8 +57,9 @@ RANGES = {
     "position": (-1e6, 1e6), "wheel_radius": (0.05, 2.0), "total_angle": (0.0, 0.1),
     "half_length": (0.01, 10.0), "height": (-0.03, 0.03), "feature_length_min": (1e-4, None),
     "amplitude": (-0.1, 0.1), "wavelength": (1e-3, 1e4), "phase": (-1e3, 1e3),
-    "profile_height": (-0.1, 0.1), "kink_tolerance": (0.0, math.pi),
-    "load": (1.0, 1e6), "speed": (1e-3, 200.0),
+    "profile_height": (-0.1, 0.1), "trajectory_value": (-1.0, 1.0),
+    "kink_tolerance": (0.0, math.pi),
+    "load": (1.0, 1e6), "speed": (5e-324, 200.0),  # speed: (0, 200]
 }
 
 
@@ -79,9 +80,9 @@ def all_inside(values, key) -> bool:
 _WILD = [0.0, -0.0, -1.0, 5e-324, 1e-300, 1e300, -1e300, math.nan, math.inf, -math.inf]
 
 
-def number(lo: float, hi: float, *, log: bool = True, weight: int = 6):
-    """Mostly inside [lo, hi] (log-uniform for log=True, lo > 0), else its edges, values
-    just outside, far outside and non-finite."""
+def number(lo: float, hi: float, *, log: bool = True, weight: int = 8):
+    """Inside [lo, hi] (log-uniform for log=True, lo > 0) weight times in weight + 1, else
+    its edges, values just outside, far outside and non-finite."""
     if log and lo > 0:
         inner = st.floats(math.log10(lo), math.log10(hi)).map(lambda e: float(10.0 ** e))
         inner = inner.map(lambda v: min(max(v, lo), hi))
@@ -90,8 +91,15 @@ def number(lo: float, hi: float, *, log: bool = True, weight: int = 6):
     edges = [lo, hi, np.nextafter(lo, -math.inf), np.nextafter(hi, math.inf),
              lo - abs(lo) * 1e-3 - 1e-12, hi + abs(hi) * 1e-3 + 1e-12,
              lo / 1e3 if lo > 0 else lo - 1e3, hi * 1e3 if hi > 0 else hi + 1e3]
-    return st.one_of(*([inner] * weight), st.sampled_from([float(e) for e in edges]),
-                     st.sampled_from(_WILD), st.floats(allow_nan=True, allow_infinity=True))
+    outer = st.one_of(st.sampled_from([float(e) for e in edges]), st.sampled_from(_WILD),
+                      st.floats(allow_nan=True, allow_infinity=True))
+    # (one_of draws its branches about evenly, whatever their repetition: weight by hand)
+    return st.integers(0, weight).flatmap(lambda k: inner if k < weight else outer)
+
+
+def weighted(common, rare, weight: int = 8):
+    """``common`` weight times in weight + 1, else ``rare``."""
+    return st.integers(0, weight).flatmap(lambda k: common if k < weight else rare)
 
 
 def vector(elements, min_size=0, max_size=6):
@@ -298,7 +306,12 @@ def _o_two_layer(p):
 @strategy("equivalent")
 def _s_equivalent():
     coeff = st.one_of(number(1e-3, 1e12), number(-1e12, -1e-3, log=False), st.just(0.0))
-    return st.fixed_dictionaries({"a": vector(coeff, 0, 6), "b": vector(coeff, 0, 5)})
+    wild = st.fixed_dictionaries({"a": vector(coeff, 0, 6), "b": vector(coeff, 0, 5)})
+    # Mostly a plausible shape: positive coefficients, deg b < deg a (stable or not).
+    positive = number(1e-3, 1e12)
+    shaped = st.integers(1, 5).flatmap(lambda n: st.fixed_dictionaries({
+        "a": vector(positive, n + 1, n + 1), "b": vector(positive, 1, n)}))
+    return weighted(shaped, wild, 2)
 
 
 @kind("equivalent", ("a", "b"))
@@ -344,8 +357,7 @@ def _perturbed(defaults: dict, table):
     """Each member: the default (mostly) or a fuzzed value."""
     def one(name, key):
         lo, hi = RANGES[key]
-        return st.one_of(st.just(defaults[name]), st.just(defaults[name]),
-                         number(max(lo, 1e-3), hi, log=lo > 0))
+        return weighted(st.just(defaults[name]), number(max(lo, 1e-3), hi, log=lo > 0), 3)
     return st.fixed_dictionaries({n: one(n, k) for n, k in table})
 
 
@@ -353,7 +365,8 @@ def _perturbed(defaults: dict, table):
 def _s_discrete():
     return st.fixed_dictionaries({"rail": _perturbed(_UIC60, _RAIL),
                                   "support": _perturbed(_MEDIUM, _SUPPORT),
-                                  "bays": st.integers(-1, 12), "elements_per_bay": st.integers(0, 3)})
+                                  "bays": weighted(st.integers(4, 12), st.integers(-1, 3), 4),
+                                  "elements_per_bay": weighted(st.integers(1, 3), st.just(0), 4)})
 
 
 @kind("discrete_track", ("rail", "support", "bays", "elements_per_bay", "x"))
@@ -385,13 +398,13 @@ def _s_modal_track():
         return st.fixed_dictionaries({
             "omega": vector(number(TWO_PI * 0.1, TWO_PI * 1e5), m, m),
             "damping": number(1e-4, 1.0),
-            "shapes": vector(vector(number(-1e3, 1e3, log=False), m, m), 2 * nodes, 2 * nodes),
+            "shapes": vector(vector(number(-1.0, 1.0, log=False), m, m), 2 * nodes, 2 * nodes),
             "element_length": number(1e-4, 10.0),
             "shear_parameter": st.one_of(st.just(0.0), number(1e-3, 1e4)),
             "origin": number(0.0, 5.0, log=False),
             "end_margin": st.one_of(st.just(0.0), number(0.0, 2.0, log=False)),
         })
-    return st.tuples(st.integers(1, 5), st.integers(0, 3)).flatmap(build)
+    return st.tuples(st.integers(1, 5), weighted(st.integers(1, 3), st.just(0), 4)).flatmap(build)
 
 
 @kind("modal_track", ("omega", "damping", "rail_shapes", "element_length", "shear_parameter",
@@ -427,6 +440,15 @@ def _o_modal_track(p):
 
 
 # ---- excitations
+def _abscissae():
+    """Sample positions: mostly increasing (sorted, distinct), sometimes as drawn."""
+    raw = vector(number(-1e6, 1e6, log=False), 0, 6)
+    ordered = vector(st.floats(-1e6, 1e6), 2, 6, ).map(lambda v: sorted(set(v)))
+    near = st.tuples(st.floats(-1e6, 1e6), vector(st.floats(1e-3, 0.5), 1, 5)).map(
+        lambda t: list(np.cumsum([t[0]] + t[1])))
+    return weighted(st.one_of(ordered, near), raw, 4)
+
+
 def _excitation_params():
     radius = st.one_of(st.just(0.46), number(0.05, 2.0))
     pos = st.one_of(number(-1e6, 1e6, log=False), st.sampled_from([0.0, 1e6, -1e6, 1e8, 1e16,
@@ -447,15 +469,17 @@ def _excitation_params():
                                "amplitude": number(-0.1, 0.1, log=False),
                                "wavelength": number(1e-3, 1e4),
                                "phase": number(-1e3, 1e3, log=False)}),
-        st.fixed_dictionaries({"type": st.just("profile"),
-                               "x": vector(number(-1e6, 1e6, log=False), 0, 6),
-                               "z": vector(number(-0.1, 0.1, log=False), 0, 6),
-                               "wheel_radius": radius}),
-        st.fixed_dictionaries({"type": st.just("trajectory"),
-                               "x": vector(number(-1e6, 1e6, log=False), 0, 6),
-                               "r": vector(number(-0.1, 0.1, log=False), 0, 6),
-                               "interpolation": st.sampled_from(["linear", "cubic"]),
-                               "kink_tolerance": number(0.0, math.pi, log=False)}),
+        _abscissae().flatmap(lambda x: st.fixed_dictionaries({
+            "type": st.just("profile"), "x": st.just(x),
+            "z": weighted(vector(number(-0.1, 0.1, log=False), len(x), len(x)),
+                          vector(number(-0.1, 0.1, log=False), 0, 6), 4),
+            "wheel_radius": radius})),
+        _abscissae().flatmap(lambda x: st.fixed_dictionaries({
+            "type": st.just("trajectory"), "x": st.just(x),
+            "r": weighted(vector(number(-1.0, 1.0, log=False), len(x), len(x)),
+                          vector(number(-1.0, 1.0, log=False), 0, 6), 4),
+            "interpolation": st.sampled_from(["linear", "cubic"]),
+            "kink_tolerance": number(0.0, math.pi, log=False)})),
     )
 
 
@@ -514,7 +538,8 @@ def excitation_violations(p) -> list[str]:
         if (len(x) < 2 or not all_inside(x, "position")
                 or any(not (b > a) for a, b in zip(x, x[1:]))):
             bad.append("x")
-        if len(p[other]) != len(x) or not all_inside(p[other], "profile_height"):
+        key = "profile_height" if t == "profile" else "trajectory_value"
+        if len(p[other]) != len(x) or not all_inside(p[other], key):
             bad.append(other)
         if t == "profile":
             need("wheel_radius", "wheel_radius")
@@ -616,7 +641,7 @@ def _s_impact():
         "parts": st.sampled_from(["uic60", "lumped", "modal", "residual"]),
         "c_h": st.one_of(st.just(9.41e10), number(1e8, 1e13)),
         "excitation": st.one_of(_near_joint(), _excitation_params()),
-        "load": number(1.0, 1e6), "speed": number(1e-3, 200.0),
+        "load": number(1.0, 1e6), "speed": number(1e-3, 200.0),  # (0, 200]: edges 0, 200
         "start": st.one_of(st.just(0.0), number(-1e6, 1e6, log=False)),
     })
 
@@ -647,27 +672,28 @@ def _o_impact(p):
 # ---- simulate
 @strategy("simulate")
 def _s_simulate():
-    t_end = st.one_of(*[st.floats(1e-5, 2e-3)] * 6, st.sampled_from([0.0, -1e-3, math.nan,
-                                                                     math.inf]))
+    t_end = weighted(st.floats(1e-5, 2e-3), st.sampled_from([0.0, -1e-3, math.nan, math.inf]))
     return st.fixed_dictionaries({
         "parts": st.sampled_from(["uic60", "lumped", "modal", "residual"]),
         "excitation": _near_joint(),
-        "method": st.sampled_from(["rk4", "rk4", "cvode", "cvode", "euler"]),
+        "method": weighted(st.sampled_from(["rk4", "cvode"]), st.just("euler")),
         "t_end": t_end,
         # dt: usually t_end / 20 ... t_end / 2e4 (a bounded budget), sometimes wild.
-        "dt_steps": st.one_of(*[st.floats(20.0, 2e4)] * 5,
-                              st.sampled_from([0.5, 1.0, -5.0, math.nan, math.inf])),
-        "output_every": st.one_of(st.none(), st.integers(1, 10), st.just(0),
-                                  st.sampled_from([1.5, -1.0, math.nan])),
+        "dt_steps": weighted(st.floats(20.0, 2e4),
+                             st.sampled_from([0.5, 1.0, -5.0, math.nan, math.inf])),
+        "output_every": weighted(st.one_of(st.none(), st.integers(1, 10)),
+                                 st.sampled_from([0, 1.5, -1.0, math.nan])),
         "rtol": st.one_of(st.none(), number(1e-10, 0.5), st.sampled_from([1e-14, 1.0, 0.0])),
-        "atol": st.one_of(st.none(), number(1e-14, 1e-3), st.just("vector")),
-        "max_num_steps": st.one_of(st.none(), st.integers(-2, 200000)),
-        "max_order": st.one_of(st.none(), st.integers(-1, 13)),
-        "variant": st.sampled_from([None, "bdf", "adams", "gear"]),
+        "atol": weighted(st.one_of(st.none(), number(1e-14, 1e-3)), st.just("vector")),
+        "max_num_steps": weighted(st.one_of(st.none(), st.integers(1, 200000)),
+                                  st.integers(-2, 0)),
+        "max_order": weighted(st.one_of(st.none(), st.integers(0, 5)), st.integers(-1, 13)),
+        "variant": weighted(st.sampled_from([None, "bdf", "adams"]), st.just("gear")),
         "split_at_breakpoints": st.one_of(st.none(), st.booleans()),
         "check_stability": st.one_of(st.none(), st.booleans()),
-        "initial_condition": st.sampled_from([None, "paper_transform", "rigid_only",
-                                              "zero_modal", "nonsense", "short", "nan"]),
+        "initial_condition": weighted(st.sampled_from([None, "paper_transform", "rigid_only",
+                                                       "zero_modal"]),
+                                      st.sampled_from(["nonsense", "short", "nan"])),
     })
 
 
@@ -770,19 +796,23 @@ _GRID_FIELDS = {"speed_kmh": (0.0036, 720.0), "angle_mrad": (0.0, 100.0), "load"
 
 @strategy("sweep")
 def _s_sweep():
-    values = st.one_of(st.floats(0.01, 1000.0), st.sampled_from([0.0, -1.0, 1e9, math.nan,
-                                                                 math.inf]))
-    grid_dict = st.dictionaries(st.sampled_from(list(_GRID_FIELDS) + ["no_such_field"]),
-                                vector(values, 0, 2), max_size=2)
-    grid_list = vector(st.dictionaries(st.sampled_from(list(_GRID_FIELDS)), values, max_size=2),
-                       0, 2)
+    values = weighted(st.floats(0.01, 1000.0), st.sampled_from([0.0, -1.0, 1e9, math.nan,
+                                                                 math.inf]), 4)
+    grid_dict = weighted(
+        st.dictionaries(st.sampled_from(list(_GRID_FIELDS)), vector(values, 1, 2), min_size=1,
+                        max_size=2),
+        st.dictionaries(st.sampled_from(list(_GRID_FIELDS) + ["no_such_field"]),
+                        vector(values, 0, 2), max_size=2), 4)
+    grid_list = weighted(
+        vector(st.dictionaries(st.sampled_from(list(_GRID_FIELDS)), values, max_size=2), 1, 2),
+        st.just([]), 4)
     return st.fixed_dictionaries({
         "grid_kind": st.sampled_from(["dict", "dict", "list"]),
         "grid_dict": grid_dict, "grid_list": grid_list,
         "joint": st.sampled_from(["dipped", "step", "none"]),
         "metric": st.sampled_from([None] + list(_METRICS)),
         "method": st.sampled_from(["rk4", "cvode"]),
-        "t_end": st.one_of(st.floats(1e-4, 6e-4), st.sampled_from([0.0, -1.0, math.nan])),
+        "t_end": weighted(st.floats(1e-4, 6e-4), st.sampled_from([0.0, -1.0, math.nan])),
     })
 
 
@@ -808,14 +838,18 @@ CASE_FIELD_ARGS = {"speed_kmh": ("speed",), "angle_mrad": ("total_angle",), "loa
 
 
 def sweep_case_violations(params: dict, p) -> list[str]:
+    """The case's fields outside their ranges (a joint's own fields only: a dipped joint
+    does not use height_mm)."""
     bad = []
     for k, v in params.items():
         if k == "speed_kmh" and not inside(v / 3.6, "speed"):
             bad.append(k)
-        elif k == "angle_mrad" and not inside(v * 1e-3, "total_angle"):
+        elif k == "angle_mrad" and p["joint"] == "dipped" and not inside(v * 1e-3, "total_angle"):
             bad.append(k)
-        elif k == "height_mm" and not inside(v * 1e-3, "height"):
+        elif k == "height_mm" and p["joint"] == "step" and not inside(v * 1e-3, "height"):
             bad.append(k)
+        elif k == "position" and p["joint"] == "none":
+            continue
         elif k in ("load", "c_h", "position") and not inside(v, k):
             bad.append(k)
     return bad
@@ -825,11 +859,8 @@ def sweep_case_violations(params: dict, p) -> list[str]:
 def _o_sweep(p):
     if not (math.isfinite(p["t_end"]) and p["t_end"] > 0):
         return ["t_end"]
-    if p["grid_kind"] == "dict":
-        g = p["grid_dict"]
-        if not g or any(len(v) == 0 for v in g.values()) or "no_such_field" in g:
-            return ["grid"]
-    elif not p["grid_list"]:
+    # {} is documented as one default case and an axis with no values as an empty study.
+    if p["grid_kind"] == "dict" and "no_such_field" in p["grid_dict"]:
         return ["grid"]
     return []
 

@@ -62,7 +62,7 @@ RANGE_CASES = [
     (lambda v: mc.Excitation.from_trajectory([0.0, 1.0, v], [0.0, 1e-4, 0.0]), "x", 2.0, 1e6,
      "[-1e+06, 1e+06] m"),
     (lambda v: mc.ImpactModel(load=v), "load", 1.0, 1e6, "[1, 1e+06] N"),
-    (lambda v: mc.ImpactModel(speed=v), "speed", 1e-3, 200.0, "[0.001, 200] m/s"),
+    (lambda v: mc.ImpactModel(speed=v), "speed", 5e-324, 200.0, "(0, 200] m/s"),
     (lambda v: mc.ImpactModel(start=v), "start", -1e6, 1e6, "[-1e+06, 1e+06] m"),
 ]
 
@@ -84,7 +84,7 @@ def test_each_range_accepts_its_bounds_and_refuses_beyond(make, name, lo, hi, te
 
 def test_the_issues_accepted_nonsense_is_refused():
     raises(lambda: mc.ImpactModel(speed=1e6), ValueError, "speed")
-    raises(lambda: mc.WheelFlat(0.92), ValueError, "length")  # the chord = the diameter
+    raises(lambda: mc.WheelFlat(0.92, 1.0), ValueError, "length")  # the chord = the diameter
     raises(lambda: mc.DippedJoint(3.0, 0.5, 1.0), ValueError, "total_angle")  # 3 rad
     raises(lambda: mc.Excitation.from_rail_profile([0.0, 0.5, 1.0], [0.0, 1000.0, 0.0]),
            ValueError, "z")  # a 1000 m spike
@@ -178,7 +178,7 @@ def test_the_segfaulting_positions_raise_instead():
     lambda p: mc.WheelFlat(0.05, p),
     lambda p: mc.WheelFlat(0.05, p, rounded=True),
     lambda p: mc.WheelFlat(0.05, p, repeat=True),
-    lambda p: mc.DippedJoint(0.02, 0.5, p) + mc.GapJoint(0.02, p + 0.75),
+    lambda p: mc.DippedJoint(0.02, 0.5, p) + mc.WheelFlat(0.03, p, rounded=True),
 ], ids=["dip", "V", "step-up", "step-down", "gap", "flat", "rounded", "repeat", "sum"])
 def test_shape_at_the_largest_allowed_position_equals_the_shape_at_zero(make):
     # Offsets that are multiples of 2^-20 m: p + u is exact for |p| <= 1e6 (spacing 2^-33
@@ -191,7 +191,11 @@ def test_shape_at_the_largest_allowed_position_equals_the_shape_at_zero(make):
         r0, rp = at0.r(u), far.r(p + u)
         assert np.max(np.abs(rp - r0)) <= 1e-15, (p, np.max(np.abs(rp - r0)))
         assert np.max(np.abs(far.slope(p + u) - at0.slope(u))) <= 1e-12
-        np.testing.assert_allclose(far.breakpoints - p, at0.breakpoints, rtol=0, atol=1e-10)
+        # As sets within 1e-10 m (two breakpoints 1e-15 m apart at 0 are one at 1e6 m).
+        bp, b0 = far.breakpoints - p, at0.breakpoints
+        assert bp.size and b0.size
+        assert np.max(np.min(np.abs(bp[:, None] - b0[None, :]), axis=1)) <= 1e-10
+        assert np.max(np.min(np.abs(b0[:, None] - bp[None, :]), axis=1)) <= 1e-10
         assert np.max(np.abs(r0)) > 1e-6  # the feature is inside the window
 
 
@@ -258,11 +262,8 @@ def test_a_short_modal_track_runs_its_own_default_start():
 
 
 # ------------------------------------------------------------------ sweep inputs
-def test_sweep_refuses_empty_grids_and_non_numeric_metrics():
+def test_sweep_refuses_non_numeric_metrics():
     case = mc.ImpactCase(joint="step", position=0.01)
-    for grid in ({}, [], {"load": []}):
-        raises(lambda: mc.sweep(case, grid, t_end=2e-4, progress=False, dt=2e-6), ValueError,
-               "grid")
     for value in ("1.5", True, None, np.array([1.0, 2.0])):
         df = mc.sweep(case, {"load": [1e5]}, t_end=2e-4, progress=False, dt=2e-6,
                       metrics={"extra": lambda r, v=value: v})
@@ -289,7 +290,7 @@ DOCUMENTED = {
     mc.WheelFlat: ["[1e-4, wheel_radius] m"],
     mc.Excitation.harmonic: ["0.1 m", "[1e-3, 1e4] m", "1e3 rad"],
     mc.Excitation.from_rail_profile: ["1e6 m", "0.1 m"],
-    mc.ImpactModel: ["[1, 1e6] N", "[1e-3, 200] m/s", "1e6 m"],
+    mc.ImpactModel: ["[1, 1e6] N", "(0, 200] m/s", "1e6 m"],
 }
 
 

@@ -7,8 +7,8 @@ Ranges of validity (ValueError naming the parameter, its value and the range): e
 position (of a joint or flat, the samples ``x`` of a profile or trajectory) within
 +-1e6 m (1000 km: double precision resolves x to 1.2e-10 m there; joints and flats are
 evaluated relative to their own position, so they keep their shape everywhere in the
-range); ``wheel_radius`` in [0.05, 2] m; profile heights ``z`` and trajectory values
-``r`` within +-0.1 m. Each class states its own.
+range); ``wheel_radius`` in [0.05, 2] m; profile heights ``z`` within +-0.1 m,
+trajectory values ``r`` within +-1 m. Each class states its own.
 """
 
 from __future__ import annotations
@@ -76,7 +76,7 @@ class Excitation(_core.Excitation):
         """A trajectory r(x) (m) given by samples, held at its end values outside them.
         ``interpolation="linear"`` (kinks where the slope changes by more than
         ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline). Ranges:
-        ``|x|`` <= 1e6 m, ``|r|`` <= 0.1 m, ``kink_tolerance`` in [0, pi] rad."""
+        ``|x|`` <= 1e6 m, ``|r|`` <= 1 m, ``kink_tolerance`` in [0, pi] rad."""
         args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(r, "r", 1)),
                 interpolation, as_scalar(kink_tolerance, "kink_tolerance"))
         return cls._built(_core.Excitation.from_trajectory(*args),

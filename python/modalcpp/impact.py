@@ -365,7 +365,7 @@ class ImpactModel:
     excitation : Excitation (default: level rail)
     load : static wheel load W (N), acting at the contact point as in the paper; range of
         validity [1, 1e6] N
-    speed : m/s (default 120 km/h); range of validity [1e-3, 200] m/s
+    speed : m/s (default 120 km/h); range of validity (0, 200] m/s
     start : rolling distance (m) of the wheel at t = 0; within +-1e6 m
 
     The state starts in static equilibrium under W on the excitation at t = 0, the

@@ -160,9 +160,6 @@ def _lost(e: BaseException) -> dict:
 def _cases(grid) -> tuple[list[dict], list[str]]:
     """The cases of ``grid`` and the parameter names (in first-seen order)."""
     if isinstance(grid, dict):
-        if not grid:
-            raise ValueError("grid: is empty; give at least one parameter and its values, e.g. "
-                             "{'speed_kmh': [80, 120]} (a single case: [{}] or {'load': [1e5]})")
         names = list(grid)
         values = []
         for k in names:
@@ -171,16 +168,12 @@ def _cases(grid) -> tuple[list[dict], list[str]]:
                 raise TypeError(f"grid: {k!r} must be a sequence of values, got "
                                 f"{type(v).__name__}; write [{v!r}] for a single value")
             values.append(list(v))
-            if not values[-1]:
-                raise ValueError(f"grid: {k!r} has no values; give at least one")
         cases = [dict(zip(names, combo)) for combo in itertools.product(*values)]
     elif isinstance(grid, (list, tuple)):
         for i, c in enumerate(grid):
             if not isinstance(c, dict):
                 raise TypeError(f"grid: case {i} must be a dict of parameters, got "
                                 f"{type(c).__name__}")
-        if not grid:
-            raise ValueError("grid: holds no cases; give at least one dict of parameters")
         cases = [dict(c) for c in grid]
         names = list(dict.fromkeys(k for c in cases for k in c))
     else:
@@ -330,8 +323,9 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         parameters override.
     grid : a dict ``name -> sequence`` (the Cartesian product, row-major in the dict's
         order: the last name varies fastest) or a list of dicts (explicit cases, e.g.
-        Monte Carlo samples); at least one case (an empty grid, or a name with no values,
-        raises ValueError naming grid).
+        Monte Carlo samples). The empty dict ``{}`` is the Cartesian product of no axes:
+        one case, the factory's defaults; an axis with no values (or ``[]``) an empty
+        study.
     t_end : seconds, a callable ``t_end(**params)``, or None with an ImpactCase factory
         (each case's own ``duration()``).
     method, simulate_options : passed to :meth:`ImpactModel.simulate` (``dt``,

@@ -67,10 +67,14 @@ std::string with_unit(const std::string& number, const char* unit) {
   return (unit == nullptr || *unit == '\0') ? number : number + " " + unit;
 }
 
+bool inside(double v, const PhysicalRange& r) {
+  return (r.lo_open ? v > r.lo : v >= r.lo) && v <= r.hi;
+}
+
 [[noreturn]] void out_of_range(const std::string& name, double value, const PhysicalRange& r,
                                const std::string& where) {
   std::ostringstream s;
-  s << "must be in [" << format_number(r.lo, r.lo, r.hi) << ", "
+  s << "must be in " << (r.lo_open ? "(" : "[") << format_number(r.lo, r.lo, r.hi) << ", "
     << format_number(r.hi, r.lo, r.hi) << "]" << ((r.unit && *r.unit) ? " " : "")
     << (r.unit ? r.unit : "") << " (" << r.what << "), got "
     << with_unit(format_number(value, r.lo, r.hi), r.unit) << where;
@@ -80,13 +84,13 @@ std::string with_unit(const std::string& number, const char* unit) {
 
 void in_range(const std::string& name, double value, const PhysicalRange& r) {
   finite(name, value);
-  if (!(value >= r.lo && value <= r.hi)) out_of_range(name, value, r, "");
+  if (!inside(value, r)) out_of_range(name, value, r, "");
 }
 
 void in_range(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v,
               const PhysicalRange& r) {
   for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!(v[i] >= r.lo && v[i] <= r.hi)) {
+    if (!inside(v[i], r)) {
       out_of_range(name, v[i], r, " at index " + std::to_string(i));
     }
   }

@@ -27,7 +27,7 @@ Excitation Excitation::from_trajectory(const Eigen::VectorXd& x, const Eigen::Ve
   check::in_range("x", x, ranges::position);
   check::size("r", r.size(), x.size(), "one value per sample of x");
   check::finite("r", r);
-  check::in_range("r", r, ranges::profile_height);
+  check::in_range("r", r, ranges::trajectory_value);
   check::in_range("kink_tolerance", kink_tolerance,
                   PhysicalRange{0.0, kPi, "rad", "a slope change's angle"});
   if (interpolation != Interpolation::linear && interpolation != Interpolation::cubic) {

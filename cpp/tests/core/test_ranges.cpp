@@ -85,8 +85,8 @@ TEST(Ranges, ModalWheelFromModes) {
   const double phi0 = 1.0 / std::sqrt(600.0);
   EXPECT_NO_THROW(ModalWheel::from_modes(vec({0.0, kTwoPi}), vec({phi0, 10.0}), vec({0, 1})));
   expect_range_error(
-      [&] { ModalWheel::from_modes(vec({0.0, 1e-3}), vec({phi0, 0.1}), vec({0, 0})), "omega",
-      "rad/s");
+      [&] { ModalWheel::from_modes(vec({0.0, 1e-3}), vec({phi0, 0.1}), vec({0, 0})); },
+      "omega", "rad/s");
   EXPECT_NE(invalid_argument_message([&] {
               ModalWheel::from_modes(vec({0.0, 1e-3}), vec({phi0, 0.1}), vec({0, 0}));
             }).find("set rigid-body modes to exactly 0"),
@@ -199,13 +199,14 @@ TEST(Ranges, ModalTrack) {
 TEST(Ranges, ImpactModelLoadSpeedAndStart) {
   const ModalWheel w = ModalWheel::representative();
   const TwoLayerTrack t = TwoLayerTrack::uic60_medium();
-  EXPECT_NO_THROW(ImpactModel(w, t, HertzContact(), Excitation(), 1.0, 1e-3, -1e6));
+  EXPECT_NO_THROW(ImpactModel(w, t, HertzContact(), Excitation(), 1.0, 1e-9, -1e6));
   EXPECT_NO_THROW(ImpactModel(w, t, HertzContact(), Excitation(), 1e6, 200.0, 1e6));
   expect_range_error([&] { ImpactModel(w, t, HertzContact(), Excitation(), above(1e6)); },
                      "load", "[1, 1e+06] N");
   // The speed of 1e6 m/s.
   expect_range_error([&] { ImpactModel(w, t, HertzContact(), Excitation(), 1e5, 1e6); },
-                     "speed", "[0.001, 200] m/s");
+                     "speed", "(0, 200] m/s");
+  EXPECT_INVALID(ImpactModel(w, t, HertzContact(), Excitation(), 1e5, 0.0), "speed");
   expect_range_error(
       [&] { ImpactModel(w, t, HertzContact(), Excitation(), 1e5, 30.0, above(1e6)); }, "start",
       "[-1e+06, 1e+06] m");

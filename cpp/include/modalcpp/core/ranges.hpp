@@ -17,12 +17,14 @@
 
 namespace modalcpp {
 
-/// A closed interval [lo, hi] of valid values in `unit`; `what` says what it holds.
+/// An interval [lo, hi] of valid values in `unit` (open at lo, (lo, hi], when lo_open);
+/// `what` says what it holds.
 struct PhysicalRange {
   double lo;
   double hi;
   const char* unit;
   const char* what;
+  bool lo_open = false;
 };
 
 namespace ranges {
@@ -138,14 +140,18 @@ inline constexpr PhysicalRange phase{-1e3, 1e3, "rad", "a phase"};
 /// |height| of a rail profile sample or a trajectory sample (m): irregularities of the
 /// rail surface are um to tens of mm; 0.1 m is a rail of the wrong size.
 inline constexpr PhysicalRange profile_height{-0.1, 0.1, "m", "a rail surface height"};
+/// |value| of a wheel-centre trajectory sample r (m): a profile's r stays within its
+/// heights, a trajectory of the caller's own within a metre of the level (beyond, it is
+/// no irregularity under a wheel; r adds to a static compression of ~0.1 mm).
+inline constexpr PhysicalRange trajectory_value{-1.0, 1.0, "m", "a wheel-centre trajectory value"};
 
 // ---------------------------------------------------------------- impact
 /// Static wheel load W (N): 20-250 kN on railway wheels (heavy haul 245 kN); 1 N is a
 /// laboratory drop test.
 inline constexpr PhysicalRange wheel_load{1.0, 1e6, "N", "a static wheel load"};
 /// Rolling speed (m/s): up to the 2007 wheel-rail record of 159.7 m/s (574.8 km/h), with
-/// margin; 1 mm/s is a quasi-static roll.
-inline constexpr PhysicalRange speed{1e-3, 200.0, "m/s", "a rolling speed"};
+/// margin; any positive speed below (a quasi-static roll at 1 nm/s is a valid limit).
+inline constexpr PhysicalRange speed{0.0, 200.0, "m/s", "a rolling speed", true};
 
 }  // namespace ranges
 }  // namespace modalcpp

@@ -20,7 +20,7 @@ struct ExcitationTerm;
 /// Ranges of validity of every factory (core/ranges.hpp; InvalidArgument naming the
 /// argument, its value and the range): positions (joint and flat positions, the samples
 /// x of a profile or trajectory) |x| <= 1e6 m; wheel_radius in [0.05, 2] m; rail profile
-/// heights z and trajectory values r |.| <= 0.1 m. Joints and flats are built around 0
+/// heights |z| <= 0.1 m, trajectory values |r| <= 1 m. Joints and flats are built around 0
 /// and evaluated relative to their position, so they keep their shape (to round-off in
 /// x itself) everywhere in that range.
 class Excitation {
@@ -35,7 +35,7 @@ class Excitation {
   // breakpoints inside). A slope change is measured as |atan(s_right) - atan(s_left)|;
   // the ends are breakpoints when the end slope kinks against the held level (slope 0).
   // Throws InvalidArgument (x, r, kink_tolerance, interpolation) on bad input.
-  /// Ranges: |x| <= 1e6 m, |r| <= 0.1 m, kink_tolerance in [0, pi] rad.
+  /// Ranges: |x| <= 1e6 m, |r| <= 1 m, kink_tolerance in [0, pi] rad.
   static Excitation from_trajectory(const Eigen::VectorXd& x, const Eigen::VectorXd& r,
                                     Interpolation interpolation = Interpolation::linear,
                                     double kink_tolerance = 1e-9);

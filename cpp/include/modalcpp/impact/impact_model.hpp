@@ -185,7 +185,7 @@ struct CvodeOptions : InterruptOptions {
 class ImpactModel {
  public:
   /// Ranges of validity (core/ranges.hpp; InvalidArgument naming the argument, its value
-  /// and the range): load W in [1, 1e6] N, speed V in [1e-3, 200] m/s, |start| <= 1e6 m.
+  /// and the range): load W in [1, 1e6] N, speed V in (0, 200] m/s, |start| <= 1e6 m.
   /// The parts carry their own ranges (wheel, track, contact, excitation). A moving modal
   /// track must be longer than twice its end margin (InvalidArgument naming track), and
   /// the contact point at t = 0 must lie on its rail (naming start).

@@ -44,7 +44,7 @@ class MultiWheelModel {
   /// wheels, excitations, loads (N), offsets (m, offsets[0] == 0): one per wheel
   /// (excitations may hold a single one, shared by all the wheels); track: a moving modal
   /// track longer than twice its end margin (InvalidArgument naming track otherwise).
-  /// Ranges of validity (core/ranges.hpp): loads in [1, 1e6] N, speed in [1e-3, 200] m/s,
+  /// Ranges of validity (core/ranges.hpp): loads in [1, 1e6] N, speed in (0, 200] m/s,
   /// |start| and |offsets| <= 1e6 m.
   MultiWheelModel(std::vector<ModalWheel> wheels, const Track& track, HertzContact contact,
                   std::vector<Excitation> excitations, std::vector<double> loads,
