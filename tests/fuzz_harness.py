@@ -184,7 +184,7 @@ def _o_wheel(p):
 @strategy("from_modes")
 def _s_from_modes():
     def build(k):
-        omega = st.tuples(st.sampled_from([0.0, 0.0, 0.0, 1e-3, -1.0]),
+        omega = st.tuples(weighted(st.just(0.0), st.sampled_from([1e-3, -1.0]), 4),
                           vector(number(TWO_PI, TWO_PI * 1e5), k, k)).map(
             lambda t: [t[0]] + t[1])
         return st.fixed_dictionaries({
@@ -965,9 +965,12 @@ class Harness:
             return
         if kill:
             self.proc.kill()
-        else:
+        try:
             self.proc.stdin.close()
+        except OSError:  # a dead worker's pipe
+            pass
         self.proc.wait()
+        self.proc.stdout.close()
         self.proc = None
 
     def close(self) -> None:
@@ -985,7 +988,7 @@ class Harness:
             outcome = ("hang", f"no answer within {self.timeout} s")
         elif answer == "EOF":
             rc = self.proc.wait()
-            self.proc = None
+            self._stop(kill=False)
             outcome = ("crash", f"worker died, return code {rc}")
         else:
             outcome = self._classify(kind_name, spec, params, answer)

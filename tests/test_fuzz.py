@@ -16,12 +16,14 @@ from hypothesis import HealthCheck, Phase, given, settings
 
 import fuzz_harness as fh
 
-# Cases per kind: about 90 s of CPU in all on this project's 2-core CI machine (measured
-# by scripts/fuzz.py, which prints the CPU time per kind).
+# Cases per kind: 6900 in all. The whole module took 21 s of CPU (the parent's hypothesis
+# and the worker's runs together, /usr/bin/time) for half of this budget on this
+# project's 2-core machine, so about 45 s for it: well inside CI's 2 minutes. Most cases
+# take milliseconds, the simulations and sweeps up to a few hundred.
 BUDGET = {
-    "modal_wheel": 60, "from_modes": 60, "hertz": 20, "lumped": 30, "two_layer": 30,
-    "equivalent": 60, "discrete_track": 25, "modal_track": 40, "excitation": 150,
-    "excitation_sum": 40, "impact_model": 60, "simulate": 90, "sweep": 25,
+    "modal_wheel": 500, "from_modes": 600, "hertz": 100, "lumped": 200, "two_layer": 300,
+    "equivalent": 500, "discrete_track": 200, "modal_track": 400, "excitation": 1500,
+    "excitation_sum": 400, "impact_model": 700, "simulate": 1100, "sweep": 400,
 }
 # Seconds a case may take before it counts as a hang (the worker is killed): cases take
 # milliseconds to a second; the margin covers a loaded machine.

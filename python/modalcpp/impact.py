@@ -336,7 +336,7 @@ def _check_multi_wheel_track(track, wheel, load, offsets, excitation) -> None:
                                                   ("excitation", excitation))
                        if isinstance(v, (list, tuple, np.ndarray)) and len(v) > 1)
     need = ("several wheels need a moving modal track (e.g. "
-            "DiscreteSupportTrack().modal_track()), for they couple through its modes")
+            "DiscreteSupportTrack().modal_track()), since they couple through its modes")
     if track is None:
         raise ValueError(f"{name}: has {count} entries (one per wheel), but {need}; pass "
                          f"track=... or a single {name} for one wheel")

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
+
 namespace modalcpp::check {
 
 void fail(const std::string& name, const std::string& what) {

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "excitation/terms.hpp"
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/excitation/excitation.hpp"
 

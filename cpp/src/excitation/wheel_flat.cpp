@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "excitation/terms.hpp"
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/excitation/excitation.hpp"
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "impact/integrator_common.hpp"
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/core/constants.hpp"
 

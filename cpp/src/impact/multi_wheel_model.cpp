@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "impact/integrator_common.hpp"
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {

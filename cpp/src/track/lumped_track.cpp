@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {

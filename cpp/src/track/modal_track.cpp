@@ -7,6 +7,7 @@
 #include <complex>
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/track/timoshenko_beam.hpp"
 #include "modalcpp/core/constants.hpp"

@@ -5,6 +5,7 @@
 #include <complex>
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/core/constants.hpp"
 

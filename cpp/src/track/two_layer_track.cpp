@@ -2,6 +2,7 @@
 // equivalent track, its reference [3]).
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/track/two_layer_track.hpp"
 

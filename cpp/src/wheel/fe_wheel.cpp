@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/core/constants.hpp"
 
@@ -181,7 +182,13 @@ FeWheel::FeWheel(SparseModes modes, Index contact_dof, std::vector<Index> load_d
       residual_on_(residual_flexibility) {
   if (residual_on_) {
     const ResidualFlexibility r = residual_flexibility_of();
-    wheel_ = wheel_.with_residual_flexibility(std::max(0.0, r.contact), r.load);
+    try {
+      wheel_ = wheel_.with_residual_flexibility(std::max(0.0, r.contact), r.load);
+    } catch (const InvalidArgument& e) {
+      check::fail("stiffness", std::string("gives a residual flexibility outside a wheel's "
+                                           "range of validity (") + e.what() +
+                                   "); check the FE model's units (kg, N/m, m)");
+    }
   }
 }
 

@@ -5,7 +5,10 @@
 #include <string>
 
 #include "modalcpp/core/errors.hpp"
-#include "modalcpp/core/ranges.hpp"
+
+namespace modalcpp {
+struct PhysicalRange;  // modalcpp/core/ranges.hpp
+}  // namespace modalcpp
 
 namespace modalcpp::check {
 

@@ -49,7 +49,8 @@ class FeWheel {
   //   of the band (rigid modes included, their value is unused).
   /// The band's modes must lie in ModalWheel's ranges (a rigid-body mass of 1-1e5 kg,
   /// flexible modes of 1 Hz-100 kHz, |shapes| <= 10 m/sqrt(kg) at the contact and load):
-  /// InvalidArgument naming mass (the FE matrices) otherwise.
+  /// InvalidArgument naming mass (the FE matrices) otherwise, and its residual flexibility
+  /// ModalWheel's (naming stiffness).
   // residual_flexibility: give the modal wheel the residual static flexibility of the
   //   modes above the band (ModalWheel::with_residual_flexibility, computed by
   //   residual_flexibility_of below; true by default); false: the band's modes only.
