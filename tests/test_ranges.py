@@ -121,6 +121,26 @@ def test_equivalent_track_must_be_stable():
     assert "unstable" in msg
 
 
+def test_equivalent_track_with_a_subnormal_coefficient_does_not_hang():
+    """Found by the fuzz suite: a = [-5e-324, 1, 0.0148] gave an infinite entry in the
+    companion form and the balancing loop never ended. Run in a process of its own with a
+    timeout, so that a regression fails instead of hanging pytest."""
+    code = """
+        import modalcpp as mc
+        for a in ([-5e-324, 1.0, 0.014848359748869945], [5e-324, 1.0, 0.0148],
+                  [0.0525, 3.49e6, 1.7e5, -1.7976931348623157e308]):
+            try:
+                mc.EquivalentTrack(a, [1.0])
+            except ValueError as e:
+                assert str(e).startswith("a:"), e
+            else:
+                raise SystemExit(f"accepted {a}")
+        print("ok")
+    """
+    out = _run_isolated(code)
+    assert out.returncode == 0 and out.stdout.strip() == "ok", (out.returncode, out.stderr)
+
+
 def test_rail_and_support_ranges():
     r = mc.RailProperties.uic60()
     r.density = 1e6

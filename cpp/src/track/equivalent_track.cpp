@@ -36,15 +36,18 @@ void balance(TrackStateSpace& ss) {
         r += std::abs(ss.A(i, j));
       }
       if (c == 0.0 || r == 0.0) continue;
+      // Only finite sums scale (the caller refuses a non-finite A first: an infinite sum
+      // would never fall below g). Each loop spans at most the exponent range of doubles.
+      if (!std::isfinite(c) || !std::isfinite(r)) continue;
       const double s = c + r;
       double f = 1.0;
       double g = r / radix;
-      while (c < g) {
+      for (int k = 0; c < g && k < 1100; ++k) {
         f *= radix;
         c *= radix_sq;
       }
       g = r * radix;
-      while (c >= g) {
+      for (int k = 0; c >= g && k < 1100; ++k) {
         f /= radix;
         c /= radix_sq;
       }
@@ -64,12 +67,16 @@ void balance(TrackStateSpace& ss) {
 // The realisation must be finite (coefficients spanning more than double precision give
 // an overflowing frequency scale) and stable: a passive track's receptance has its poles
 // in the closed left half-plane (a pole on the axis, e.g. a free mass, is allowed).
-void check_realisation(const TrackStateSpace& ss) {
+void check_finite_realisation(const TrackStateSpace& ss) {
   if (!ss.A.allFinite() || !ss.B.allFinite() || !ss.C.allFinite()) {
     check::fail("a", "gives a non-finite state-space realisation: the coefficients span "
                      "more orders of magnitude than double precision represents; rescale them "
                      "(SI units: N/m, N s/m, kg)");
   }
+}
+
+void check_realisation(const TrackStateSpace& ss) {
+  check_finite_realisation(ss);
   const Eigen::VectorXcd poles = Eigen::EigenSolver<Eigen::MatrixXd>(ss.A, false).eigenvalues();
   const double radius = poles.cwiseAbs().maxCoeff();
   for (Eigen::Index k = 0; k < poles.size(); ++k) {
@@ -131,6 +138,7 @@ EquivalentTrack::EquivalentTrack(const Eigen::VectorXd& a, const Eigen::VectorXd
   ss_.B[n - 1] = w0;
   ss_.C = beta.transpose();
 
+  check_finite_realisation(ss_);  // before balancing: its scaling needs finite entries
   balance(ss_);
 
   // Scalar state scaling (does not change A): max |C_i| = 1, so the states have the

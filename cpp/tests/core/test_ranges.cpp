@@ -153,6 +153,9 @@ TEST(Ranges, EquivalentTrackMustBeStableAndFinite) {
   EXPECT_NE(msg.find("unstable"), std::string::npos) << msg;
   EXPECT_INVALID(EquivalentTrack(vec({-1.5e8, 5.51e4, 245.0}), vec({1.0})), "a");
   EXPECT_INVALID(EquivalentTrack(vec({1e-300, 1e300}), vec({1.0})), "a");
+  // Found by the fuzz suite: a subnormal a0 gave an infinite companion entry, on which the
+  // diagonal balancing looped forever. Refused before balancing now.
+  EXPECT_INVALID(EquivalentTrack(vec({-5e-324, 1.0, 0.014848359748869945}), vec({1.0})), "a");
 }
 
 TEST(Ranges, RailAndSupportProperties) {
