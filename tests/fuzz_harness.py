@@ -56,8 +56,8 @@ RANGES = {
     "loss_factor": (0.0, 2.0), "sleeper_spacing": (0.1, 5.0), "sleeper_mass": (1.0, 1e4),
     "position": (-1e6, 1e6), "wheel_radius": (0.05, 2.0), "total_angle": (0.0, 0.1),
     "half_length": (0.01, 10.0), "height": (-0.03, 0.03), "feature_length_min": (1e-4, None),
-    "amplitude": (-0.1, 0.1), "wavelength": (1e-3, 1e4), "phase": (-1e3, 1e3),
-    "profile_height": (-0.1, 0.1), "trajectory_value": (-1.0, 1.0),
+    "amplitude": (-0.1, 0.1), "wavelength": (1e-12, 1e4), "phase": (-1e3, 1e3),
+    "profile_height": (-1.0, 1.0), "trajectory_value": (-10.0, 10.0),
     "kink_tolerance": (0.0, math.pi),
     "load": (1.0, 1e6), "speed": (5e-324, 200.0),  # speed: (0, 200]
 }
@@ -467,17 +467,17 @@ def _excitation_params():
                                "wheel_radius": radius, "repeat": st.booleans()}),
         st.fixed_dictionaries({"type": st.just("harmonic"),
                                "amplitude": number(-0.1, 0.1, log=False),
-                               "wavelength": number(1e-3, 1e4),
+                               "wavelength": number(1e-12, 1e4),
                                "phase": number(-1e3, 1e3, log=False)}),
         _abscissae().flatmap(lambda x: st.fixed_dictionaries({
             "type": st.just("profile"), "x": st.just(x),
-            "z": weighted(vector(number(-0.1, 0.1, log=False), len(x), len(x)),
-                          vector(number(-0.1, 0.1, log=False), 0, 6), 4),
+            "z": weighted(vector(number(-1.0, 1.0, log=False), len(x), len(x)),
+                          vector(number(-1.0, 1.0, log=False), 0, 6), 4),
             "wheel_radius": radius})),
         _abscissae().flatmap(lambda x: st.fixed_dictionaries({
             "type": st.just("trajectory"), "x": st.just(x),
-            "r": weighted(vector(number(-1.0, 1.0, log=False), len(x), len(x)),
-                          vector(number(-1.0, 1.0, log=False), 0, 6), 4),
+            "r": weighted(vector(number(-10.0, 10.0, log=False), len(x), len(x)),
+                          vector(number(-10.0, 10.0, log=False), 0, 6), 4),
             "interpolation": st.sampled_from(["linear", "cubic"]),
             "kink_tolerance": number(0.0, math.pi, log=False)})),
     )

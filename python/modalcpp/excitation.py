@@ -7,8 +7,8 @@ Ranges of validity (ValueError naming the parameter, its value and the range): e
 position (of a joint or flat, the samples ``x`` of a profile or trajectory) within
 +-1e6 m (1000 km: double precision resolves x to 1.2e-10 m there; joints and flats are
 evaluated relative to their own position, so they keep their shape everywhere in the
-range); ``wheel_radius`` in [0.05, 2] m; profile heights ``z`` within +-0.1 m,
-trajectory values ``r`` within +-1 m. Each class states its own.
+range); ``wheel_radius`` in [0.05, 2] m; profile heights ``z`` within +-1 m,
+trajectory values ``r`` within +-10 m. Each class states its own.
 """
 
 from __future__ import annotations
@@ -64,7 +64,7 @@ class Excitation(_core.Excitation):
         ``z(x)`` (m, positive up; piecewise linear between samples, held at its end
         values): the exact upper envelope of circles ``h = max z(xi) + sqrt(R^2 - (x-xi)^2)``,
         ``r = R - h``. O(n); 10^5 samples take milliseconds. Ranges: ``|x|`` <= 1e6 m,
-        ``|z|`` <= 0.1 m, ``wheel_radius`` in [0.05, 2] m."""
+        ``|z|`` <= 1 m, ``wheel_radius`` in [0.05, 2] m."""
         args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(z, "z", 1)),
                 as_scalar(wheel_radius, "wheel_radius"))
         return cls._built(_core.Excitation.from_rail_profile(*args),
@@ -76,7 +76,7 @@ class Excitation(_core.Excitation):
         """A trajectory r(x) (m) given by samples, held at its end values outside them.
         ``interpolation="linear"`` (kinks where the slope changes by more than
         ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline). Ranges:
-        ``|x|`` <= 1e6 m, ``|r|`` <= 1 m, ``kink_tolerance`` in [0, pi] rad."""
+        ``|x|`` <= 1e6 m, ``|r|`` <= 10 m, ``kink_tolerance`` in [0, pi] rad."""
         args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(r, "r", 1)),
                 interpolation, as_scalar(kink_tolerance, "kink_tolerance"))
         return cls._built(_core.Excitation.from_trajectory(*args),
@@ -85,8 +85,9 @@ class Excitation(_core.Excitation):
     @classmethod
     def harmonic(cls, amplitude: float, wavelength: float, phase: float = 0.0) -> Excitation:
         """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)`` (m, m, rad).
-        Ranges: ``|amplitude|`` <= 0.1 m, ``wavelength`` in [1e-3, 1e4] m, ``|phase|`` <=
-        1e3 rad."""
+        Ranges: ``|amplitude|`` <= 0.1 m, ``wavelength`` in [1e-12, 1e4] m (roughness is
+        1 mm and longer; shorter waves serve a time-harmonic excitation V / f at a crawling
+        speed), ``|phase|`` <= 1e3 rad."""
         args = (as_scalar(amplitude, "amplitude"), as_scalar(wavelength, "wavelength"),
                 as_scalar(phase, "phase"))
         return cls._built(_core.Excitation.harmonic(*args), (Excitation.harmonic, args))

@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #ifdef MODALCPP_DENSE_TRACK_MODES
 #include "modalcpp/modal/modes.hpp"
@@ -23,6 +24,23 @@ using Triplet = Eigen::Triplet<double, int>;
 
 // The modal track's end margin, in sleeper bays (see modal_track()).
 constexpr double kEndMarginBays = 3.0;
+
+// The physical ranges of validity of the rail and the supports (core/ranges.hpp).
+void check_ranges(const RailProperties& r, const SupportProperties& s) {
+  check::in_range("rail.youngs_modulus", r.youngs_modulus, ranges::youngs_modulus);
+  check::in_range("rail.shear_modulus", r.shear_modulus, ranges::shear_modulus);
+  check::in_range("rail.density", r.density, ranges::density);
+  check::in_range("rail.area", r.area, ranges::rail_area);
+  check::in_range("rail.second_moment", r.second_moment, ranges::second_moment);
+  check::in_range("rail.shear_coefficient", r.shear_coefficient, ranges::shear_coefficient);
+  check::in_range("rail.loss_factor", r.loss_factor, ranges::loss_factor);
+  check::in_range("support.pad_stiffness", s.pad_stiffness, ranges::track_stiffness);
+  check::in_range("support.pad_loss_factor", s.pad_loss_factor, ranges::loss_factor);
+  check::in_range("support.sleeper_mass", s.sleeper_mass, ranges::sleeper_mass);
+  check::in_range("support.ballast_stiffness", s.ballast_stiffness, ranges::track_stiffness);
+  check::in_range("support.ballast_loss_factor", s.ballast_loss_factor, ranges::loss_factor);
+  check::in_range("support.sleeper_spacing", s.sleeper_spacing, ranges::sleeper_spacing);
+}
 
 SparseMatrix from_triplets(Eigen::Index n, const std::vector<Triplet>& t) {
   SparseMatrix a(n, n);
@@ -73,6 +91,7 @@ DiscreteSupportTrack::DiscreteSupportTrack(RailProperties rail, SupportPropertie
     : rail_(rail), support_(support), bays_(bays), epb_(elements_per_bay) {
   rail_.validate();
   support_.validate();
+  check_ranges(rail_, support_);
   if (bays_ < 4) check::fail("bays", "must be >= 4, got " + std::to_string(bays_));
   if (epb_ < 1)
     check::fail("elements_per_bay", "must be >= 1, got " + std::to_string(epb_));

@@ -5,7 +5,6 @@
 #include <complex>
 #include <sstream>
 
-#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/core/constants.hpp"
 
@@ -75,22 +74,22 @@ SupportProperties SupportProperties::medium_pads() {
 }
 
 void RailProperties::validate() const {
-  check::in_range("rail.youngs_modulus", youngs_modulus, ranges::youngs_modulus);
-  check::in_range("rail.shear_modulus", shear_modulus, ranges::shear_modulus);
-  check::in_range("rail.density", density, ranges::density);
-  check::in_range("rail.area", area, ranges::rail_area);
-  check::in_range("rail.second_moment", second_moment, ranges::second_moment);
-  check::in_range("rail.shear_coefficient", shear_coefficient, ranges::shear_coefficient);
-  check::in_range("rail.loss_factor", loss_factor, ranges::loss_factor);
+  check::positive("rail.youngs_modulus", youngs_modulus);
+  check::positive("rail.shear_modulus", shear_modulus);
+  check::positive("rail.density", density);
+  check::positive("rail.area", area);
+  check::positive("rail.second_moment", second_moment);
+  check::positive("rail.shear_coefficient", shear_coefficient);
+  check::non_negative("rail.loss_factor", loss_factor);
 }
 
 void SupportProperties::validate() const {
-  check::in_range("support.pad_stiffness", pad_stiffness, ranges::track_stiffness);
-  check::in_range("support.pad_loss_factor", pad_loss_factor, ranges::loss_factor);
-  check::in_range("support.sleeper_mass", sleeper_mass, ranges::sleeper_mass);
-  check::in_range("support.ballast_stiffness", ballast_stiffness, ranges::track_stiffness);
-  check::in_range("support.ballast_loss_factor", ballast_loss_factor, ranges::loss_factor);
-  check::in_range("support.sleeper_spacing", sleeper_spacing, ranges::sleeper_spacing);
+  check::positive("support.pad_stiffness", pad_stiffness);
+  check::non_negative("support.pad_loss_factor", pad_loss_factor);
+  check::positive("support.sleeper_mass", sleeper_mass);
+  check::positive("support.ballast_stiffness", ballast_stiffness);
+  check::non_negative("support.ballast_loss_factor", ballast_loss_factor);
+  check::positive("support.sleeper_spacing", sleeper_spacing);
 }
 
 Eigen::VectorXcd support_stiffness_per_length(const SupportProperties& support,

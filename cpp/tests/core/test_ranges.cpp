@@ -158,32 +158,38 @@ TEST(Ranges, EquivalentTrackMustBeStableAndFinite) {
   EXPECT_INVALID(EquivalentTrack(vec({-5e-324, 1.0, 0.014848359748869945}), vec({1.0})), "a");
 }
 
-TEST(Ranges, RailAndSupportProperties) {
+TEST(Ranges, DiscreteSupportTrackRailAndSupport) {
   const RailProperties r0 = RailProperties::uic60();
   const SupportProperties s0 = SupportProperties::medium_pads();
-  EXPECT_NO_THROW(r0.validate());
-  EXPECT_NO_THROW(s0.validate());
+  const auto track = [](const RailProperties& r, const SupportProperties& s) {
+    return DiscreteSupportTrack(r, s, 4, 1);
+  };
+  EXPECT_NO_THROW(track(r0, s0));
   RailProperties r = r0;
   r.youngs_modulus = above(1e12);
-  EXPECT_INVALID(r.validate(), "rail.youngs_modulus");
+  expect_range_error([&] { track(r, s0); }, "rail.youngs_modulus", "[1e+09, 1e+12] Pa");
   r = r0;
   r.density = below(500.0);
-  EXPECT_INVALID(r.validate(), "rail.density");
+  EXPECT_INVALID(track(r, s0), "rail.density");
   r = r0;
   r.shear_coefficient = above(1.0);
-  EXPECT_INVALID(r.validate(), "rail.shear_coefficient");
+  EXPECT_INVALID(track(r, s0), "rail.shear_coefficient");
   r = r0;
   r.second_moment = below(1e-8);
-  EXPECT_INVALID(r.validate(), "rail.second_moment");
+  EXPECT_INVALID(track(r, s0), "rail.second_moment");
   SupportProperties s = s0;
   s.sleeper_spacing = above(5.0);
-  EXPECT_INVALID(s.validate(), "support.sleeper_spacing");
+  EXPECT_INVALID(track(r0, s), "support.sleeper_spacing");
   s = s0;
   s.sleeper_mass = 1e-300;
-  EXPECT_INVALID(s.validate(), "support.sleeper_mass");
+  expect_range_error([&] { track(r0, s); }, "support.sleeper_mass", "[1, 10000] kg");
   s = s0;
   s.pad_loss_factor = above(2.0);
-  EXPECT_INVALID(s.validate(), "support.pad_loss_factor");
+  EXPECT_INVALID(track(r0, s), "support.pad_loss_factor");
+  // The receptance functions keep taking any positive values (limit studies).
+  r = r0;
+  r.youngs_modulus *= 1e4;
+  EXPECT_NO_THROW(r.validate());
 }
 
 TEST(Ranges, ModalTrack) {

@@ -41,7 +41,7 @@ std::vector<Feature> features() {
        [](double p) { return Excitation::wheel_flat(0.05, p, false, 0.46, true); }, 3.0},
       {"joint + roughness",
        [](double p) {
-         return Excitation::dipped_joint(0.02, 0.5, p) + Excitation::step_joint(1e-3, p + 0.25);
+         return Excitation::dipped_joint(0.02, 0.5, p) + Excitation::step_joint(1e-3, p);
        },
        1.0},
   };

@@ -131,19 +131,20 @@ inline constexpr double kMinFeatureLength = 1e-4;
 /// |amplitude| of harmonic roughness (m): roughness is um to mm, track geometry up to
 /// ~20 mm.
 inline constexpr PhysicalRange harmonic_amplitude{-0.1, 0.1, "m", "a harmonic amplitude"};
-/// Wavelength of harmonic roughness (m): 1 mm (shorter is filtered by the contact patch)
-/// to 10 km.
-inline constexpr PhysicalRange wavelength{1e-3, 1e4, "m", "a wavelength"};
+/// Wavelength of harmonic roughness (m): rail roughness is 1 mm (the contact patch filters
+/// shorter) to 10 km; shorter wavelengths serve a time-harmonic excitation V / f at a
+/// crawling speed, down to 1e-12 m (the wavenumber stays far from overflow).
+inline constexpr PhysicalRange wavelength{1e-12, 1e4, "m", "a wavelength"};
 /// |phase| of harmonic roughness (rad): any angle, up to a thousand radians (beyond, the
 /// phase would swamp the wave's own argument in double precision).
 inline constexpr PhysicalRange phase{-1e3, 1e3, "rad", "a phase"};
-/// |height| of a rail profile sample or a trajectory sample (m): irregularities of the
-/// rail surface are um to tens of mm; 0.1 m is a rail of the wrong size.
-inline constexpr PhysicalRange profile_height{-0.1, 0.1, "m", "a rail surface height"};
-/// |value| of a wheel-centre trajectory sample r (m): a profile's r stays within its
-/// heights, a trajectory of the caller's own within a metre of the level (beyond, it is
-/// no irregularity under a wheel; r adds to a static compression of ~0.1 mm).
-inline constexpr PhysicalRange trajectory_value{-1.0, 1.0, "m", "a wheel-centre trajectory value"};
+/// |height| of a rail profile sample (m): irregularities of the rail surface are um to
+/// tens of mm; a metre off the level is no rail surface (a 1000 m spike was accepted).
+inline constexpr PhysicalRange profile_height{-1.0, 1.0, "m", "a rail surface height"};
+/// |value| of a wheel-centre trajectory sample r (m): within 10 m of the level (five
+/// diameters of the largest wheel); beyond, it is no irregularity under a wheel.
+inline constexpr PhysicalRange trajectory_value{-10.0, 10.0, "m",
+                                                "a wheel-centre trajectory value"};
 
 // ---------------------------------------------------------------- impact
 /// Static wheel load W (N): 20-250 kN on railway wheels (heavy haul 245 kN); 1 N is a

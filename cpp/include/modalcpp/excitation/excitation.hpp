@@ -20,7 +20,7 @@ struct ExcitationTerm;
 /// Ranges of validity of every factory (core/ranges.hpp; InvalidArgument naming the
 /// argument, its value and the range): positions (joint and flat positions, the samples
 /// x of a profile or trajectory) |x| <= 1e6 m; wheel_radius in [0.05, 2] m; rail profile
-/// heights |z| <= 0.1 m, trajectory values |r| <= 1 m. Joints and flats are built around 0
+/// heights |z| <= 1 m, trajectory values |r| <= 10 m. Joints and flats are built around 0
 /// and evaluated relative to their position, so they keep their shape (to round-off in
 /// x itself) everywhere in that range.
 class Excitation {
@@ -35,7 +35,7 @@ class Excitation {
   // breakpoints inside). A slope change is measured as |atan(s_right) - atan(s_left)|;
   // the ends are breakpoints when the end slope kinks against the held level (slope 0).
   // Throws InvalidArgument (x, r, kink_tolerance, interpolation) on bad input.
-  /// Ranges: |x| <= 1e6 m, |r| <= 1 m, kink_tolerance in [0, pi] rad.
+  /// Ranges: |x| <= 1e6 m, |r| <= 10 m, kink_tolerance in [0, pi] rad.
   static Excitation from_trajectory(const Eigen::VectorXd& x, const Eigen::VectorXd& r,
                                     Interpolation interpolation = Interpolation::linear,
                                     double kink_tolerance = 1e-9);
@@ -50,12 +50,12 @@ class Excitation {
   // jumps by more than 1e-12 (1 + |slope|) (concave corners, bridging contacts, a
   // landing); the tangential joins of an offset segment and the arc around its own
   // corner are not. Throws InvalidArgument (x, z, wheel_radius) on bad input.
-  /// Ranges: |x| <= 1e6 m, |z| <= 0.1 m, wheel_radius in [0.05, 2] m.
+  /// Ranges: |x| <= 1e6 m, |z| <= 1 m, wheel_radius in [0.05, 2] m.
   static Excitation from_rail_profile(const Eigen::VectorXd& x, const Eigen::VectorXd& z,
                                       double wheel_radius);
 
   /// Smooth roughness r(x) = amplitude * sin(2 pi x / wavelength + phase). Ranges:
-  /// |amplitude| <= 0.1 m, wavelength in [1e-3, 1e4] m, |phase| <= 1e3 rad.
+  /// |amplitude| <= 0.1 m, wavelength in [1e-12, 1e4] m, |phase| <= 1e3 rad.
   static Excitation harmonic(double amplitude, double wavelength, double phase = 0.0);
 
   // Rail joints, built as rail profiles and passed through from_rail_profile.

@@ -43,7 +43,14 @@ namespace modalcpp {
 class DiscreteSupportTrack {
  public:
   // rail, support: UIC60 on medium pads by default (shared/reference/wheel-rail.md, d =
-  // support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 48
+  // support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1.
+  /// Ranges of validity of rail and support (core/ranges.hpp; InvalidArgument naming
+  /// rail.<member> or support.<member>): youngs_modulus [1e9, 1e12] Pa, shear_modulus
+  /// [1e8, 1e12] Pa, density [500, 2e4] kg/m^3, area [1e-4, 0.1] m^2, second_moment
+  /// [1e-8, 1e-2] m^4, shear_coefficient [0.01, 1], loss factors [0, 2]; pad_stiffness
+  /// and ballast_stiffness [1e5, 1e12] N/m, sleeper_mass [1, 1e4] kg, sleeper_spacing
+  /// [0.1, 5] m.
+  // Default 48
   // (12.5 mm elements) = elements_per_bay_for(5000 Hz): the mesh on which the track's
   // modes up to 5 kHz are within 0.2 % of a converged mesh's (measured: 0.14 % at the top
   // of the band against 192 elements per bay; the frequencies converge as h^2, and the old

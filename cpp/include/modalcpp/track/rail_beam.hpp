@@ -17,10 +17,9 @@ struct RailProperties {
   double loss_factor;        // -
   static RailProperties uic60();  // E 2.1e11, G 0.81e11, 7850, 7.69e-3, 3.055e-5, 0.4, 0.01
   double mass_per_length() const { return density * area; }
-  /// InvalidArgument ("rail.<member>: ...") outside the ranges of validity
-  /// (core/ranges.hpp): youngs_modulus [1e9, 1e12] Pa, shear_modulus [1e8, 1e12] Pa,
-  /// density [500, 2e4] kg/m^3, area [1e-4, 0.1] m^2, second_moment [1e-8, 1e-2] m^4,
-  /// shear_coefficient [0.01, 1], loss_factor [0, 2].
+  // InvalidArgument ("rail.<member>: ...") unless all are > 0 (loss_factor >= 0), finite.
+  // (The receptance functions take any such values, for limit studies; DiscreteSupportTrack
+  // checks the physical ranges of validity, see its constructor.)
   void validate() const;
 };
 
@@ -34,9 +33,8 @@ struct SupportProperties {
   double sleeper_spacing;    // m
   // 350 MN/m, 0.25, 162 kg, 50 MN/m, 1.0, 0.6 m (shared/reference/wheel-rail.md).
   static SupportProperties medium_pads();
-  /// InvalidArgument ("support.<member>: ...") outside the ranges of validity
-  /// (core/ranges.hpp): pad_stiffness and ballast_stiffness [1e5, 1e12] N/m, loss factors
-  /// [0, 2], sleeper_mass [1, 1e4] kg, sleeper_spacing [0.1, 5] m.
+  // InvalidArgument ("support.<member>: ...") unless stiffnesses, mass and spacing are > 0
+  // and loss factors >= 0, all finite. (DiscreteSupportTrack checks the ranges.)
   void validate() const;
 };
 
