@@ -36,11 +36,8 @@ acc::ReferenceOptions reference_options(const std::string& method, double rtol, 
   o.dt = dt;
   return o;
 }
-}  // namespace
 
-void register_accuracy(py::module_& root) {
-  py::module_ m = root.def_submodule("accuracy", "CVODE-versus-RK4 accuracy studies (C++).");
-
+void register_comparison(py::module_& m) {
   py::class_<acc::SeriesDifference>(m, "SeriesDifference")
       .def_readonly("max_abs", &acc::SeriesDifference::max_abs)
       .def_readonly("rms_abs", &acc::SeriesDifference::rms_abs)
@@ -94,7 +91,9 @@ void register_accuracy(py::module_& root) {
                                  description);
       },
       "model"_a, "t_end"_a, "result"_a, "description"_a = "user-supplied result");
+}
 
+void register_convergence(py::module_& m) {
   py::class_<acc::ConvergenceRow>(m, "ConvergenceRow")
       .def_readonly("dt", &acc::ConvergenceRow::dt)
       .def_readonly("peak_force", &acc::ConvergenceRow::peak_force)
@@ -117,7 +116,7 @@ void register_accuracy(py::module_& root) {
       .def_readonly("breakpoints_in_window", &acc::ConvergenceStudy::breakpoints_in_window)
       .def_readonly("reference", &acc::ConvergenceStudy::reference)
       .def_readonly("rows", &acc::ConvergenceStudy::rows)
-      .def_readonly("target", &acc::ConvergenceStudy::target)
+      .def_readonly("accuracy", &acc::ConvergenceStudy::accuracy)
       .def_readonly("converged", &acc::ConvergenceStudy::converged)
       .def_readonly("reference_limited", &acc::ConvergenceStudy::reference_limited)
       .def_readonly("verdict", &acc::ConvergenceStudy::verdict)
@@ -126,16 +125,19 @@ void register_accuracy(py::module_& root) {
       "convergence_study",
       [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
          std::optional<acc::ReferenceRun> reference, std::optional<double> output_dt,
-         double target, bool split_at_breakpoints) {
+         double accuracy, bool split_at_breakpoints) {
         acc::ConvergenceOptions o;
         o.output_dt = output_dt;
-        o.target = target;
+        o.accuracy = accuracy;
         o.rk4.split_at_breakpoints = split_at_breakpoints;
         return acc::convergence_study(model, t_end, std::move(dts), reference, o);
       },
       "model"_a, "t_end"_a, "dts"_a, "reference"_a = py::none(), "output_dt"_a = py::none(),
-      "target"_a = 1e-6, "split_at_breakpoints"_a = true, py::call_guard<py::gil_scoped_release>());
+      "accuracy"_a = 1e-6, "split_at_breakpoints"_a = true,
+      py::call_guard<py::gil_scoped_release>());
+}
 
+void register_tolerance(py::module_& m) {
   py::class_<acc::ToleranceRow>(m, "ToleranceRow")
       .def_readonly("rtol", &acc::ToleranceRow::rtol)
       .def_readonly("peak_force", &acc::ToleranceRow::peak_force)
@@ -178,7 +180,9 @@ void register_accuracy(py::module_& root) {
       },
       "model"_a, "t_end"_a, "rtols"_a, "variant"_a = "bdf", "reference"_a = py::none(),
       "output_dt"_a = py::none(), "atol_scale"_a = 1.0, py::call_guard<py::gil_scoped_release>());
+}
 
+void register_work_precision(py::module_& m) {
   py::class_<acc::WorkPrecisionPoint>(m, "WorkPrecisionPoint")
       .def_readonly("label", &acc::WorkPrecisionPoint::label)
       .def_readonly("method", &acc::WorkPrecisionPoint::method)
@@ -198,7 +202,13 @@ void register_accuracy(py::module_& root) {
       .def_readonly("output_dt", &acc::WorkPrecision::output_dt)
       .def_readonly("reference", &acc::WorkPrecision::reference)
       .def_readonly("points", &acc::WorkPrecision::points)
-      .def_readonly("notes", &acc::WorkPrecision::notes);
+      .def_readonly("notes", &acc::WorkPrecision::notes)
+      .def(
+          "recommend",
+          [](const acc::WorkPrecision& wp, double accuracy, const std::string& cost) {
+            return wp.recommend(accuracy, cost_measure(cost));
+          },
+          "accuracy"_a, "cost"_a = "rhs_evaluations");
   m.def(
       "work_precision",
       [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
@@ -215,60 +225,32 @@ void register_accuracy(py::module_& root) {
       "model"_a, "t_end"_a, "dts"_a, "rtols"_a, "variants"_a = std::vector<std::string>{"bdf", "adams"},
       "reference"_a = py::none(), "output_dt"_a = py::none(), "atol_scale"_a = 1.0,
       py::call_guard<py::gil_scoped_release>());
+}
 
-  py::class_<acc::TargetTrial>(m, "TargetTrial")
-      .def_readonly("dt", &acc::TargetTrial::dt)
-      .def_readonly("rtol", &acc::TargetTrial::rtol)
-      .def_readonly("rhs_evaluations", &acc::TargetTrial::rhs_evaluations)
-      .def_readonly("wall_time", &acc::TargetTrial::wall_time);
-  py::class_<acc::TargetRun>(m, "TargetRun")
-      .def_readonly("result", &acc::TargetRun::result)
-      .def_readonly("accuracy", &acc::TargetRun::accuracy)
-      .def_readonly("error_estimate", &acc::TargetRun::error_estimate)
-      .def_readonly("method", &acc::TargetRun::method)
-      .def_readonly("dt", &acc::TargetRun::dt)
-      .def_readonly("rtol", &acc::TargetRun::rtol)
-      .def_readonly("check_rtol", &acc::TargetRun::check_rtol)
-      .def_readonly("observed_order", &acc::TargetRun::observed_order)
-      .def_readonly("output_dt", &acc::TargetRun::output_dt)
-      .def_readonly("estimates", &acc::TargetRun::estimates)
-      .def_readonly("trials", &acc::TargetRun::trials)
-      .def_readonly("rhs_evaluations", &acc::TargetRun::rhs_evaluations)
-      .def_readonly("wall_time", &acc::TargetRun::wall_time)
-      .def_readonly("description", &acc::TargetRun::description);
-  py::class_<acc::Choice>(m, "Choice")
-      .def_readonly("found", &acc::Choice::found)
-      .def_readonly("label", &acc::Choice::label)
-      .def_readonly("method", &acc::Choice::method)
-      .def_readonly("dt", &acc::Choice::dt)
-      .def_readonly("rtol", &acc::Choice::rtol)
-      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
-      .def_readonly("error_estimate", &acc::Choice::error_estimate)
-      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
-      .def_readonly("wall_time", &acc::Choice::wall_time);
-  py::class_<acc::Recommendation>(m, "Recommendation")
-      .def_readonly("target", &acc::Recommendation::target)
-      .def_readonly("rk4", &acc::Recommendation::rk4)
-      .def_readonly("cvode", &acc::Recommendation::cvode)
-      .def_readonly("best", &acc::Recommendation::best)
-      .def_readonly("reference_resolves_target", &acc::Recommendation::reference_resolves_target)
-      .def_readonly("text", &acc::Recommendation::text)
-      .def_readonly("target_runs", &acc::Recommendation::target_runs)
-      .def_readonly("failures", &acc::Recommendation::failures);
-  m.def(
-      "recommend",
-      [](const acc::WorkPrecision& wp, double target, const std::string& cost) {
-        return acc::recommend(wp, target, cost_measure(cost));
-      },
-      "work_precision"_a, "target"_a, "cost"_a = "rhs_evaluations");
-
+template <class Run, class Model>
+void bind_target_run(py::module_& m, const char* name) {
+  py::class_<Run>(m, name)
+      .def_readonly("result", &Run::result)
+      .def_readonly("accuracy", &Run::accuracy)
+      .def_readonly("error_estimate", &Run::error_estimate)
+      .def_readonly("method", &Run::method)
+      .def_readonly("dt", &Run::dt)
+      .def_readonly("rtol", &Run::rtol)
+      .def_readonly("check_rtol", &Run::check_rtol)
+      .def_readonly("observed_order", &Run::observed_order)
+      .def_readonly("output_dt", &Run::output_dt)
+      .def_readonly("estimates", &Run::estimates)
+      .def_readonly("trials", &Run::trials)
+      .def_readonly("rhs_evaluations", &Run::rhs_evaluations)
+      .def_readonly("wall_time", &Run::wall_time)
+      .def_readonly("description", &Run::description);
   m.def(
       "run_to_accuracy",
-      [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
-         const std::string& method, std::optional<double> output_dt, const std::string& var,
-         long max_num_steps, int max_order, bool split_at_breakpoints,
-         const std::string& initial_condition, std::optional<Eigen::VectorXd> initial_state,
-         int max_refinements, double max_rhs_evaluations, double safety, double check_factor) {
+      [](const Model& model, double t_end, double accuracy, const std::string& method,
+         std::optional<double> output_dt, const std::string& var, long max_num_steps,
+         int max_order, bool split_at_breakpoints, const std::string& initial_condition,
+         std::optional<Eigen::VectorXd> initial_state, int max_refinements,
+         double max_rhs_evaluations, double safety, double check_factor) {
         acc::AccuracyTarget t;
         t.accuracy = accuracy;
         t.method = target_method(method);
@@ -291,8 +273,38 @@ void register_accuracy(py::module_& root) {
       "split_at_breakpoints"_a = true, "initial_condition"_a = "paper_transform",
       "initial_state"_a = py::none(), "max_refinements"_a = 2, "max_rhs_evaluations"_a = 5e7,
       "safety"_a = 0.5, "check_factor"_a = 10.0);
+}
+
+void register_targets(py::module_& m) {
+  py::class_<acc::TargetTrial>(m, "TargetTrial")
+      .def_readonly("dt", &acc::TargetTrial::dt)
+      .def_readonly("rtol", &acc::TargetTrial::rtol)
+      .def_readonly("rhs_evaluations", &acc::TargetTrial::rhs_evaluations)
+      .def_readonly("wall_time", &acc::TargetTrial::wall_time);
+  bind_target_run<acc::TargetRun, modalcpp::ImpactModel>(m, "TargetRun");
+  bind_target_run<acc::MultiWheelTargetRun, modalcpp::MultiWheelModel>(m, "MultiWheelTargetRun");
+  py::class_<acc::Choice>(m, "Choice")
+      .def_readonly("found", &acc::Choice::found)
+      .def_readonly("label", &acc::Choice::label)
+      .def_readonly("method", &acc::Choice::method)
+      .def_readonly("dt", &acc::Choice::dt)
+      .def_readonly("rtol", &acc::Choice::rtol)
+      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
+      .def_readonly("error_estimate", &acc::Choice::error_estimate)
+      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
+      .def_readonly("wall_time", &acc::Choice::wall_time);
+  py::class_<acc::Recommendation>(m, "Recommendation")
+      .def_readonly("accuracy", &acc::Recommendation::accuracy)
+      .def_readonly("rk4", &acc::Recommendation::rk4)
+      .def_readonly("cvode", &acc::Recommendation::cvode)
+      .def_readonly("best", &acc::Recommendation::best)
+      .def_readonly("reference_resolves_accuracy",
+                    &acc::Recommendation::reference_resolves_accuracy)
+      .def_readonly("text", &acc::Recommendation::text)
+      .def_readonly("target_runs", &acc::Recommendation::target_runs)
+      .def_readonly("failures", &acc::Recommendation::failures);
   m.def(
-      "recommend_for_target",
+      "recommend",
       [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
          std::optional<double> output_dt, const std::vector<std::string>& variants,
          const std::string& cost) {
@@ -307,6 +319,88 @@ void register_accuracy(py::module_& root) {
       },
       "model"_a, "t_end"_a, "accuracy"_a, "output_dt"_a = py::none(),
       "variants"_a = std::vector<std::string>{"bdf", "adams"}, "cost"_a = "rhs_evaluations");
+}
+
+// Every result of the studies pickles (process pools and Dask ship them), all members.
+void pickle_results() {
+  add_member_pickle<acc::SeriesDifference>(
+      "SeriesDifference", &acc::SeriesDifference::max_abs, &acc::SeriesDifference::rms_abs,
+      &acc::SeriesDifference::scale, &acc::SeriesDifference::max_rel,
+      &acc::SeriesDifference::rms_rel);
+  using C = acc::Comparison;
+  add_member_pickle<C>("Comparison", &C::samples, &C::t_first, &C::t_last, &C::interpolated,
+                       &C::note, &C::force, &C::wheel_displacement, &C::rail_displacement,
+                       &C::peak_force_a, &C::peak_force_b, &C::peak_force_difference,
+                       &C::peak_force_relative, &C::peak_time_difference, &C::contact_losses_a,
+                       &C::contact_losses_b, &C::contact_losses_mismatch,
+                       &C::contact_loss_time_difference);
+  using R = acc::ReferenceRun;
+  add_member_pickle<R>("ReferenceRun", &R::result, &R::model_fingerprint, &R::t_end,
+                       &R::initial_condition, &R::description, &R::estimated_peak_force_error,
+                       &R::estimated_max_force_error, &R::rhs_evaluations, &R::wall_time);
+  using CR = acc::ConvergenceRow;
+  add_member_pickle<CR>("ConvergenceRow", &CR::dt, &CR::peak_force, &CR::peak_force_error,
+                        &CR::peak_time_error, &CR::max_force_error, &CR::rms_force_error,
+                        &CR::observed_order, &CR::observed_order_peak, &CR::steps,
+                        &CR::rhs_evaluations, &CR::wall_time, &CR::failed, &CR::failure,
+                        &CR::comparison);
+  using CS = acc::ConvergenceStudy;
+  add_member_pickle<CS>("ConvergenceStudy", &CS::t_end, &CS::output_dt,
+                        &CS::split_at_breakpoints, &CS::breakpoints_in_window, &CS::reference,
+                        &CS::rows, &CS::accuracy, &CS::converged, &CS::reference_limited,
+                        &CS::verdict, &CS::notes);
+  using TR = acc::ToleranceRow;
+  add_member_pickle<TR>("ToleranceRow", &TR::rtol, &TR::peak_force, &TR::peak_force_error,
+                        &TR::peak_time_error, &TR::max_force_error, &TR::rms_force_error,
+                        &TR::peak_error_ratio, &TR::max_error_ratio, &TR::steps,
+                        &TR::rhs_evaluations, &TR::jacobian_evaluations, &TR::last_order,
+                        &TR::wall_time, &TR::failed, &TR::failure, &TR::comparison);
+  using TS = acc::ToleranceStudy;
+  add_member_pickle<TS>("ToleranceStudy", &TS::t_end, &TS::output_dt, &TS::variant,
+                        &TS::method, &TS::reference, &TS::rows, &TS::peak_error_monotone,
+                        &TS::max_error_monotone, &TS::worst_peak_error_ratio,
+                        &TS::worst_max_error_ratio, &TS::reference_limited, &TS::verdict,
+                        &TS::notes);
+  using WP = acc::WorkPrecisionPoint;
+  add_member_pickle<WP>("WorkPrecisionPoint", &WP::label, &WP::method, &WP::dt, &WP::rtol,
+                        &WP::peak_force_error, &WP::max_force_error, &WP::rms_force_error,
+                        &WP::steps, &WP::rhs_evaluations, &WP::jacobian_evaluations,
+                        &WP::wall_time, &WP::failed, &WP::failure);
+  using W = acc::WorkPrecision;
+  add_member_pickle<W>("WorkPrecision", &W::t_end, &W::output_dt, &W::reference, &W::points,
+                       &W::notes);
+  using TT = acc::TargetTrial;
+  add_member_pickle<TT>("TargetTrial", &TT::dt, &TT::rtol, &TT::rhs_evaluations,
+                        &TT::wall_time);
+  using T = acc::TargetRun;
+  add_member_pickle<T>("TargetRun", &T::result, &T::accuracy, &T::error_estimate, &T::method,
+                       &T::dt, &T::rtol, &T::check_rtol, &T::observed_order, &T::output_dt,
+                       &T::estimates, &T::trials, &T::rhs_evaluations, &T::wall_time,
+                       &T::description);
+  using MT = acc::MultiWheelTargetRun;
+  add_member_pickle<MT>("MultiWheelTargetRun", &MT::result, &MT::accuracy, &MT::error_estimate,
+                        &MT::method, &MT::dt, &MT::rtol, &MT::check_rtol, &MT::observed_order,
+                        &MT::output_dt, &MT::estimates, &MT::trials, &MT::rhs_evaluations,
+                        &MT::wall_time, &MT::description);
+  using Ch = acc::Choice;
+  add_member_pickle<Ch>("Choice", &Ch::found, &Ch::label, &Ch::method, &Ch::dt, &Ch::rtol,
+                        &Ch::peak_force_error, &Ch::error_estimate, &Ch::rhs_evaluations,
+                        &Ch::wall_time);
+  using Rec = acc::Recommendation;
+  add_member_pickle<Rec>("Recommendation", &Rec::accuracy, &Rec::cost, &Rec::rk4, &Rec::cvode,
+                         &Rec::best, &Rec::reference_resolves_accuracy, &Rec::text,
+                         &Rec::target_runs, &Rec::failures);
+}
+}  // namespace
+
+void register_accuracy(py::module_& root) {
+  py::module_ m = root.def_submodule("accuracy", "CVODE-versus-RK4 accuracy studies (C++).");
+  register_comparison(m);
+  register_convergence(m);
+  register_tolerance(m);
+  register_work_precision(m);
+  register_targets(m);
+  pickle_results();
 }
 
 }  // namespace modalcpp_bindings

@@ -4,10 +4,15 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/examples.hpp"
 #include "modalcpp/io/matrix_market.hpp"
+#include "modalcpp/modal/band_limit.hpp"
 #include "modalcpp/modal/initial_conditions.hpp"
 #include "modalcpp/modal/modes.hpp"
 #include "modalcpp/modal/response.hpp"
@@ -19,6 +24,7 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using RefV = Eigen::Ref<const VectorXd>;
 using RefM = Eigen::Ref<const MatrixXd>;
+using Rigid = Eigen::Array<bool, Eigen::Dynamic, 1>;
 
 namespace modalcpp_bindings {
 
@@ -48,18 +54,36 @@ void register_modal(py::module_& m) {
       .def_property_readonly("count", &Modes::count)
       .def_property_readonly("dof", &Modes::dof)
       .def_property_readonly("solver", &Modes::solver)
-      .def("to_physical", &Modes::to_physical, "y"_a, py::call_guard<py::gil_scoped_release>());
+      .def("to_physical", &Modes::to_physical, "y"_a, py::call_guard<py::gil_scoped_release>())
+      .def(py::pickle(
+          [](const Modes& md) {
+            return py::make_tuple(md.omega(), md.shapes(), md.is_rigid(), md.mass(),
+                                  md.stiffness(), md.solver());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw std::runtime_error("Modes: invalid pickle state");
+            return Modes(t[0].cast<VectorXd>(), t[1].cast<MatrixXd>(), t[2].cast<Rigid>(),
+                         t[3].cast<MatrixXd>(), t[4].cast<MatrixXd>(),
+                         t[5].cast<std::string>());
+          }));
 
   m.def(
       "solve_modes",
       [](const Eigen::Ref<const MatrixXd>& M, const Eigen::Ref<const MatrixXd>& K,
          std::optional<Eigen::Index> count, std::optional<double> max_omega,
-         double rigid_tolerance, const std::string& solver) {
-        return modalcpp::solve_modes(M, K, {count, max_omega, rigid_tolerance,
-                                            modalcpp::dense_solver_from_string(solver)});
+         double rigid_tolerance, const std::string& solver,
+         std::optional<double> max_frequency_hz) {
+        modalcpp::ModeSelection selection;
+        selection.count = count;
+        selection.max_omega = max_omega;
+        selection.max_frequency_hz = max_frequency_hz;
+        selection.rigid_tolerance = rigid_tolerance;
+        selection.solver = modalcpp::dense_solver_from_string(solver);
+        return modalcpp::solve_modes(M, K, selection);
       },
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(),
-      "rigid_tolerance"_a = 1e-10, "solver"_a = "auto", py::call_guard<py::gil_scoped_release>());
+      "rigid_tolerance"_a = 1e-10, "solver"_a = "auto", "max_frequency_hz"_a = py::none(),
+      py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "to_modal",
@@ -145,7 +169,28 @@ void register_modal(py::module_& m) {
       .def_readonly("factorization", &SparseSolveReport::factorization)
       .def_readonly("max_residual", &SparseSolveReport::max_residual)
       .def_readonly("max_orthogonality_error", &SparseSolveReport::max_orthogonality_error)
-      .def_readonly("log", &SparseSolveReport::log);
+      .def_readonly("log", &SparseSolveReport::log)
+      .def(py::pickle(
+          [](const SparseSolveReport& r) {
+            return py::make_tuple(r.sturm_count, r.found, r.attempts, r.ncv, r.shifts,
+                                  r.factorizations, r.factorization, r.max_residual,
+                                  r.max_orthogonality_error, r.log);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 10) throw std::runtime_error("SparseSolveReport: invalid pickle state");
+            SparseSolveReport r;
+            r.sturm_count = t[0].cast<Eigen::Index>();
+            r.found = t[1].cast<Eigen::Index>();
+            r.attempts = t[2].cast<int>();
+            r.ncv = t[3].cast<Eigen::Index>();
+            r.shifts = t[4].cast<std::vector<double>>();
+            r.factorizations = t[5].cast<int>();
+            r.factorization = t[6].cast<std::string>();
+            r.max_residual = t[7].cast<double>();
+            r.max_orthogonality_error = t[8].cast<double>();
+            r.log = t[9].cast<std::string>();
+            return r;
+          }));
 
   py::class_<SparseModes>(m, "SparseModes",
                           "A band of mass-normalised modes of a sparse model (C++ object).")
@@ -162,12 +207,24 @@ void register_modal(py::module_& m) {
       .def_property_readonly("mass", &SparseModes::mass)
       .def_property_readonly("stiffness", &SparseModes::stiffness)
       .def_property_readonly("frequency_hz", &SparseModes::frequency_hz)
-      .def("receptance", &SparseModes::receptance, "dof_out"_a, "dof_in"_a, "f_hz"_a, "zeta"_a,
+      .def("receptance", &SparseModes::receptance, "f_hz"_a, "dof_out"_a, "dof_in"_a, "damping"_a,
            py::call_guard<py::gil_scoped_release>())
       .def("to_physical", &SparseModes::to_physical, "y"_a,
            py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("count", &SparseModes::count)
-      .def_property_readonly("dof", &SparseModes::dof);
+      .def_property_readonly("dof", &SparseModes::dof)
+      .def(py::pickle(
+          [](const SparseModes& md) {
+            return py::make_tuple(md.omega(), md.shapes(), md.is_rigid(), md.residuals(),
+                                  md.report(), md.mass(), md.stiffness());
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 7) throw std::runtime_error("SparseModes: invalid pickle state");
+            return SparseModes(t[0].cast<VectorXd>(), t[1].cast<MatrixXd>(),
+                               t[2].cast<Rigid>(), t[3].cast<VectorXd>(),
+                               t[4].cast<SparseSolveReport>(), t[5].cast<SparseMatrix>(),
+                               t[6].cast<SparseMatrix>());
+          }));
 
   m.def(
       "solve_band_modes",
@@ -175,10 +232,12 @@ void register_modal(py::module_& m) {
          std::optional<double> max_omega, Eigen::Index ncv, double tolerance,
          int max_iterations, int max_attempts, std::optional<double> shift,
          double rigid_tolerance, std::optional<Eigen::VectorXd> start_vector, int slices,
-         const std::string& factorization) {
+         const std::string& factorization, std::optional<double> max_frequency_hz,
+         const std::string& sturm_factorization, Eigen::Index block_size) {
         modalcpp::SparseModeOptions o;
         o.count = count;
         o.max_omega = max_omega;
+        o.max_frequency_hz = max_frequency_hz;
         o.ncv = ncv;
         o.tolerance = tolerance;
         o.max_iterations = max_iterations;
@@ -188,14 +247,23 @@ void register_modal(py::module_& m) {
         o.start_vector = std::move(start_vector);
         o.slices = slices;
         o.factorization = modalcpp::sparse_factorization_from_string(factorization);
+        o.sturm_factorization = modalcpp::sturm_factorization_from_string(sturm_factorization);
+        o.block_size = block_size;
         return modalcpp::solve_band_modes(M, K, o);
       },
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(), "ncv"_a = 0,
       "tolerance"_a = 1e-12, "max_iterations"_a = 1000, "max_attempts"_a = 4,
       "shift"_a = py::none(), "rigid_tolerance"_a = 1e-10, "start_vector"_a = py::none(),
-      "slices"_a = 0, "factorization"_a = "auto", py::call_guard<py::gil_scoped_release>());
-  m.def("count_eigenvalues_below", &modalcpp::count_eigenvalues_below, "M"_a, "K"_a,
-        "lam"_a, py::call_guard<py::gil_scoped_release>());
+      "slices"_a = 0, "factorization"_a = "auto", "max_frequency_hz"_a = py::none(),
+      "sturm_factorization"_a = "auto", "block_size"_a = 0, py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "count_eigenvalues_below",
+      [](const SparseMatrix& M, const SparseMatrix& K, double lam, const std::string& how) {
+        return modalcpp::count_eigenvalues_below(
+            M, K, lam, modalcpp::sturm_factorization_from_string(how));
+      },
+      "M"_a, "K"_a, "lam"_a, "sturm_factorization"_a = "auto",
+      py::call_guard<py::gil_scoped_release>());
 
   m.def(
       "sparse_to_modal",
@@ -214,6 +282,27 @@ void register_modal(py::module_& m) {
       py::overload_cast<const SparseModes&, const Eigen::Ref<const Eigen::VectorXd>&,
                         const Eigen::Ref<const Eigen::VectorXd>&>(&modalcpp::stiffness_distance),
       "modes"_a, "x"_a, "y"_a, py::call_guard<py::gil_scoped_release>());
+
+  using modalcpp::BandLimit;
+  py::class_<BandLimit>(m, "BandLimit",
+                        "The top of a band of modes, in rad/s or Hz (C++ object).")
+      .def_static("max_omega", &BandLimit::max_omega, "omega"_a)
+      .def_static("max_frequency_hz", &BandLimit::max_frequency_hz, "f_hz"_a)
+      .def_property_readonly("omega", &BandLimit::omega)
+      .def_property_readonly("frequency_hz", &BandLimit::frequency_hz)
+      .def_property_readonly("name", &BandLimit::name)
+      .def_property_readonly("value", &BandLimit::value)
+      .def(py::pickle(
+          [](const BandLimit& b) { return py::make_tuple(std::string(b.name()), b.value()); },
+          [](const py::tuple& t) {
+            if (t.size() != 2) throw std::runtime_error("BandLimit: invalid pickle state");
+            return t[0].cast<std::string>() == "max_omega"
+                       ? BandLimit::max_omega(t[1].cast<double>())
+                       : BandLimit::max_frequency_hz(t[1].cast<double>());
+          }))
+      .def("__repr__", [](const BandLimit& b) {
+        return std::string("BandLimit.") + b.name() + "(" + std::to_string(b.value()) + ")";
+      });
 }
 
 }  // namespace modalcpp_bindings

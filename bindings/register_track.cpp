@@ -5,11 +5,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "bindings.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/track.hpp"
+#include "modalcpp/track/decay_rate.hpp"
 #include "modalcpp/track/discrete_support_track.hpp"
 #include "modalcpp/track/modal_track.hpp"
 #include "modalcpp/track/rail_beam.hpp"
@@ -31,13 +34,73 @@ modalcpp::BeamTheory theory_from_string(const std::string& s) {
 }
 }  // namespace
 
+namespace {
+// Track decay rates and transfer receptances (track/decay_rate.hpp).
+modalcpp::TrackLossFactors loss_factors(std::optional<double> rail, std::optional<double> pad,
+                                        std::optional<double> ballast) {
+  modalcpp::TrackLossFactors l;
+  l.rail = rail;
+  l.pad = pad;
+  l.ballast = ballast;
+  return l;
+}
+
+void register_track_decay(py::module_& m) {
+  using modalcpp::DiscreteSupportTrack;
+  auto release = [] { return py::call_guard<py::gil_scoped_release>(); };
+  m.def("en15461_positions", &modalcpp::en15461_positions, "spacing"_a = 0.6);
+  m.def("en15461_decay_rate", &modalcpp::en15461_decay_rate, "distances"_a, "responses"_a);
+  m.def(
+      "discrete_track_receptance",
+      [](const DiscreteSupportTrack& t, const VectorXd& f, const VectorXd& x, double x_force,
+         std::optional<double> rail, std::optional<double> pad, std::optional<double> ballast) {
+        return modalcpp::discrete_track_receptance(t, f, x, x_force,
+                                                   loss_factors(rail, pad, ballast));
+      },
+      "track"_a, "f_hz"_a, "x"_a, "x_force"_a, "rail_loss_factor"_a = py::none(),
+      "pad_loss_factor"_a = py::none(), "ballast_loss_factor"_a = py::none(), release());
+  m.def(
+      "discrete_track_decay_rate",
+      [](const DiscreteSupportTrack& t, const VectorXd& f, std::optional<double> origin,
+         std::optional<double> rail, std::optional<double> pad, std::optional<double> ballast) {
+        return modalcpp::discrete_track_decay_rate(t, f, origin, loss_factors(rail, pad, ballast));
+      },
+      "track"_a, "f_hz"_a, "origin"_a = py::none(), "rail_loss_factor"_a = py::none(),
+      "pad_loss_factor"_a = py::none(), "ballast_loss_factor"_a = py::none(), release());
+  m.def(
+      "continuous_rail_decay_rate",
+      [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,
+         const VectorXd& f, const std::string& theory, bool near_field) {
+        return modalcpp::continuous_rail_decay_rate(r, s, f, theory_from_string(theory),
+                                                    near_field);
+      },
+      "rail"_a, "support"_a, "f_hz"_a, "theory"_a, "near_field"_a = true);
+  m.def(
+      "continuous_rail_receptance",
+      [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,
+         const VectorXd& f, const VectorXd& x, const std::string& theory) {
+        return modalcpp::continuous_rail_receptance(r, s, f, x, theory_from_string(theory));
+      },
+      "rail"_a, "support"_a, "f_hz"_a, "x"_a, "theory"_a);
+  m.def(
+      "continuous_rail_wave_exponents",
+      [](const modalcpp::RailProperties& r, const modalcpp::SupportProperties& s,
+         const VectorXd& f, const std::string& theory) {
+        return modalcpp::continuous_rail_wave_exponents(r, s, f, theory_from_string(theory));
+      },
+      "rail"_a, "support"_a, "f_hz"_a, "theory"_a);
+}
+}  // namespace
+
 void register_track(py::module_& m) {
   using modalcpp::TrackStateSpace;
   py::class_<TrackStateSpace>(m, "TrackStateSpace")
       .def_readonly("A", &TrackStateSpace::A)
       .def_readonly("B", &TrackStateSpace::B)
       .def_readonly("C", &TrackStateSpace::C)
-      .def_property_readonly("size", &TrackStateSpace::size);
+      .def_property_readonly("size", &TrackStateSpace::size)
+      .def(pickle_members<TrackStateSpace>("TrackStateSpace", &TrackStateSpace::A,
+                                           &TrackStateSpace::B, &TrackStateSpace::C));
 
   using modalcpp::Track;
   py::class_<Track>(m, "Track")
@@ -67,7 +130,18 @@ void register_track(py::module_& m) {
       .def_readonly("rms_error_db", &TwoLayerTrack::FitResult::rms_error_db)
       .def_readonly("max_error_db", &TwoLayerTrack::FitResult::max_error_db)
       .def_readonly("rms_phase_error", &TwoLayerTrack::FitResult::rms_phase_error)
-      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations);
+      .def_readonly("iterations", &TwoLayerTrack::FitResult::iterations)
+      .def(py::pickle(
+          [](const TwoLayerTrack::FitResult& r) {
+            return py::make_tuple(r.track, r.rms_error_db, r.max_error_db, r.rms_phase_error,
+                                  r.iterations);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5) throw std::runtime_error("FitResult: invalid pickle state");
+            return TwoLayerTrack::FitResult{t[0].cast<TwoLayerTrack>(), t[1].cast<double>(),
+                                            t[2].cast<double>(), t[3].cast<double>(),
+                                            t[4].cast<int>()};
+          }));
 
   two.def(py::init<double, double, double, double, double, double>(), "rail_mass"_a,
           "pad_stiffness"_a, "pad_damping"_a, "sleeper_mass"_a, "ballast_stiffness"_a,
@@ -79,6 +153,16 @@ void register_track(py::module_& m) {
       .def_readonly("ballast_stiffness", &TwoLayerTrack::ballast_stiffness)
       .def_readonly("ballast_damping", &TwoLayerTrack::ballast_damping)
       .def("equivalent", &TwoLayerTrack::equivalent)
+      .def(py::pickle(
+          [](const TwoLayerTrack& tr) {
+            return py::make_tuple(tr.rail_mass, tr.pad_stiffness, tr.pad_damping,
+                                  tr.sleeper_mass, tr.ballast_stiffness, tr.ballast_damping);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 6) throw std::runtime_error("TwoLayerTrack: invalid pickle state");
+            return TwoLayerTrack(t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                                 t[3].cast<double>(), t[4].cast<double>(), t[5].cast<double>());
+          }))
       .def_static("uic60_medium", &TwoLayerTrack::uic60_medium)
       .def_static("fit_receptance",
                   py::overload_cast<const VectorXd&, const Eigen::VectorXcd&>(&TwoLayerTrack::fit),
@@ -172,7 +256,9 @@ void register_track(py::module_& m) {
            "x"_a)
       .def("kinks", &ModalTrack::kinks, "x0"_a, "x1"_a)
       .def("state_space_at", &ModalTrack::state_space_at, "x"_a)
-      .def("receptance_at_array", &ModalTrack::receptance_at, "x"_a, "f_hz"_a, release())
+      .def("receptance_array",
+           py::overload_cast<const Eigen::VectorXd&, double>(&ModalTrack::receptance, py::const_),
+           "f_hz"_a, "x"_a, release())
       .def("static_state_at", &ModalTrack::static_state_at, "x"_a, "load"_a)
       .def_property_readonly("has_residual_flexibility", &ModalTrack::has_residual_flexibility)
       .def_property_readonly("residual_band", &ModalTrack::residual_band)
@@ -196,8 +282,10 @@ void register_track(py::module_& m) {
   py::class_<DiscreteSupportTrack>(m, "DiscreteSupportTrack")
       .def(py::init<modalcpp::RailProperties, modalcpp::SupportProperties, int, int>(), "rail"_a,
            "support"_a, "bays"_a = 60, "elements_per_bay"_a = 48)
-      .def_static("elements_per_bay_for", &DiscreteSupportTrack::elements_per_bay_for,
-                  "max_frequency_hz"_a,
+      .def_static("elements_per_bay_for",
+                  py::overload_cast<modalcpp::BandLimit, const modalcpp::RailProperties&,
+                                    double>(&DiscreteSupportTrack::elements_per_bay_for),
+                  "band"_a,
                   py::arg_v("rail", modalcpp::RailProperties::uic60(), "RailProperties.uic60()"),
                   "spacing"_a = 0.6)
       .def_property_readonly("rail", &DiscreteSupportTrack::rail)
@@ -222,22 +310,19 @@ void register_track(py::module_& m) {
       .def("load_vector", &DiscreteSupportTrack::load_vector, "x"_a)
       .def("static_deflection", &DiscreteSupportTrack::static_deflection, "x"_a, "load"_a,
            release())
-      .def("receptance_array", &DiscreteSupportTrack::receptance, "x"_a, "f_hz"_a, release())
+      .def("receptance_array", &DiscreteSupportTrack::receptance, "f_hz"_a, "x"_a, release())
       .def("modal_track",
-           py::overload_cast<double, double, bool>(&DiscreteSupportTrack::modal_track,
-                                                   py::const_),
-           "max_frequency_hz"_a, "excitation_origin"_a, "residual_flexibility"_a = true,
-           release())
+           py::overload_cast<modalcpp::BandLimit, double, bool>(
+               &DiscreteSupportTrack::modal_track, py::const_),
+           "band"_a, "excitation_origin"_a, "include_residual"_a = true, release())
       .def("residual_band", &DiscreteSupportTrack::residual_band, "omega"_a, "shapes"_a,
            release())
       .def("static_flexibility", &DiscreteSupportTrack::static_flexibility, "x"_a, release())
-      .def("modal_track",
-           py::overload_cast<double>(&DiscreteSupportTrack::modal_track, py::const_),
-           "max_frequency_hz"_a, release())
       .def("describe", &DiscreteSupportTrack::describe);
 
   m.def("pinned_pinned_frequency_hz", &modalcpp::pinned_pinned_frequency_hz, "rail"_a,
         "spacing"_a);
+  register_track_decay(m);
 }
 
 }  // namespace modalcpp_bindings

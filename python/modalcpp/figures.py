@@ -46,12 +46,13 @@ def three_dof_figure(study: dict, path: str | pathlib.Path, title: str) -> pathl
     return save(fig, path)
 
 
-def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
-    """The paper's Fig. 5: magnitude of the radial point receptance at the contact point."""
+def wheel_receptance_figure(wheel, path, max_frequency_hz: float = 5000.0) -> pathlib.Path:
+    """The paper's Fig. 5: magnitude of the radial point receptance at the contact point,
+    10 Hz to ``max_frequency_hz`` (Hz)."""
     import numpy as np
 
     plt = _pyplot()
-    f = np.linspace(10.0, f_max, 4000)
+    f = np.linspace(10.0, max_frequency_hz, 4000)
     h = np.abs(wheel.receptance(f))
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.semilogy(f, h, color="k", lw=1)
@@ -61,7 +62,7 @@ def wheel_receptance_figure(wheel, path, f_max: float = 5000.0) -> pathlib.Path:
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("|receptance| (m/N)")
     ax.set_title("Radial point receptance of the representative wheel at the contact point")
-    ax.set_xlim(0, f_max)
+    ax.set_xlim(0, max_frequency_hz)
     ax.grid(alpha=0.3, which="both")
     return save(fig, path)
 
@@ -83,7 +84,7 @@ def joint_trajectory_figure(joint, path, wheel_radius: float = 0.46) -> pathlib.
     ax.set_ylabel("vertical position (mm, up)")
     ax.set_title(f"{joint.shape} dipped joint, total angle {joint.total_angle * 1e3:g} mrad, "
                  f"half-length {L:g} m, R = {wheel_radius:g} m")
-    ax.legend(fontsize=8)
+    ax.legend(loc="upper right", fontsize=8)
     ax.grid(alpha=0.3)
     return save(fig, path)
 
@@ -123,9 +124,9 @@ def discrete_track_receptance_figure(track, modal, path, reference=None) -> path
     above = mid + 0.5 * track.spacing
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for x, label, color in ((mid, "mid-span", "C3"), (above, "above a sleeper", "C0")):
-        ax.semilogy(f, np.abs(track.receptance(x, f)), color=color, lw=1.2,
+        ax.semilogy(f, np.abs(track.receptance(f, x=x)), color=color, lw=1.2,
                     label=f"{label}: FE, direct")
-        ax.semilogy(f, np.abs(modal.receptance_at(x, f)), color=color, lw=0.8, ls="--",
+        ax.semilogy(f, np.abs(modal.receptance(f, x=x)), color=color, lw=0.8, ls="--",
                     label=f"{label}: {modal.mode_count} modes")
     if reference is not None:
         ax.semilogy(f, np.abs(reference.receptance(f)), color="0.5", lw=0.8, ls=":",
@@ -136,7 +137,7 @@ def discrete_track_receptance_figure(track, modal, path, reference=None) -> path
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("|receptance| (m/N)")
     ax.set_title(f"UIC60 on discrete supports at {track.spacing:g} m ({track.bays} bays)")
-    ax.legend(fontsize=7)
+    ax.legend(loc="upper right", fontsize=7)
     ax.grid(alpha=0.3, which="both")
     return save(fig, path)
 
@@ -155,11 +156,11 @@ def sleeper_passing_figure(runs: dict, spacing: float, path) -> pathlib.Path:
     a1.set_xlabel("time (ms)")
     a1.set_ylabel("contact force (kN)")
     a1.set_title("Level rail on discrete supports: sleeper-passing excitation", fontsize=10)
-    a1.legend(fontsize=8)
+    a1.legend(loc="upper right", fontsize=8)
     a1.grid(alpha=0.3)
     a2.set_xlabel("frequency (Hz); dotted: V / d")
     a2.set_ylabel("force amplitude (N)")
-    a2.legend(fontsize=8)
+    a2.legend(loc="upper right", fontsize=8)
     a2.grid(alpha=0.3, which="both")
     return save(fig, path)
 
@@ -179,7 +180,7 @@ def bogie_figure(pair, single, spacing: float, path) -> pathlib.Path:
     a1.set_ylabel("contact force (kN)")
     a1.set_title(f"Bogie, wheels {spacing:g} m apart, dipped joint on the discrete track",
                  fontsize=10)
-    a1.legend(fontsize=8)
+    a1.legend(loc="upper right", fontsize=8)
     a1.grid(alpha=0.3)
     a2.plot(t, (pair.contact_force[1] - single.contact_force) / 1e3, color="C3", lw=0.8)
     a2.set_xlabel("time (ms)")
@@ -210,6 +211,38 @@ def sweep_figure(table, x: str, by: str | None, path, labels: dict[str, str]) ->
         title += f" (largest over {', '.join(swept)})"
     ax.set_title(title)
     if by is not None:
-        ax.legend(title=labels.get(by, by), fontsize=8)
+        ax.legend(loc="upper left", title=labels.get(by, by), fontsize=8)
     ax.grid(True, alpha=0.3)
+    return save(fig, path)
+
+
+def impact_noise_figure(roughness: dict, limit, power, path) -> pathlib.Path:
+    """Impact and rolling noise of the default case: the equivalent roughness of a dipped
+    joint at several speeds (``roughness``: km/h -> a RoughnessSpectrum, dB re 1 um) against
+    the ISO 3095 limit (``limit``: wavelengths m, levels dB), and the rail and wheel sound
+    power spectra (``power``: label -> a SoundPower)."""
+    import numpy as np
+
+    plt = _pyplot()
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.8))
+    for i, (kmh, r) in enumerate(roughness.items()):
+        a1.semilogx(np.asarray(r.wavelength) * 1e3, r.level_db, "o-", ms=3, color=f"C{i}",
+                    label=f"{kmh:g} km/h")
+    lam, lev = limit
+    a1.semilogx(np.asarray(lam) * 1e3, lev, "k--", label="ISO 3095:2013 limit")
+    a1.invert_xaxis()
+    a1.set_xlabel("wavelength (mm)")
+    a1.set_ylabel("equivalent roughness (dB re 1 um, per 100 m)")
+    a1.set_title("20 mrad dipped joint: equivalent roughness", fontsize=10)
+    a1.legend(fontsize=8, loc="lower left")
+    a1.grid(alpha=0.3, which="both")
+    for i, (label, p) in enumerate(power.items()):
+        f = p.bands.nominal_hz
+        a2.semilogx(f, p.rail_db, "-", color=f"C{i}", label=f"rail, {label} ({p.rail_total_dba:.1f} dB(A))")
+        a2.semilogx(f, p.wheel_db, "--", color=f"C{i}", label=f"wheel, {label} ({p.wheel_total_dba:.1f} dB(A))")
+    a2.set_xlabel("frequency (Hz, one-third-octave bands)")
+    a2.set_ylabel("sound power (dB re 1e-12 W)")
+    a2.set_title("Default case, 120 km/h: sound power of rail and wheel", fontsize=10)
+    a2.legend(fontsize=7, loc="lower center")
+    a2.grid(alpha=0.3, which="both")
     return save(fig, path)

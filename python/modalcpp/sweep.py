@@ -7,7 +7,6 @@ from __future__ import annotations
 import concurrent.futures
 import dataclasses
 import functools
-import inspect
 import itertools
 import math
 import numbers
@@ -15,14 +14,15 @@ import pickle
 import sys
 import time
 import uuid
+import warnings
 from typing import Callable, Iterator, Literal
 
 import numpy as np
 
 from . import _core
-from .cases import ImpactCase
-from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
-from .study_store import StudyStore, jsonable
+from .cases import RENAMED_FIELDS, ImpactCase
+from .impact import ImpactModel, ImpactResult, MultiWheelResult, check_simulate_options
+from .study_store import StoreWarning, StudyStore, jsonable
 
 #: Cut-off (Hz) of the low-pass filter behind the ``p2_force`` metric.
 P2_CUTOFF_HZ = 100.0
@@ -48,8 +48,6 @@ MULTI_WHEEL_METRICS = {
 DASK_RETRIES = 2
 
 _RESULT_COLUMNS = ("status", "error", "wall_time")
-_SIMULATE_OPTIONS = tuple(p for p in inspect.signature(ImpactModel.simulate).parameters
-                          if p not in ("self", "t_end", "method"))
 
 
 def default_metrics(result: ImpactResult | MultiWheelResult) -> dict[str, float]:
@@ -92,7 +90,7 @@ class _Study:
         else:
             model = self.factory(**params)
             end = self.t_end
-        if not isinstance(model, (ImpactModel, MultiWheelImpactModel)):
+        if not isinstance(model, ImpactModel):
             raise TypeError(f"factory: returned a {type(model).__name__}, not an ImpactModel")
         return model, (end(**params) if callable(end) else end)
 
@@ -120,33 +118,33 @@ def longest_first(study: _Study, cases: list[dict], todo: list[int]) -> list[int
     return sorted(todo, key=lambda i: -study.simulated_time(cases[i]))
 
 
+def metric_value(name: str, value) -> float:
+    """A user metric's return value as a float: a real number (``int``, ``float``, a numpy
+    integer or floating scalar, or a 0-d array of one), else TypeError naming the metric.
+    Booleans and strings are refused (``True`` is not 1.0, ``'1.5'`` is not 1.5)."""
+    scalar = value[()] if isinstance(value, np.ndarray) and value.ndim == 0 else value
+    if isinstance(scalar, (bool, np.bool_)) or not isinstance(scalar, numbers.Real):
+        raise TypeError(f"metrics: {name!r} returned {type(value).__name__} {value!r:.60}; a "
+                        "metric must return a real number (int, float or a numpy real scalar)")
+    return float(scalar)
+
+
 def run_case(study: _Study, params: dict) -> dict:
     """One case: build, simulate, measure. A case that raises is recorded as failed (never
-    raised): ``{"metrics", "status", "error", "wall_time"}``."""
+    raised): ``{"metrics", "status", "error", "wall_time"}``. A metric that returns
+    anything but a real number fails its case (:func:`metric_value`)."""
     t0 = time.perf_counter()
     try:
         model, end = study.model_and_end(params)
         result = model.simulate(end, study.method, **study.options)
         values = default_metrics(result)
         for name, fn in study.metrics.items():
-            values[name] = _metric_value(name, fn(result))
+            values[name] = metric_value(name, fn(result))
         status, error = "ok", ""
     except Exception as e:  # noqa: BLE001 - every case error is data
         values, status, error = {}, "failed", f"{type(e).__name__}: {e}"
     return {"metrics": values, "status": status, "error": error,
             "wall_time": time.perf_counter() - t0}
-
-
-def _metric_value(name: str, value) -> float:
-    """A metric's value as a float: a real number (Python or numpy), not a string or a bool
-    that ``float`` would silently turn into one."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (numbers.Real, np.ndarray)):
-        raise TypeError(f"metrics: {name!r} returned {type(value).__name__} {value!r}, not a "
-                        "number; return a float")
-    if isinstance(value, np.ndarray) and (value.ndim != 0 or value.dtype.kind not in "iuf"):
-        raise TypeError(f"metrics: {name!r} returned an array of shape {value.shape} and dtype "
-                        f"{value.dtype}, not a number; return a float")
-    return float(value)
 
 
 def _lost(e: BaseException) -> dict:
@@ -160,6 +158,9 @@ def _lost(e: BaseException) -> dict:
 def _cases(grid) -> tuple[list[dict], list[str]]:
     """The cases of ``grid`` and the parameter names (in first-seen order)."""
     if isinstance(grid, dict):
+        if not grid:
+            raise ValueError("grid: an empty dict varies nothing; give name -> values, or "
+                             "[{}] for one case of the factory's defaults")
         names = list(grid)
         values = []
         for k in names:
@@ -204,6 +205,10 @@ def _check(factory, params: list[str], t_end, method: str, metrics, options: dic
     if isinstance(factory, ImpactCase):
         fields = {f.name for f in dataclasses.fields(ImpactCase)}
         unknown = [p for p in params if p not in fields]
+        for p in unknown:
+            if p in RENAMED_FIELDS:
+                raise TypeError(f"grid: {p}: renamed to {RENAMED_FIELDS[p]} (all of a case's "
+                                "lengths are in mm)")
         if unknown:
             raise ValueError(f"grid: {', '.join(map(repr, unknown))} not a field of ImpactCase "
                              f"(fields: {', '.join(sorted(fields))})")
@@ -220,12 +225,9 @@ def _check(factory, params: list[str], t_end, method: str, metrics, options: dic
                             f"{type(t_end).__name__}")
         if not (math.isfinite(t_end) and t_end > 0):
             raise ValueError(f"t_end: must be positive and finite, got {t_end}")
-    if method not in ("rk4", "cvode"):
-        raise ValueError(f"method: must be 'rk4' or 'cvode', got {method!r}")
-    unknown = [k for k in options if k not in _SIMULATE_OPTIONS]
-    if unknown:
-        raise TypeError(f"simulate_options: unknown option {', '.join(map(repr, unknown))}; "
-                        f"ImpactModel.simulate takes {', '.join(_SIMULATE_OPTIONS)}")
+    # The options are checked once here as simulate checks them (names, method, types;
+    # the same for one wheel and several), so that a bad one fails before any case runs.
+    check_simulate_options(method, options)
     metrics = {} if metrics is None else dict(metrics)
     reserved = set(DEFAULT_METRICS) | set(MULTI_WHEEL_METRICS) | set(_RESULT_COLUMNS) | set(params)
     for name, fn in metrics.items():
@@ -323,9 +325,9 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         parameters override.
     grid : a dict ``name -> sequence`` (the Cartesian product, row-major in the dict's
         order: the last name varies fastest) or a list of dicts (explicit cases, e.g.
-        Monte Carlo samples). The empty dict ``{}`` is the Cartesian product of no axes:
-        one case, the factory's defaults; an axis with no values (or ``[]``) an empty
-        study.
+        Monte Carlo samples). An empty dict is refused (ValueError: it varies nothing);
+        ``[{}]`` is one case of the factory's defaults, a name with no values gives no
+        cases (an empty table).
     t_end : seconds, a callable ``t_end(**params)``, or None with an ImpactCase factory
         (each case's own ``duration()``).
     method, simulate_options : passed to :meth:`ImpactModel.simulate` (``dt``,
@@ -337,23 +339,32 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         ``dask.distributed.Client``. Dask reschedules the cases of a lost worker and runs
         a failed task again up to :data:`DASK_RETRIES` times; a process pool cannot
         survive a killed worker, whose cases are then recorded as failed.
-    store : a directory. Each finished case is written there atomically as it finishes;
-        a later call with the same store, factory, grid, t_end, method, options and
-        metrics computes only the missing cases (and those whose worker was lost). A
-        store of another study is refused (ValueError). Functions are known by their
-        qualified names: after changing what a factory does, use a new store.
+    store : a directory (created if missing; a path naming a file is refused, ValueError).
+        Each finished case is written there atomically as it finishes; a later call with
+        the same store, factory, grid, t_end, method, options and metrics computes only
+        the missing cases (and those whose worker was lost). A store of another study is
+        refused (ValueError), also when two processes create it at once. Every case file
+        carries the study's fingerprint, its case key and a checksum, and is checked when
+        read: a file that does not belong to this study, or was edited or corrupted, is
+        not used; its case is computed again, with a :class:`~modalcpp.StoreWarning`
+        naming the files. A result that cannot be written (a read-only store) is still in
+        the table, with a StoreWarning. Functions are known by their qualified names:
+        after changing what a factory does, use a new store.
     progress : a tqdm bar on stderr (done/total, failures, time left); silent if False.
     metrics : ``name -> callable(ImpactResult) -> float``, added to
         :data:`DEFAULT_METRICS` (``peak_force`` N, ``peak_time`` s, ``min_force`` N,
-        ``contact_loss_time`` s, ``p2_force`` N). A metric must return a real number (a
-        string or a bool fails its case with a TypeError naming the metric).
+        ``contact_loss_time`` s, ``p2_force`` N). A metric must return a real number
+        (``int``, ``float``, a numpy real scalar); a bool, a string or anything else fails
+        its case with a ``TypeError: metrics: ...`` message in ``error``.
 
     Returns a pandas DataFrame, one row per case in grid order: the parameters, the
     metrics (NaN for a failed case), ``status`` ("ok" or "failed"), ``error`` ("Type:
     message" of a failed case, else "") and ``wall_time`` (s, the case's own time in its
     worker). ``df.attrs["computed"]`` is the number of cases this call computed (the rest
-    came from the store). A case that raises never stops the study. The numbers do not
-    depend on the executor (the integrators are deterministic).
+    came from the store), ``df.attrs["invalid"]`` the number of case files in the store
+    that were not used (see ``store``) and ``df.attrs["unsaved"]`` the number of results
+    that could not be written to it. A case that raises never stops the study. The
+    numbers do not depend on the executor (the integrators are deterministic).
     """
     import pandas as pd
     from tqdm import tqdm
@@ -372,18 +383,24 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
                             f"metrics (module-level functions or an ImpactCase): {e}") from None
 
     records: dict[int, dict] = {}
+    rejected: list = []
     st = None
     if store is not None:
+        grid_json = [jsonable(c, "grid") for c in cases]
         st = StudyStore(store, {
             "modalcpp_version": _core.__version__,
             "factory": _describe(factory),
-            "grid": [jsonable(c, "grid") for c in cases],
+            "grid": grid_json,
             "t_end": _describe(t_end),
             "method": method,
             "simulate_options": jsonable(options, "simulate_options"),
             "metrics": {k: _describe(v) for k, v in metrics.items()},
-        })
-        records = st.load()
+        }, metrics=(*DEFAULT_METRICS, *metrics), optional_metrics=tuple(MULTI_WHEEL_METRICS))
+        records, rejected = st.load(grid_json)
+        if rejected:
+            warnings.warn(StoreWarning(
+                f"store: {len(rejected)} case file(s) in {st.cases_dir} not used (the cases of "
+                f"this grid among them are computed again): {st.problems_text(rejected)}"), stacklevel=2)
     todo = [i for i in range(len(cases)) if i not in records]
 
     failed = sum(r["status"] != "ok" for r in records.values())
@@ -395,12 +412,17 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
             keep = record.pop("stored", True)
             records[i] = record
             if st is not None and keep:
-                st.save(i, record)
+                st.save(i, grid_json[i], record)
             failed += record["status"] != "ok"
             bar.set_postfix(failed=failed, refresh=False)
             bar.update(1)
     finally:
         bar.close()
+    if st is not None and st.unsaved:
+        warnings.warn(StoreWarning(
+            f"store: {len(st.unsaved)} result(s) could not be written to {st.path} "
+            f"({st.unsaved[0][1]}); they are in the returned table only, and a later run "
+            "computes them again"), stacklevel=2)
 
     multi = [m for m in MULTI_WHEEL_METRICS
              if any(m in r.get("metrics", {}) for r in records.values())]
@@ -413,4 +435,6 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
                      "status": r["status"], "error": r["error"], "wall_time": r["wall_time"]})
     df = pd.DataFrame(rows, columns=[*params, *names, *_RESULT_COLUMNS])
     df.attrs["computed"] = len(todo)
+    df.attrs["invalid"] = len(rejected)
+    df.attrs["unsaved"] = 0 if st is None else len(st.unsaved)
     return df

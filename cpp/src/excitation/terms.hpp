@@ -59,10 +59,6 @@ class PiecewiseTerm final : public ExcitationTerm {
   double eval(double x, std::size_t& hint, double& slope) const override;
   void append_breakpoints(std::vector<double>& out) const override;
 
-  std::size_t piece_count() const { return pieces_.size(); }
-  double x_begin() const { return origin_ + starts_.front(); }
-  double x_end() const { return origin_ + starts_.back(); }
-
  private:
   std::size_t locate(double x) const;  // i with starts_[i] <= x < starts_[i + 1]
 

@@ -167,7 +167,10 @@ TEST(FeWheelLattice, PtMOfTheStaticDeformationIsStaticDeformationModal) {
 // is what the static solve less the band's modes must equal.
 TEST(FeWheelLattice, ResidualFlexibilityIsTheModeSumAboveTheBand) {
   const Fixture& f = fixture();
-  const FeWheel::ResidualFlexibility r = f.wheel.residual_flexibility_of();
+  struct {
+    double contact, load, static_contact;
+  } const r{f.wheel.residual_flexibility(), f.wheel.load_residual_flexibility(),
+            f.wheel.static_flexibility()};
   const MatrixXd& P = f.dense.shapes();
   double cc = 0.0, cl = 0.0, all_cc = 0.0;
   for (Index k = 3; k < P.cols(); ++k) {
@@ -191,7 +194,11 @@ TEST(FeWheelLattice, ResidualFlexibilityIsTheModeSumAboveTheBand) {
   const FeWheel off(f.wheel.modes(), f.L.contact, f.L.hub, {}, VectorXd::Constant(1, 1e-3),
                     false);
   EXPECT_FALSE(off.modal_wheel().has_residual_flexibility());
-  EXPECT_FALSE(off.residual_flexibility());
+  EXPECT_FALSE(off.include_residual());
+  EXPECT_TRUE(f.wheel.include_residual());
+  // The FE model's values do not depend on the switch.
+  EXPECT_EQ(off.residual_flexibility(), r.contact);
+  EXPECT_EQ(off.load_residual_flexibility(), r.load);
   const VectorXd fz = VectorXd::LinSpaced(5, 10.0, 4000.0);
   const Eigen::VectorXcd h_on = mw.receptance(fz), h_off = off.modal_wheel().receptance(fz);
   for (Index i = 0; i < fz.size(); ++i) {
@@ -329,6 +336,13 @@ TEST(FeWheelLattice, BadInputIsRefused) {
   EXPECT_INVALID(FeWheel(modes, f.L.contact, f.L.hub, {}, VectorXd::Constant(1, -1.0)),
                  "damping");
   EXPECT_INVALID(FeWheel(f.L.M, f.L.K, f.L.contact, f.L.hub, {}, 0.0), "max_frequency_hz");
+  EXPECT_INVALID(FeWheel(f.L.M, f.L.K, f.L.contact, f.L.hub, {}, BandLimit::max_omega(-1.0)),
+                 "max_omega");
+  // The band in rad/s selects the same modes as in Hz.
+  const FeWheel by_omega(f.L.M, f.L.K, f.L.contact, f.L.hub, {},
+                         BandLimit::max_omega(kTwoPi * f.f_max), VectorXd::Constant(1, 1e-3));
+  EXPECT_EQ(by_omega.modes().omega(), f.wheel.modes().omega());
+  EXPECT_EQ(by_omega.residual_flexibility(), f.wheel.residual_flexibility());
   EXPECT_INVALID(FeWheel(f.L.M, f.L.K, 2 * n, f.L.hub), "contact_dof");
   EXPECT_INVALID(fe_initial_method_from_string("nope"), "method");
   EXPECT_EQ(fe_initial_method_from_string("least_squares"), FeInitialMethod::least_squares);

@@ -1,6 +1,6 @@
 #pragma once
 // A band of modes of a large sparse model, K phi = omega^2 M phi, by shift-invert Lanczos
-// (Spectra's SymGEigsShiftSolver) on a symmetric LDL^T factorisation of K - sigma M, with an
+// (modalcpp's thick-restart block Lanczos) on a factorisation of K - sigma M, with an
 // independent count of the eigenvalues below the cut-off (Sturm sequence: the inertia of
 // K - lambda_c M) so that no mode of the band is missed.
 #include <Eigen/Core>
@@ -18,23 +18,38 @@ namespace modalcpp {
 // LL^T when this build has it (build_info().cholmod) and the shift lies below the spectrum
 // (K - sigma M positive definite, the default shifts), else Eigen's SimplicialLDLT.
 // cholmod: the same, or InvalidArgument("factorization: ...") in a build without CHOLMOD.
-// simplicial: Eigen's SimplicialLDLT for everything (the reference path). The Sturm counts
-// (the inertia of K - lambda M inside the spectrum) always use Eigen's SimplicialLDLT:
-// CHOLMOD's supernodal factor is LL^T only, and its simplicial LDL^T is slower than Eigen's.
+// simplicial: Eigen's SimplicialLDLT for everything (the reference path; the Sturm counts
+// too unless sturm_factorization says otherwise). CHOLMOD's supernodal factor is LL^T
+// only (its simplicial LDL^T is slower than Eigen's), so it never counts: see
+// SturmFactorization.
 enum class SparseFactorization { automatic, cholmod, simplicial };
 
 // "auto", "cholmod" or "simplicial"; InvalidArgument("factorization: ...") otherwise.
 SparseFactorization sparse_factorization_from_string(const std::string& name);
 
+// What counts the eigenvalues below lambda (the inertia of the indefinite K - lambda M, its
+// negative pivots) for the Sturm checks. automatic: MUMPS's multifrontal LDL^T when this
+// build has it (build_info().mumps) and the solves are not factorization = simplicial, else
+// Eigen's SimplicialLDLT. mumps: MUMPS, or InvalidArgument("sturm_factorization: ...") in a
+// build without it. simplicial: Eigen's SimplicialLDLT.
+enum class SturmFactorization { automatic, mumps, simplicial };
+
+// "auto", "mumps" or "simplicial"; InvalidArgument("sturm_factorization: ...") otherwise.
+SturmFactorization sturm_factorization_from_string(const std::string& name);
+
 struct SparseModeOptions {
-  // Exactly one of the two must be set.
+  // Exactly one of count, max_omega and max_frequency_hz must be set.
   std::optional<Eigen::Index> count;  // the lowest `count` modes, 1 <= count < n
   std::optional<double> max_omega;    // all modes with omega <= max_omega (rad/s), > 0
   // Lanczos basis size of the first attempt; 0: automatic, max(2 nev + 1, nev + 20),
   // capped at n. A retry doubles it (see max_attempts).
   Eigen::Index ncv = 0;
-  double tolerance = 1e-12;   // Spectra's relative tolerance on the Ritz values
-  int max_iterations = 1000;  // Spectra restarts per attempt
+  double tolerance = 1e-12;   // relative tolerance on the Ritz values of the Lanczos runs
+  int max_iterations = 1000;  // Lanczos restarts per attempt
+  // Vectors per Lanczos step (block Lanczos: one multi-RHS solve per step), 0..64; 0:
+  // automatic, 8 for max_omega with a shift at least 5e-4 max_omega^2 below 0 (the
+  // default), else 1 (a shift much closer to 0 than the band makes block runs stagnate).
+  Eigen::Index block_size = 0;
   // Solves allowed before SolverError: the first, then retries with a larger basis and
   // then with more shifts (spectrum slicing) while the Sturm count disagrees.
   int max_attempts = 4;
@@ -54,6 +69,12 @@ struct SparseModeOptions {
   // vector, so results are reproducible. Retries always use their own seeded vectors.
   std::optional<Eigen::VectorXd> start_vector;
   SparseFactorization factorization = SparseFactorization::automatic;
+  // All modes with omega <= 2 pi max_frequency_hz (Hz, > 0): the band of max_omega in Hz
+  // (after the older fields, so that brace initialisers written before it keep their
+  // meaning).
+  std::optional<double> max_frequency_hz;
+  // What counts the eigenvalues below the cut-off (the inertia of K - lambda M).
+  SturmFactorization sturm_factorization = SturmFactorization::automatic;
 };
 
 // What the solver did, for the user to read (and for tests to check).
@@ -67,8 +88,11 @@ struct SparseSolveReport {
   // What factored the shift-invert solves: "cholmod supernodal LL^T", "eigen simplicial
   // LDL^T", or both joined by " + " (a shift where K - sigma M was not positive definite);
   // "dense" when the band came from a dense solve; empty when no solve was needed. Sturm
-  // counts: Eigen's LDL^T always.
+  // counts: see sturm_factorization.
   std::string factorization;
+  // What counted the eigenvalues below the cut-off: "mumps multifrontal LDL^T" or "eigen
+  // simplicial LDL^T" (empty when no count was made).
+  std::string sturm_factorization;
   double max_residual = 0.0;      // max_k ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||)
   double max_orthogonality_error = 0.0;  // max |P^T M P - I|
   std::string log;                // one line per attempt: what was done and why
@@ -85,11 +109,12 @@ class SparseModes {
   const Eigen::VectorXd& omega() const { return omega_; }  // rad/s, ascending, rigid = 0
   Eigen::VectorXd frequency_hz() const;
   // Transfer receptance x[dof_out] / F[dof_in] (m/N, complex, convention e^{+i w t}) at
-  // f_hz (Hz, > 0) from the modes of the band with modal damping ratios zeta (one value,
-  // or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w); rigid modes
-  // give -p_ok p_ik / w^2. The modes above the band are missing: valid well below it.
-  Eigen::VectorXcd receptance(Eigen::Index dof_out, Eigen::Index dof_in,
-                              const Eigen::VectorXd& f_hz, const Eigen::VectorXd& zeta) const;
+  // f_hz (Hz, > 0) from the modes of the band with modal damping ratios `damping` (zeta:
+  // one value, or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w);
+  // rigid modes give -p_ok p_ik / w^2. The modes above the band are missing: valid well
+  // below it. Argument order: frequency first, response before force (docs/conventions.md).
+  Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, Eigen::Index dof_out,
+                              Eigen::Index dof_in, const Eigen::VectorXd& damping) const;
   const Eigen::MatrixXd& shapes() const { return shapes_; }  // (n, m), P^T M P = I
   // Physical P y (n x k) of modal coordinates y (m x k); InvalidArgument unless m rows.
   Eigen::MatrixXd to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const;
@@ -121,9 +146,11 @@ SparseModes solve_band_modes(const SparseMatrix& mass, const SparseMatrix& stiff
                              const SparseModeOptions& options);
 
 // Number of eigenvalues of K phi = lambda M phi strictly below lambda (Sturm sequence
-// property: the number of negative pivots of the LDL^T factorisation of K - lambda M).
+// property: the number of negative pivots of the LDL^T factorisation of K - lambda M, by
+// MUMPS or Eigen as `how` says; automatic: MUMPS when built with it).
 // SolverError if K - lambda M is numerically singular (lambda is an eigenvalue: move it).
 Eigen::Index count_eigenvalues_below(const SparseMatrix& mass, const SparseMatrix& stiffness,
-                                     double lambda);
+                                     double lambda,
+                                     SturmFactorization how = SturmFactorization::automatic);
 
 }  // namespace modalcpp
