@@ -2,7 +2,7 @@
 outcomes (tries per outcome class, per kind of case and in all), the CPU time per kind and
 every failing case (crash, hang, silent acceptance, bad result) with its parameters.
 
-    .venv/bin/python scripts/fuzz.py                 # 10x the test suite's budget
+    .venv/bin/python scripts/fuzz.py                 # 10x test_fuzz.BASE_BUDGET
     .venv/bin/python scripts/fuzz.py --scale 3 --seed 7 --timeout 60
     .venv/bin/python scripts/fuzz.py --kinds simulate,sweep --scale 20
 
@@ -26,13 +26,14 @@ import fuzz_harness as fh  # noqa: E402
 from hypothesis import HealthCheck, Phase, given, settings  # noqa: E402
 from hypothesis import seed as hypothesis_seed  # noqa: E402
 
-from test_fuzz import BUDGET  # noqa: E402
+from test_fuzz import BASE_BUDGET as BUDGET  # noqa: E402
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scale", type=float, default=10.0,
-                    help="cases per kind, as a multiple of the test suite's (default 10)")
+                    help="cases per kind, as a multiple of test_fuzz.BASE_BUDGET (default 10; "
+                         "the test suite runs 0.6)")
     ap.add_argument("--seed", type=int, default=None, help="random seed (default: random)")
     ap.add_argument("--timeout", type=float, default=60.0,
                     help="seconds before a case counts as a hang (default 60)")

@@ -377,7 +377,7 @@ def _r_discrete(mc, p):
     for k, v in p["support"].items():
         setattr(sup, k, v)
     t = mc.DiscreteSupportTrack(rail, sup, bays=p["bays"], elements_per_bay=p["elements_per_bay"])
-    _finite("receptance", t.receptance(0.5 * t.length, [100.0]))
+    _finite("receptance", t.receptance([100.0], x=0.5 * t.length))
 
 
 @oracle("discrete_track")
@@ -791,7 +791,7 @@ _METRICS = {
     "array": lambda r: np.array([1.0, 2.0]),
 }
 _GRID_FIELDS = {"speed_kmh": (0.0036, 720.0), "angle_mrad": (0.0, 100.0), "load": (1.0, 1e6),
-                "c_h": (1e8, 1e13), "height_mm": (-30.0, 30.0), "position": (-1e6, 1e6)}
+                "c_h": (1e8, 1e13), "height_mm": (-30.0, 30.0), "position_mm": (-1e9, 1e9)}
 
 
 @strategy("sweep")
@@ -820,7 +820,7 @@ def _s_sweep():
 def _r_sweep(mc, p):
     grid = p["grid_dict"] if p["grid_kind"] == "dict" else p["grid_list"]
     metrics = None if p["metric"] is None else {"extra": _METRICS[p["metric"]]}
-    case = mc.ImpactCase(joint=p["joint"], position=0.01, half_length=0.01)
+    case = mc.ImpactCase(joint=p["joint"], position_mm=10.0, half_length_mm=10.0)
     opts = {"dt": 2e-6} if p["method"] == "rk4" else {"output_dt": 1e-5}
     df = mc.sweep(case, grid, t_end=p["t_end"], method=p["method"], metrics=metrics,
                   progress=False, **opts)
@@ -834,7 +834,7 @@ def _r_sweep(mc, p):
 
 # The parameter an ImpactCase field reaches the library as (its error names that one).
 CASE_FIELD_ARGS = {"speed_kmh": ("speed",), "angle_mrad": ("total_angle",), "load": ("load",),
-                   "c_h": ("c_h",), "height_mm": ("height",), "position": ("position",)}
+                   "c_h": ("c_h",), "height_mm": ("height",), "position_mm": ("position",)}
 
 
 def sweep_case_violations(params: dict, p) -> list[str]:
@@ -848,9 +848,11 @@ def sweep_case_violations(params: dict, p) -> list[str]:
             bad.append(k)
         elif k == "height_mm" and p["joint"] == "step" and not inside(v * 1e-3, "height"):
             bad.append(k)
-        elif k == "position" and p["joint"] == "none":
+        elif k == "position_mm" and p["joint"] == "none":
             continue
-        elif k in ("load", "c_h", "position") and not inside(v, k):
+        elif k == "position_mm" and not inside(v * 1e-3, "position"):
+            bad.append(k)
+        elif k in ("load", "c_h") and not inside(v, k):
             bad.append(k)
     return bad
 
@@ -859,8 +861,9 @@ def sweep_case_violations(params: dict, p) -> list[str]:
 def _o_sweep(p):
     if not (math.isfinite(p["t_end"]) and p["t_end"] > 0):
         return ["t_end"]
-    # {} is documented as one default case and an axis with no values as an empty study.
-    if p["grid_kind"] == "dict" and "no_such_field" in p["grid_dict"]:
+    # {} is refused (it varies nothing; [{}] is one default case), an axis with no values
+    # is an empty study.
+    if p["grid_kind"] == "dict" and ("no_such_field" in p["grid_dict"] or not p["grid_dict"]):
         return ["grid"]
     return []
 

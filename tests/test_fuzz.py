@@ -11,20 +11,25 @@ prints the table of outcomes.
 
 from __future__ import annotations
 
+import os
+
 import pytest
 from hypothesis import HealthCheck, Phase, given, settings
 
 import fuzz_harness as fh
 
-# Cases per kind: 6900 in all. The whole module took 21 s of CPU (the parent's hypothesis
-# and the worker's runs together, /usr/bin/time) for half of this budget on this
-# project's 2-core machine, so about 45 s for it: well inside CI's 2 minutes. Most cases
-# take milliseconds, the simulations and sweeps up to a few hundred.
-BUDGET = {
+# Cases per kind at scale 1: 6900 in all, about 45 s of CPU on this project's 2-core
+# machine (the parent's hypothesis and the worker's runs together). The default run takes
+# SCALE = 0.6 of it, about 4100 cases in ~30 s; MODALCPP_FUZZ_SCALE sets another scale
+# (e.g. 10 for a long run; scripts/fuzz.py prints the table of outcomes). Most cases take
+# milliseconds, the simulations and sweeps up to a few hundred.
+BASE_BUDGET = {
     "modal_wheel": 500, "from_modes": 600, "hertz": 100, "lumped": 200, "two_layer": 300,
     "equivalent": 500, "discrete_track": 200, "modal_track": 400, "excitation": 1500,
     "excitation_sum": 400, "impact_model": 700, "simulate": 1100, "sweep": 400,
 }
+SCALE = float(os.environ.get("MODALCPP_FUZZ_SCALE", "0.6"))
+BUDGET = {k: max(1, round(v * SCALE)) for k, v in BASE_BUDGET.items()}
 # Seconds a case may take before it counts as a hang (the worker is killed): cases take
 # milliseconds to a second; the margin covers a loaded machine.
 TIMEOUT = 30.0

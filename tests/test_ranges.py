@@ -285,7 +285,7 @@ def test_a_short_modal_track_runs_its_own_default_start():
 
 # ------------------------------------------------------------------ sweep inputs
 def test_sweep_refuses_non_numeric_metrics():
-    case = mc.ImpactCase(joint="step", position=0.01)
+    case = mc.ImpactCase(joint="step", position_mm=10.0)
     for value in ("1.5", True, None, np.array([1.0, 2.0])):
         df = mc.sweep(case, {"load": [1e5]}, t_end=2e-4, progress=False, dt=2e-6,
                       metrics={"extra": lambda r, v=value: v})

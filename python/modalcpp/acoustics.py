@@ -19,7 +19,7 @@ from typing import Literal
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, as_scalar
+from ._arrays import as_float_array, as_scalar, renamed
 from .track import DiscreteSupportTrack, RailProperties, SupportProperties
 
 __all__ = [
@@ -299,9 +299,9 @@ def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = 
     ``sigma_1(k P / 2 pi) / 2`` (-> 1/2 at high frequency). Free field: see
     ``docs/acoustics.md`` for its limits."""
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
-    return _core.rail_radiation_ratio(f, as_scalar(perimeter, "perimeter"),
-                                      as_scalar(air_density, "air_density"),
-                                      as_scalar(speed_of_sound, "speed_of_sound"))
+    return _air_named(_core.rail_radiation_ratio, f, as_scalar(perimeter, "perimeter"),
+                      as_scalar(air_density, "air_density"),
+                      as_scalar(speed_of_sound, "speed_of_sound"))
 
 
 # ---------------------------------------------------------------- track decay rates
@@ -421,6 +421,18 @@ def equivalent_roughness(result, model, *, per_length: float | None = None,
                                       bool(accept_loss_of_contact))
 
 
+_AIR_NAMES = {"air.density": "air_density", "air.speed_of_sound": "speed_of_sound"}
+
+
+def _air_named(call, *args, **kwargs):
+    """``call(*args, **kwargs)`` with the C++ ``air.<member>`` of an error named as the
+    Python keyword (``air_density``, ``speed_of_sound``)."""
+    try:
+        return call(*args, **kwargs)
+    except ValueError as err:
+        raise renamed(err, _AIR_NAMES) from None
+
+
 def _radiation_args(air_density, speed_of_sound, rail_perimeter, wheel_radius, tyre_width,
                     nodal_diameters, rail, support, theory, decay_rate_db_per_m):
     nd = (np.zeros(0, dtype=np.int32) if nodal_diameters is None
@@ -471,10 +483,11 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
             raise ValueError("contact_filter: must be 'ford_thompson', 'remington' or None, got "
                              f"{contact_filter!r}")
         a = hertz_patch(wheel_radius, rail_radius, m.load).a
-    return _core.rolling_noise(m, lam, lev, b, contact_filter=contact_filter, filter_a=a,
-                               **_radiation_args(air_density, speed_of_sound, rail_perimeter,
-                                                 wheel_radius, tyre_width, nodal_diameters,
-                                                 rail, support, theory, decay_rate_db_per_m))
+    return _air_named(_core.rolling_noise, m, lam, lev, b, contact_filter=contact_filter,
+                      filter_a=a,
+                      **_radiation_args(air_density, speed_of_sound, rail_perimeter,
+                                        wheel_radius, tyre_width, nodal_diameters, rail,
+                                        support, theory, decay_rate_db_per_m))
 
 
 def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float | None = None,
@@ -502,8 +515,9 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float |
     b = bands if bands is not None else _bands("third_octave", 1 / (t.size * dt), 0.5 / dt,
                                                f_min_hz, f_max_hz)
     pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
-    return _core.impact_noise(m, r, b, per_length=pl, start_time=as_scalar(start_time, "start_time"),
-                              accept_loss_of_contact=bool(accept_loss_of_contact),
-                              **_radiation_args(air_density, speed_of_sound, rail_perimeter,
-                                                wheel_radius, tyre_width, nodal_diameters, rail,
-                                                support, theory, decay_rate_db_per_m))
+    return _air_named(_core.impact_noise, m, r, b, per_length=pl,
+                      start_time=as_scalar(start_time, "start_time"),
+                      accept_loss_of_contact=bool(accept_loss_of_contact),
+                      **_radiation_args(air_density, speed_of_sound, rail_perimeter,
+                                        wheel_radius, tyre_width, nodal_diameters, rail,
+                                        support, theory, decay_rate_db_per_m))

@@ -11,7 +11,7 @@ import dataclasses
 import numpy as np
 
 from . import _core
-from ._arrays import ArrayView, as_count, as_float_array, as_scalar, per_mode
+from ._arrays import ArrayView, as_count, as_float_array, as_scalar, per_mode, renamed
 from ._mode_set import Method, ModeSet
 from ._spelling import one_of
 
@@ -192,5 +192,8 @@ def count_eigenvalues_below(M, K, lam: float, sturm_factorization: str = "auto")
     if not isinstance(sturm_factorization, str):
         raise TypeError("sturm_factorization: must be a string, \"auto\", \"mumps\" or "
                         f"\"simplicial\", got {type(sturm_factorization).__name__}")
-    return int(_core.count_eigenvalues_below(as_csc(M, "M"), as_csc(K, "K"), as_scalar(lam, "lam"),
-                                             sturm_factorization))
+    try:
+        return int(_core.count_eigenvalues_below(as_csc(M, "M"), as_csc(K, "K"),
+                                                 as_scalar(lam, "lam"), sturm_factorization))
+    except ValueError as err:  # the C++ parameter is lambda
+        raise renamed(err, {"lambda": "lam"}) from None

@@ -105,11 +105,12 @@ Eigen::VectorXd a_weighting_db(const Eigen::VectorXd& f_hz) {
   for (Eigen::Index i = 0; i < f_hz.size(); ++i) {
     const double f = f_hz[i];
     if (!(f > 0.0)) check::fail("f_hz", "must be positive");
-    const double f2s = f * f;
-    const double ra = f4 * f4 * f2s * f2s /
-                      ((f2s + f1 * f1) * std::sqrt(f2s + f2 * f2) * std::sqrt(f2s + f3 * f3) *
-                       (f2s + f4 * f4));
-    out[i] = 20.0 * std::log10(ra) + 2.0;
+    // R_A = f4^2 f^4 / ((f^2 + f1^2) sqrt(f^2 + f2^2) sqrt(f^2 + f3^2) (f^2 + f4^2)) as a
+    // product of ratios in the log domain: f^2 and f^4 would overflow above 1e77 Hz
+    // (inf / inf: NaN) and underflow below 1e-77 Hz.
+    const double l1 = std::log10(f / std::hypot(f, f1)), l2 = std::log10(f / std::hypot(f, f2));
+    const double l3 = std::log10(f / std::hypot(f, f3)), l4 = std::log10(f4 / std::hypot(f, f4));
+    out[i] = 20.0 * (2.0 * l1 + l2 + l3 + 2.0 * l4) + 2.0;
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include "acoustics/internal.hpp"
 #include "modalcpp/acoustics/wheel_rail_noise.hpp"
 #include "modalcpp/core/constants.hpp"
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/track/decay_rate.hpp"
 
@@ -50,11 +51,11 @@ SoundPower power_from_force_lines(const ImpactModel& model, const Eigen::VectorX
     force_ms[static_cast<Eigen::Index>(j)] = force_ms_all[in[j]];
     band[j] = band_all[static_cast<std::size_t>(in[j])];
   }
-  check::positive("rail_perimeter", rad.rail_perimeter);
-  check::positive("wheel_radius", rad.wheel_radius);
-  check::positive("tyre_width", rad.tyre_width);
-  check::positive("air.density", rad.air.density);
-  check::positive("air.speed_of_sound", rad.air.speed_of_sound);
+  check::in_range("rail_perimeter", rad.rail_perimeter, ranges::radiator_size);
+  check::in_range("wheel_radius", rad.wheel_radius, ranges::wheel_radius);
+  check::in_range("tyre_width", rad.tyre_width, ranges::radiator_size);
+  check::in_range("air.density", rad.air.density, ranges::air_density);
+  check::in_range("air.speed_of_sound", rad.air.speed_of_sound, ranges::speed_of_sound);
   const ModalWheel& wheel = model.wheel();
   const Eigen::Index nm = wheel.mode_count();
   const auto rigid = wheel.is_rigid();

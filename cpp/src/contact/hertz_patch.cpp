@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "modalcpp/core/constants.hpp"
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 
 namespace modalcpp {
@@ -21,12 +22,12 @@ double curvature_ratio(double m) {
 
 HertzPatch hertz_patch(double wheel_radius, double rail_radius, double load, double youngs_modulus,
                        double poisson_ratio, double wheel_transverse_radius) {
-  check::positive("wheel_radius", wheel_radius);
-  check::positive("rail_radius", rail_radius);
-  check::positive("load", load);
-  check::positive("youngs_modulus", youngs_modulus);
-  if (!(wheel_transverse_radius > 0.0))
-    check::fail("wheel_transverse_radius", "must be positive (m; infinite for a cylindrical tread)");
+  check::in_range("wheel_radius", wheel_radius, ranges::wheel_radius);
+  check::in_range("rail_radius", rail_radius, ranges::rail_head_radius);
+  check::in_range("load", load, ranges::wheel_load);
+  check::in_range("youngs_modulus", youngs_modulus, ranges::youngs_modulus);
+  if (!(wheel_transverse_radius >= ranges::rail_head_radius.lo))
+    check::fail("wheel_transverse_radius", "must be at least 0.01 m (infinite for a cylindrical tread)");
   if (!(poisson_ratio >= 0.0 && poisson_ratio < 0.5)) {
     std::ostringstream s;
     s << "must be in [0, 0.5), got " << poisson_ratio;

@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "modalcpp/acoustics/bands.hpp"
+#include "modalcpp/acoustics/radiation.hpp"
 #include "modalcpp/contact/hertz_contact.hpp"
+#include "modalcpp/contact/hertz_patch.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/excitation/excitation.hpp"
 #include "modalcpp/impact/impact_model.hpp"
@@ -251,4 +254,41 @@ TEST(Ranges, DefaultsLieInsideTheRanges) {
   EXPECT_NO_THROW(Excitation::step_joint(1e-3, 0.1));
   EXPECT_NO_THROW(Excitation::gap_joint(0.02, 0.1));
   EXPECT_NO_THROW(Excitation::wheel_flat(0.05, 0.1));
+}
+
+TEST(Ranges, ModalWheelFromModalMassesInRadPerSecond) {
+  // The omega spelling of the constructor: the same range in rad/s, named omega.
+  EXPECT_NO_THROW(ModalWheel::from_modal_masses(600.0, vec({kTwoPi}), vec({100.0}), vec({0.0})));
+  expect_range_error(
+      [] { ModalWheel::from_modal_masses(600.0, vec({1.0}), vec({100.0}), vec({0.0})); },
+      "omega", "rad/s");
+  expect_range_error(
+      [] { ModalWheel::from_modal_masses(1e-300, vec({kTwoPi}), vec({100.0}), vec({0.0})); },
+      "mass", "[1, 100000] kg");
+}
+
+TEST(Ranges, HertzPatch) {
+  EXPECT_NO_THROW(hertz_patch(0.46, 0.3, 1e5, 2.1e11, 0.3,
+                              std::numeric_limits<double>::infinity()));
+  const double inf = std::numeric_limits<double>::infinity();
+  expect_range_error([&] { hertz_patch(1e300, 0.3, 1e5, 2.1e11, 0.3, inf); }, "wheel_radius",
+                     "[0.05, 2] m");
+  expect_range_error([&] { hertz_patch(0.46, 1e-300, 1e5, 2.1e11, 0.3, inf); }, "rail_radius",
+                     "[0.01, 100] m");
+  expect_range_error([&] { hertz_patch(0.46, 0.3, 1e300, 2.1e11, 0.3, inf); }, "load",
+                     "[1, 1e+06] N");
+  EXPECT_INVALID(hertz_patch(0.46, 0.3, 1e5, 2.1e11, 0.3, 0.0), "wheel_transverse_radius");
+}
+
+TEST(Ranges, AcousticsLimitsInsteadOfNaN) {
+  // A-weighting's asymptote above f4: 20 log10(f4^2 / f^2) + 2 (it was NaN at 1e300 Hz).
+  const double f4 = 12194.217;
+  const Eigen::VectorXd a = acoustics::a_weighting_db(vec({1e300}));
+  EXPECT_NEAR(a[0], 20.0 * (2.0 * std::log10(f4) - 600.0) + 2.0, 1e-6);
+  // The cylinder's efficiency -> 0 as kr -> 0 (it was NaN at 1e-300), -> 1 for kr >> n.
+  const Eigen::VectorXd s = acoustics::cylinder_radiation_efficiency(vec({1e-300, 1e4}), 3);
+  EXPECT_EQ(s[0], 0.0);
+  EXPECT_NEAR(s[1], 1.0, 1e-6);
+  expect_range_error([] { acoustics::cylinder_radiation_efficiency(vec({1e7}), 1); }, "kr",
+                     "(0, 1e+06]");
 }

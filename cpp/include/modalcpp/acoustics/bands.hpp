@@ -42,7 +42,8 @@ Bands bands_from_centres(const Eigen::VectorXd& centres);
 /// A(f) = 20 log10(f4^2 f^4 / ((f^2 + f1^2) sqrt(f^2 + f2^2) sqrt(f^2 + f3^2) (f^2 + f4^2)))
 /// - A1000, with f1 = 20.598997 Hz, f2 = 107.65265 Hz, f3 = 737.86223 Hz,
 /// f4 = 12194.217 Hz and A1000 = -2.000 dB, the value that normalises A(1 kHz) to 0).
-/// f_hz > 0 (InvalidArgument otherwise).
+/// f_hz > 0 (InvalidArgument otherwise); evaluated in the log domain, finite for every
+/// positive f.
 Eigen::VectorXd a_weighting_db(const Eigen::VectorXd& f_hz);
 
 /// Mean squares per band of a line spectrum: sum of `power` (e.g. mean square per

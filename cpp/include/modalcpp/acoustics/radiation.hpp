@@ -20,7 +20,8 @@ struct Air {
 /// power per unit length over rho c (2 pi r) <v_n^2>. n = 0: the pulsating cylinder (2-D
 /// monopole, sigma ~ pi k r / 2 for k r << 1), n = 1: the oscillating cylinder (2-D dipole,
 /// sigma ~ pi (k r)^3 / 2), n >= 2 higher multipoles (sigma ~ (k r)^(2 n + 1)); every
-/// sigma_n -> 1 for k r >> n. kr > 0, 0 <= n <= 60 (InvalidArgument otherwise).
+/// sigma_n -> 1 for k r >> n. kr in (0, 1e6] (ranges::helmholtz_number), 0 <= n <= 60
+/// (InvalidArgument otherwise); 0 where Y_n overflows (kr -> 0, the limit).
 Eigen::VectorXd cylinder_radiation_efficiency(const Eigen::VectorXd& kr, int n);
 
 /// The rail's vertical radiation ratio, relative to the rail's vertical velocity:
@@ -32,7 +33,8 @@ Eigen::VectorXd cylinder_radiation_efficiency(const Eigen::VectorXd& kr, int n);
 /// with such cylinders; the ground, the sleepers and the rail's real section are left out
 /// (a free-field approximation, within a few dB of the 2-D results above ~1 kHz and an
 /// underestimate at low frequency, where the real rail near the ground radiates more).
-/// f_hz > 0, perimeter > 0 (m).
+/// f_hz in (0, 1e6] Hz, perimeter in [1e-3, 10] m, air.density in [0.1, 10] kg/m^3 and
+/// air.speed_of_sound in [100, 2000] m/s (core/ranges.hpp; InvalidArgument otherwise).
 Eigen::VectorXd rail_radiation_ratio(const Eigen::VectorXd& f_hz, double perimeter,
                                      const Air& air = {});
 

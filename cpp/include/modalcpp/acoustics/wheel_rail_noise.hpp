@@ -64,7 +64,9 @@ struct ImpactSpectrumOptions {
 RoughnessSpectrum equivalent_roughness(const ImpactModel& model, const ImpactResult& result,
                                        const ImpactSpectrumOptions& options = {});
 
-/// What radiates and how.
+/// What radiates and how. Ranges (core/ranges.hpp; InvalidArgument naming the member):
+/// rail_perimeter and tyre_width in [1e-3, 10] m, wheel_radius in [0.05, 2] m, air.density
+/// in [0.1, 10] kg/m^3, air.speed_of_sound in [100, 2000] m/s.
 struct RadiationOptions {
   Air air;
   /// The rail's cross-section perimeter (m): 0.68 m, estimated for UIC60 from its outline

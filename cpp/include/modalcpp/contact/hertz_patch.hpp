@@ -26,8 +26,10 @@ struct HertzPatch {
 ///   p^3 = 3 W (K(e) - E(e)) / (2 pi E* A_small e^2),  q = p sqrt(1 - e^2),
 ///   p0 = 3 W / (2 pi p q),  delta = p0 q K(e) / E*.
 /// In the circular limit (A = B) p = q = (3 W R / (4 E*))^(1/3), R = 1 / (2 A).
-/// wheel_radius, rail_radius and load > 0, wheel_transverse_radius > 0 (may be infinite),
-/// youngs_modulus > 0, 0 <= poisson_ratio < 0.5: InvalidArgument naming the argument.
+/// Ranges (core/ranges.hpp; InvalidArgument naming the argument, its value and the range):
+/// wheel_radius in [0.05, 2] m, rail_radius in [0.01, 100] m, load in [1, 1e6] N,
+/// youngs_modulus in [1e9, 1e12] Pa, wheel_transverse_radius >= 0.01 m (may be infinite),
+/// 0 <= poisson_ratio < 0.5.
 HertzPatch hertz_patch(double wheel_radius, double rail_radius, double load,
                        double youngs_modulus = 2.1e11, double poisson_ratio = 0.3,
                        double wheel_transverse_radius = std::numeric_limits<double>::infinity());

@@ -64,6 +64,10 @@ inline constexpr PhysicalRange load_residual_flexibility{
 /// 1e13 stiffer than any pair of engineering materials (Johnson 1985).
 inline constexpr PhysicalRange hertz_constant{1e8, 1e13, "N/m^1.5", "a Hertz constant"};
 
+/// Transverse (crown) radius of a rail head (m): 0.3 m for UIC60 and 60E1, 80-13 mm at
+/// the gauge corner (EN 13674-1); 100 m is a flat rail head.
+inline constexpr PhysicalRange rail_head_radius{0.01, 100.0, "m", "a rail head radius"};
+
 // ---------------------------------------------------------------- track
 /// A track mass (kg): the effective rail mass (tens of kg), a half sleeper (100-400 kg),
 /// a lumped track mass (~250 kg).
@@ -145,6 +149,23 @@ inline constexpr PhysicalRange profile_height{-1.0, 1.0, "m", "a rail surface he
 /// diameters of the largest wheel); beyond, it is no irregularity under a wheel.
 inline constexpr PhysicalRange trajectory_value{-10.0, 10.0, "m",
                                                 "a wheel-centre trajectory value"};
+
+// ---------------------------------------------------------------- acoustics
+/// Density of the air a rail and a wheel radiate into (kg/m^3): 1.204 at 20 C and sea
+/// level; 0.1 is the air at 15 km, 10 a dense gas.
+inline constexpr PhysicalRange air_density{0.1, 10.0, "kg/m^3", "an air density"};
+/// Speed of sound in air (m/s): 343.2 at 20 C (331 at 0 C, 386 at 100 C).
+inline constexpr PhysicalRange speed_of_sound{100.0, 2000.0, "m/s", "a speed of sound"};
+/// A radiating perimeter, tyre width or wheel radius in the radiation models (m): the
+/// rail's perimeter is 0.68 m (UIC60), a tyre 0.135 m wide.
+inline constexpr PhysicalRange radiator_size{1e-3, 10.0, "m", "a radiator's size"};
+/// A frequency of the acoustic models (Hz): the audible range is 20 Hz-20 kHz; 1 MHz is
+/// ultrasound far beyond any rolling or impact noise.
+inline constexpr PhysicalRange acoustic_frequency{0.0, 1e6, "Hz", "an acoustic frequency",
+                                                  true};
+/// Helmholtz number kr of the cylinder model (-): beyond 1e6 the Bessel functions lose
+/// their digits, where the efficiency is 1 within about (n / kr)^2 <= 4e-9 (n <= 60).
+inline constexpr PhysicalRange helmholtz_number{0.0, 1e6, "", "a Helmholtz number kr", true};
 
 // ---------------------------------------------------------------- impact
 /// Static wheel load W (N): 20-250 kN on railway wheels (heavy haul 245 kN); 1 N is a
