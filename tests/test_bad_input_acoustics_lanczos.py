@@ -195,3 +195,14 @@ def test_count_eigenvalues_below_names_lam():
     for bad in NONFINITE:
         raises(lambda b=bad: mc.count_eigenvalues_below(M, K, b), ValueError, "lam")
     assert mc.count_eigenvalues_below(M, K, -1.0) == 0
+
+
+# ------------------------------------------------------------------ switches
+@pytest.mark.parametrize("call, name", [
+    (lambda: mc.WheelFlat(0.05, 0.0, rounded="no"), "rounded"),
+    (lambda: mc.WheelFlat(0.05, 0.0, repeat=1), "repeat"),
+    (lambda: ac.contact_filter([0.1], bands="no"), "bands"),
+])
+def test_switches_are_bools_not_truthy_values(call, name):
+    """Like issue 24's ``split_at_breakpoints='no'``: a string ran as True."""
+    raises(call, TypeError, name)

@@ -20,6 +20,7 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, as_scalar, renamed
+from ._spelling import as_switch
 from .track import DiscreteSupportTrack, RailProperties, SupportProperties
 
 __all__ = [
@@ -278,7 +279,7 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
                         poisson_ratio=poisson_ratio)
     if model not in ("ford_thompson", "remington"):
         raise ValueError(f"model: must be 'ford_thompson' or 'remington', got {model!r}")
-    return _core.contact_filter_db(lam, patch.a, model, bool(bands))
+    return _core.contact_filter_db(lam, patch.a, model, as_switch(bands, "bands"))
 
 
 # ------------------------------------------------------------------------ radiation
@@ -366,7 +367,8 @@ def decay_rate(track, f_hz, *, origin: float | None = None,
                                                ballast_loss_factor)
     if isinstance(track, _core.RailProperties):
         s = SupportProperties.medium_pads() if support is None else support
-        return _core.continuous_rail_decay_rate(track, s, f, theory, bool(near_field))
+        return _core.continuous_rail_decay_rate(track, s, f, theory,
+                                                   as_switch(near_field, "near_field"))
     raise TypeError("track: expected a DiscreteSupportTrack or RailProperties, got "
                     f"{type(track).__name__}")
 
@@ -418,7 +420,8 @@ def equivalent_roughness(result, model, *, per_length: float | None = None,
         raise ValueError(f"per_length: must be positive (m), got {pl}")
     return _core.equivalent_roughness(_cpp_model(model), _cpp_result(result), pl,
                                       as_scalar(start_time, "start_time"),
-                                      bool(accept_loss_of_contact))
+                                      as_switch(accept_loss_of_contact,
+                                                "accept_loss_of_contact"))
 
 
 _AIR_NAMES = {"air.density": "air_density", "air.speed_of_sound": "speed_of_sound"}
@@ -517,7 +520,8 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float |
     pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
     return _air_named(_core.impact_noise, m, r, b, per_length=pl,
                       start_time=as_scalar(start_time, "start_time"),
-                      accept_loss_of_contact=bool(accept_loss_of_contact),
+                      accept_loss_of_contact=as_switch(accept_loss_of_contact,
+                                                       "accept_loss_of_contact"),
                       **_radiation_args(air_density, speed_of_sound, rail_perimeter,
                                         wheel_radius, tyre_width, nodal_diameters, rail,
                                         support, theory, decay_rate_db_per_m))

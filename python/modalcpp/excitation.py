@@ -20,6 +20,7 @@ import numpy as np
 
 from . import _core
 from ._arrays import as_float_array, as_scalar
+from ._spelling import as_switch
 
 
 class Excitation(_core.Excitation):
@@ -222,8 +223,8 @@ class WheelFlat(Excitation):
                  wheel_radius: float = 0.46, repeat: bool = False) -> None:
         self.length = as_scalar(length, "length")
         self.position = as_scalar(position, "position")
-        self.rounded = bool(rounded)
-        self.repeat = bool(repeat)
+        self.rounded = as_switch(rounded, "rounded")
+        self.repeat = as_switch(repeat, "repeat")
         self.wheel_radius = as_scalar(wheel_radius, "wheel_radius")
         super().__init__(_core.Excitation.wheel_flat(
             self.length, self.position, self.rounded, self.wheel_radius, self.repeat))
