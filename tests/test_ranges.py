@@ -314,6 +314,11 @@ DOCUMENTED = {
     mc.Excitation.from_rail_profile: ["1e6 m", "<= 1 m"],
     mc.Excitation.from_trajectory: ["1e6 m", "<= 10 m", "[0, pi] rad"],
     mc.ImpactModel: ["[1, 1e6] N", "(0, 200] m/s", "1e6 m"],
+    mc.acoustics.hertz_patch: ["[0.05, 2] m", "[0.01, 100] m", "[1, 1e6] N",
+                               "[1e9, 1e12] Pa"],
+    mc.acoustics.cylinder_radiation_efficiency: ["(0, 1e6]", "[0, 60]"],
+    mc.acoustics.rail_radiation_ratio: ["(0, 1e6] Hz", "[1e-3, 10] m", "[0.1, 10] kg/m^3",
+                                        "[100, 2000] m/s"],
 }
 
 

@@ -249,7 +249,11 @@ def hertz_patch(wheel_radius: float = 0.46, rail_radius: float = 0.30, load: flo
     radius ``wheel_radius`` (m) on a rail head of transverse radius ``rail_radius`` (m)
     under ``load`` (N), both steel by default (Pa, -). Returns ``.a`` (semi-axis along the
     rail, m), ``.b`` (across, m), ``.approach`` (m), ``.max_pressure`` (Pa) and ``.c_h``
-    (the Hertz constant, N/m^1.5: 9.41e10 for the defaults, the paper's value)."""
+    (the Hertz constant, N/m^1.5: 9.41e10 for the defaults, the paper's value). Ranges
+    of validity (ValueError naming the argument): ``wheel_radius`` in [0.05, 2] m,
+    ``rail_radius`` in [0.01, 100] m, ``load`` in [1, 1e6] N, ``youngs_modulus`` in
+    [1e9, 1e12] Pa, ``poisson_ratio`` in [0, 0.5), ``wheel_transverse_radius`` >= 0.01 m
+    (or infinite)."""
     return _core.hertz_patch(as_scalar(wheel_radius, "wheel_radius"),
                              as_scalar(rail_radius, "rail_radius"), as_scalar(load, "load"),
                              as_scalar(youngs_modulus, "youngs_modulus"),
@@ -286,7 +290,8 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
 def cylinder_radiation_efficiency(kr, n: int) -> np.ndarray:
     """Radiation efficiency of the n-th circumferential harmonic of a circular cylinder
     (2-D, exact: ``2 / (pi kr |H_n'(kr)|^2)``, Junger & Feit 1986): n = 0 monopole, 1
-    dipole; tends to 1 for ``kr >> n``."""
+    dipole; tends to 1 for ``kr >> n``. ``kr`` in (0, 1e6] (beyond, the Bessel functions
+    lose their digits), ``n`` in [0, 60]; 0 where Y_n overflows (kr -> 0, the limit)."""
     k = np.atleast_1d(as_float_array(kr, "kr", (0, 1)))
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
         raise TypeError(f"n: expected an integer, got {type(n).__name__}")
@@ -298,7 +303,9 @@ def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = 
     """The rail's vertical radiation ratio relative to its vertical velocity, ``W' / (rho
     c P <v^2>)``: the oscillating cylinder of the rail's perimeter ``perimeter`` (m),
     ``sigma_1(k P / 2 pi) / 2`` (-> 1/2 at high frequency). Free field: see
-    ``docs/acoustics.md`` for its limits."""
+    ``docs/acoustics.md`` for its limits. Ranges: ``f_hz`` in (0, 1e6] Hz, ``perimeter``
+    in [1e-3, 10] m, ``air_density`` in [0.1, 10] kg/m^3, ``speed_of_sound`` in
+    [100, 2000] m/s."""
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     return _air_named(_core.rail_radiation_ratio, f, as_scalar(perimeter, "perimeter"),
                       as_scalar(air_density, "air_density"),
@@ -474,7 +481,10 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
     (``rail``, ``support``, ``theory``; the model the default track is fitted to) or
     ``decay_rate_db_per_m`` per band. Wheel: each mode as the cylinder harmonic of its
     ``nodal_diameters`` on the tyre's running surface (2 pi R ``tyre_width``). See
-    ``docs/acoustics.md`` for every formula and its limits.
+    ``docs/acoustics.md`` for every formula and its limits. Ranges (ValueError naming the
+    argument): ``air_density`` in [0.1, 10] kg/m^3, ``speed_of_sound`` in [100, 2000] m/s,
+    ``rail_perimeter`` and ``tyre_width`` in [1e-3, 10] m, ``wheel_radius`` in [0.05, 2] m,
+    ``rail_radius`` as :func:`hertz_patch`.
     """
     lam = as_float_array(wavelengths, "wavelengths", 1)
     lev = as_float_array(levels_db, "levels_db", 1)
