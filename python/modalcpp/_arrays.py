@@ -48,7 +48,7 @@ def as_float_array(value, name: str, ndim: int | tuple[int, ...] | None = None) 
     return arr
 
 
-def renamed(err: Exception, names: dict[str, str]) -> Exception:
+def error_renamed(err: Exception, names: dict[str, str]) -> Exception:
     """``err`` with its leading argument name replaced by the caller's spelling (e.g. the
     C++ ``contact`` of ``with_residual_flexibility`` as ``residual_flexibility`` of
     ``from_modes``); unchanged if it names none of ``names``."""

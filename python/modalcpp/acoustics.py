@@ -19,7 +19,7 @@ from typing import Literal
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, as_scalar, renamed
+from ._arrays import as_float_array, as_scalar, error_renamed
 from ._spelling import as_switch
 from .track import DiscreteSupportTrack, RailProperties, SupportProperties
 
@@ -440,7 +440,7 @@ def _air_named(call, *args, **kwargs):
     try:
         return call(*args, **kwargs)
     except ValueError as err:
-        raise renamed(err, _AIR_NAMES) from None
+        raise error_renamed(err, _AIR_NAMES) from None
 
 
 def _radiation_args(air_density, speed_of_sound, rail_perimeter, wheel_radius, tyre_width,

@@ -11,7 +11,7 @@ import dataclasses
 import numpy as np
 
 from . import _core
-from ._arrays import ArrayView, as_count, as_float_array, as_scalar, per_mode, renamed
+from ._arrays import ArrayView, as_count, as_float_array, as_scalar, error_renamed, per_mode
 from ._mode_set import Method, ModeSet
 from ._spelling import one_of
 
@@ -196,4 +196,4 @@ def count_eigenvalues_below(M, K, lam: float, sturm_factorization: str = "auto")
         return int(_core.count_eigenvalues_below(as_csc(M, "M"), as_csc(K, "K"),
                                                  as_scalar(lam, "lam"), sturm_factorization))
     except ValueError as err:  # the C++ parameter is lambda
-        raise renamed(err, {"lambda": "lam"}) from None
+        raise error_renamed(err, {"lambda": "lam"}) from None

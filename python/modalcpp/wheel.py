@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _core
-from ._arrays import as_float_array, as_scalar, renamed
+from ._arrays import as_float_array, as_scalar, error_renamed
 from ._fe_args import fe_wheel_impl
 from ._spelling import band_limit, one_of, renamed, required
 
@@ -88,7 +88,7 @@ class ModalWheel(_core.ModalWheel):
             try:
                 impl = impl.with_residual_flexibility(rc, rl)
             except ValueError as err:
-                raise renamed(err, {"contact": "residual_flexibility",
+                raise error_renamed(err, {"contact": "residual_flexibility",
                                     "load": "load_residual_flexibility"}) from None
         return cls._wrap(impl)
 
