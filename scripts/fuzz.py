@@ -33,7 +33,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scale", type=float, default=10.0,
                     help="cases per kind, as a multiple of test_fuzz.BASE_BUDGET (default 10; "
-                         "the test suite runs 0.6)")
+                         "the test suite runs 0.4)")
     ap.add_argument("--seed", type=int, default=None, help="random seed (default: random)")
     ap.add_argument("--timeout", type=float, default=60.0,
                     help="seconds before a case counts as a hang (default 60)")

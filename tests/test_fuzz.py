@@ -18,17 +18,18 @@ from hypothesis import HealthCheck, Phase, given, settings
 
 import fuzz_harness as fh
 
-# Cases per kind at scale 1: 6900 in all, about 45 s of CPU on this project's 2-core
-# machine (the parent's hypothesis and the worker's runs together). The default run takes
-# SCALE = 0.6 of it, about 4100 cases in ~30 s; MODALCPP_FUZZ_SCALE sets another scale
-# (e.g. 10 for a long run; scripts/fuzz.py prints the table of outcomes). Most cases take
-# milliseconds, the simulations and sweeps up to a few hundred.
+# Cases per kind at scale 1: 6900 in all. Measured: 0.6 of it took 54 s of CPU (the
+# parent's hypothesis and the worker's runs together, /usr/bin/time; 706 s wall at a load
+# average of 20 on the 2 shared cores), so the default SCALE = 0.4 (about 2760 cases) takes
+# ~35 s of CPU; MODALCPP_FUZZ_SCALE sets another scale (e.g. 10 for a long run;
+# scripts/fuzz.py prints the table of outcomes). Most cases take milliseconds, the
+# simulations and sweeps up to a few hundred.
 BASE_BUDGET = {
     "modal_wheel": 500, "from_modes": 600, "hertz": 100, "lumped": 200, "two_layer": 300,
     "equivalent": 500, "discrete_track": 200, "modal_track": 400, "excitation": 1500,
     "excitation_sum": 400, "impact_model": 700, "simulate": 1100, "sweep": 400,
 }
-SCALE = float(os.environ.get("MODALCPP_FUZZ_SCALE", "0.6"))
+SCALE = float(os.environ.get("MODALCPP_FUZZ_SCALE", "0.4"))
 BUDGET = {k: max(1, round(v * SCALE)) for k, v in BASE_BUDGET.items()}
 # Seconds a case may take before it counts as a hang (the worker is killed): cases take
 # milliseconds to a second; the margin covers a loaded machine.
