@@ -47,7 +47,7 @@ def test_a_weighting_refuses_non_positive_and_stays_finite_at_extremes():
     # far below f1 (IEC 61672-1, Annex E).
     f1, f2, f3, f4 = 20.598997, 107.65265, 737.86223, 12194.217
     hi = np.array([1e10, 1e100, 1e300])
-    assert np.allclose(ac.a_weighting(hi), 20 * np.log10(f4**2 / hi**2 * 1.0) + 2.0, atol=1e-6)
+    assert np.allclose(ac.a_weighting(hi), 40 * (np.log10(f4) - np.log10(hi)) + 2.0, atol=1e-6)
     lo = np.array([1e-10, 1e-100, 1e-300])
     assert np.allclose(ac.a_weighting(lo), 80 * np.log10(lo) - 20 * np.log10(f1**2 * f2 * f3)
                        + 2.0, atol=1e-6)
