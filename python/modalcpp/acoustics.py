@@ -19,7 +19,8 @@ from typing import Literal
 import numpy as np
 
 from . import _core
-from ._arrays import as_float_array, as_scalar
+from ._arrays import as_float_array, as_scalar, error_renamed
+from ._spelling import as_switch
 from .track import DiscreteSupportTrack, RailProperties, SupportProperties
 
 __all__ = [
@@ -248,7 +249,11 @@ def hertz_patch(wheel_radius: float = 0.46, rail_radius: float = 0.30, load: flo
     radius ``wheel_radius`` (m) on a rail head of transverse radius ``rail_radius`` (m)
     under ``load`` (N), both steel by default (Pa, -). Returns ``.a`` (semi-axis along the
     rail, m), ``.b`` (across, m), ``.approach`` (m), ``.max_pressure`` (Pa) and ``.c_h``
-    (the Hertz constant, N/m^1.5: 9.41e10 for the defaults, the paper's value)."""
+    (the Hertz constant, N/m^1.5: 9.41e10 for the defaults, the paper's value). Ranges
+    of validity (ValueError naming the argument): ``wheel_radius`` in [0.05, 2] m,
+    ``rail_radius`` in [0.01, 100] m, ``load`` in [1, 1e6] N, ``youngs_modulus`` in
+    [1e9, 1e12] Pa, ``poisson_ratio`` in [0, 0.5), ``wheel_transverse_radius`` >= 0.01 m
+    (or infinite)."""
     return _core.hertz_patch(as_scalar(wheel_radius, "wheel_radius"),
                              as_scalar(rail_radius, "rail_radius"), as_scalar(load, "load"),
                              as_scalar(youngs_modulus, "youngs_modulus"),
@@ -278,14 +283,15 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
                         poisson_ratio=poisson_ratio)
     if model not in ("ford_thompson", "remington"):
         raise ValueError(f"model: must be 'ford_thompson' or 'remington', got {model!r}")
-    return _core.contact_filter_db(lam, patch.a, model, bool(bands))
+    return _core.contact_filter_db(lam, patch.a, model, as_switch(bands, "bands"))
 
 
 # ------------------------------------------------------------------------ radiation
 def cylinder_radiation_efficiency(kr, n: int) -> np.ndarray:
     """Radiation efficiency of the n-th circumferential harmonic of a circular cylinder
     (2-D, exact: ``2 / (pi kr |H_n'(kr)|^2)``, Junger & Feit 1986): n = 0 monopole, 1
-    dipole; tends to 1 for ``kr >> n``."""
+    dipole; tends to 1 for ``kr >> n``. ``kr`` in (0, 1e6] (beyond, the Bessel functions
+    lose their digits), ``n`` in [0, 60]; 0 where Y_n overflows (kr -> 0, the limit)."""
     k = np.atleast_1d(as_float_array(kr, "kr", (0, 1)))
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
         raise TypeError(f"n: expected an integer, got {type(n).__name__}")
@@ -297,11 +303,13 @@ def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = 
     """The rail's vertical radiation ratio relative to its vertical velocity, ``W' / (rho
     c P <v^2>)``: the oscillating cylinder of the rail's perimeter ``perimeter`` (m),
     ``sigma_1(k P / 2 pi) / 2`` (-> 1/2 at high frequency). Free field: see
-    ``docs/acoustics.md`` for its limits."""
+    ``docs/acoustics.md`` for its limits. Ranges: ``f_hz`` in (0, 1e6] Hz, ``perimeter``
+    in [1e-3, 10] m, ``air_density`` in [0.1, 10] kg/m^3, ``speed_of_sound`` in
+    [100, 2000] m/s."""
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
-    return _core.rail_radiation_ratio(f, as_scalar(perimeter, "perimeter"),
-                                      as_scalar(air_density, "air_density"),
-                                      as_scalar(speed_of_sound, "speed_of_sound"))
+    return _air_named(_core.rail_radiation_ratio, f, as_scalar(perimeter, "perimeter"),
+                      as_scalar(air_density, "air_density"),
+                      as_scalar(speed_of_sound, "speed_of_sound"))
 
 
 # ---------------------------------------------------------------- track decay rates
@@ -366,7 +374,8 @@ def decay_rate(track, f_hz, *, origin: float | None = None,
                                                ballast_loss_factor)
     if isinstance(track, _core.RailProperties):
         s = SupportProperties.medium_pads() if support is None else support
-        return _core.continuous_rail_decay_rate(track, s, f, theory, bool(near_field))
+        return _core.continuous_rail_decay_rate(track, s, f, theory,
+                                                   as_switch(near_field, "near_field"))
     raise TypeError("track: expected a DiscreteSupportTrack or RailProperties, got "
                     f"{type(track).__name__}")
 
@@ -418,7 +427,20 @@ def equivalent_roughness(result, model, *, per_length: float | None = None,
         raise ValueError(f"per_length: must be positive (m), got {pl}")
     return _core.equivalent_roughness(_cpp_model(model), _cpp_result(result), pl,
                                       as_scalar(start_time, "start_time"),
-                                      bool(accept_loss_of_contact))
+                                      as_switch(accept_loss_of_contact,
+                                                "accept_loss_of_contact"))
+
+
+_AIR_NAMES = {"air.density": "air_density", "air.speed_of_sound": "speed_of_sound"}
+
+
+def _air_named(call, *args, **kwargs):
+    """``call(*args, **kwargs)`` with the C++ ``air.<member>`` of an error named as the
+    Python keyword (``air_density``, ``speed_of_sound``)."""
+    try:
+        return call(*args, **kwargs)
+    except ValueError as err:
+        raise error_renamed(err, _AIR_NAMES) from None
 
 
 def _radiation_args(air_density, speed_of_sound, rail_perimeter, wheel_radius, tyre_width,
@@ -459,7 +481,10 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
     (``rail``, ``support``, ``theory``; the model the default track is fitted to) or
     ``decay_rate_db_per_m`` per band. Wheel: each mode as the cylinder harmonic of its
     ``nodal_diameters`` on the tyre's running surface (2 pi R ``tyre_width``). See
-    ``docs/acoustics.md`` for every formula and its limits.
+    ``docs/acoustics.md`` for every formula and its limits. Ranges (ValueError naming the
+    argument): ``air_density`` in [0.1, 10] kg/m^3, ``speed_of_sound`` in [100, 2000] m/s,
+    ``rail_perimeter`` and ``tyre_width`` in [1e-3, 10] m, ``wheel_radius`` in [0.05, 2] m,
+    ``rail_radius`` as :func:`hertz_patch`.
     """
     lam = as_float_array(wavelengths, "wavelengths", 1)
     lev = as_float_array(levels_db, "levels_db", 1)
@@ -471,10 +496,11 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
             raise ValueError("contact_filter: must be 'ford_thompson', 'remington' or None, got "
                              f"{contact_filter!r}")
         a = hertz_patch(wheel_radius, rail_radius, m.load).a
-    return _core.rolling_noise(m, lam, lev, b, contact_filter=contact_filter, filter_a=a,
-                               **_radiation_args(air_density, speed_of_sound, rail_perimeter,
-                                                 wheel_radius, tyre_width, nodal_diameters,
-                                                 rail, support, theory, decay_rate_db_per_m))
+    return _air_named(_core.rolling_noise, m, lam, lev, b, contact_filter=contact_filter,
+                      filter_a=a,
+                      **_radiation_args(air_density, speed_of_sound, rail_perimeter,
+                                        wheel_radius, tyre_width, nodal_diameters, rail,
+                                        support, theory, decay_rate_db_per_m))
 
 
 def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float | None = None,
@@ -502,8 +528,10 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float |
     b = bands if bands is not None else _bands("third_octave", 1 / (t.size * dt), 0.5 / dt,
                                                f_min_hz, f_max_hz)
     pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
-    return _core.impact_noise(m, r, b, per_length=pl, start_time=as_scalar(start_time, "start_time"),
-                              accept_loss_of_contact=bool(accept_loss_of_contact),
-                              **_radiation_args(air_density, speed_of_sound, rail_perimeter,
-                                                wheel_radius, tyre_width, nodal_diameters, rail,
-                                                support, theory, decay_rate_db_per_m))
+    return _air_named(_core.impact_noise, m, r, b, per_length=pl,
+                      start_time=as_scalar(start_time, "start_time"),
+                      accept_loss_of_contact=as_switch(accept_loss_of_contact,
+                                                       "accept_loss_of_contact"),
+                      **_radiation_args(air_density, speed_of_sound, rail_perimeter,
+                                        wheel_radius, tyre_width, nodal_diameters, rail,
+                                        support, theory, decay_rate_db_per_m))

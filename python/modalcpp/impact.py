@@ -374,6 +374,24 @@ def _per_wheel(value, n: int, name: str) -> list:
     return items
 
 
+def _check_multi_wheel_track(track, wheel, load, offsets, excitation) -> None:
+    """Several wheels need a moving modal track: the error names the argument that asked
+    for several wheels (and the track, when one was given)."""
+    if isinstance(track, _core.ModalTrack):
+        return
+    name, count = next((nm, len(v)) for nm, v in (("wheel", wheel), ("load", load),
+                                                  ("offsets", offsets),
+                                                  ("excitation", excitation))
+                       if isinstance(v, (list, tuple, np.ndarray)) and len(v) > 1)
+    need = ("several wheels need a moving modal track (e.g. "
+            "DiscreteSupportTrack().modal_track()), since they couple through its modes")
+    if track is None:
+        raise ValueError(f"{name}: has {count} entries (one per wheel), but {need}; pass "
+                         f"track=... or a single {name} for one wheel")
+    raise TypeError(f"track: {need}, got {type(track).__name__} ({name} has {count} "
+                    f"entries, one per wheel); give a single {name} for one wheel")
+
+
 def _checked(name: str, value, kind):
     if not isinstance(value, kind):
         raise TypeError(f"{name}: expected a modalcpp {kind.__name__}, got {type(value).__name__}")
@@ -394,9 +412,9 @@ class ImpactModel:
     excitation : Excitation (default: level rail), or one per wheel (a wheel flat belongs
         to one wheel); one is seen by every wheel at its own position
     load : static wheel load W (N), acting at the contact point as in the paper; or one
-        per wheel
-    speed : m/s (default 120 km/h)
-    start : rolling distance (m) of the (first) wheel at t = 0
+        per wheel; range of validity [1, 1e6] N
+    speed : m/s (default 120 km/h); range of validity (0, 200] m/s
+    start : rolling distance (m) of the (first) wheel at t = 0; within +-1e6 m
     offsets : m, each wheel's position relative to the first along the direction of
         travel (trailing wheels negative; ``offsets[0] = 0``); required for several wheels
 
@@ -614,6 +632,8 @@ class MultiWheelImpactModel(ImpactModel):
         wheels = _per_wheel(ModalWheel.representative() if wheel is None else wheel, n, "wheel")
         loads = [as_scalar(w, "load") for w in _per_wheel(load, n, "load")]
         exc = _per_wheel(Excitation() if excitation is None else excitation, n, "excitation")
+        if n > 1:
+            _check_multi_wheel_track(track, wheel, load, offsets, excitation)
         if offsets is None and n > 1:
             raise ValueError("offsets: give each wheel's position relative to the first (m), "
                              "e.g. [0.0, -2.5] for a bogie")

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "excitation/terms.hpp"
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/excitation/excitation.hpp"
 
@@ -22,9 +23,9 @@ void HarmonicTerm::append_breakpoints(std::vector<double>& /*out*/) const {}
 }  // namespace excitation_detail
 
 Excitation Excitation::harmonic(double amplitude, double wavelength, double phase) {
-  check::finite("amplitude", amplitude);
-  check::positive("wavelength", wavelength);
-  check::finite("phase", phase);
+  check::in_range("amplitude", amplitude, ranges::harmonic_amplitude);
+  check::in_range("wavelength", wavelength, ranges::wavelength);
+  check::in_range("phase", phase, ranges::phase);
   Excitation e;
   e.terms_.push_back(
       std::make_shared<const excitation_detail::HarmonicTerm>(amplitude, wavelength, phase));

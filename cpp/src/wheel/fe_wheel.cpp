@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "modalcpp/core/ranges.hpp"
 #include "modalcpp/core/validation.hpp"
 #include "modalcpp/core/constants.hpp"
 
@@ -67,8 +68,21 @@ VectorXd checked_damping(const VectorXd& damping, Index modes) {
       << modes << "), got size " << damping.size();
     check::fail("damping", s.str());
   }
-  check::non_negative("damping", damping);
+  check::in_range("damping", damping, ranges::damping_ratio);
   return damping.size() == 1 ? VectorXd::Constant(modes, damping[0]) : damping;
+}
+
+// The band's top in the unit it was given in: [1, 1e5] Hz (ranges::wheel_frequency) or
+// the same band in rad/s.
+void check_band(const BandLimit& band) {
+  const PhysicalRange& hz = ranges::wheel_frequency;
+  if (std::string(band.unit()) == "Hz") {
+    check::in_range(band.name(), band.value(), hz);
+  } else {
+    const PhysicalRange rad{kTwoPi * hz.lo, kTwoPi * hz.hi, "rad/s",
+                            "a wheel band's top in rad/s (2 pi x 1 Hz to 2 pi x 100 kHz)"};
+    check::in_range(band.name(), band.value(), rad);
+  }
 }
 
 SparseModes solve_checked(const SparseMatrix& mass, const SparseMatrix& stiffness,
@@ -77,6 +91,7 @@ SparseModes solve_checked(const SparseMatrix& mass, const SparseMatrix& stiffnes
   // Cheap index checks before the (expensive) solve.
   checked_dof("contact_dof", contact_dof, mass.rows());
   checked_load_dofs(load_dofs, contact_dof, mass.rows());
+  check_band(band);
   SparseModeOptions options;
   options.max_omega = band.omega();
   return solve_band_modes(mass, stiffness, options);
@@ -122,7 +137,14 @@ ModalWheel wheel_of(const SparseModes& modes, Index contact, const std::vector<I
          "shares) balance";
     check::fail("load_dofs", s.str());
   }
-  return ModalWheel::from_modes(modes.omega(), phi, damping, psi);
+  try {
+    return ModalWheel::from_modes(modes.omega(), phi, damping, psi);
+  } catch (const InvalidArgument& e) {
+    // The modes' ranges (a wheel's mass, frequencies, shapes) come from the FE matrices.
+    check::fail("mass", std::string("and stiffness give modes outside a wheel's ranges of "
+                                    "validity (") + e.what() +
+                            "); check the FE model's units (kg, N/m, m)");
+  }
 }
 
 MatrixXd rigid_shapes(const SparseModes& modes) {
@@ -178,7 +200,16 @@ FeWheel::FeWheel(SparseModes modes, Index contact_dof, std::vector<Index> load_d
       residual_(compute_residual()),
       include_residual_(include_residual) {
   if (include_residual_) {
-    wheel_ = wheel_.with_residual_flexibility(std::max(0.0, residual_.contact), residual_.load);
+    try {
+      wheel_ = wheel_.with_residual_flexibility(std::max(0.0, residual_.contact), residual_.load);
+    } catch (const InvalidArgument& e) {
+      check::fail("stiffness",
+                  std::string("gives a residual flexibility outside a wheel's range of "
+                              "validity (") +
+                      e.what() +
+                      "); check the FE model's units (kg, N/m, m) or pass "
+                      "include_residual=false");
+    }
   }
 }
 

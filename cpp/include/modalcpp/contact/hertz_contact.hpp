@@ -8,9 +8,10 @@ namespace modalcpp {
 
 class HertzContact {
  public:
-  // c_h in N/m^1.5; 9.41e10 is steel on steel (E 2.1e11 Pa, Poisson 0.3), R_wheel 0.46 m,
-  // R_rail head 0.30 m, by Hertz's theory of elliptical contact (K.L. Johnson, Contact
-  // Mechanics, Cambridge University Press 1985, ch. 4).
+  /// c_h in N/m^1.5; 9.41e10 is steel on steel (E 2.1e11 Pa, Poisson 0.3), R_wheel 0.46 m,
+  /// R_rail head 0.30 m, by Hertz's theory of elliptical contact (K.L. Johnson, Contact
+  /// Mechanics, Cambridge University Press 1985, ch. 4).
+  /// Range of validity [1e8, 1e13] N/m^1.5 (core/ranges.hpp; InvalidArgument naming c_h).
   explicit HertzContact(double c_h = 9.41e10);
 
   double c_h() const { return c_h_; }

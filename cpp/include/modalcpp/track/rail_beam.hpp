@@ -21,6 +21,8 @@ struct RailProperties {
   static RailProperties uic60();
   double mass_per_length() const { return density * area; }
   // InvalidArgument ("rail.<member>: ...") unless all are > 0 (loss_factor >= 0), finite.
+  // (The receptance functions take any such values, for limit studies; DiscreteSupportTrack
+  // checks the physical ranges of validity, see its constructor.)
   void validate() const;
 };
 
@@ -38,7 +40,7 @@ struct SupportProperties {
   // 485-496), not the paper's own (not published).
   static SupportProperties medium_pads();
   // InvalidArgument ("support.<member>: ...") unless stiffnesses, mass and spacing are > 0
-  // and loss factors >= 0, all finite.
+  // and loss factors >= 0, all finite. (DiscreteSupportTrack checks the ranges.)
   void validate() const;
 };
 

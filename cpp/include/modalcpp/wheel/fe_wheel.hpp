@@ -45,10 +45,15 @@ class FeWheel {
   // load_dofs: where W acts (distinct, in [0, n)); empty: at the contact DOF (the paper's
   //   simplification: no static deformation). load_weights: the share of W at each load DOF
   //   (finite, summing to 1 within 1e-12); empty: equal shares.
-  // band: the modes up to BandLimit::max_frequency_hz(f) (Hz, > 0) or
-  //   BandLimit::max_omega(w) (rad/s, > 0); a plain number is max_frequency_hz (Hz).
-  // damping: modal damping ratio (-, >= 0), one value for every mode or one per mode of
-  //   the band (rigid modes included, their value is unused).
+  // band: the modes up to BandLimit::max_frequency_hz(f) (Hz, in [1, 1e5]) or
+  //   BandLimit::max_omega(w) (rad/s, the same band in rad/s); a plain number is
+  //   max_frequency_hz (Hz).
+  // damping: modal damping ratio (-, in [0, 1]), one value for every mode or one per mode
+  //   of the band (rigid modes included, their value is unused).
+  /// The band's modes must lie in ModalWheel's ranges (a rigid-body mass of 1-1e5 kg,
+  /// flexible modes of 1 Hz-100 kHz, |shapes| <= 10 m/sqrt(kg) at the contact and load):
+  /// InvalidArgument naming mass (the FE matrices) otherwise, and its residual flexibility
+  /// ModalWheel's (naming stiffness).
   // include_residual: give the modal wheel the residual static flexibility of the
   //   modes above the band (ModalWheel::with_residual_flexibility with
   //   residual_flexibility() and load_residual_flexibility() below; true by default);
