@@ -34,16 +34,21 @@ def fold(name: str, text: str) -> str:
     return "\n".join(out) + "\n"
 
 
-with tempfile.TemporaryDirectory() as tmp:
-    subprocess.run([sys.executable, "-m", "pybind11_stubgen", "modalcpp._core", "-o", tmp],
-                   check=True)
-    pkg = pathlib.Path(tmp) / "modalcpp" / "_core"
-    main = (pkg / "__init__.pyi").read_text()
-    subs = {p.stem: p.read_text() for p in sorted(pkg.glob("*.pyi")) if p.stem != "__init__"}
+def generate() -> str:
+    """The stub text of the importable ``modalcpp._core`` (docstrings kept), generated in a
+    temporary directory; ``tests/test_docstrings.py`` compares it with the committed one."""
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([sys.executable, "-m", "pybind11_stubgen", "modalcpp._core", "-o", tmp],
+                       check=True, stdout=subprocess.DEVNULL)
+        pkg = pathlib.Path(tmp) / "modalcpp" / "_core"
+        main = (pkg / "__init__.pyi").read_text()
+        subs = {p.stem: p.read_text() for p in sorted(pkg.glob("*.pyi")) if p.stem != "__init__"}
+    for name, text in subs.items():
+        main = main.replace(f"from . import {name}\n", "")
+        main += "\n" + fold(name, text)
+    return re.sub(r"\n{3,}", "\n\n", main)
 
-for name, text in subs.items():
-    main = main.replace(f"from . import {name}\n", "")
-    main += "\n" + fold(name, text)
-main = re.sub(r"\n{3,}", "\n\n", main)
-(root / "python" / "modalcpp" / "_core.pyi").write_text(main)
-print("wrote python/modalcpp/_core.pyi")
+
+if __name__ == "__main__":
+    (root / "python" / "modalcpp" / "_core.pyi").write_text(generate())
+    print("wrote python/modalcpp/_core.pyi")
