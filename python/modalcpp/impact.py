@@ -19,7 +19,11 @@ from .wheel import HertzContact, ModalWheel
 
 class _View:
     """A read-only array of the C++ result, fetched once and kept: every access returns
-    the same numpy view (``res.time is res.time``), which keeps the result alive."""
+    the same numpy view (``res.time is res.time``), which keeps the result alive. ``doc``
+    is the attribute's docstring (what ``help()`` and the API reference show)."""
+
+    def __init__(self, doc: str) -> None:
+        self.__doc__ = doc
 
     def __set_name__(self, owner, name: str) -> None:
         self.name = name
@@ -43,16 +47,45 @@ _STATS_KEYS = ("method", "steps", "rhs_evaluations", "jacobian_evaluations",
 class ImpactResult:
     """Time histories of one simulation of one wheel (s, N, m; displacements positive down).
 
-    Attributes: ``time``, ``contact_force``, ``wheel_displacement`` and
-    ``rail_displacement`` (at the contact point), ``excitation`` (r at the wheel),
-    ``in_contact`` (bool), each of shape (nt,); ``peak_force`` (N), ``peak_time`` (s);
-    ``contact_loss_intervals`` ((k, 2) array of [t_loss, t_regain] in s); ``stats``
-    (solver statistics: steps, rhs_evaluations, jacobian_evaluations, root_events,
-    breakpoint_stops, wall_time, ...); ``error_estimate`` (float: the estimated max over
-    the output grid of |F - F_true| / peak force, for a run made with ``simulate(...,
-    accuracy=...)``; None otherwise). The arrays are read-only views of the C++ result,
-    the same object on every access (no copy; ``np.array(...)`` gives a writable copy).
-    Pickles with every array and statistic.
+    Returned by :meth:`ImpactModel.simulate` for a model of one wheel; not built by hand.
+    The arrays are read-only views of the C++ result, the same object on every access
+    (no copy; ``np.array(...)`` gives a writable copy). Pickles with every array and
+    statistic.
+
+    Attributes
+    ----------
+    time : ndarray, shape (nt,)
+        Output times (s).
+    contact_force : ndarray, shape (nt,)
+        Contact force (N).
+    wheel_displacement, rail_displacement : ndarray, shape (nt,)
+        Displacements at the contact point (m, positive down).
+    excitation : ndarray, shape (nt,)
+        The excitation r at the wheel (m).
+    in_contact : ndarray of bool, shape (nt,)
+        Whether the wheel touches the rail.
+    peak_force : float
+        Largest contact force (N).
+    peak_time : float
+        Its time (s).
+    contact_loss_intervals : ndarray, shape (k, 2)
+        Rows of [t_loss, t_regain] (s).
+    stats : SolverStats
+        Solver statistics (steps, rhs_evaluations, jacobian_evaluations, root_events,
+        breakpoint_stops, wall_time, ...).
+    error_estimate : float or None
+        The estimated max over the output grid of ``|F - F_true|`` / peak force
+        (dimensionless) for a run made with ``simulate(..., accuracy=...)``; else None.
+
+    Examples
+    --------
+    >>> import modalcpp as mc
+    >>> model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.2), speed=30.0)
+    >>> res = model.simulate(0.03, output_dt=1e-5)
+    >>> res.time.shape, res.contact_force.shape
+    ((3001,), (3001,))
+    >>> round(res.peak_force / 1e3), len(res.contact_loss_intervals)
+    (262, 0)
     """
 
     __slots__ = ("_impl", "_views")
@@ -64,42 +97,152 @@ class ImpactResult:
     def __reduce__(self):
         return (ImpactResult, (self._impl,))
 
-    time = _View()
-    contact_force = _View()
-    wheel_displacement = _View()
-    rail_displacement = _View()
-    excitation = _View()
-    in_contact = _View()
-    contact_loss_intervals = _View()
-    peak_force = property(lambda self: self._impl.peak_force)
-    peak_time = property(lambda self: self._impl.peak_time)
-    stats = property(lambda self: self._impl.stats)
-    error_estimate = property(lambda self: self._impl.error_estimate)
+    time = _View("Output times (s), shape (nt,), from 0 to ``t_end``.")
+    contact_force = _View("Contact force F (N), shape (nt,); 0 while out of contact.")
+    wheel_displacement = _View("Wheel displacement at the contact point (m, positive down), "
+                               "shape (nt,).")
+    rail_displacement = _View("Rail displacement at the contact point (m, positive down), "
+                              "shape (nt,).")
+    excitation = _View("The excitation r at the wheel's position (m, positive down: a dip), "
+                       "shape (nt,).")
+    in_contact = _View("Whether the wheel touches the rail (bool), shape (nt,).")
+    contact_loss_intervals = _View("Losses of contact, shape (k, 2): rows of [t_loss, t_regain] "
+                                   "(s); empty (0, 2) without a loss.")
+    peak_force = property(lambda self: self._impl.peak_force,
+                          doc="The largest contact force (N) over the output grid.")
+    peak_time = property(lambda self: self._impl.peak_time,
+                         doc="The time (s) of :attr:`peak_force`.")
+    stats = property(lambda self: self._impl.stats,
+                     doc="Solver statistics (a ``SolverStats``: method, steps, "
+                         "rhs_evaluations, jacobian_evaluations, root_events, "
+                         "breakpoint_stops, wall_time in s, ...); :meth:`stats_dict` as a dict.")
+    error_estimate = property(lambda self: self._impl.error_estimate,
+                              doc="The estimated max over the output grid of |F - F_true| / "
+                                  "peak force (dimensionless) of a run made with "
+                                  "``simulate(..., accuracy=...)``; None otherwise.")
 
     def spectrum(self, window: Literal["hann", "none"] = "hann") -> tuple[np.ndarray, np.ndarray]:
-        """Single-sided amplitude spectrum of the force (mean removed): (frequency Hz,
-        amplitude N). Needs a uniform time grid (simulate with ``output_dt``)."""
+        """Single-sided amplitude spectrum of the contact force, mean removed.
+
+        Parameters
+        ----------
+        window : {"hann", "none"}
+            The window applied before the FFT (amplitudes corrected for its gain).
+
+        Returns
+        -------
+        f_hz : ndarray, shape (nf,)
+            Frequencies (Hz), from 0 to the Nyquist frequency.
+        amplitude : ndarray, shape (nf,)
+            Force amplitude (N) per frequency.
+
+        Raises
+        ------
+        ValueError
+            If the time grid is not uniform (simulate with ``output_dt``).
+
+        Examples
+        --------
+        >>> res = mc.ImpactModel().simulate(1e-3, output_dt=1e-5)
+        >>> f_hz, amplitude = res.spectrum()
+        >>> f_hz.shape == amplitude.shape
+        True
+        """
         return self._impl.spectrum_arrays(window)
 
     def low_pass_force(self, cutoff_hz: float = 100.0) -> np.ndarray:
-        """The contact force (N) low-passed at ``cutoff_hz`` (Hz) without phase shift: a
-        2nd-order Butterworth run forward and backward (gain |H|^2, -6 dB at the cut-off),
-        with ``scipy.signal.filtfilt``'s default edges (odd extension of 9 samples, steady
-        initial state). Needs a uniform time grid (simulate with ``output_dt``), at least
-        10 samples and a cut-off below the Nyquist frequency."""
+        """The contact force low-passed without phase shift.
+
+        A 2nd-order Butterworth run forward and backward (gain |H|^2, -6 dB at the
+        cut-off), with ``scipy.signal.filtfilt``'s default edges (odd extension of 9
+        samples, steady initial state).
+
+        Parameters
+        ----------
+        cutoff_hz : float
+            Cut-off frequency (Hz), below the Nyquist frequency.
+
+        Returns
+        -------
+        ndarray, shape (nt,)
+            The filtered force (N).
+
+        Raises
+        ------
+        ValueError
+            If the time grid is not uniform (simulate with ``output_dt``), has fewer
+            than 10 samples, or ``cutoff_hz`` is not below the Nyquist frequency.
+
+        Examples
+        --------
+        >>> res = mc.ImpactModel().simulate(1e-3, output_dt=1e-5)
+        >>> res.low_pass_force(100.0).shape
+        (101,)
+        """
         return self._impl.low_pass_force(as_scalar(cutoff_hz, "cutoff_hz"))
 
     def low_pass_peak(self, cutoff_hz: float = 100.0) -> float:
-        """The peak (N) of :meth:`low_pass_force`: at 100 Hz, a P2-type force (the
-        low-frequency peak that loads the sleepers and ballast)."""
+        """The peak of :meth:`low_pass_force`.
+
+        At 100 Hz, a P2-type force (the low-frequency peak that loads the sleepers and
+        ballast).
+
+        Parameters
+        ----------
+        cutoff_hz : float
+            Cut-off frequency (Hz).
+
+        Returns
+        -------
+        float
+            The largest low-passed force (N).
+
+        Raises
+        ------
+        ValueError
+            As :meth:`low_pass_force`.
+
+        Examples
+        --------
+        >>> res = mc.ImpactModel().simulate(1e-3, output_dt=1e-5)
+        >>> round(res.low_pass_peak(100.0))
+        100000
+        """
         return self._impl.low_pass_peak(as_scalar(cutoff_hz, "cutoff_hz"))
 
     def stats_dict(self) -> dict:
-        """The solver statistics as a dict (``stats``'s fields)."""
+        """The solver statistics as a dict.
+
+        Returns
+        -------
+        dict
+            ``stats``'s fields (method, steps, rhs_evaluations, ..., wall_time in s).
+
+        Examples
+        --------
+        >>> mc.ImpactModel().simulate(1e-4).stats_dict()["method"]
+        'rk4'
+        """
         return {k: getattr(self.stats, k) for k in _STATS_KEYS}
 
     def summary(self) -> dict:
-        """Peak force, contact loss and solver statistics as plain Python values."""
+        """Peak force, contact loss and solver statistics as plain Python values.
+
+        Returns
+        -------
+        dict
+            ``peak_force_N`` (N), ``peak_time_s`` (s), ``min_force_N`` (N),
+            ``contact_lost`` (bool), ``contact_loss_intervals_s`` (list of [t_loss,
+            t_regain] in s), ``samples``, ``error_estimate`` and ``stats`` (a dict); JSON
+            serialisable.
+
+        Examples
+        --------
+        >>> mc.ImpactModel().simulate(1e-4)
+        ImpactResult(samples=101, peak_force=100000 N at ... ms, contact_losses=0, method='rk4')
+        >>> mc.ImpactModel().simulate(1e-4).summary()["contact_lost"]
+        False
+        """
         return {
             "peak_force_N": float(self.peak_force),
             "peak_time_s": float(self.peak_time),
@@ -112,7 +255,29 @@ class ImpactResult:
         }
 
     def save(self, directory: str | pathlib.Path, stem: str = "impact") -> dict[str, pathlib.Path]:
-        """Write ``stem.csv``, ``stem.npz`` (time histories) and ``stem.json`` (summary)."""
+        """Write the time histories and the summary to files.
+
+        Parameters
+        ----------
+        directory : str or path
+            Where to write (created if missing).
+        stem : str
+            The files' name without suffix.
+
+        Returns
+        -------
+        dict
+            ``{"csv": path, "npz": path, "json": path}``: ``stem.csv`` and ``stem.npz``
+            (columns time_s, contact_force_N, wheel_displacement_m, rail_displacement_m,
+            excitation_m, in_contact) and ``stem.json`` (:meth:`summary`).
+
+        Examples
+        --------
+        >>> import tempfile
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     sorted(mc.ImpactModel().simulate(1e-4).save(d))
+        ['csv', 'json', 'npz']
+        """
         d = pathlib.Path(directory)
         d.mkdir(parents=True, exist_ok=True)
         cols = {
@@ -154,31 +319,72 @@ class MultiWheelResult:
     def __reduce__(self):
         return (MultiWheelResult, (self._impl,))
 
-    time = _View()
-    contact_force = _View()
-    wheel_displacement = _View()
-    rail_displacement = _View()
-    excitation = _View()
-    in_contact = _View()
-    peak_force = _View()
-    peak_time = _View()
-    contact_loss_intervals = _View()
-    stats = property(lambda self: self._impl.stats)
-    error_estimate = property(lambda self: self._impl.error_estimate)
+    time = _View("Output times (s), shape (nt,), shared by the wheels.")
+    contact_force = _View("Contact forces (N), shape (n_wheels, nt): row k is wheel k's.")
+    wheel_displacement = _View("Wheel displacements at the contacts (m, positive down), "
+                               "shape (n_wheels, nt).")
+    rail_displacement = _View("Rail displacements under the wheels (m, positive down), "
+                              "shape (n_wheels, nt).")
+    excitation = _View("The excitation r at each wheel's position (m), shape (n_wheels, nt).")
+    in_contact = _View("Whether each wheel touches the rail (bool), shape (n_wheels, nt).")
+    peak_force = _View("Each wheel's largest contact force (N), shape (n_wheels,).")
+    peak_time = _View("The time (s) of each wheel's peak force, shape (n_wheels,).")
+    contact_loss_intervals = _View("A tuple of one (k, 2) array per wheel: rows of "
+                                   "[t_loss, t_regain] (s).")
+    stats = property(lambda self: self._impl.stats,
+                     doc="Solver statistics of the run (a ``SolverStats``).")
+    error_estimate = property(lambda self: self._impl.error_estimate,
+                              doc="The largest of the wheels' error estimates, each relative "
+                                  "to its own peak force (dimensionless), for a run with "
+                                  "``accuracy=``; None otherwise.")
     wheel_count = property(lambda self: self._impl.wheel_count,
                            doc="the number of wheels (rows of the histories)")
 
     def wheel(self, k: int) -> ImpactResult:
-        """Wheel ``k``'s histories as an :class:`ImpactResult` (a copy)."""
+        """Wheel ``k``'s histories as an :class:`ImpactResult` (a copy).
+
+        Parameters
+        ----------
+        k : int
+            The wheel, 0 <= k < wheel_count.
+
+        Returns
+        -------
+        ImpactResult
+        """
         return ImpactResult(self._impl.wheel(as_count(k, "k")))
 
     def spectrum(self, window: Literal["hann", "none"] = "hann") -> tuple[np.ndarray, np.ndarray]:
-        """Frequencies (Hz) and the force amplitude spectrum of every wheel (n_wheels, nf)."""
+        """The force amplitude spectrum of every wheel.
+
+        Parameters
+        ----------
+        window : {"hann", "none"}
+            As :meth:`ImpactResult.spectrum`.
+
+        Returns
+        -------
+        f_hz : ndarray, shape (nf,)
+            Frequencies (Hz).
+        amplitude : ndarray, shape (n_wheels, nf)
+            Force amplitudes (N).
+        """
         parts = [self.wheel(k).spectrum(window) for k in range(self.wheel_count)]
         return parts[0][0], np.vstack([a for _, a in parts])
 
     def low_pass_peak(self, cutoff_hz: float = 100.0) -> np.ndarray:
-        """Each wheel's :meth:`ImpactResult.low_pass_peak` (N), (n_wheels,)."""
+        """Each wheel's :meth:`ImpactResult.low_pass_peak`.
+
+        Parameters
+        ----------
+        cutoff_hz : float
+            Cut-off frequency (Hz).
+
+        Returns
+        -------
+        ndarray, shape (n_wheels,)
+            Peaks (N).
+        """
         return np.array([self.wheel(k).low_pass_peak(cutoff_hz) for k in range(self.wheel_count)])
 
     def stats_dict(self) -> dict:
@@ -353,22 +559,6 @@ class ImpactModel:
     """Modal wheels on a track through Hertzian contacts, excited by the relative
     displacement r(x) at each wheel's position ``x = start + offset + speed * t``.
 
-    Parameters
-    ----------
-    wheel : ModalWheel, or a sequence of them (default: ``ModalWheel.representative()``)
-    track : LumpedTrack, TwoLayerTrack, EquivalentTrack or ModalTrack (default:
-        ``TwoLayerTrack.uic60_medium()``); several wheels need a ModalTrack (e.g.
-        ``DiscreteSupportTrack().modal_track()``), through whose modes they couple
-    contact : HertzContact (default: c_h = 9.41e10 N/m^1.5), shared by the wheels
-    excitation : Excitation (default: level rail), or one per wheel (a wheel flat belongs
-        to one wheel); one is seen by every wheel at its own position
-    load : static wheel load W (N), acting at the contact point as in the paper; or one
-        per wheel
-    speed : m/s (default 120 km/h)
-    start : rolling distance (m) of the (first) wheel at t = 0
-    offsets : m, each wheel's position relative to the first along the direction of
-        travel (trailing wheels negative; ``offsets[0] = 0``); required for several wheels
-
     The state starts in static equilibrium under the loads on the excitation at t = 0,
     the wheels' modal initial conditions by the paper's transform (so a level rail keeps
     each force at its load).
@@ -378,9 +568,45 @@ class ImpactModel:
     results"): a :class:`MultiWheelResult` with (n_wheels, nt) histories. Otherwise a
     :class:`ImpactResult` with (nt,) histories. Both models are ``ImpactModel``s with the
     same ``simulate``; every model has ``wheels``, ``loads``, ``excitations`` and
-    ``offsets`` (one entry per wheel).
+    ``offsets`` (one entry per wheel). Pickles as its parts, so an unpickled model
+    simulates bit for bit the same.
 
-    Pickles as its parts, so an unpickled model simulates bit for bit the same.
+    Parameters
+    ----------
+    wheel : ModalWheel or sequence of ModalWheel, optional
+        Default ``ModalWheel.representative()``.
+    track : LumpedTrack, TwoLayerTrack, EquivalentTrack or ModalTrack, optional
+        Default ``TwoLayerTrack.uic60_medium()``. Several wheels need a ModalTrack (e.g.
+        ``DiscreteSupportTrack().modal_track()``), through whose modes they couple.
+    contact : HertzContact, optional
+        Default c_h = 9.41e10 N/m^1.5; shared by the wheels.
+    excitation : Excitation or sequence of Excitation, optional
+        Default a level rail. One is seen by every wheel at its own position; or one per
+        wheel (a wheel flat belongs to one wheel).
+    load : float or sequence of float
+        Static wheel load W (N), acting at the contact point as in the paper; or one per
+        wheel.
+    speed : float
+        Train speed (m/s); default 120 km/h.
+    start : float
+        Rolling distance (m) of the (first) wheel at t = 0.
+    offsets : sequence of float, optional
+        Each wheel's position relative to the first along the direction of travel (m;
+        trailing wheels negative, ``offsets[0] = 0``); required for several wheels.
+
+    Raises
+    ------
+    TypeError
+        If a part has the wrong type (naming it).
+    ValueError
+        If a number is out of range, or ``offsets`` is given for one wheel.
+
+    Examples
+    --------
+    >>> model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.2), speed=30.0)
+    >>> res = model.simulate(0.03, output_dt=1e-5)
+    >>> round(res.peak_force / 1e3)
+    262
     """
 
     def __new__(cls, wheel=None, track=None, contact=None, excitation=None, load=1e5,
@@ -413,9 +639,11 @@ class ImpactModel:
                               self.speed, self.start))
 
     load = property(lambda self: self._impl.load, doc="static wheel load (N)")
-    speed = property(lambda self: self._impl.speed, doc="m/s")
+    speed = property(lambda self: self._impl.speed, doc="train speed (m/s)")
     start = property(lambda self: self._impl.start, doc="m, the rolling distance at t = 0")
-    state_size = property(lambda self: self._impl.state_size)
+    state_size = property(lambda self: self._impl.state_size,
+                          doc="The length of the state vector: 2 per wheel mode plus the track's "
+                              "states.")
     static_compression = property(lambda self: self._impl.static_compression,
                                   doc="the static Hertz compression (W / c_h)^(2/3) (m)")
     has_residual_flexibility = property(
@@ -428,9 +656,26 @@ class ImpactModel:
     offsets = property(lambda self: [0.0], doc="each wheel's position relative to the first (m)")
 
     def series_flexibility(self, t: float = 0.0) -> float:
-        """The flexibility (m/N) in series with the Hertz spring at time ``t`` (s): the
-        wheel's residual r_cc plus the modal track's residual at the contact point
-        x_c(t); 0 without residual flexibilities."""
+        """The flexibility in series with the Hertz spring.
+
+        The wheel's residual r_cc plus the modal track's residual at the contact point
+        x_c(t); 0 without residual flexibilities.
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+
+        Returns
+        -------
+        float
+            Flexibility (m/N); for a model built per wheel, shape (n_wheels,).
+
+        Examples
+        --------
+        >>> mc.ImpactModel().series_flexibility(0.0)
+        0.0
+        """
         return self._impl.series_flexibility(as_scalar(t, "t"))
 
     @property
@@ -441,7 +686,13 @@ class ImpactModel:
         eigenvalues of ``jacobian(0, initial_state())`` (wheel modes, track states and the
         linearised Hertz stiffness ``contact.linear_stiffness(load)``) against the RK4
         stability polynomial; for several wheels the smallest over the wheels.
-        ``simulate(method="rk4")`` refuses a larger ``dt``."""
+        ``simulate(method="rk4")`` refuses a larger ``dt``.
+
+        Examples
+        --------
+        >>> 1e-6 < mc.ImpactModel().rk4_stability_limit.dt < 1e-3
+        True
+        """
         return self._impl.rk4_stability_limit
 
     def _run(self, t_end, method, options):
@@ -460,8 +711,55 @@ class ImpactModel:
                      "structured"),
                  vector_ops: Literal["modalcpp", "sundials"] = _Default("modalcpp"),
                  ):
-        """Integrate from t = 0 to ``t_end`` (s); an :class:`ImpactResult` (one wheel) or
-        a :class:`MultiWheelResult` (a model built per wheel).
+        """Integrate from t = 0 to ``t_end``.
+
+        Returns an :class:`ImpactResult` (one wheel) or a :class:`MultiWheelResult` (a
+        model built per wheel). The options are described below and in the notes.
+
+        Parameters
+        ----------
+        t_end : float
+            End time (s).
+        method : {"rk4", "cvode"}
+            Fixed-step RK4 or SUNDIALS CVODE.
+        dt : float
+            RK4 step (s), default 1e-6.
+        output_dt : float, optional
+            Record on a uniform grid of this spacing (s); default every step.
+        variant : {"bdf", "adams"}
+            CVODE's method.
+        rtol : float
+            CVODE's relative tolerance (dimensionless), default 1e-8.
+        atol : float or array_like, optional
+            CVODE's absolute tolerance (m or m/s per state); default ``default_atol``.
+        max_num_steps, max_order : int
+            CVODE's limits.
+        split_at_breakpoints, check_stability : bool
+            RK4 options (see the notes).
+        initial_condition : str or array_like
+            "paper_transform", "rigid_only", "zero_modal" or a state vector.
+        accuracy : float, optional
+            Target for the relative contact-force error (dimensionless, e.g. 1e-4).
+        linear_solver : {"structured", "dense", "sundials_dense"}
+            CVODE's Newton solver.
+        vector_ops : {"modalcpp", "sundials"}
+            CVODE's vector kernels.
+
+        Returns
+        -------
+        ImpactResult or MultiWheelResult
+
+        Raises
+        ------
+        TypeError
+            An option of the other method or of the wrong type.
+        ValueError
+            A bad value, or an RK4 ``dt`` beyond ``rk4_stability_limit``.
+        SolverError
+            The integration failed (names the CVODE flag, or "RK4_DIVERGED").
+
+        Notes
+        -----
 
         ``method="rk4"``: classical fixed-step RK4 with step ``dt`` (s, default 1e-6);
         steps are split at the excitation's breakpoints (and a moving track's element
@@ -507,6 +805,14 @@ class ImpactModel:
         ``output_dt`` defaults to min(1e-5 s, t_end / 100) then. ``dt``, ``rtol``,
         ``atol``, ``check_stability``, ``linear_solver`` and ``vector_ops`` cannot be
         given with it (TypeError).
+
+        Examples
+        --------
+        >>> model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.2), speed=30.0)
+        >>> rk4 = model.simulate(0.03, dt=1e-6, output_dt=1e-5)
+        >>> cvode = model.simulate(0.03, "cvode", rtol=1e-8, output_dt=1e-5)
+        >>> abs(cvode.peak_force - rk4.peak_force) / rk4.peak_force < 1e-4
+        True
         """
         return self._run(t_end, method, {
             "dt": dt, "output_dt": output_dt, "variant": variant, "rtol": rtol, "atol": atol,
@@ -517,29 +823,136 @@ class ImpactModel:
 
     # building blocks, for integrator studies and tests
     def initial_state(self, initial_condition: str = "paper_transform") -> np.ndarray:
-        """State at t = 0: [wheel modal displacements, their velocities, track states]."""
+        """The state at t = 0.
+
+        Parameters
+        ----------
+        initial_condition : {"paper_transform", "rigid_only", "zero_modal"}
+            How the wheel's modal coordinates start (see :meth:`simulate`).
+
+        Returns
+        -------
+        ndarray, shape (state_size,)
+            [wheel modal displacements (m sqrt(kg)), their velocities, track states].
+
+        Examples
+        --------
+        >>> model = mc.ImpactModel()
+        >>> model.initial_state().shape == (model.state_size,)
+        True
+        """
         return self._impl.initial_state(initial_condition)
 
     def rhs(self, t: float, state) -> np.ndarray:
-        """Right-hand side f(t, state) of the first-order system."""
+        """The right-hand side f(t, state) of the first-order system.
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+        state : array_like, shape (state_size,)
+            The state [wheel modal displacements, their velocities, track states].
+
+        Returns
+        -------
+        ndarray, shape (state_size,)
+            d state / dt.
+
+        Examples
+        --------
+        >>> model = mc.ImpactModel()
+        >>> float(abs(model.rhs(0.0, model.initial_state())).max()) < 1e-6
+        True
+        """
         return self._impl.rhs(as_scalar(t, "t"), as_float_array(state, "state", 1))
 
     def jacobian(self, t: float, state) -> np.ndarray:
-        """Analytic Jacobian df/dstate (the one CVODE uses)."""
+        """The analytic Jacobian df/dstate (the one CVODE uses).
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+        state : array_like, shape (state_size,)
+            The state [wheel modal displacements, their velocities, track states].
+
+        Returns
+        -------
+        ndarray, shape (state_size, state_size)
+
+        Examples
+        --------
+        >>> model = mc.ImpactModel()
+        >>> model.jacobian(0.0, model.initial_state()).shape == (model.state_size,) * 2
+        True
+        """
         return self._impl.jacobian(as_scalar(t, "t"), as_float_array(state, "state", 1))
 
     def compression(self, t: float, state) -> float:
-        """The Hertz compression delta (m) at time ``t`` of ``state`` (with a residual
-        flexibility: the solution of the series equation)."""
+        """The Hertz compression delta (with a residual flexibility: the solution of the
+        series equation).
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+        state : array_like, shape (state_size,)
+            The state [wheel modal displacements, their velocities, track states].
+
+        Returns
+        -------
+        float
+            delta (m; > 0 in contact).
+
+        Examples
+        --------
+        >>> model = mc.ImpactModel()
+        >>> bool(abs(model.compression(0.0, model.initial_state()) - model.static_compression) < 1e-12)
+        True
+        """
         return self._impl.compression(as_scalar(t, "t"), as_float_array(state, "state", 1))
 
     def breakpoint_times(self, t_end: float) -> np.ndarray:
-        """Times (s) in (0, t_end) at which RK4 splits its steps: the wheel passes an
-        excitation breakpoint (or a moving track's element node)."""
+        """The times at which RK4 splits its steps: the wheel passes an excitation
+        breakpoint (or a moving track's element node).
+
+        Parameters
+        ----------
+        t_end : float
+            End time (s).
+
+        Returns
+        -------
+        ndarray
+            Times (s) in (0, t_end).
+
+        Examples
+        --------
+        >>> model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.2), speed=30.0)
+        >>> model.breakpoint_times(0.03)
+        array([0.00666667])
+        """
         return np.asarray(self._impl.breakpoint_times(as_scalar(t_end, "t_end")))
 
     def default_atol(self, rtol: float) -> np.ndarray:
-        """The per-state absolute tolerances CVODE uses when ``atol=None``."""
+        """The per-state absolute tolerances CVODE uses when ``atol=None``.
+
+        Parameters
+        ----------
+        rtol : float
+            The relative tolerance (dimensionless).
+
+        Returns
+        -------
+        ndarray, shape (state_size,)
+            Absolute tolerances (the states' units: m sqrt(kg), m, m/s, ...).
+
+        Examples
+        --------
+        >>> model = mc.ImpactModel()
+        >>> model.default_atol(1e-8).shape == (model.state_size,)
+        True
+        """
         return self._impl.default_atol(as_scalar(rtol, "rtol"))
 
     def __repr__(self) -> str:
@@ -600,10 +1013,13 @@ class MultiWheelImpactModel(ImpactModel):
     offsets = property(lambda self: list(self._offsets),
                        doc="each wheel's position relative to the first (m)")
     wheel_count = property(lambda self: len(self._wheels), doc="the number of wheels")
-    speed = property(lambda self: self._impl.speed, doc="m/s")
+    speed = property(lambda self: self._impl.speed, doc="train speed (m/s)")
     start = property(lambda self: self._impl.start, doc="m, the first wheel's rolling distance at t = 0")
     # The single-wheel names have no one meaning here.
-    wheel = excitation = load = property(lambda self: _no_single(self))
+    wheel = excitation = load = property(
+        lambda self: _no_single(self),
+        doc="Not defined for a model built per wheel (AttributeError): use ``wheels``, "
+            "``excitations``, ``loads``.")
 
     @property
     def static_compression(self) -> np.ndarray:
@@ -620,16 +1036,39 @@ class MultiWheelImpactModel(ImpactModel):
                 or self.track.has_residual_flexibility)
 
     def series_flexibility(self, t: float = 0.0) -> np.ndarray:
-        """Each wheel's flexibility (m/N) in series with its Hertz spring at time ``t`` (s):
-        its own residual r_cc plus the modal track's residual at its contact point,
-        (n_wheels,)."""
+        """Each wheel's flexibility in series with its Hertz spring: its own residual r_cc
+        plus the modal track's residual at its contact point.
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+
+        Returns
+        -------
+        ndarray, shape (n_wheels,)
+            Flexibilities (m/N).
+        """
         t = as_scalar(t, "t")
         if isinstance(self._impl, _core.ImpactModel):
             return np.array([self._impl.series_flexibility(t)])
         return self._impl.series_flexibilities(t)
 
     def compression(self, t: float, state) -> np.ndarray:
-        """Each wheel's Hertz compression (m) at (t, state), (n_wheels,)."""
+        """Each wheel's Hertz compression at (t, state).
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+        state : array_like, shape (state_size,)
+            The state [wheel modal displacements, their velocities, track states].
+
+        Returns
+        -------
+        ndarray, shape (n_wheels,)
+            Compressions (m).
+        """
         t, state = as_scalar(t, "t"), as_float_array(state, "state", 1)
         if isinstance(self._impl, _core.ImpactModel):
             return np.array([self._impl.compression(t, state)])
@@ -646,7 +1085,20 @@ class MultiWheelImpactModel(ImpactModel):
         return MultiWheelResult(res)
 
     def contact_forces(self, t: float, state) -> np.ndarray:
-        """Each wheel's contact force (N) at (t, state), (n_wheels,)."""
+        """Each wheel's contact force at (t, state).
+
+        Parameters
+        ----------
+        t : float
+            Time (s).
+        state : array_like, shape (state_size,)
+            The state [wheel modal displacements, their velocities, track states].
+
+        Returns
+        -------
+        ndarray, shape (n_wheels,)
+            Forces (N).
+        """
         t, state = as_scalar(t, "t"), as_float_array(state, "state", 1)
         if isinstance(self._impl, _core.ImpactModel):
             return np.array([self.contact.force(self._impl.compression(t, state))])
