@@ -292,10 +292,10 @@ def parameters_without_unit() -> list[str]:
         names = [n for n in dict.fromkeys(_param_names(obj)) if is_physical(n)]
         if not names:
             continue
-        doc = _own_doc(obj)
+        entries = parameters_section(_own_doc(obj))
         if inspect.isclass(obj) and not _is_compiled_class(obj):
-            doc += "\n" + (inspect.getdoc(obj.__init__) if obj.__init__ is not object.__init__ else "")
-        entries = parameters_section(doc)
+            init = _defined_in(obj, "__init__")[1]
+            entries = {**parameters_section(getattr(init, "__doc__", None) or ""), **entries}
         out += [f"{key}({n})" for n in names if not UNIT.search(entries.get(n, ""))]
     return out
 

@@ -591,8 +591,8 @@ class ImpactModel:
     start : float
         Rolling distance (m) of the (first) wheel at t = 0.
     offsets : sequence of float, optional
-        Each wheel's position relative to the first along the direction of travel (m;
-        trailing wheels negative, ``offsets[0] = 0``); required for several wheels.
+        Each wheel's position relative to the first along the direction of travel (m).
+        Trailing wheels negative, the first 0; required for several wheels.
 
     Raises
     ------
@@ -967,7 +967,43 @@ class MultiWheelImpactModel(ImpactModel):
     rail's modes; quiet start under all the loads together. ``simulate`` takes every
     option of the single-wheel model and returns a :class:`MultiWheelResult`. One wheel
     (sequences of one) runs the single-wheel model underneath, bit for bit, on any track;
-    several need a moving modal track."""
+    several need a moving modal track.
+
+    Parameters
+    ----------
+    wheel : ModalWheel or sequence of ModalWheel, optional
+        One per wheel (or one for all).
+    track : ModalTrack, optional
+        A moving modal track for several wheels.
+    contact : HertzContact, optional
+        Shared by the wheels.
+    excitation : Excitation or sequence of Excitation, optional
+        One for all (each wheel sees it at its own position) or one per wheel.
+    load : float or sequence of float
+        Static wheel loads (N), one per wheel or one for all.
+    speed : float
+        Train speed (m/s).
+    start : float
+        The first wheel's rolling distance (m) at t = 0.
+    offsets : sequence of float
+        Each wheel's position relative to the first (m), the first 0.
+
+    Raises
+    ------
+    ValueError
+        If ``offsets`` is missing or of the wrong length.
+    TypeError
+        If several wheels are given a track that is not a ModalTrack.
+
+    Examples
+    --------
+    >>> rail = mc.DiscreteSupportTrack(bays=20, max_frequency_hz=2000)
+    >>> track = rail.modal_track(max_frequency_hz=2000)
+    >>> bogie = mc.ImpactModel(wheel=[mc.ModalWheel.representative()] * 2, track=track,
+    ...                        load=1e5, offsets=[0.0, -2.5], start=2.5)
+    >>> bogie.simulate(0.002).contact_force.shape
+    (2, 2001)
+    """
 
     def __init__(self, wheel=None, track=None, contact=None, excitation=None, load=1e5,
                  speed: float = 120 / 3.6, start: float = 0.0, offsets=None) -> None:
