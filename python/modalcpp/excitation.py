@@ -25,6 +25,20 @@ class Excitation(_core.Excitation):
     Pickling rebuilds the excitation from its recipe (the factory and its arguments, or
     the terms of a sum), so a pickled excitation gives the same r(x) bit for bit. An
     excitation copied from a bare ``_core.Excitation`` has no recipe and refuses pickling.
+
+    Parameters
+    ----------
+    other : Excitation, optional
+        An excitation to copy; default a level rail (r = 0).
+
+    Examples
+    --------
+    >>> level = mc.Excitation()
+    >>> level.r(1.0), level.breakpoints.size
+    (0.0, 0)
+    >>> dip = mc.DippedJoint(0.02, 0.5, 1.0) + mc.Excitation.harmonic(1e-5, 0.05)
+    >>> dip.r(1.0) > 0
+    True
     """
 
     def __init__(self, other: _core.Excitation | None = None) -> None:
@@ -56,7 +70,28 @@ class Excitation(_core.Excitation):
         """Trajectory of a rigid wheel of radius ``wheel_radius`` (m) over the rail surface
         ``z(x)`` (m, positive up; piecewise linear between samples, held at its end
         values): the exact upper envelope of circles ``h = max z(xi) + sqrt(R^2 - (x-xi)^2)``,
-        ``r = R - h``. O(n); 10^5 samples take milliseconds."""
+        ``r = R - h``. O(n); 10^5 samples take milliseconds.
+
+        Parameters
+        ----------
+        x : array_like, shape (n,)
+            Increasing positions along the rail (m).
+        z : array_like, shape (n,)
+            Rail surface heights (m, positive up).
+        wheel_radius : float
+            Wheel radius R (m).
+
+        Returns
+        -------
+        Excitation
+
+        Examples
+        --------
+        >>> x = np.linspace(0.0, 1.0, 101)
+        >>> e = mc.Excitation.from_rail_profile(x, np.where(x > 0.5, -1e-4, 0.0))
+        >>> round(e.r(0.9), 6)
+        0.0001
+        """
         args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(z, "z", 1)),
                 as_scalar(wheel_radius, "wheel_radius"))
         return cls._built(_core.Excitation.from_rail_profile(*args),
@@ -67,7 +102,29 @@ class Excitation(_core.Excitation):
                         kink_tolerance: float = 1e-9) -> Excitation:
         """A trajectory r(x) (m) given by samples, held at its end values outside them.
         ``interpolation="linear"`` (kinks where the slope changes by more than
-        ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline)."""
+        ``kink_tolerance`` rad are breakpoints) or ``"cubic"`` (natural spline).
+
+        Parameters
+        ----------
+        x : array_like, shape (n,)
+            Increasing rolling distances (m).
+        r : array_like, shape (n,)
+            Trajectory (m, positive: the wheel centre goes down).
+        interpolation : {"linear", "cubic"}
+            Between the samples.
+        kink_tolerance : float
+            Slope change (rad) that makes a sample a breakpoint (linear only).
+
+        Returns
+        -------
+        Excitation
+
+        Examples
+        --------
+        >>> e = mc.Excitation.from_trajectory([0.0, 1.0, 2.0], [0.0, 1e-4, 0.0])
+        >>> e.r(0.5), e.breakpoints.tolist()
+        (5e-05, [0.0, 1.0, 2.0])
+        """
         args = (np.array(as_float_array(x, "x", 1)), np.array(as_float_array(r, "r", 1)),
                 interpolation, as_scalar(kink_tolerance, "kink_tolerance"))
         return cls._built(_core.Excitation.from_trajectory(*args),
@@ -75,20 +132,71 @@ class Excitation(_core.Excitation):
 
     @classmethod
     def harmonic(cls, amplitude: float, wavelength: float, phase: float = 0.0) -> Excitation:
-        """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)`` (m, m, rad)."""
+        """Smooth roughness ``r = amplitude sin(2 pi x / wavelength + phase)``.
+
+        Parameters
+        ----------
+        amplitude : float
+            Amplitude (m).
+        wavelength : float
+            Wavelength (m), > 0.
+        phase : float
+            Phase (rad).
+
+        Returns
+        -------
+        Excitation
+
+        Examples
+        --------
+        >>> round(mc.Excitation.harmonic(1e-5, 0.04).r(0.01), 12)
+        1e-05
+        """
         args = (as_scalar(amplitude, "amplitude"), as_scalar(wavelength, "wavelength"),
                 as_scalar(phase, "phase"))
         return cls._built(_core.Excitation.harmonic(*args), (Excitation.harmonic, args))
 
     # ------------------------------------------------------------ evaluation
     def r(self, x):
-        """r at rolling distance(s) x (m); scalar in, float out; array in, array out."""
+        """The trajectory r (m) at rolling distance(s) ``x``.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Rolling distance (m).
+
+        Returns
+        -------
+        float or ndarray
+            r (m): scalar in, float out; array in, array out.
+
+        Examples
+        --------
+        >>> mc.Excitation().r([0.0, 1.0]).tolist()
+        [0.0, 0.0]
+        """
         arr = as_float_array(x, "x", (0, 1))
         out = self.r_array(np.atleast_1d(arr))
         return float(out[0]) if arr.ndim == 0 else out
 
     def slope(self, x):
-        """dr/dx (-) at x (m); the value right of a breakpoint at a breakpoint."""
+        """The slope dr/dx at ``x``; the value right of a breakpoint at a breakpoint.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Rolling distance (m).
+
+        Returns
+        -------
+        float or ndarray
+            Slope (dimensionless).
+
+        Examples
+        --------
+        >>> mc.Excitation.from_trajectory([0.0, 1.0], [0.0, 1e-3]).slope(0.5)
+        0.001
+        """
         arr = as_float_array(x, "x", (0, 1))
         out = self.slope_array(np.atleast_1d(arr))
         return float(out[0]) if arr.ndim == 0 else out
@@ -100,7 +208,24 @@ class Excitation(_core.Excitation):
         return np.asarray(self.breakpoints_all(), dtype=float)
 
     def breakpoints_between(self, x_min: float, x_max: float) -> np.ndarray:
-        """Breakpoints with every occurrence of periodic terms in [x_min, x_max]."""
+        """Breakpoints with every occurrence of periodic terms in [x_min, x_max].
+
+        Parameters
+        ----------
+        x_min, x_max : float
+            Rolling distances (m).
+
+        Returns
+        -------
+        ndarray
+            Sorted positions (m).
+
+        Examples
+        --------
+        >>> flat = mc.WheelFlat(0.05, 1.0, repeat=True)  # every 2 pi 0.46 m = 2.89 m
+        >>> flat.breakpoints_between(0.0, 8.0).round(2)
+        array([1.  , 3.89, 6.78])
+        """
         return np.asarray(super().breakpoints_between(as_scalar(x_min, "x_min"),
                                                       as_scalar(x_max, "x_max")), dtype=float)
 
@@ -120,6 +245,25 @@ class DippedJoint(Excitation):
 
     parabolic: ``z = -d (1 - |x - x_j| / L)^2``, ``d = total_angle L / 4``;
     straight: a V, ``z = -d (1 - |x - x_j| / L)``, ``d = total_angle L / 2``.
+
+    Parameters
+    ----------
+    total_angle : float
+        Total dip angle (rad), the change of rail slope.
+    half_length : float
+        Length L (m) of each bent rail end.
+    position : float
+        Joint position x_j (m) along the rail.
+    shape : {"parabolic", "straight"}
+        The rail ends' shape.
+    wheel_radius : float
+        Wheel radius (m) for the trajectory over the surface.
+
+    Examples
+    --------
+    >>> joint = mc.DippedJoint(0.02, 0.5, 1.0)
+    >>> round(joint.surface(1.0) * 1e3, 3)  # depth d = total_angle L / 4, in mm
+    -2.5
     """
 
     def __init__(self, total_angle: float, half_length: float, position: float,
@@ -138,7 +282,23 @@ class DippedJoint(Excitation):
 
     def surface(self, x) -> np.ndarray:
         """The rail surface ``z(x)`` (m, positive up) of the joint at positions ``x`` (m):
-        the continuous shape the trajectory ``r`` is built from."""
+        the continuous shape the trajectory ``r`` is built from.
+
+        Parameters
+        ----------
+        x : float or array_like
+            Positions along the rail (m).
+
+        Returns
+        -------
+        float or ndarray
+            z (m, positive up).
+
+        Examples
+        --------
+        >>> mc.DippedJoint(0.02, 0.5, 1.0).surface([0.75, 1.0]).round(6).tolist()
+        [-0.000625, -0.0025]
+        """
         xa = as_float_array(x, "x", (0, 1))
         z = _core.Excitation.dipped_joint_surface(self.total_angle, self.half_length,
                                                   self.position, self.shape,
@@ -151,7 +311,23 @@ class DippedJoint(Excitation):
 
 
 class StepJoint(Excitation):
-    """The rail surface steps by ``height`` (m; > 0 up, < 0 down) at ``position`` (m)."""
+    """The rail surface steps by ``height`` at ``position``.
+
+    Parameters
+    ----------
+    height : float
+        Step height (m), > 0 up, < 0 down.
+    position : float
+        Step position (m) along the rail.
+    wheel_radius : float
+        Wheel radius (m).
+
+    Examples
+    --------
+    >>> step = mc.StepJoint(-1e-3, 1.0)
+    >>> round(step.r(2.0), 9)
+    0.001
+    """
 
     def __init__(self, height: float, position: float, wheel_radius: float = 0.46) -> None:
         self.height = as_scalar(height, "height")
@@ -168,7 +344,23 @@ class StepJoint(Excitation):
 
 
 class GapJoint(Excitation):
-    """An open gap of ``width`` (m, < 2 R) centred at ``position`` (m), too deep to touch."""
+    """An open gap of ``width`` centred at ``position``, too deep to touch.
+
+    Parameters
+    ----------
+    width : float
+        Gap width (m), < 2 ``wheel_radius``.
+    position : float
+        Gap centre (m) along the rail.
+    wheel_radius : float
+        Wheel radius R (m).
+
+    Examples
+    --------
+    >>> gap = mc.GapJoint(0.01, 1.0)
+    >>> gap.r(1.0) > 0
+    True
+    """
 
     def __init__(self, width: float, position: float, wheel_radius: float = 0.46) -> None:
         self.width = as_scalar(width, "width")
@@ -191,6 +383,25 @@ class WheelFlat(Excitation):
     (0.68 mm for 50 mm on R = 0.46 m). Rounded: the worn cosine shape through the
     envelope (the wheel bridges its middle, so r stays below the flat's depth).
     ``repeat=True``: once per wheel revolution (2 pi R).
+
+    Parameters
+    ----------
+    length : float
+        Chord length l (m).
+    position : float
+        Rolling distance (m) where the flat meets the rail.
+    rounded : bool
+        A worn (rounded) flat instead of a new one.
+    wheel_radius : float
+        Wheel radius R (m).
+    repeat : bool
+        Repeat once per wheel revolution.
+
+    Examples
+    --------
+    >>> flat = mc.WheelFlat(0.05, 1.0)
+    >>> round(flat.r(1.0) * 1e3, 2)  # the depth R - sqrt(R^2 - l^2 / 4), in mm
+    0.68
     """
 
     def __init__(self, length: float, position: float, rounded: bool = False,
@@ -224,7 +435,39 @@ def roughness_profile(wavelengths, levels_db, length: float, dx: float,
     Mersenne Twister (``std::mt19937_64``) seeded with ``seed``, so the band r.m.s. over
     the length is exact, ``z`` is periodic and the same seed gives the same profile. Feed
     it to :meth:`Excitation.from_rail_profile` so that the wheel filters the short
-    wavelengths. No standard limit spectrum is shipped: pass the levels."""
+    wavelengths. No standard limit spectrum is shipped: pass the levels.
+
+    Parameters
+    ----------
+    wavelengths : array_like, shape (nb,)
+        One-third-octave band centre wavelengths (m).
+    levels_db : array_like, shape (nb,)
+        Band levels (dB re 1 um).
+    length : float
+        Profile length (m).
+    dx : float
+        Sample spacing (m); ``length / dx`` whole.
+    seed : int
+        Random seed, in [0, 2^64).
+
+    Returns
+    -------
+    x, z : ndarray
+        Positions (m) and heights (m, positive up).
+
+    Raises
+    ------
+    TypeError
+        If ``seed`` is not an integer.
+    ValueError
+        If a value is out of range.
+
+    Examples
+    --------
+    >>> x, z = mc.roughness_profile([0.1, 0.08], [0.0, 0.0], 1.0, 1e-3, seed=1)
+    >>> x.shape == z.shape
+    True
+    """
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
         raise TypeError(f"seed: must be an integer, got {type(seed).__name__}")
     if not 0 <= int(seed) < 2**64:
