@@ -17,14 +17,46 @@ def _receptance(track: _core.Track, f_hz) -> np.ndarray:
 
 
 class LumpedTrack(_core.LumpedTrack):
-    """One mass (kg) on a spring (N/m) and a viscous damper (N s/m) to ground."""
+    """One mass on a spring and a viscous damper to ground.
+
+    Parameters
+    ----------
+    mass : float
+        Mass (kg), > 0.
+    stiffness : float
+        Spring stiffness (N/m), > 0.
+    damping : float
+        Viscous damping coefficient (N s/m), >= 0.
+
+    Examples
+    --------
+    >>> track = mc.LumpedTrack(100.0, 1e8, 1e4)
+    >>> round(float(abs(track.receptance(0.0)[0])) * 1e8, 6)  # static: 1 / stiffness
+    1.0
+    """
 
     def __init__(self, mass: float, stiffness: float, damping: float) -> None:
         super().__init__(as_scalar(mass, "mass"), as_scalar(stiffness, "stiffness"),
                          as_scalar(damping, "damping"))
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        """The complex point receptance at the contact point.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> bool(abs(mc.TwoLayerTrack.uic60_medium().receptance(100.0)[0]) < 1e-8)
+        True
+        """
         return _receptance(self, f_hz)
 
     def __reduce__(self):
@@ -37,13 +69,43 @@ class LumpedTrack(_core.LumpedTrack):
 class EquivalentTrack(_core.EquivalentTrack):
     """The paper's fourth-order equivalent track in its general rational form
     ``sum a_k x^(k) = sum b_k f^(k)`` (``a = [a0..an]``, ``b = [b0..bm]``, ``m < n``),
-    realised as a balanced state-space system."""
+    realised as a balanced state-space system.
+
+    Parameters
+    ----------
+    a : array_like, shape (n + 1,)
+        Coefficients of the displacement derivatives (N/m, N s/m, N s^2/m, ...).
+    b : array_like, shape (m + 1,)
+        Coefficients of the force derivatives (dimensionless, s, s^2, ...), m < n.
+
+    Examples
+    --------
+    >>> e = mc.TwoLayerTrack.uic60_medium().equivalent()
+    >>> len(e.a) - 1
+    4
+    """
 
     def __init__(self, a, b) -> None:
         super().__init__(as_float_array(a, "a", 1), as_float_array(b, "b", 1))
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        """The complex point receptance at the contact point.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> bool(abs(mc.TwoLayerTrack.uic60_medium().receptance(100.0)[0]) < 1e-8)
+        True
+        """
         return _receptance(self, f_hz)
 
     def __reduce__(self):
@@ -56,8 +118,26 @@ class EquivalentTrack(_core.EquivalentTrack):
 class TwoLayerTrack(_core.TwoLayerTrack):
     """Rail mass on a pad over a sleeper mass on ballast: the fourth-order equivalent track.
 
-    Parameters: ``rail_mass`` (kg), ``pad_stiffness`` (N/m), ``pad_damping`` (N s/m),
-    ``sleeper_mass`` (kg), ``ballast_stiffness`` (N/m), ``ballast_damping`` (N s/m).
+    Parameters
+    ----------
+    rail_mass : float
+        Rail mass m_r (kg).
+    pad_stiffness : float
+        Pad stiffness k_p (N/m).
+    pad_damping : float
+        Pad damping c_p (N s/m).
+    sleeper_mass : float
+        Sleeper mass m_s (kg).
+    ballast_stiffness : float
+        Ballast stiffness k_b (N/m).
+    ballast_damping : float
+        Ballast damping c_b (N s/m).
+
+    Examples
+    --------
+    >>> track = mc.TwoLayerTrack(37.7, 5.9e8, 8.7e4, 360.0, 1.5e8, 2.4e5)
+    >>> track.receptance([100.0, 1000.0]).shape
+    (2,)
     """
 
     def __init__(self, rail_mass: float, pad_stiffness: float, pad_damping: float,
@@ -80,14 +160,50 @@ class TwoLayerTrack(_core.TwoLayerTrack):
         50 MN/m, loss factor 1.0). Stored constants: m_r 37.73 kg, k_p 5.938e8 N/m,
         c_p 8.709e4 N s/m, m_s 360.1 kg, k_b 1.503e8 N/m, c_b 2.404e5 N s/m.
         Fit error: 1.54 dB rms, 4.79 dB worst, 0.276 rad rms phase (checked by a test
-        that refits)."""
+        that refits).
+
+        Returns
+        -------
+        TwoLayerTrack
+
+        Examples
+        --------
+        >>> round(mc.TwoLayerTrack.uic60_medium().rail_mass, 2)
+        37.73
+        """
         return cls._wrap(_core.TwoLayerTrack.uic60_medium())
 
     @classmethod
     def fit(cls, f_hz, receptance, initial_guess: _core.TwoLayerTrack | None = None):
         """Least-squares fit to a complex receptance (m/N) at ``f_hz`` (Hz) on log
         magnitude and phase. Returns a FitResult with ``track`` (a TwoLayerTrack),
-        ``rms_error_db``, ``max_error_db``, ``rms_phase_error`` (rad), ``iterations``."""
+        ``rms_error_db``, ``max_error_db``, ``rms_phase_error`` (rad), ``iterations``.
+
+        Parameters
+        ----------
+        f_hz : array_like, shape (nf,)
+            Frequencies (Hz), > 0.
+        receptance : array_like of complex, shape (nf,)
+            The receptance to fit (m/N).
+        initial_guess : TwoLayerTrack, optional
+            Where the fit starts.
+
+        Returns
+        -------
+        FitResult
+
+        Raises
+        ------
+        ValueError
+            If the arrays are not 1-D of one length.
+
+        Examples
+        --------
+        >>> f = np.geomspace(20.0, 2000.0, 40)
+        >>> fit = mc.TwoLayerTrack.fit(f, mc.infinite_rail_receptance(f))
+        >>> fit.rms_error_db < 2.0
+        True
+        """
         f = as_float_array(f_hz, "f_hz", 1)
         h = np.asarray(receptance, dtype=complex)
         if h.ndim != 1:
@@ -99,12 +215,39 @@ class TwoLayerTrack(_core.TwoLayerTrack):
         return res
 
     def equivalent(self) -> EquivalentTrack:
-        """The same model as an :class:`EquivalentTrack` (rational form)."""
+        """The same model as an :class:`EquivalentTrack` (rational form).
+
+        Returns
+        -------
+        EquivalentTrack
+
+        Examples
+        --------
+        >>> track = mc.TwoLayerTrack.uic60_medium()
+        >>> bool(np.allclose(track.equivalent().receptance(500.0), track.receptance(500.0)))
+        True
+        """
         e = super().equivalent()
         return EquivalentTrack(e.a, e.b)
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        """The complex point receptance at the contact point.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> bool(abs(mc.TwoLayerTrack.uic60_medium().receptance(100.0)[0]) < 1e-8)
+        True
+        """
         return _receptance(self, f_hz)
 
     def __reduce__(self):
@@ -126,7 +269,29 @@ def infinite_rail_receptance(f_hz, rail: _core.RailProperties | None = None,
                              theory: str = "euler_bernoulli") -> np.ndarray:
     """Point receptance (m/N) of an infinite rail on a continuous two-layer support at
     ``f_hz`` (Hz, > 0); ``theory`` is ``"euler_bernoulli"`` or ``"timoshenko"``. Defaults:
-    UIC60 on medium pads (the values behind :meth:`TwoLayerTrack.uic60_medium`)."""
+    UIC60 on medium pads (the values behind :meth:`TwoLayerTrack.uic60_medium`).
+
+    Parameters
+    ----------
+    f_hz : float or array_like
+        Frequencies (Hz), > 0.
+    rail : RailProperties, optional
+        Default ``RailProperties.uic60()``.
+    support : SupportProperties, optional
+        Default ``SupportProperties.medium_pads()``.
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory.
+
+    Returns
+    -------
+    ndarray of complex
+        Receptance (m/N), one value per frequency.
+
+    Examples
+    --------
+    >>> mc.infinite_rail_receptance([100.0, 1000.0], theory="timoshenko").shape
+    (2,)
+    """
     rail = RailProperties.uic60() if rail is None else rail
     support = SupportProperties.medium_pads() if support is None else support
     return _core.infinite_rail_receptance(rail, support,
@@ -150,6 +315,34 @@ class ModalTrack(_core.ModalTrack):
     flexibility of the modes above the band in m/N, see :meth:`residual_at`). Usually built
     by :meth:`DiscreteSupportTrack.modal_track`. Pickles through the compiled class (its
     modes, shapes, excitation origin and residual band).
+
+    Parameters
+    ----------
+    omega : array_like, shape (m,)
+        Natural angular frequencies (rad/s), > 0; or give ``frequencies_hz``.
+    damping : float or array_like, shape (m,)
+        Modal damping ratios (dimensionless).
+    rail_shapes : array_like, shape (2 nodes, m)
+        Mass-normalised shapes at the rail nodes (m/sqrt(kg), rad/sqrt(kg)).
+    element_length : float
+        Rail element length (m).
+    shear_parameter : float
+        Phi of the elements (dimensionless; 0: Euler-Bernoulli).
+    excitation_origin : float
+        Rail position (m) of the excitation's x = 0.
+    end_margin : float
+        How close to a rail end the contact point may come (m).
+    residual_band : array_like, shape (2 nodes, 4), optional
+        Residual static flexibility of the modes above the band (m/N).
+    frequencies_hz : array_like, shape (m,)
+        Natural frequencies (Hz); exactly one of this and ``omega``.
+
+    Examples
+    --------
+    >>> rail = mc.DiscreteSupportTrack(bays=20, max_frequency_hz=2000)
+    >>> track = rail.modal_track(max_frequency_hz=2000)
+    >>> track.receptance([100.0]).shape
+    (1,)
     """
 
     def __init__(self, omega: ArrayLike | None = None, damping: ArrayLike | None = None,
@@ -173,7 +366,18 @@ class ModalTrack(_core.ModalTrack):
     def residual_at(self, x: float) -> float:
         """The residual static flexibility (m/N) of the contact point at rail position
         ``x`` (m): N(x)^T (K^-1 - P Omega^-2 P^T) N(x), exact per element; 0 without a
-        residual band."""
+        residual band.
+
+        Parameters
+        ----------
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        float
+            Flexibility (m/N).
+        """
         return self.residual_at_scalar(as_scalar(x, "x"))
 
     @classmethod
@@ -183,14 +387,38 @@ class ModalTrack(_core.ModalTrack):
         return obj
 
     def shapes_at(self, x: float) -> np.ndarray:
-        """Mode shapes (m,) at rail position ``x`` (m)."""
+        """The mode shapes at a rail position.
+
+        Parameters
+        ----------
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        ndarray, shape (m,)
+            Mass-normalised displacements (m/sqrt(kg)).
+        """
         return self.shapes_at_scalar(as_scalar(x, "x"))
 
     def receptance(self, f_hz, *, x: float | None = None) -> np.ndarray:
         """Modal point receptance (m/N) at ``f_hz`` (Hz, >= 0) at rail position ``x`` (m;
         default: the excitation origin), plus the residual flexibility
         :meth:`residual_at` there when the track carries one (then its 0 Hz value is the
-        FE model's static flexibility)."""
+        FE model's static flexibility).
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+        x : float, optional
+            Rail position (m); default the excitation origin.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+        """
         xs = self.excitation_origin if x is None else as_scalar(x, "x")
         return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))), xs)
 
@@ -217,6 +445,32 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
     ``ballast_stiffness``) are ``scipy.sparse`` matrices. :meth:`receptance` is the
     direct frequency-domain solution with hysteretic damping (the reference);
     :meth:`modal_track` is the band of modes with modal-strain-energy damping.
+
+    Parameters
+    ----------
+    rail : RailProperties, optional
+        Default ``RailProperties.uic60()``.
+    support : SupportProperties, optional
+        Default ``SupportProperties.medium_pads()``.
+    bays : int
+        Number of sleeper bays.
+    elements_per_bay : int, optional
+        The mesh; default from the band.
+    max_frequency_hz : float, optional
+        Top of the band the mesh is chosen for (Hz).
+    max_omega : float, optional
+        Top of the band (rad/s); at most one of this and ``max_frequency_hz``.
+
+    Raises
+    ------
+    TypeError
+        If both the mesh and the band are given, or a part has the wrong type.
+
+    Examples
+    --------
+    >>> rail = mc.DiscreteSupportTrack(bays=20, max_frequency_hz=2000)
+    >>> rail.bays, rail.elements_per_bay >= 12
+    (20, True)
     """
 
     def __init__(self, rail: _core.RailProperties | None = None,
@@ -248,14 +502,54 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         """Elements per bay for a band up to ``max_frequency_hz`` (Hz) or ``max_omega``
         (rad/s; at most one, default 5000 Hz): 32 per shear wavelength of the rail at the
         band's top, at least 12 (48 for UIC60 at 5 kHz), so that the modes up to there are
-        within 0.2 % of a converged mesh's. ``spacing`` (m) is the sleeper spacing."""
+        within 0.2 % of a converged mesh's. ``spacing`` (m) is the sleeper spacing.
+
+        Parameters
+        ----------
+        max_frequency_hz : float, optional
+            Top of the band (Hz).
+        rail : RailProperties, optional
+            Default UIC60.
+        spacing : float
+            Sleeper spacing (m).
+        max_omega : float, optional
+            Top of the band (rad/s).
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> mc.DiscreteSupportTrack.elements_per_bay_for(5000.0)
+        48
+        """
         rail = _core.RailProperties.uic60() if rail is None else rail
         return _core.DiscreteSupportTrack.elements_per_bay_for(
             band_limit(max_frequency_hz, max_omega), rail, as_scalar(spacing, "spacing"))
 
     def receptance(self, f_hz, *, x: float) -> np.ndarray:
         """Direct point receptance (m/N) at ``f_hz`` (Hz, >= 0) at rail position ``x``
-        (m, keyword: the order changed in 0.2.0, frequency first)."""
+        (m, keyword: the order changed in 0.2.0, frequency first).
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> rail = mc.DiscreteSupportTrack(bays=20, max_frequency_hz=2000)
+        >>> rail.receptance([100.0, 500.0], x=6.3).shape
+        (2,)
+        """
         return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))),
                                      as_scalar(x, "x"))
 
@@ -269,7 +563,28 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         mid-span of bay ``bays // 4`` (m). ``include_residual`` (default True): the track
         carries the residual static flexibility of the modes above the band, exact per
         element, so that its static receptance is the FE model's anywhere
-        (:meth:`ModalTrack.residual_at`)."""
+        (:meth:`ModalTrack.residual_at`).
+
+        Parameters
+        ----------
+        max_frequency_hz : float, optional
+            Top of the band (Hz); default 5000 Hz.
+        excitation_origin : float, optional
+            Rail position (m) of the excitation's x = 0.
+        include_residual : bool
+            Whether the track carries the residual flexibility.
+        max_omega : float, optional
+            Top of the band (rad/s).
+
+        Returns
+        -------
+        ModalTrack
+
+        Raises
+        ------
+        TypeError
+            If both ``max_frequency_hz`` and ``max_omega`` are given.
+        """
         band = band_limit(max_frequency_hz, max_omega)
         switch = as_switch(include_residual, "include_residual")
         origin = (self.default_excitation_origin if excitation_origin is None
@@ -277,7 +592,18 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         return ModalTrack._wrap(super().modal_track(band, origin, switch))
 
     def static_flexibility(self, x: float) -> float:
-        """The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at ``x`` (m)."""
+        """The FE model's static point flexibility N(x)^T K^-1 N(x).
+
+        Parameters
+        ----------
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        float
+            Flexibility (m/N).
+        """
         return super().static_flexibility(as_scalar(x, "x"))
 
     def decay_rate(self, f_hz, origin: float | None = None, *,
@@ -287,7 +613,22 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         on this FE track's frequency-domain transfer receptances from ``origin`` (m, a
         mid-span; default mid-span of bay ``(bays - 67) // 2``, so the track needs 67 bays
         or more) to the standard's 29 positions, with hysteretic loss factors (the track's
-        own unless given). See :func:`modalcpp.acoustics.decay_rate`."""
+        own unless given). See :func:`modalcpp.acoustics.decay_rate`.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), > 0.
+        origin : float, optional
+            Rail position (m) of the excitation, a mid-span.
+        rail_loss_factor, pad_loss_factor, ballast_loss_factor : float, optional
+            Hysteretic loss factors (dimensionless).
+
+        Returns
+        -------
+        ndarray
+            Decay rates (dB/m).
+        """
         f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
         o = None if origin is None else as_scalar(origin, "origin")
         return _core.discrete_track_decay_rate(self, f, o, rail_loss_factor, pad_loss_factor,
@@ -303,6 +644,24 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
 
 def pinned_pinned_frequency_hz(rail: _core.RailProperties | None = None, spacing: float = 0.6) -> float:
     """Closed-form pinned-pinned estimate (Hz): the bending frequency of a simply supported
-    Timoshenko span of length ``spacing`` (m). Default rail UIC60."""
+    Timoshenko span of length ``spacing`` (m). Default rail UIC60.
+
+    Parameters
+    ----------
+    rail : RailProperties, optional
+        Default UIC60.
+    spacing : float
+        Span length (m), > 0.
+
+    Returns
+    -------
+    float
+        Frequency (Hz).
+
+    Examples
+    --------
+    >>> 900.0 < mc.pinned_pinned_frequency_hz() < 1200.0
+    True
+    """
     rail = _core.RailProperties.uic60() if rail is None else rail
     return _core.pinned_pinned_frequency_hz(rail, as_scalar(spacing, "spacing"))
