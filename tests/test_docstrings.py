@@ -162,7 +162,7 @@ def _members(cls):
                 continue  # inherited, or no constructor bound (pybind11's placeholder)
             if not _is_compiled_class(owner):
                 continue  # a Python __init__ is documented by its class's docstring
-        if isinstance(attr, (int, float, str, tuple, list, dict, frozenset, set, np.ndarray)):
+        if attr is None or isinstance(attr, (int, float, str, tuple, list, dict, frozenset, set, np.ndarray)):
             continue  # a constant, documented in the class's docstring
         if _is_compiled_class(owner) and name in SKIP_MEMBERS and hasattr(owner, "__members__"):
             continue

@@ -42,7 +42,50 @@ class ImpactCase:
     120 km/h, a parabolic dipped joint of total angle 20 mrad and half-length 500 mm,
     wheel radius 460 mm).
 
-    :meth:`model` builds the :class:`ImpactModel` in SI units (m, m/s, rad)."""
+    :meth:`model` builds the :class:`ImpactModel` in SI units (m, m/s, rad).
+
+    Parameters
+    ----------
+    speed_kmh : float
+        Train speed (km/h).
+    joint : {"dipped", "step", "gap", "flat", "none"}
+        The excitation.
+    angle_mrad : float
+        Dipped joint: total dip angle (mrad).
+    half_length_mm : float
+        Dipped joint: length bent down each side (mm).
+    shape : {"parabolic", "straight"}
+        Dipped joint: the rail ends' shape.
+    height_mm : float
+        Step: height (mm), + up, - down.
+    width_mm : float
+        Gap: width (mm).
+    flat_length_mm : float
+        Wheel flat: chord length (mm).
+    rounded : bool
+        Wheel flat: worn (rounded) instead of new.
+    position_mm : float, optional
+        Joint position (mm); default after the wheel has settled
+        (:meth:`joint_position_mm`).
+    load : float
+        Static wheel load (N).
+    c_h : float
+        Hertz constant (N/m^1.5).
+    track : {"uic60_medium", "lumped"}
+        The track model.
+    wheel_radius_mm : float
+        Wheel radius (mm).
+    t_end : float, optional
+        Simulated time (s); default until 0.4 m past the joint (:meth:`duration`).
+
+    Examples
+    --------
+    >>> case = mc.ImpactCase(speed_kmh=108.0, angle_mrad=20.0)
+    >>> case.speed, case.joint_position_mm(), round(case.duration(), 4)
+    (30.0, 600.0, 0.0333)
+    >>> case.model().speed
+    30.0
+    """
 
     speed_kmh: float = 120.0
     joint: str = "dipped"          # dipped | step | gap | flat | none
@@ -62,23 +105,66 @@ class ImpactCase:
 
     @property
     def speed(self) -> float:
-        """The speed in m/s (SI, for the model)."""
+        """The speed in m/s (SI, for the model).
+
+        Examples
+        --------
+        >>> mc.ImpactCase(speed_kmh=36.0).speed
+        10.0
+        """
         return self.speed_kmh / 3.6
 
     def joint_position_mm(self) -> float:
         """The joint's position along the rail (mm): ``position_mm``, or by default
-        100 mm past the dip's half-length (dipped) or 100 mm (other joints)."""
+        100 mm past the dip's half-length (dipped) or 100 mm (other joints).
+
+        Returns
+        -------
+        float
+            Position (mm).
+
+        Examples
+        --------
+        >>> mc.ImpactCase(joint="step").joint_position_mm()
+        100.0
+        """
         if self.position_mm is not None:
             return self.position_mm
         return (self.half_length_mm if self.joint == "dipped" else 0.0) + 100.0
 
     def duration(self) -> float:
-        """The simulated time (s): ``t_end``, or until the wheel is 0.4 m past the joint."""
+        """The simulated time: ``t_end``, or until the wheel is 0.4 m past the joint.
+
+        Returns
+        -------
+        float
+            Duration (s).
+
+        Examples
+        --------
+        >>> mc.ImpactCase(t_end=0.01).duration()
+        0.01
+        """
         return (self.t_end if self.t_end is not None
                 else (self.joint_position_mm() * 1e-3 + 0.4) / self.speed)
 
     def excitation(self) -> Excitation:
-        """The joint as an :class:`Excitation` (SI: m, rad)."""
+        """The joint as an :class:`Excitation` (SI: m, rad).
+
+        Returns
+        -------
+        Excitation
+
+        Raises
+        ------
+        ValueError
+            If ``joint`` is not one of the known joints.
+
+        Examples
+        --------
+        >>> mc.ImpactCase(joint="flat").excitation()
+        WheelFlat(length=0.05, position=0.1, rounded=False, repeat=False)
+        """
         x = self.joint_position_mm() * 1e-3
         R = self.wheel_radius_mm * 1e-3
         if self.joint == "dipped":
@@ -94,7 +180,22 @@ class ImpactCase:
         raise ValueError(f"joint: must be one of {', '.join(JOINTS)}, got {self.joint!r}")
 
     def track_model(self):
-        """The track: the default two-layer fit, or the lumped track of the P2 formula."""
+        """The track: the default two-layer fit, or the lumped track of the P2 formula.
+
+        Returns
+        -------
+        TwoLayerTrack or LumpedTrack
+
+        Raises
+        ------
+        ValueError
+            If ``track`` is unknown.
+
+        Examples
+        --------
+        >>> mc.ImpactCase(track="lumped").track_model()
+        LumpedTrack(mass=245.0, stiffness=1.5e+08, damping=5.51e+04)
+        """
         if self.track == "uic60_medium":
             return TwoLayerTrack.uic60_medium()
         if self.track == "lumped":
@@ -104,12 +205,32 @@ class ImpactCase:
         raise ValueError(f"track: must be 'uic60_medium' or 'lumped', got {self.track!r}")
 
     def model(self) -> ImpactModel:
-        """The :class:`ImpactModel` of this case (SI units)."""
+        """The :class:`ImpactModel` of this case (SI units).
+
+        Returns
+        -------
+        ImpactModel
+
+        Examples
+        --------
+        >>> mc.ImpactCase(load=5e4).model().load
+        50000.0
+        """
         return ImpactModel(ModalWheel.representative(), self.track_model(), HertzContact(self.c_h),
                            self.excitation(), load=self.load, speed=self.speed)
 
     def as_dict(self) -> dict:
-        """The fields, with the joint position and the duration filled in."""
+        """The fields, with the joint position and the duration filled in.
+
+        Returns
+        -------
+        dict
+
+        Examples
+        --------
+        >>> mc.ImpactCase().as_dict()["position_mm"]
+        600.0
+        """
         d = asdict(self)
         d["position_mm"] = self.joint_position_mm()
         d["t_end"] = self.duration()

@@ -71,8 +71,10 @@ class FeWheel:
         return (_rebuild, (self._args, self._kwargs))
 
     dof = property(lambda self: self._impl.dof, doc="number of DOFs n")
-    contact_dof = property(lambda self: self._impl.contact_dof)
-    load_dofs = property(lambda self: list(self._impl.load_dofs))
+    contact_dof = property(lambda self: self._impl.contact_dof,
+                           doc="the index of the contact point's vertical DOF")
+    load_dofs = property(lambda self: list(self._impl.load_dofs),
+                         doc="the indices of the DOFs where the static load acts (a list)")
     # Read-only views of the C++ arrays, the same object on every access (no copy).
     load_weights = ArrayView("shares of W at the load DOFs (-), summing to 1")
     omega = ArrayView("rad/s, ascending")
@@ -80,7 +82,9 @@ class FeWheel:
     shapes = ArrayView("(n, m), P^T M P = I")
     is_rigid = ArrayView("(m,) bool")
     residuals = ArrayView("(m,) relative residual of each mode of the band (-)")
-    sturm_count = property(lambda self: self._impl.sturm_count)
+    sturm_count = property(lambda self: self._impl.sturm_count,
+                           doc="the number of eigenvalues below the band's top by the Sturm "
+                               "sequence (inertia) count")
     include_residual = property(lambda self: self._impl.include_residual,
                                 doc="whether the modal wheel carries the residual flexibility")
     residual_flexibility = property(
@@ -96,10 +100,12 @@ class FeWheel:
         lambda self: self._impl.static_flexibility,
         doc="the full FE model's static (inertia-relief) flexibility at the contact point "
             "(m/N)")
-    solve_log = property(lambda self: self._impl.solve_log)
+    solve_log = property(lambda self: self._impl.solve_log,
+                         doc="what the eigensolver did, one line per attempt (str)")
 
     @property
     def mode_count(self) -> int:
+        """The number of modes of the band, rigid modes included."""
         return int(self.omega.size)
 
     def modal_wheel(self) -> ModalWheel:
@@ -108,12 +114,33 @@ class FeWheel:
         return ModalWheel._wrap(self._impl.modal_wheel)
 
     def load_vector(self, load: float = 1e5) -> np.ndarray:
-        """F (N): +W shared at the load DOFs, -W (the contact force, up) at the contact."""
+        """F (N): +W shared at the load DOFs, -W (the contact force, up) at the contact.
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Nodal forces (N).
+        """
         return np.array(self._impl.load_vector(as_scalar(load, "load")))
 
     def solve_static(self, load: float = 1e5):
         """The static solution: ``displacement`` (m), ``residual`` ||K x - F|| / ||F||,
-        ``balance`` (rigid-mode imbalance of F, relative) and ``refinements``."""
+        ``balance`` (rigid-mode imbalance of F, relative) and ``refinements``.
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        FeStaticSolution
+        """
         return self._impl.solve_static(as_scalar(load, "load"))
 
     def static_deformation(self, load: float = 1e5) -> np.ndarray:

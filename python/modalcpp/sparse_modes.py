@@ -83,6 +83,12 @@ class SolveReport:
                    str(r.factorization), float(r.max_residual), float(r.max_orthogonality_error), str(r.log))
 
     def as_dict(self) -> dict:
+        """The report as a dict of plain Python values (``shifts`` a list, rad^2/s^2).
+
+        Returns
+        -------
+        dict
+        """
         d = dataclasses.asdict(self)
         d["shifts"] = list(self.shifts)
         return d
@@ -116,6 +122,7 @@ class SparseModes(ModeSet):
 
     @property
     def report(self) -> SolveReport:
+        """What the sparse solver did (a :class:`SolveReport`)."""
         return SolveReport._from_core(self._impl.report)
 
     def receptance(self, f_hz, dof_out: int, dof_in: int, damping=0.0) -> np.ndarray:
