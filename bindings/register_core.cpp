@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "doc_core.hpp"
 #include "modalcpp/core/build_info.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/examples.hpp"
@@ -67,10 +68,10 @@ void register_core(py::module_& m) {
       "what counts the eigenvalues below a cut-off by default (sturm_factorization).");
 
   py::module_ ex = m.def_submodule("examples", "Small systems from the paper and for tests.");
-  ex.def("spring_chain", &modalcpp::examples::spring_chain, "masses"_a, "springs"_a);
-  ex.def("three_dof", &modalcpp::examples::three_dof);
+  ex.def("spring_chain", &modalcpp::examples::spring_chain, "masses"_a, "springs"_a, doc_core::spring_chain);
+  ex.def("three_dof", &modalcpp::examples::three_dof, doc_core::three_dof);
   ex.def("free_free_pair", &modalcpp::examples::free_free_pair, "m1"_a = 1.0, "m2"_a = 2.0,
-         "k"_a = 3.0);
+         "k"_a = 3.0, doc_core::free_free_pair);
 }
 
 }  // namespace modalcpp_bindings

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "doc_impact.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/impact/impact_model.hpp"
 #include "modalcpp/impact/multi_wheel_model.hpp"
@@ -102,7 +103,7 @@ void add_simulate(Class& cls) {
          },
          "t_end"_a, "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-         "check_stability"_a = true)
+         "check_stability"_a = true, doc_impact::any_simulate_rk4)
       .def(
           "simulate_cvode",
           [](const Model& model, double t_end, const std::string& variant, double rtol,
@@ -126,7 +127,7 @@ void add_simulate(Class& cls) {
           "t_end"_a, "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
           "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
           "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp");
+          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp", doc_impact::any_simulate_cvode);
 }
 
 py::tuple impact_result_state(const modalcpp::ImpactResult& r) {
@@ -157,21 +158,21 @@ modalcpp::ImpactResult impact_result_from_state(const py::tuple& t) {
 void register_impact_result(py::module_& m) {
   using modalcpp::ImpactResult;
   py::class_<ImpactResult>(m, "ImpactResult")
-      .def_readonly("time", &ImpactResult::time)
-      .def_readonly("contact_force", &ImpactResult::contact_force)
-      .def_readonly("wheel_displacement", &ImpactResult::wheel_displacement)
-      .def_readonly("rail_displacement", &ImpactResult::rail_displacement)
-      .def_readonly("excitation", &ImpactResult::excitation)
-      .def_readonly("in_contact", &ImpactResult::in_contact)
-      .def_readonly("peak_force", &ImpactResult::peak_force)
-      .def_readonly("peak_time", &ImpactResult::peak_time)
+      .def_readonly("time", &ImpactResult::time, doc_impact::ImpactResult_time)
+      .def_readonly("contact_force", &ImpactResult::contact_force, doc_impact::ImpactResult_contact_force)
+      .def_readonly("wheel_displacement", &ImpactResult::wheel_displacement, doc_impact::ImpactResult_wheel_displacement)
+      .def_readonly("rail_displacement", &ImpactResult::rail_displacement, doc_impact::ImpactResult_rail_displacement)
+      .def_readonly("excitation", &ImpactResult::excitation, doc_impact::ImpactResult_excitation)
+      .def_readonly("in_contact", &ImpactResult::in_contact, doc_impact::ImpactResult_in_contact)
+      .def_readonly("peak_force", &ImpactResult::peak_force, doc_impact::ImpactResult_peak_force)
+      .def_readonly("peak_time", &ImpactResult::peak_time, doc_impact::ImpactResult_peak_time)
       .def_property_readonly("contact_loss_intervals",
                              [](py::object self) {
                                const auto& r = self.cast<const ImpactResult&>();
                                return intervals_view(r.contact_loss_intervals, self);
-                             })
-      .def_readonly("stats", &ImpactResult::stats)
-      .def_readonly("error_estimate", &ImpactResult::error_estimate)
+                             }, doc_impact::ImpactResult_contact_loss_intervals)
+      .def_readonly("stats", &ImpactResult::stats, doc_impact::ImpactResult_stats)
+      .def_readonly("error_estimate", &ImpactResult::error_estimate, doc_impact::ImpactResult_error_estimate)
       .def(
           "spectrum_arrays",
           [](const ImpactResult& r, const std::string& window) {
@@ -183,11 +184,11 @@ void register_impact_result(py::module_& m) {
             }
             return py::make_tuple(std::move(s.frequency), std::move(s.amplitude));
           },
-          "window"_a = "hann")
+          "window"_a = "hann", doc_impact::ImpactResult_spectrum_arrays)
       .def("low_pass_force", &ImpactResult::low_pass_force, "cutoff_hz"_a,
-           py::call_guard<py::gil_scoped_release>())
+           py::call_guard<py::gil_scoped_release>(), doc_impact::ImpactResult_low_pass_force)
       .def("low_pass_peak", &ImpactResult::low_pass_peak, "cutoff_hz"_a,
-           py::call_guard<py::gil_scoped_release>())
+           py::call_guard<py::gil_scoped_release>(), doc_impact::ImpactResult_low_pass_peak)
       .def(py::pickle(&impact_result_state, &impact_result_from_state));
 }
 
@@ -197,25 +198,25 @@ void register_impact_model(py::module_& m) {
   cls.def(py::init<modalcpp::ModalWheel, const modalcpp::Track&, modalcpp::HertzContact,
                    modalcpp::Excitation, double, double, double>(),
           "wheel"_a, "track"_a, "contact"_a, "excitation"_a, "load"_a = 1e5,
-          "speed"_a = 120.0 / 3.6, "start"_a = 0.0);
+          "speed"_a = 120.0 / 3.6, "start"_a = 0.0, doc_impact::ImpactModel_init);
   add_simulate<ImpactModel>(cls);
-  cls.def_property_readonly("state_size", &ImpactModel::state_size)
-      .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count)
-      .def_property_readonly("track_state_count", &ImpactModel::track_state_count)
-      .def_property_readonly("static_compression", &ImpactModel::static_compression)
-      .def_property_readonly("has_residual_flexibility", &ImpactModel::has_residual_flexibility)
-      .def("series_flexibility", &ImpactModel::series_flexibility, "t"_a = 0.0)
+  cls.def_property_readonly("state_size", &ImpactModel::state_size, doc_impact::any_state_size)
+      .def_property_readonly("wheel_mode_count", &ImpactModel::wheel_mode_count, doc_impact::any_wheel_mode_count)
+      .def_property_readonly("track_state_count", &ImpactModel::track_state_count, doc_impact::any_track_state_count)
+      .def_property_readonly("static_compression", &ImpactModel::static_compression, doc_impact::any_static_compression)
+      .def_property_readonly("has_residual_flexibility", &ImpactModel::has_residual_flexibility, doc_impact::any_has_residual_flexibility)
+      .def("series_flexibility", &ImpactModel::series_flexibility, "t"_a = 0.0, doc_impact::any_series_flexibility)
       .def_property_readonly("rk4_stability_limit",
                              [](const ImpactModel& model) {
                                py::gil_scoped_release release;  // an eigenproblem (once)
                                return model.rk4_stability_limit();
-                             })
+                             }, doc_impact::any_rk4_stability_limit)
       .def(
           "initial_state",
           [](const ImpactModel& model, const std::string& ic) {
             return model.initial_state(initial_from_string(ic));
           },
-          "initial_condition"_a = "paper_transform")
+          "initial_condition"_a = "paper_transform", doc_impact::any_initial_state)
       .def(
           "rhs",
           [](const ImpactModel& model, double t, const VectorXd& s) {
@@ -224,36 +225,36 @@ void register_impact_model(py::module_& m) {
             model.rhs(t, s, ds, cursor);
             return ds;
           },
-          "t"_a, "state"_a)
+          "t"_a, "state"_a, doc_impact::any_rhs)
       .def("jacobian",
            py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(&ImpactModel::jacobian,
                                                                         py::const_),
-           "t"_a, "state"_a)
+           "t"_a, "state"_a, doc_impact::any_jacobian)
       .def("compression",
            py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(&ImpactModel::compression,
                                                                         py::const_),
-           "t"_a, "state"_a)
-      .def("breakpoint_times", &ImpactModel::breakpoint_times, "t_end"_a)
-      .def("default_atol", &ImpactModel::default_atol, "rtol"_a)
-      .def_property_readonly("wheel", &ImpactModel::wheel)
-      .def_property_readonly("track_state_space", &ImpactModel::track)
-      .def_property_readonly("contact", &ImpactModel::contact)
-      .def_property_readonly("excitation", &ImpactModel::excitation)
-      .def_property_readonly("load", &ImpactModel::load)
-      .def_property_readonly("speed", &ImpactModel::speed)
-      .def_property_readonly("start", &ImpactModel::start);
+           "t"_a, "state"_a, doc_impact::any_compression)
+      .def("breakpoint_times", &ImpactModel::breakpoint_times, "t_end"_a, doc_impact::any_breakpoint_times)
+      .def("default_atol", &ImpactModel::default_atol, "rtol"_a, doc_impact::any_default_atol)
+      .def_property_readonly("wheel", &ImpactModel::wheel, doc_impact::any_wheel)
+      .def_property_readonly("track_state_space", &ImpactModel::track, doc_impact::any_track_state_space)
+      .def_property_readonly("contact", &ImpactModel::contact, doc_impact::any_contact)
+      .def_property_readonly("excitation", &ImpactModel::excitation, doc_impact::any_excitation)
+      .def_property_readonly("load", &ImpactModel::load, doc_impact::any_load)
+      .def_property_readonly("speed", &ImpactModel::speed, doc_impact::any_speed)
+      .def_property_readonly("start", &ImpactModel::start, doc_impact::any_start);
 }
 
 void register_quiet_start(py::module_& m) {
   using modalcpp::QuietStartRow;
   py::class_<QuietStartRow>(m, "QuietStartRow")
       .def_property_readonly("method",
-                             [](const QuietStartRow& r) { return modalcpp::to_string(r.method); })
-      .def_readonly("initial_compression_error", &QuietStartRow::initial_compression_error)
-      .def_readonly("max_force_error", &QuietStartRow::max_force_error)
-      .def_readonly("rms_force_error", &QuietStartRow::rms_force_error)
-      .def_readonly("time", &QuietStartRow::time)
-      .def_readonly("force_error", &QuietStartRow::force_error);
+                             [](const QuietStartRow& r) { return modalcpp::to_string(r.method); }, doc_impact::QuietStartRow_method)
+      .def_readonly("initial_compression_error", &QuietStartRow::initial_compression_error, doc_impact::QuietStartRow_initial_compression_error)
+      .def_readonly("max_force_error", &QuietStartRow::max_force_error, doc_impact::QuietStartRow_max_force_error)
+      .def_readonly("rms_force_error", &QuietStartRow::rms_force_error, doc_impact::QuietStartRow_rms_force_error)
+      .def_readonly("time", &QuietStartRow::time, doc_impact::QuietStartRow_time)
+      .def_readonly("force_error", &QuietStartRow::force_error, doc_impact::QuietStartRow_force_error);
   m.def(
       "quiet_start_comparison",
       [](const modalcpp::FeWheel& wheel, const modalcpp::Track& track,
@@ -270,7 +271,7 @@ void register_quiet_start(py::module_& m) {
         py::gil_scoped_release release;
         return modalcpp::quiet_start_comparison(wheel, track, contact, o);
       },
-      "wheel"_a, "track"_a, "contact"_a, "load"_a, "t_end"_a, "dt"_a, "speed"_a, "methods"_a);
+      "wheel"_a, "track"_a, "contact"_a, "load"_a, "t_end"_a, "dt"_a, "speed"_a, "methods"_a, doc_impact::quiet_start_comparison);
 }
 
 py::tuple multi_wheel_result_state(const modalcpp::MultiWheelResult& r) {
@@ -299,15 +300,15 @@ modalcpp::MultiWheelResult multi_wheel_result_from_state(const py::tuple& t) {
 void register_multi_wheel_result(py::module_& m) {
   using modalcpp::MultiWheelResult;
   py::class_<MultiWheelResult>(m, "MultiWheelResult")
-      .def(py::init<const modalcpp::ImpactResult&>(), "single"_a)
-      .def_readonly("time", &MultiWheelResult::time)
-      .def_readonly("contact_force", &MultiWheelResult::contact_force)
-      .def_readonly("wheel_displacement", &MultiWheelResult::wheel_displacement)
-      .def_readonly("rail_displacement", &MultiWheelResult::rail_displacement)
-      .def_readonly("excitation", &MultiWheelResult::excitation)
-      .def_readonly("in_contact", &MultiWheelResult::in_contact)
-      .def_readonly("peak_force", &MultiWheelResult::peak_force)
-      .def_readonly("peak_time", &MultiWheelResult::peak_time)
+      .def(py::init<const modalcpp::ImpactResult&>(), "single"_a, doc_impact::MultiWheelResult_init)
+      .def_readonly("time", &MultiWheelResult::time, doc_impact::MultiWheelResult_time)
+      .def_readonly("contact_force", &MultiWheelResult::contact_force, doc_impact::MultiWheelResult_contact_force)
+      .def_readonly("wheel_displacement", &MultiWheelResult::wheel_displacement, doc_impact::MultiWheelResult_wheel_displacement)
+      .def_readonly("rail_displacement", &MultiWheelResult::rail_displacement, doc_impact::MultiWheelResult_rail_displacement)
+      .def_readonly("excitation", &MultiWheelResult::excitation, doc_impact::MultiWheelResult_excitation)
+      .def_readonly("in_contact", &MultiWheelResult::in_contact, doc_impact::MultiWheelResult_in_contact)
+      .def_readonly("peak_force", &MultiWheelResult::peak_force, doc_impact::MultiWheelResult_peak_force)
+      .def_readonly("peak_time", &MultiWheelResult::peak_time, doc_impact::MultiWheelResult_peak_time)
       .def_property_readonly("contact_loss_intervals",
                              [](py::object self) {
                                const auto& r = self.cast<const MultiWheelResult&>();
@@ -315,11 +316,11 @@ void register_multi_wheel_result(py::module_& m) {
                                for (std::size_t k = 0; k < r.contact_loss_intervals.size(); ++k)
                                  out[k] = intervals_view(r.contact_loss_intervals[k], self);
                                return out;
-                             })
-      .def_readonly("stats", &MultiWheelResult::stats)
-      .def_readonly("error_estimate", &MultiWheelResult::error_estimate)
-      .def_property_readonly("wheel_count", &MultiWheelResult::wheel_count)
-      .def("wheel", &MultiWheelResult::wheel, "k"_a)
+                             }, doc_impact::MultiWheelResult_contact_loss_intervals)
+      .def_readonly("stats", &MultiWheelResult::stats, doc_impact::MultiWheelResult_stats)
+      .def_readonly("error_estimate", &MultiWheelResult::error_estimate, doc_impact::MultiWheelResult_error_estimate)
+      .def_property_readonly("wheel_count", &MultiWheelResult::wheel_count, doc_impact::MultiWheelResult_wheel_count)
+      .def("wheel", &MultiWheelResult::wheel, "k"_a, doc_impact::MultiWheelResult_wheel)
       .def(py::pickle(&multi_wheel_result_state, &multi_wheel_result_from_state));
 }
 
@@ -330,39 +331,39 @@ void register_multi_wheel_model(py::module_& m) {
                    modalcpp::HertzContact, std::vector<modalcpp::Excitation>,
                    std::vector<double>, std::vector<double>, double, double>(),
           "wheels"_a, "track"_a, "contact"_a, "excitations"_a, "loads"_a, "offsets"_a,
-          "speed"_a, "start"_a = 0.0);
+          "speed"_a, "start"_a = 0.0, doc_impact::MultiWheelModel_init);
   add_simulate<MultiWheelModel>(cls);
-  cls.def_property_readonly("wheel_count", &MultiWheelModel::wheel_count)
-      .def_property_readonly("state_size", &MultiWheelModel::state_size)
-      .def_property_readonly("loads", &MultiWheelModel::loads)
-      .def_property_readonly("offsets", &MultiWheelModel::offsets)
-      .def_property_readonly("speed", &MultiWheelModel::speed)
-      .def_property_readonly("start", &MultiWheelModel::start)
+  cls.def_property_readonly("wheel_count", &MultiWheelModel::wheel_count, doc_impact::any_wheel_count)
+      .def_property_readonly("state_size", &MultiWheelModel::state_size, doc_impact::any_state_size)
+      .def_property_readonly("loads", &MultiWheelModel::loads, doc_impact::any_loads)
+      .def_property_readonly("offsets", &MultiWheelModel::offsets, doc_impact::any_offsets)
+      .def_property_readonly("speed", &MultiWheelModel::speed, doc_impact::any_speed)
+      .def_property_readonly("start", &MultiWheelModel::start, doc_impact::any_start)
       .def_property_readonly("rk4_stability_limit",
                              [](const MultiWheelModel& model) {
                                py::gil_scoped_release release;  // eigenproblems (once)
                                return model.rk4_stability_limit();
-                             })
-      .def("contact_position", &MultiWheelModel::contact_position, "k"_a, "t"_a)
+                             }, doc_impact::any_rk4_stability_limit)
+      .def("contact_position", &MultiWheelModel::contact_position, "k"_a, "t"_a, doc_impact::any_contact_position)
       .def(
           "initial_state",
           [](const MultiWheelModel& model, const std::string& ic) {
             return model.initial_state(initial_from_string(ic));
           },
-          "initial_condition"_a = "paper_transform")
+          "initial_condition"_a = "paper_transform", doc_impact::any_initial_state)
       .def("rhs",
            py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(&MultiWheelModel::rhs,
                                                                         py::const_),
-           "t"_a, "state"_a)
-      .def("contact_forces", &MultiWheelModel::contact_forces, "t"_a, "state"_a)
-      .def("compressions", &MultiWheelModel::compressions, "t"_a, "state"_a)
-      .def("series_flexibilities", &MultiWheelModel::series_flexibilities, "t"_a = 0.0)
+           "t"_a, "state"_a, doc_impact::any_rhs)
+      .def("contact_forces", &MultiWheelModel::contact_forces, "t"_a, "state"_a, doc_impact::any_contact_forces)
+      .def("compressions", &MultiWheelModel::compressions, "t"_a, "state"_a, doc_impact::any_compressions)
+      .def("series_flexibilities", &MultiWheelModel::series_flexibilities, "t"_a = 0.0, doc_impact::any_series_flexibilities)
       .def("jacobian",
            py::overload_cast<double, const Eigen::Ref<const VectorXd>&>(
                &MultiWheelModel::jacobian, py::const_),
-           "t"_a, "state"_a)
-      .def("breakpoint_times", &MultiWheelModel::breakpoint_times, "t_end"_a)
-      .def("default_atol", &MultiWheelModel::default_atol, "rtol"_a);
+           "t"_a, "state"_a, doc_impact::any_jacobian)
+      .def("breakpoint_times", &MultiWheelModel::breakpoint_times, "t_end"_a, doc_impact::any_breakpoint_times)
+      .def("default_atol", &MultiWheelModel::default_atol, "rtol"_a, doc_impact::any_default_atol);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "doc_integrate.hpp"
 #include "modalcpp/integrate/rk4_stability.hpp"
 #include "modalcpp/integrate/solver_stats.hpp"
 
@@ -49,29 +50,29 @@ modalcpp::SolverStats stats_from_state(const py::tuple& t) {
 void register_integrate(py::module_& m) {
   using modalcpp::SolverStats;
   py::class_<SolverStats>(m, "SolverStats")
-      .def_readonly("method", &SolverStats::method)
-      .def_readonly("steps", &SolverStats::steps)
-      .def_readonly("rhs_evaluations", &SolverStats::rhs_evaluations)
-      .def_readonly("jacobian_evaluations", &SolverStats::jacobian_evaluations)
-      .def_readonly("nonlinear_iterations", &SolverStats::nonlinear_iterations)
-      .def_readonly("nonlinear_convergence_failures", &SolverStats::nonlinear_convergence_failures)
-      .def_readonly("error_test_failures", &SolverStats::error_test_failures)
-      .def_readonly("root_events", &SolverStats::root_events)
-      .def_readonly("breakpoint_stops", &SolverStats::breakpoint_stops)
-      .def_readonly("force_extrema", &SolverStats::force_extrema)
-      .def_readonly("last_order", &SolverStats::last_order)
-      .def_readonly("last_step", &SolverStats::last_step)
-      .def_readonly("wall_time", &SolverStats::wall_time)
-      .def_readonly("cvode_rtol", &SolverStats::cvode_rtol)
+      .def_readonly("method", &SolverStats::method, doc_integrate::SolverStats_method)
+      .def_readonly("steps", &SolverStats::steps, doc_integrate::SolverStats_steps)
+      .def_readonly("rhs_evaluations", &SolverStats::rhs_evaluations, doc_integrate::SolverStats_rhs_evaluations)
+      .def_readonly("jacobian_evaluations", &SolverStats::jacobian_evaluations, doc_integrate::SolverStats_jacobian_evaluations)
+      .def_readonly("nonlinear_iterations", &SolverStats::nonlinear_iterations, doc_integrate::SolverStats_nonlinear_iterations)
+      .def_readonly("nonlinear_convergence_failures", &SolverStats::nonlinear_convergence_failures, doc_integrate::SolverStats_nonlinear_convergence_failures)
+      .def_readonly("error_test_failures", &SolverStats::error_test_failures, doc_integrate::SolverStats_error_test_failures)
+      .def_readonly("root_events", &SolverStats::root_events, doc_integrate::SolverStats_root_events)
+      .def_readonly("breakpoint_stops", &SolverStats::breakpoint_stops, doc_integrate::SolverStats_breakpoint_stops)
+      .def_readonly("force_extrema", &SolverStats::force_extrema, doc_integrate::SolverStats_force_extrema)
+      .def_readonly("last_order", &SolverStats::last_order, doc_integrate::SolverStats_last_order)
+      .def_readonly("last_step", &SolverStats::last_step, doc_integrate::SolverStats_last_step)
+      .def_readonly("wall_time", &SolverStats::wall_time, doc_integrate::SolverStats_wall_time)
+      .def_readonly("cvode_rtol", &SolverStats::cvode_rtol, doc_integrate::SolverStats_cvode_rtol)
       .def(py::pickle(&stats_state, &stats_from_state));
 
   using modalcpp::Rk4StabilityLimit;
   py::class_<Rk4StabilityLimit>(m, "Rk4StabilityLimit")
-      .def_readonly("dt", &Rk4StabilityLimit::dt)
-      .def_readonly("eigenvalue", &Rk4StabilityLimit::eigenvalue)
-      .def_readonly("frequency_hz", &Rk4StabilityLimit::frequency_hz)
-      .def_readonly("wheel_participation", &Rk4StabilityLimit::wheel_participation)
-      .def_readonly("description", &Rk4StabilityLimit::description)
+      .def_readonly("dt", &Rk4StabilityLimit::dt, doc_integrate::Rk4StabilityLimit_dt)
+      .def_readonly("eigenvalue", &Rk4StabilityLimit::eigenvalue, doc_integrate::Rk4StabilityLimit_eigenvalue)
+      .def_readonly("frequency_hz", &Rk4StabilityLimit::frequency_hz, doc_integrate::Rk4StabilityLimit_frequency_hz)
+      .def_readonly("wheel_participation", &Rk4StabilityLimit::wheel_participation, doc_integrate::Rk4StabilityLimit_wheel_participation)
+      .def_readonly("description", &Rk4StabilityLimit::description, doc_integrate::Rk4StabilityLimit_description)
       .def("__repr__",
            [](const Rk4StabilityLimit& l) {
              return "Rk4StabilityLimit(dt=" + py::repr(py::float_(l.dt)).cast<std::string>() +

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "doc_modal.hpp"
 #include "modalcpp/core/errors.hpp"
 #include "modalcpp/core/examples.hpp"
 #include "modalcpp/io/matrix_market.hpp"
@@ -45,16 +46,16 @@ modalcpp::Output output_from_string(const std::string& quantity) {
 void register_modal(py::module_& m) {
   using modalcpp::Modes;
   py::class_<Modes>(m, "Modes", "Mass-normalised modes of K phi = omega^2 M phi (C++ object).")
-      .def_property_readonly("omega", &Modes::omega, py::return_value_policy::reference_internal)
-      .def_property_readonly("shapes", &Modes::shapes, py::return_value_policy::reference_internal)
-      .def_property_readonly("is_rigid", &Modes::is_rigid, py::return_value_policy::reference_internal)
-      .def_property_readonly("mass", &Modes::mass, py::return_value_policy::reference_internal)
-      .def_property_readonly("stiffness", &Modes::stiffness, py::return_value_policy::reference_internal)
-      .def_property_readonly("frequency_hz", &Modes::frequency_hz)
-      .def_property_readonly("count", &Modes::count)
-      .def_property_readonly("dof", &Modes::dof)
-      .def_property_readonly("solver", &Modes::solver)
-      .def("to_physical", &Modes::to_physical, "y"_a, py::call_guard<py::gil_scoped_release>())
+      .def_property_readonly("omega", &Modes::omega, py::return_value_policy::reference_internal, doc_modal::Modes_omega)
+      .def_property_readonly("shapes", &Modes::shapes, py::return_value_policy::reference_internal, doc_modal::Modes_shapes)
+      .def_property_readonly("is_rigid", &Modes::is_rigid, py::return_value_policy::reference_internal, doc_modal::Modes_is_rigid)
+      .def_property_readonly("mass", &Modes::mass, py::return_value_policy::reference_internal, doc_modal::Modes_mass)
+      .def_property_readonly("stiffness", &Modes::stiffness, py::return_value_policy::reference_internal, doc_modal::Modes_stiffness)
+      .def_property_readonly("frequency_hz", &Modes::frequency_hz, doc_modal::Modes_frequency_hz)
+      .def_property_readonly("count", &Modes::count, doc_modal::Modes_count)
+      .def_property_readonly("dof", &Modes::dof, doc_modal::Modes_dof)
+      .def_property_readonly("solver", &Modes::solver, doc_modal::Modes_solver)
+      .def("to_physical", &Modes::to_physical, "y"_a, py::call_guard<py::gil_scoped_release>(), doc_modal::Modes_to_physical)
       .def(py::pickle(
           [](const Modes& md) {
             return py::make_tuple(md.omega(), md.shapes(), md.is_rigid(), md.mass(),
@@ -83,22 +84,22 @@ void register_modal(py::module_& m) {
       },
       "M"_a, "K"_a, "count"_a = py::none(), "max_omega"_a = py::none(),
       "rigid_tolerance"_a = 1e-10, "solver"_a = "auto", "max_frequency_hz"_a = py::none(),
-      py::call_guard<py::gil_scoped_release>());
+      py::call_guard<py::gil_scoped_release>(), doc_modal::solve_modes);
 
   m.def(
       "to_modal",
       [](const Modes& modes, const Eigen::Ref<const MatrixXd>& x, const std::string& method) {
         return modalcpp::to_modal(modes, x, modalcpp::transform_method_from_string(method));
       },
-      "modes"_a, "x"_a, "method"_a = "mass", py::call_guard<py::gil_scoped_release>());
+      "modes"_a, "x"_a, "method"_a = "mass", py::call_guard<py::gil_scoped_release>(), doc_modal::to_modal);
   m.def("weighted_distance", &modalcpp::weighted_distance, "W"_a, "a"_a, "b"_a,
-        py::call_guard<py::gil_scoped_release>());
+        py::call_guard<py::gil_scoped_release>(), doc_modal::weighted_distance);
   using Distance = double (*)(const Modes&, const Eigen::Ref<const Eigen::VectorXd>&,
                               const Eigen::Ref<const Eigen::VectorXd>&);
   m.def("mass_distance", static_cast<Distance>(&modalcpp::mass_distance), "modes"_a, "x"_a,
-        "y"_a);
+        "y"_a, doc_modal::mass_distance);
   m.def("stiffness_distance", static_cast<Distance>(&modalcpp::stiffness_distance), "modes"_a,
-        "x"_a, "y"_a);
+        "x"_a, "y"_a, doc_modal::stiffness_distance);
 
   using modalcpp::transform_method_from_string;
   m.def(
@@ -111,7 +112,7 @@ void register_modal(py::module_& m) {
         }
         return as_tuple(std::move(h));
       },
-      "omega"_a, "damping"_a, "y0"_a, "v0"_a, "t"_a);
+      "omega"_a, "damping"_a, "y0"_a, "v0"_a, "t"_a, doc_modal::modal_free_response);
   m.def(
       "modal_forced_response",
       [](RefV omega, RefV zeta, RefV y0, RefV v0, RefV t, RefM f) {
@@ -122,7 +123,7 @@ void register_modal(py::module_& m) {
         }
         return as_tuple(std::move(h));
       },
-      "omega"_a, "damping"_a, "y0"_a, "v0"_a, "t"_a, "modal_force"_a);
+      "omega"_a, "damping"_a, "y0"_a, "v0"_a, "t"_a, "modal_force"_a, doc_modal::modal_forced_response);
   m.def(
       "free_response",
       [](const modalcpp::Modes& modes, RefV t, RefV x0, RefV v0, RefV zeta,
@@ -137,7 +138,7 @@ void register_modal(py::module_& m) {
         return as_tuple(std::move(h));
       },
       "modes"_a, "t"_a, "x0"_a, "v0"_a, "damping"_a, "method"_a = "mass",
-      "quantity"_a = "both");
+      "quantity"_a = "both", doc_modal::free_response);
   m.def(
       "forced_response",
       [](const modalcpp::Modes& modes, RefV t, RefM force, RefV x0, RefV v0, RefV zeta,
@@ -152,7 +153,7 @@ void register_modal(py::module_& m) {
         return as_tuple(std::move(h));
       },
       "modes"_a, "t"_a, "force"_a, "x0"_a, "v0"_a, "damping"_a, "method"_a = "mass",
-      "quantity"_a = "both");
+      "quantity"_a = "both", doc_modal::forced_response);
 
   using modalcpp::SparseModes;
   using modalcpp::SparseSolveReport;
@@ -160,16 +161,16 @@ void register_modal(py::module_& m) {
 
   py::class_<SparseSolveReport>(m, "SparseSolveReport",
                                 "What the sparse band-mode solver did (C++ object).")
-      .def_readonly("sturm_count", &SparseSolveReport::sturm_count)
-      .def_readonly("found", &SparseSolveReport::found)
-      .def_readonly("attempts", &SparseSolveReport::attempts)
-      .def_readonly("ncv", &SparseSolveReport::ncv)
-      .def_readonly("shifts", &SparseSolveReport::shifts)
-      .def_readonly("factorizations", &SparseSolveReport::factorizations)
-      .def_readonly("factorization", &SparseSolveReport::factorization)
-      .def_readonly("max_residual", &SparseSolveReport::max_residual)
-      .def_readonly("max_orthogonality_error", &SparseSolveReport::max_orthogonality_error)
-      .def_readonly("log", &SparseSolveReport::log)
+      .def_readonly("sturm_count", &SparseSolveReport::sturm_count, doc_modal::SparseSolveReport_sturm_count)
+      .def_readonly("found", &SparseSolveReport::found, doc_modal::SparseSolveReport_found)
+      .def_readonly("attempts", &SparseSolveReport::attempts, doc_modal::SparseSolveReport_attempts)
+      .def_readonly("ncv", &SparseSolveReport::ncv, doc_modal::SparseSolveReport_ncv)
+      .def_readonly("shifts", &SparseSolveReport::shifts, doc_modal::SparseSolveReport_shifts)
+      .def_readonly("factorizations", &SparseSolveReport::factorizations, doc_modal::SparseSolveReport_factorizations)
+      .def_readonly("factorization", &SparseSolveReport::factorization, doc_modal::SparseSolveReport_factorization)
+      .def_readonly("max_residual", &SparseSolveReport::max_residual, doc_modal::SparseSolveReport_max_residual)
+      .def_readonly("max_orthogonality_error", &SparseSolveReport::max_orthogonality_error, doc_modal::SparseSolveReport_max_orthogonality_error)
+      .def_readonly("log", &SparseSolveReport::log, doc_modal::SparseSolveReport_log)
       .def(py::pickle(
           [](const SparseSolveReport& r) {
             return py::make_tuple(r.sturm_count, r.found, r.attempts, r.ncv, r.shifts,
@@ -195,24 +196,24 @@ void register_modal(py::module_& m) {
   py::class_<SparseModes>(m, "SparseModes",
                           "A band of mass-normalised modes of a sparse model (C++ object).")
       .def_property_readonly("omega", &SparseModes::omega,
-                             py::return_value_policy::reference_internal)
+                             py::return_value_policy::reference_internal, doc_modal::SparseModes_omega)
       .def_property_readonly("shapes", &SparseModes::shapes,
-                             py::return_value_policy::reference_internal)
+                             py::return_value_policy::reference_internal, doc_modal::SparseModes_shapes)
       .def_property_readonly("is_rigid", &SparseModes::is_rigid,
-                             py::return_value_policy::reference_internal)
+                             py::return_value_policy::reference_internal, doc_modal::SparseModes_is_rigid)
       .def_property_readonly("residuals", &SparseModes::residuals,
-                             py::return_value_policy::reference_internal)
+                             py::return_value_policy::reference_internal, doc_modal::SparseModes_residuals)
       .def_property_readonly("report", &SparseModes::report,
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("mass", &SparseModes::mass)
-      .def_property_readonly("stiffness", &SparseModes::stiffness)
-      .def_property_readonly("frequency_hz", &SparseModes::frequency_hz)
+                             py::return_value_policy::reference_internal, doc_modal::SparseModes_report)
+      .def_property_readonly("mass", &SparseModes::mass, doc_modal::SparseModes_mass)
+      .def_property_readonly("stiffness", &SparseModes::stiffness, doc_modal::SparseModes_stiffness)
+      .def_property_readonly("frequency_hz", &SparseModes::frequency_hz, doc_modal::SparseModes_frequency_hz)
       .def("receptance", &SparseModes::receptance, "f_hz"_a, "dof_out"_a, "dof_in"_a, "damping"_a,
-           py::call_guard<py::gil_scoped_release>())
+           py::call_guard<py::gil_scoped_release>(), doc_modal::SparseModes_receptance)
       .def("to_physical", &SparseModes::to_physical, "y"_a,
-           py::call_guard<py::gil_scoped_release>())
-      .def_property_readonly("count", &SparseModes::count)
-      .def_property_readonly("dof", &SparseModes::dof)
+           py::call_guard<py::gil_scoped_release>(), doc_modal::SparseModes_to_physical)
+      .def_property_readonly("count", &SparseModes::count, doc_modal::SparseModes_count)
+      .def_property_readonly("dof", &SparseModes::dof, doc_modal::SparseModes_dof)
       .def(py::pickle(
           [](const SparseModes& md) {
             return py::make_tuple(md.omega(), md.shapes(), md.is_rigid(), md.residuals(),
@@ -255,7 +256,7 @@ void register_modal(py::module_& m) {
       "tolerance"_a = 1e-12, "max_iterations"_a = 1000, "max_attempts"_a = 4,
       "shift"_a = py::none(), "rigid_tolerance"_a = 1e-10, "start_vector"_a = py::none(),
       "slices"_a = 0, "factorization"_a = "auto", "max_frequency_hz"_a = py::none(),
-      "sturm_factorization"_a = "auto", "block_size"_a = 0, py::call_guard<py::gil_scoped_release>());
+      "sturm_factorization"_a = "auto", "block_size"_a = 0, py::call_guard<py::gil_scoped_release>(), doc_modal::solve_band_modes);
   m.def(
       "count_eigenvalues_below",
       [](const SparseMatrix& M, const SparseMatrix& K, double lam, const std::string& how) {
@@ -263,7 +264,7 @@ void register_modal(py::module_& m) {
             M, K, lam, modalcpp::sturm_factorization_from_string(how));
       },
       "M"_a, "K"_a, "lam"_a, "sturm_factorization"_a = "auto",
-      py::call_guard<py::gil_scoped_release>());
+      py::call_guard<py::gil_scoped_release>(), doc_modal::count_eigenvalues_below);
 
   m.def(
       "sparse_to_modal",
@@ -271,27 +272,27 @@ void register_modal(py::module_& m) {
          const std::string& method) {
         return modalcpp::to_modal(modes, x, modalcpp::transform_method_from_string(method));
       },
-      "modes"_a, "x"_a, "method"_a = "mass", py::call_guard<py::gil_scoped_release>());
+      "modes"_a, "x"_a, "method"_a = "mass", py::call_guard<py::gil_scoped_release>(), doc_modal::sparse_to_modal);
   m.def(
       "sparse_mass_distance",
       py::overload_cast<const SparseModes&, const Eigen::Ref<const Eigen::VectorXd>&,
                         const Eigen::Ref<const Eigen::VectorXd>&>(&modalcpp::mass_distance),
-      "modes"_a, "x"_a, "y"_a, py::call_guard<py::gil_scoped_release>());
+      "modes"_a, "x"_a, "y"_a, py::call_guard<py::gil_scoped_release>(), doc_modal::sparse_mass_distance);
   m.def(
       "sparse_stiffness_distance",
       py::overload_cast<const SparseModes&, const Eigen::Ref<const Eigen::VectorXd>&,
                         const Eigen::Ref<const Eigen::VectorXd>&>(&modalcpp::stiffness_distance),
-      "modes"_a, "x"_a, "y"_a, py::call_guard<py::gil_scoped_release>());
+      "modes"_a, "x"_a, "y"_a, py::call_guard<py::gil_scoped_release>(), doc_modal::sparse_stiffness_distance);
 
   using modalcpp::BandLimit;
   py::class_<BandLimit>(m, "BandLimit",
                         "The top of a band of modes, in rad/s or Hz (C++ object).")
-      .def_static("max_omega", &BandLimit::max_omega, "omega"_a)
-      .def_static("max_frequency_hz", &BandLimit::max_frequency_hz, "f_hz"_a)
-      .def_property_readonly("omega", &BandLimit::omega)
-      .def_property_readonly("frequency_hz", &BandLimit::frequency_hz)
-      .def_property_readonly("name", &BandLimit::name)
-      .def_property_readonly("value", &BandLimit::value)
+      .def_static("max_omega", &BandLimit::max_omega, "omega"_a, doc_modal::BandLimit_max_omega)
+      .def_static("max_frequency_hz", &BandLimit::max_frequency_hz, "f_hz"_a, doc_modal::BandLimit_max_frequency_hz)
+      .def_property_readonly("omega", &BandLimit::omega, doc_modal::BandLimit_omega)
+      .def_property_readonly("frequency_hz", &BandLimit::frequency_hz, doc_modal::BandLimit_frequency_hz)
+      .def_property_readonly("name", &BandLimit::name, doc_modal::BandLimit_name)
+      .def_property_readonly("value", &BandLimit::value, doc_modal::BandLimit_value)
       .def(py::pickle(
           [](const BandLimit& b) { return py::make_tuple(std::string(b.name()), b.value()); },
           [](const py::tuple& t) {
