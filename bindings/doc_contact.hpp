@@ -123,4 +123,8 @@ Returns
 HertzPatch
     Semi-axes (m), approach (m), peak pressure (Pa), c_h (N/m^1.5).)doc";
 
+inline constexpr const char* HertzContact_class = R"doc(The Hertzian contact spring f = c_h delta^1.5 (paper Eq. 29; C++ object).)doc";
+
+inline constexpr const char* HertzPatch_class = R"doc(A Hertzian contact ellipse: semi-axes a, b (m), approach (m), peak pressure (Pa), c_h (N/m^1.5).)doc";
+
 }  // namespace modalcpp_bindings::doc_contact

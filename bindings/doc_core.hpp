@@ -36,4 +36,13 @@ Returns
 tuple
     (M in kg, K in N/m).)doc";
 
+inline constexpr const char* SolverError_class = R"doc(An integration or eigensolver failure (a RuntimeError).
+
+Attributes
+----------
+flag : str
+    The solver's flag (e.g. a CVODE flag name, or "RK4_DIVERGED").
+time : float
+    The time reached (s).)doc";
+
 }  // namespace modalcpp_bindings::doc_core

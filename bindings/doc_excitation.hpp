@@ -180,4 +180,6 @@ Returns
 tuple
     (x in m, z in m).)doc";
 
+inline constexpr const char* Excitation_class = R"doc(The wheel-centre trajectory r(x) (m) with its slope and breakpoints (C++ object).)doc";
+
 }  // namespace modalcpp_bindings::doc_excitation

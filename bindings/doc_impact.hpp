@@ -400,4 +400,14 @@ speed : float
 start : float
     The first wheel's rolling distance at t = 0 (m).)doc";
 
+inline constexpr const char* ImpactResult_class = R"doc(Time histories of one run of one wheel (s, N, m; C++ object).)doc";
+
+inline constexpr const char* ImpactModel_class = R"doc(A modal wheel on a track through a Hertzian contact (C++ object; modalcpp.ImpactModel wraps it).)doc";
+
+inline constexpr const char* QuietStartRow_class = R"doc(One initial-condition transform's quiet-start errors (m, N).)doc";
+
+inline constexpr const char* MultiWheelResult_class = R"doc(Time histories of one run of several wheels, (n_wheels, nt) (C++ object).)doc";
+
+inline constexpr const char* MultiWheelModel_class = R"doc(Several wheels on a moving modal track (C++ object).)doc";
+
 }  // namespace modalcpp_bindings::doc_impact

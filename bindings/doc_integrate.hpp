@@ -42,4 +42,8 @@ inline constexpr const char* Rk4StabilityLimit_wheel_participation = R"doc(The w
 
 inline constexpr const char* Rk4StabilityLimit_description = R"doc(Which mode sets the limit.)doc";
 
+inline constexpr const char* SolverStats_class = R"doc(Statistics of one integration (counts; times in s).)doc";
+
+inline constexpr const char* Rk4StabilityLimit_class = R"doc(The RK4 stability limit of a linearised model: dt (s), the mode that sets it.)doc";
+
 }  // namespace modalcpp_bindings::doc_integrate

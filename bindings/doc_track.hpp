@@ -647,4 +647,24 @@ ballast_stiffness : float
 ballast_damping : float
     Ballast damping (N s/m).)doc";
 
+inline constexpr const char* TrackStateSpace_class = R"doc(A track's state-space realisation x' = A x + B f, rail displacement C x (m).)doc";
+
+inline constexpr const char* Track_class = R"doc(The base of the track models: a linear system seen from the contact point (m/N).)doc";
+
+inline constexpr const char* LumpedTrack_class = R"doc(One mass (kg) on a spring (N/m) and a damper (N s/m) to ground (C++ object).)doc";
+
+inline constexpr const char* EquivalentTrack_class = R"doc(A track in the rational form sum a_k x^(k) = sum b_k f^(k) (C++ object).)doc";
+
+inline constexpr const char* TwoLayerTrack_class = R"doc(Rail mass on a pad over a sleeper mass on ballast (C++ object).)doc";
+
+inline constexpr const char* FitResult_class = R"doc(A TwoLayerTrack fit: the track and its errors (dB, rad).)doc";
+
+inline constexpr const char* RailProperties_class = R"doc(A rail's section and material (SI: Pa, kg/m^3, m^2, m^4); RailProperties.uic60() is UIC60.)doc";
+
+inline constexpr const char* SupportProperties_class = R"doc(A discrete support per rail seat (N/m, kg, m, loss factors); SupportProperties.medium_pads() is the default.)doc";
+
+inline constexpr const char* ModalTrack_class = R"doc(A track by its modes with a moving contact point (C++ object).)doc";
+
+inline constexpr const char* DiscreteSupportTrack_class = R"doc(A finite Timoshenko rail on discrete supports (C++ object).)doc";
+
 }  // namespace modalcpp_bindings::doc_track

@@ -257,4 +257,10 @@ Returns
 ndarray
     Modal coordinates (m sqrt(kg)).)doc";
 
+inline constexpr const char* ModalWheel_class = R"doc(A wheel by its modes at the contact point (C++ object; modalcpp.ModalWheel adds the Python conveniences).)doc";
+
+inline constexpr const char* FeStaticSolution_class = R"doc(A static FE solution: displacement (m), residual, balance, refinements.)doc";
+
+inline constexpr const char* FeWheel_class = R"doc(A free-free FE wheel and its band of modes (C++ object; modalcpp.FeWheel wraps it).)doc";
+
 }  // namespace modalcpp_bindings::doc_wheel

@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "doc_accuracy.hpp"
 #include "modalcpp/accuracy.hpp"
 #include "modalcpp/core/errors.hpp"
 
@@ -38,43 +39,43 @@ acc::ReferenceOptions reference_options(const std::string& method, double rtol, 
 }
 
 void register_comparison(py::module_& m) {
-  py::class_<acc::SeriesDifference>(m, "SeriesDifference")
-      .def_readonly("max_abs", &acc::SeriesDifference::max_abs)
-      .def_readonly("rms_abs", &acc::SeriesDifference::rms_abs)
-      .def_readonly("scale", &acc::SeriesDifference::scale)
-      .def_readonly("max_rel", &acc::SeriesDifference::max_rel)
-      .def_readonly("rms_rel", &acc::SeriesDifference::rms_rel);
+  py::class_<acc::SeriesDifference>(m, "SeriesDifference", doc_accuracy::SeriesDifference_class)
+      .def_readonly("max_abs", &acc::SeriesDifference::max_abs, doc_accuracy::SeriesDifference_max_abs)
+      .def_readonly("rms_abs", &acc::SeriesDifference::rms_abs, doc_accuracy::SeriesDifference_rms_abs)
+      .def_readonly("scale", &acc::SeriesDifference::scale, doc_accuracy::SeriesDifference_scale)
+      .def_readonly("max_rel", &acc::SeriesDifference::max_rel, doc_accuracy::SeriesDifference_max_rel)
+      .def_readonly("rms_rel", &acc::SeriesDifference::rms_rel, doc_accuracy::SeriesDifference_rms_rel);
 
-  py::class_<acc::Comparison>(m, "Comparison")
-      .def_readonly("samples", &acc::Comparison::samples)
-      .def_readonly("t_first", &acc::Comparison::t_first)
-      .def_readonly("t_last", &acc::Comparison::t_last)
-      .def_readonly("interpolated", &acc::Comparison::interpolated)
-      .def_readonly("note", &acc::Comparison::note)
-      .def_readonly("force", &acc::Comparison::force)
-      .def_readonly("wheel_displacement", &acc::Comparison::wheel_displacement)
-      .def_readonly("rail_displacement", &acc::Comparison::rail_displacement)
-      .def_readonly("peak_force_a", &acc::Comparison::peak_force_a)
-      .def_readonly("peak_force_b", &acc::Comparison::peak_force_b)
-      .def_readonly("peak_force_difference", &acc::Comparison::peak_force_difference)
-      .def_readonly("peak_force_relative", &acc::Comparison::peak_force_relative)
-      .def_readonly("peak_time_difference", &acc::Comparison::peak_time_difference)
-      .def_readonly("contact_losses_a", &acc::Comparison::contact_losses_a)
-      .def_readonly("contact_losses_b", &acc::Comparison::contact_losses_b)
-      .def_readonly("contact_losses_mismatch", &acc::Comparison::contact_losses_mismatch)
-      .def_readonly("contact_loss_time_difference", &acc::Comparison::contact_loss_time_difference);
-  m.def("compare", &acc::compare, "a"_a, "b"_a, py::call_guard<py::gil_scoped_release>());
+  py::class_<acc::Comparison>(m, "Comparison", doc_accuracy::Comparison_class)
+      .def_readonly("samples", &acc::Comparison::samples, doc_accuracy::Comparison_samples)
+      .def_readonly("t_first", &acc::Comparison::t_first, doc_accuracy::Comparison_t_first)
+      .def_readonly("t_last", &acc::Comparison::t_last, doc_accuracy::Comparison_t_last)
+      .def_readonly("interpolated", &acc::Comparison::interpolated, doc_accuracy::Comparison_interpolated)
+      .def_readonly("note", &acc::Comparison::note, doc_accuracy::Comparison_note)
+      .def_readonly("force", &acc::Comparison::force, doc_accuracy::Comparison_force)
+      .def_readonly("wheel_displacement", &acc::Comparison::wheel_displacement, doc_accuracy::Comparison_wheel_displacement)
+      .def_readonly("rail_displacement", &acc::Comparison::rail_displacement, doc_accuracy::Comparison_rail_displacement)
+      .def_readonly("peak_force_a", &acc::Comparison::peak_force_a, doc_accuracy::Comparison_peak_force_a)
+      .def_readonly("peak_force_b", &acc::Comparison::peak_force_b, doc_accuracy::Comparison_peak_force_b)
+      .def_readonly("peak_force_difference", &acc::Comparison::peak_force_difference, doc_accuracy::Comparison_peak_force_difference)
+      .def_readonly("peak_force_relative", &acc::Comparison::peak_force_relative, doc_accuracy::Comparison_peak_force_relative)
+      .def_readonly("peak_time_difference", &acc::Comparison::peak_time_difference, doc_accuracy::Comparison_peak_time_difference)
+      .def_readonly("contact_losses_a", &acc::Comparison::contact_losses_a, doc_accuracy::Comparison_contact_losses_a)
+      .def_readonly("contact_losses_b", &acc::Comparison::contact_losses_b, doc_accuracy::Comparison_contact_losses_b)
+      .def_readonly("contact_losses_mismatch", &acc::Comparison::contact_losses_mismatch, doc_accuracy::Comparison_contact_losses_mismatch)
+      .def_readonly("contact_loss_time_difference", &acc::Comparison::contact_loss_time_difference, doc_accuracy::Comparison_contact_loss_time_difference);
+  m.def("compare", &acc::compare, "a"_a, "b"_a, py::call_guard<py::gil_scoped_release>(), doc_accuracy::compare);
 
-  py::class_<acc::ReferenceRun>(m, "ReferenceRun")
-      .def_readonly("result", &acc::ReferenceRun::result)
-      .def_readonly("model_fingerprint", &acc::ReferenceRun::model_fingerprint)
-      .def_readonly("t_end", &acc::ReferenceRun::t_end)
-      .def_readonly("description", &acc::ReferenceRun::description)
-      .def_readonly("estimated_peak_force_error", &acc::ReferenceRun::estimated_peak_force_error)
-      .def_readonly("estimated_max_force_error", &acc::ReferenceRun::estimated_max_force_error)
-      .def_readonly("rhs_evaluations", &acc::ReferenceRun::rhs_evaluations)
-      .def_readonly("wall_time", &acc::ReferenceRun::wall_time);
-  m.def("model_fingerprint", &acc::model_fingerprint, "model"_a);
+  py::class_<acc::ReferenceRun>(m, "ReferenceRun", doc_accuracy::ReferenceRun_class)
+      .def_readonly("result", &acc::ReferenceRun::result, doc_accuracy::ReferenceRun_result)
+      .def_readonly("model_fingerprint", &acc::ReferenceRun::model_fingerprint, doc_accuracy::ReferenceRun_model_fingerprint)
+      .def_readonly("t_end", &acc::ReferenceRun::t_end, doc_accuracy::ReferenceRun_t_end)
+      .def_readonly("description", &acc::ReferenceRun::description, doc_accuracy::ReferenceRun_description)
+      .def_readonly("estimated_peak_force_error", &acc::ReferenceRun::estimated_peak_force_error, doc_accuracy::ReferenceRun_estimated_peak_force_error)
+      .def_readonly("estimated_max_force_error", &acc::ReferenceRun::estimated_max_force_error, doc_accuracy::ReferenceRun_estimated_max_force_error)
+      .def_readonly("rhs_evaluations", &acc::ReferenceRun::rhs_evaluations, doc_accuracy::ReferenceRun_rhs_evaluations)
+      .def_readonly("wall_time", &acc::ReferenceRun::wall_time, doc_accuracy::ReferenceRun_wall_time);
+  m.def("model_fingerprint", &acc::model_fingerprint, "model"_a, doc_accuracy::model_fingerprint);
   m.def(
       "make_reference",
       [](const modalcpp::ImpactModel& model, double t_end, double output_dt,
@@ -82,7 +83,7 @@ void register_comparison(py::module_& m) {
         return acc::make_reference(model, t_end, output_dt, reference_options(method, rtol, dt));
       },
       "model"_a, "t_end"_a, "output_dt"_a, "method"_a = "cvode", "rtol"_a = 1e-12, "dt"_a = 0.0,
-      py::call_guard<py::gil_scoped_release>());
+      py::call_guard<py::gil_scoped_release>(), doc_accuracy::make_reference);
   m.def(
       "as_reference",
       [](const modalcpp::ImpactModel& model, double t_end, const modalcpp::ImpactResult& result,
@@ -90,37 +91,37 @@ void register_comparison(py::module_& m) {
         return acc::as_reference(model, t_end, result, modalcpp::InitialCondition::paper_transform,
                                  description);
       },
-      "model"_a, "t_end"_a, "result"_a, "description"_a = "user-supplied result");
+      "model"_a, "t_end"_a, "result"_a, "description"_a = "user-supplied result", doc_accuracy::as_reference);
 }
 
 void register_convergence(py::module_& m) {
-  py::class_<acc::ConvergenceRow>(m, "ConvergenceRow")
-      .def_readonly("dt", &acc::ConvergenceRow::dt)
-      .def_readonly("peak_force", &acc::ConvergenceRow::peak_force)
-      .def_readonly("peak_force_error", &acc::ConvergenceRow::peak_force_error)
-      .def_readonly("peak_time_error", &acc::ConvergenceRow::peak_time_error)
-      .def_readonly("max_force_error", &acc::ConvergenceRow::max_force_error)
-      .def_readonly("rms_force_error", &acc::ConvergenceRow::rms_force_error)
-      .def_readonly("observed_order", &acc::ConvergenceRow::observed_order)
-      .def_readonly("observed_order_peak", &acc::ConvergenceRow::observed_order_peak)
-      .def_readonly("steps", &acc::ConvergenceRow::steps)
-      .def_readonly("rhs_evaluations", &acc::ConvergenceRow::rhs_evaluations)
-      .def_readonly("wall_time", &acc::ConvergenceRow::wall_time)
-      .def_readonly("failed", &acc::ConvergenceRow::failed)
-      .def_readonly("failure", &acc::ConvergenceRow::failure)
-      .def_readonly("comparison", &acc::ConvergenceRow::comparison);
-  py::class_<acc::ConvergenceStudy>(m, "ConvergenceStudy")
-      .def_readonly("t_end", &acc::ConvergenceStudy::t_end)
-      .def_readonly("output_dt", &acc::ConvergenceStudy::output_dt)
-      .def_readonly("split_at_breakpoints", &acc::ConvergenceStudy::split_at_breakpoints)
-      .def_readonly("breakpoints_in_window", &acc::ConvergenceStudy::breakpoints_in_window)
-      .def_readonly("reference", &acc::ConvergenceStudy::reference)
-      .def_readonly("rows", &acc::ConvergenceStudy::rows)
-      .def_readonly("accuracy", &acc::ConvergenceStudy::accuracy)
-      .def_readonly("converged", &acc::ConvergenceStudy::converged)
-      .def_readonly("reference_limited", &acc::ConvergenceStudy::reference_limited)
-      .def_readonly("verdict", &acc::ConvergenceStudy::verdict)
-      .def_readonly("notes", &acc::ConvergenceStudy::notes);
+  py::class_<acc::ConvergenceRow>(m, "ConvergenceRow", doc_accuracy::ConvergenceRow_class)
+      .def_readonly("dt", &acc::ConvergenceRow::dt, doc_accuracy::ConvergenceRow_dt)
+      .def_readonly("peak_force", &acc::ConvergenceRow::peak_force, doc_accuracy::ConvergenceRow_peak_force)
+      .def_readonly("peak_force_error", &acc::ConvergenceRow::peak_force_error, doc_accuracy::ConvergenceRow_peak_force_error)
+      .def_readonly("peak_time_error", &acc::ConvergenceRow::peak_time_error, doc_accuracy::ConvergenceRow_peak_time_error)
+      .def_readonly("max_force_error", &acc::ConvergenceRow::max_force_error, doc_accuracy::ConvergenceRow_max_force_error)
+      .def_readonly("rms_force_error", &acc::ConvergenceRow::rms_force_error, doc_accuracy::ConvergenceRow_rms_force_error)
+      .def_readonly("observed_order", &acc::ConvergenceRow::observed_order, doc_accuracy::ConvergenceRow_observed_order)
+      .def_readonly("observed_order_peak", &acc::ConvergenceRow::observed_order_peak, doc_accuracy::ConvergenceRow_observed_order_peak)
+      .def_readonly("steps", &acc::ConvergenceRow::steps, doc_accuracy::ConvergenceRow_steps)
+      .def_readonly("rhs_evaluations", &acc::ConvergenceRow::rhs_evaluations, doc_accuracy::ConvergenceRow_rhs_evaluations)
+      .def_readonly("wall_time", &acc::ConvergenceRow::wall_time, doc_accuracy::ConvergenceRow_wall_time)
+      .def_readonly("failed", &acc::ConvergenceRow::failed, doc_accuracy::ConvergenceRow_failed)
+      .def_readonly("failure", &acc::ConvergenceRow::failure, doc_accuracy::ConvergenceRow_failure)
+      .def_readonly("comparison", &acc::ConvergenceRow::comparison, doc_accuracy::ConvergenceRow_comparison);
+  py::class_<acc::ConvergenceStudy>(m, "ConvergenceStudy", doc_accuracy::ConvergenceStudy_class)
+      .def_readonly("t_end", &acc::ConvergenceStudy::t_end, doc_accuracy::ConvergenceStudy_t_end)
+      .def_readonly("output_dt", &acc::ConvergenceStudy::output_dt, doc_accuracy::ConvergenceStudy_output_dt)
+      .def_readonly("split_at_breakpoints", &acc::ConvergenceStudy::split_at_breakpoints, doc_accuracy::ConvergenceStudy_split_at_breakpoints)
+      .def_readonly("breakpoints_in_window", &acc::ConvergenceStudy::breakpoints_in_window, doc_accuracy::ConvergenceStudy_breakpoints_in_window)
+      .def_readonly("reference", &acc::ConvergenceStudy::reference, doc_accuracy::ConvergenceStudy_reference)
+      .def_readonly("rows", &acc::ConvergenceStudy::rows, doc_accuracy::ConvergenceStudy_rows)
+      .def_readonly("accuracy", &acc::ConvergenceStudy::accuracy, doc_accuracy::ConvergenceStudy_accuracy)
+      .def_readonly("converged", &acc::ConvergenceStudy::converged, doc_accuracy::ConvergenceStudy_converged)
+      .def_readonly("reference_limited", &acc::ConvergenceStudy::reference_limited, doc_accuracy::ConvergenceStudy_reference_limited)
+      .def_readonly("verdict", &acc::ConvergenceStudy::verdict, doc_accuracy::ConvergenceStudy_verdict)
+      .def_readonly("notes", &acc::ConvergenceStudy::notes, doc_accuracy::ConvergenceStudy_notes);
   m.def(
       "convergence_study",
       [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
@@ -134,40 +135,40 @@ void register_convergence(py::module_& m) {
       },
       "model"_a, "t_end"_a, "dts"_a, "reference"_a = py::none(), "output_dt"_a = py::none(),
       "accuracy"_a = 1e-6, "split_at_breakpoints"_a = true,
-      py::call_guard<py::gil_scoped_release>());
+      py::call_guard<py::gil_scoped_release>(), doc_accuracy::convergence_study);
 }
 
 void register_tolerance(py::module_& m) {
-  py::class_<acc::ToleranceRow>(m, "ToleranceRow")
-      .def_readonly("rtol", &acc::ToleranceRow::rtol)
-      .def_readonly("peak_force", &acc::ToleranceRow::peak_force)
-      .def_readonly("peak_force_error", &acc::ToleranceRow::peak_force_error)
-      .def_readonly("peak_time_error", &acc::ToleranceRow::peak_time_error)
-      .def_readonly("max_force_error", &acc::ToleranceRow::max_force_error)
-      .def_readonly("rms_force_error", &acc::ToleranceRow::rms_force_error)
-      .def_readonly("peak_error_ratio", &acc::ToleranceRow::peak_error_ratio)
-      .def_readonly("max_error_ratio", &acc::ToleranceRow::max_error_ratio)
-      .def_readonly("steps", &acc::ToleranceRow::steps)
-      .def_readonly("rhs_evaluations", &acc::ToleranceRow::rhs_evaluations)
-      .def_readonly("jacobian_evaluations", &acc::ToleranceRow::jacobian_evaluations)
-      .def_readonly("last_order", &acc::ToleranceRow::last_order)
-      .def_readonly("wall_time", &acc::ToleranceRow::wall_time)
-      .def_readonly("failed", &acc::ToleranceRow::failed)
-      .def_readonly("failure", &acc::ToleranceRow::failure)
-      .def_readonly("comparison", &acc::ToleranceRow::comparison);
-  py::class_<acc::ToleranceStudy>(m, "ToleranceStudy")
-      .def_readonly("t_end", &acc::ToleranceStudy::t_end)
-      .def_readonly("output_dt", &acc::ToleranceStudy::output_dt)
-      .def_readonly("method", &acc::ToleranceStudy::method)
-      .def_readonly("reference", &acc::ToleranceStudy::reference)
-      .def_readonly("rows", &acc::ToleranceStudy::rows)
-      .def_readonly("peak_error_monotone", &acc::ToleranceStudy::peak_error_monotone)
-      .def_readonly("max_error_monotone", &acc::ToleranceStudy::max_error_monotone)
-      .def_readonly("worst_peak_error_ratio", &acc::ToleranceStudy::worst_peak_error_ratio)
-      .def_readonly("worst_max_error_ratio", &acc::ToleranceStudy::worst_max_error_ratio)
-      .def_readonly("reference_limited", &acc::ToleranceStudy::reference_limited)
-      .def_readonly("verdict", &acc::ToleranceStudy::verdict)
-      .def_readonly("notes", &acc::ToleranceStudy::notes);
+  py::class_<acc::ToleranceRow>(m, "ToleranceRow", doc_accuracy::ToleranceRow_class)
+      .def_readonly("rtol", &acc::ToleranceRow::rtol, doc_accuracy::ToleranceRow_rtol)
+      .def_readonly("peak_force", &acc::ToleranceRow::peak_force, doc_accuracy::ToleranceRow_peak_force)
+      .def_readonly("peak_force_error", &acc::ToleranceRow::peak_force_error, doc_accuracy::ToleranceRow_peak_force_error)
+      .def_readonly("peak_time_error", &acc::ToleranceRow::peak_time_error, doc_accuracy::ToleranceRow_peak_time_error)
+      .def_readonly("max_force_error", &acc::ToleranceRow::max_force_error, doc_accuracy::ToleranceRow_max_force_error)
+      .def_readonly("rms_force_error", &acc::ToleranceRow::rms_force_error, doc_accuracy::ToleranceRow_rms_force_error)
+      .def_readonly("peak_error_ratio", &acc::ToleranceRow::peak_error_ratio, doc_accuracy::ToleranceRow_peak_error_ratio)
+      .def_readonly("max_error_ratio", &acc::ToleranceRow::max_error_ratio, doc_accuracy::ToleranceRow_max_error_ratio)
+      .def_readonly("steps", &acc::ToleranceRow::steps, doc_accuracy::ToleranceRow_steps)
+      .def_readonly("rhs_evaluations", &acc::ToleranceRow::rhs_evaluations, doc_accuracy::ToleranceRow_rhs_evaluations)
+      .def_readonly("jacobian_evaluations", &acc::ToleranceRow::jacobian_evaluations, doc_accuracy::ToleranceRow_jacobian_evaluations)
+      .def_readonly("last_order", &acc::ToleranceRow::last_order, doc_accuracy::ToleranceRow_last_order)
+      .def_readonly("wall_time", &acc::ToleranceRow::wall_time, doc_accuracy::ToleranceRow_wall_time)
+      .def_readonly("failed", &acc::ToleranceRow::failed, doc_accuracy::ToleranceRow_failed)
+      .def_readonly("failure", &acc::ToleranceRow::failure, doc_accuracy::ToleranceRow_failure)
+      .def_readonly("comparison", &acc::ToleranceRow::comparison, doc_accuracy::ToleranceRow_comparison);
+  py::class_<acc::ToleranceStudy>(m, "ToleranceStudy", doc_accuracy::ToleranceStudy_class)
+      .def_readonly("t_end", &acc::ToleranceStudy::t_end, doc_accuracy::ToleranceStudy_t_end)
+      .def_readonly("output_dt", &acc::ToleranceStudy::output_dt, doc_accuracy::ToleranceStudy_output_dt)
+      .def_readonly("method", &acc::ToleranceStudy::method, doc_accuracy::ToleranceStudy_method)
+      .def_readonly("reference", &acc::ToleranceStudy::reference, doc_accuracy::ToleranceStudy_reference)
+      .def_readonly("rows", &acc::ToleranceStudy::rows, doc_accuracy::ToleranceStudy_rows)
+      .def_readonly("peak_error_monotone", &acc::ToleranceStudy::peak_error_monotone, doc_accuracy::ToleranceStudy_peak_error_monotone)
+      .def_readonly("max_error_monotone", &acc::ToleranceStudy::max_error_monotone, doc_accuracy::ToleranceStudy_max_error_monotone)
+      .def_readonly("worst_peak_error_ratio", &acc::ToleranceStudy::worst_peak_error_ratio, doc_accuracy::ToleranceStudy_worst_peak_error_ratio)
+      .def_readonly("worst_max_error_ratio", &acc::ToleranceStudy::worst_max_error_ratio, doc_accuracy::ToleranceStudy_worst_max_error_ratio)
+      .def_readonly("reference_limited", &acc::ToleranceStudy::reference_limited, doc_accuracy::ToleranceStudy_reference_limited)
+      .def_readonly("verdict", &acc::ToleranceStudy::verdict, doc_accuracy::ToleranceStudy_verdict)
+      .def_readonly("notes", &acc::ToleranceStudy::notes, doc_accuracy::ToleranceStudy_notes);
   m.def(
       "tolerance_study",
       [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> rtols,
@@ -179,36 +180,36 @@ void register_tolerance(py::module_& m) {
         return acc::tolerance_study(model, t_end, std::move(rtols), variant_from_string(var), reference, o);
       },
       "model"_a, "t_end"_a, "rtols"_a, "variant"_a = "bdf", "reference"_a = py::none(),
-      "output_dt"_a = py::none(), "atol_scale"_a = 1.0, py::call_guard<py::gil_scoped_release>());
+      "output_dt"_a = py::none(), "atol_scale"_a = 1.0, py::call_guard<py::gil_scoped_release>(), doc_accuracy::tolerance_study);
 }
 
 void register_work_precision(py::module_& m) {
-  py::class_<acc::WorkPrecisionPoint>(m, "WorkPrecisionPoint")
-      .def_readonly("label", &acc::WorkPrecisionPoint::label)
-      .def_readonly("method", &acc::WorkPrecisionPoint::method)
-      .def_readonly("dt", &acc::WorkPrecisionPoint::dt)
-      .def_readonly("rtol", &acc::WorkPrecisionPoint::rtol)
-      .def_readonly("peak_force_error", &acc::WorkPrecisionPoint::peak_force_error)
-      .def_readonly("max_force_error", &acc::WorkPrecisionPoint::max_force_error)
-      .def_readonly("rms_force_error", &acc::WorkPrecisionPoint::rms_force_error)
-      .def_readonly("steps", &acc::WorkPrecisionPoint::steps)
-      .def_readonly("rhs_evaluations", &acc::WorkPrecisionPoint::rhs_evaluations)
-      .def_readonly("jacobian_evaluations", &acc::WorkPrecisionPoint::jacobian_evaluations)
-      .def_readonly("wall_time", &acc::WorkPrecisionPoint::wall_time)
-      .def_readonly("failed", &acc::WorkPrecisionPoint::failed)
-      .def_readonly("failure", &acc::WorkPrecisionPoint::failure);
-  py::class_<acc::WorkPrecision>(m, "WorkPrecision")
-      .def_readonly("t_end", &acc::WorkPrecision::t_end)
-      .def_readonly("output_dt", &acc::WorkPrecision::output_dt)
-      .def_readonly("reference", &acc::WorkPrecision::reference)
-      .def_readonly("points", &acc::WorkPrecision::points)
-      .def_readonly("notes", &acc::WorkPrecision::notes)
+  py::class_<acc::WorkPrecisionPoint>(m, "WorkPrecisionPoint", doc_accuracy::WorkPrecisionPoint_class)
+      .def_readonly("label", &acc::WorkPrecisionPoint::label, doc_accuracy::WorkPrecisionPoint_label)
+      .def_readonly("method", &acc::WorkPrecisionPoint::method, doc_accuracy::WorkPrecisionPoint_method)
+      .def_readonly("dt", &acc::WorkPrecisionPoint::dt, doc_accuracy::WorkPrecisionPoint_dt)
+      .def_readonly("rtol", &acc::WorkPrecisionPoint::rtol, doc_accuracy::WorkPrecisionPoint_rtol)
+      .def_readonly("peak_force_error", &acc::WorkPrecisionPoint::peak_force_error, doc_accuracy::WorkPrecisionPoint_peak_force_error)
+      .def_readonly("max_force_error", &acc::WorkPrecisionPoint::max_force_error, doc_accuracy::WorkPrecisionPoint_max_force_error)
+      .def_readonly("rms_force_error", &acc::WorkPrecisionPoint::rms_force_error, doc_accuracy::WorkPrecisionPoint_rms_force_error)
+      .def_readonly("steps", &acc::WorkPrecisionPoint::steps, doc_accuracy::WorkPrecisionPoint_steps)
+      .def_readonly("rhs_evaluations", &acc::WorkPrecisionPoint::rhs_evaluations, doc_accuracy::WorkPrecisionPoint_rhs_evaluations)
+      .def_readonly("jacobian_evaluations", &acc::WorkPrecisionPoint::jacobian_evaluations, doc_accuracy::WorkPrecisionPoint_jacobian_evaluations)
+      .def_readonly("wall_time", &acc::WorkPrecisionPoint::wall_time, doc_accuracy::WorkPrecisionPoint_wall_time)
+      .def_readonly("failed", &acc::WorkPrecisionPoint::failed, doc_accuracy::WorkPrecisionPoint_failed)
+      .def_readonly("failure", &acc::WorkPrecisionPoint::failure, doc_accuracy::WorkPrecisionPoint_failure);
+  py::class_<acc::WorkPrecision>(m, "WorkPrecision", doc_accuracy::WorkPrecision_class)
+      .def_readonly("t_end", &acc::WorkPrecision::t_end, doc_accuracy::WorkPrecision_t_end)
+      .def_readonly("output_dt", &acc::WorkPrecision::output_dt, doc_accuracy::WorkPrecision_output_dt)
+      .def_readonly("reference", &acc::WorkPrecision::reference, doc_accuracy::WorkPrecision_reference)
+      .def_readonly("points", &acc::WorkPrecision::points, doc_accuracy::WorkPrecision_points)
+      .def_readonly("notes", &acc::WorkPrecision::notes, doc_accuracy::WorkPrecision_notes)
       .def(
           "recommend",
           [](const acc::WorkPrecision& wp, double accuracy, const std::string& cost) {
             return wp.recommend(accuracy, cost_measure(cost));
           },
-          "accuracy"_a, "cost"_a = "rhs_evaluations");
+          "accuracy"_a, "cost"_a = "rhs_evaluations", doc_accuracy::WorkPrecision_recommend);
   m.def(
       "work_precision",
       [](const modalcpp::ImpactModel& model, double t_end, std::vector<double> dts,
@@ -224,26 +225,26 @@ void register_work_precision(py::module_& m) {
       },
       "model"_a, "t_end"_a, "dts"_a, "rtols"_a, "variants"_a = std::vector<std::string>{"bdf", "adams"},
       "reference"_a = py::none(), "output_dt"_a = py::none(), "atol_scale"_a = 1.0,
-      py::call_guard<py::gil_scoped_release>());
+      py::call_guard<py::gil_scoped_release>(), doc_accuracy::work_precision);
 }
 
 template <class Run, class Model>
 void bind_target_run(py::module_& m, const char* name) {
-  py::class_<Run>(m, name)
-      .def_readonly("result", &Run::result)
-      .def_readonly("accuracy", &Run::accuracy)
-      .def_readonly("error_estimate", &Run::error_estimate)
-      .def_readonly("method", &Run::method)
-      .def_readonly("dt", &Run::dt)
-      .def_readonly("rtol", &Run::rtol)
-      .def_readonly("check_rtol", &Run::check_rtol)
-      .def_readonly("observed_order", &Run::observed_order)
-      .def_readonly("output_dt", &Run::output_dt)
-      .def_readonly("estimates", &Run::estimates)
-      .def_readonly("trials", &Run::trials)
-      .def_readonly("rhs_evaluations", &Run::rhs_evaluations)
-      .def_readonly("wall_time", &Run::wall_time)
-      .def_readonly("description", &Run::description);
+  py::class_<Run>(m, name, doc_accuracy::Run_class)
+      .def_readonly("result", &Run::result, doc_accuracy::Run_result)
+      .def_readonly("accuracy", &Run::accuracy, doc_accuracy::Run_accuracy)
+      .def_readonly("error_estimate", &Run::error_estimate, doc_accuracy::Run_error_estimate)
+      .def_readonly("method", &Run::method, doc_accuracy::Run_method)
+      .def_readonly("dt", &Run::dt, doc_accuracy::Run_dt)
+      .def_readonly("rtol", &Run::rtol, doc_accuracy::Run_rtol)
+      .def_readonly("check_rtol", &Run::check_rtol, doc_accuracy::Run_check_rtol)
+      .def_readonly("observed_order", &Run::observed_order, doc_accuracy::Run_observed_order)
+      .def_readonly("output_dt", &Run::output_dt, doc_accuracy::Run_output_dt)
+      .def_readonly("estimates", &Run::estimates, doc_accuracy::Run_estimates)
+      .def_readonly("trials", &Run::trials, doc_accuracy::Run_trials)
+      .def_readonly("rhs_evaluations", &Run::rhs_evaluations, doc_accuracy::Run_rhs_evaluations)
+      .def_readonly("wall_time", &Run::wall_time, doc_accuracy::Run_wall_time)
+      .def_readonly("description", &Run::description, doc_accuracy::Run_description);
   m.def(
       "run_to_accuracy",
       [](const Model& model, double t_end, double accuracy, const std::string& method,
@@ -272,37 +273,37 @@ void bind_target_run(py::module_& m, const char* name) {
       "variant"_a = "bdf", "max_num_steps"_a = 100000, "max_order"_a = 0,
       "split_at_breakpoints"_a = true, "initial_condition"_a = "paper_transform",
       "initial_state"_a = py::none(), "max_refinements"_a = 2, "max_rhs_evaluations"_a = 5e7,
-      "safety"_a = 0.5, "check_factor"_a = 10.0);
+      "safety"_a = 0.5, "check_factor"_a = 10.0, doc_accuracy::run_to_accuracy);
 }
 
 void register_targets(py::module_& m) {
-  py::class_<acc::TargetTrial>(m, "TargetTrial")
-      .def_readonly("dt", &acc::TargetTrial::dt)
-      .def_readonly("rtol", &acc::TargetTrial::rtol)
-      .def_readonly("rhs_evaluations", &acc::TargetTrial::rhs_evaluations)
-      .def_readonly("wall_time", &acc::TargetTrial::wall_time);
+  py::class_<acc::TargetTrial>(m, "TargetTrial", doc_accuracy::TargetTrial_class)
+      .def_readonly("dt", &acc::TargetTrial::dt, doc_accuracy::TargetTrial_dt)
+      .def_readonly("rtol", &acc::TargetTrial::rtol, doc_accuracy::TargetTrial_rtol)
+      .def_readonly("rhs_evaluations", &acc::TargetTrial::rhs_evaluations, doc_accuracy::TargetTrial_rhs_evaluations)
+      .def_readonly("wall_time", &acc::TargetTrial::wall_time, doc_accuracy::TargetTrial_wall_time);
   bind_target_run<acc::TargetRun, modalcpp::ImpactModel>(m, "TargetRun");
   bind_target_run<acc::MultiWheelTargetRun, modalcpp::MultiWheelModel>(m, "MultiWheelTargetRun");
-  py::class_<acc::Choice>(m, "Choice")
-      .def_readonly("found", &acc::Choice::found)
-      .def_readonly("label", &acc::Choice::label)
-      .def_readonly("method", &acc::Choice::method)
-      .def_readonly("dt", &acc::Choice::dt)
-      .def_readonly("rtol", &acc::Choice::rtol)
-      .def_readonly("peak_force_error", &acc::Choice::peak_force_error)
-      .def_readonly("error_estimate", &acc::Choice::error_estimate)
-      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations)
-      .def_readonly("wall_time", &acc::Choice::wall_time);
-  py::class_<acc::Recommendation>(m, "Recommendation")
-      .def_readonly("accuracy", &acc::Recommendation::accuracy)
-      .def_readonly("rk4", &acc::Recommendation::rk4)
-      .def_readonly("cvode", &acc::Recommendation::cvode)
-      .def_readonly("best", &acc::Recommendation::best)
+  py::class_<acc::Choice>(m, "Choice", doc_accuracy::Choice_class)
+      .def_readonly("found", &acc::Choice::found, doc_accuracy::Choice_found)
+      .def_readonly("label", &acc::Choice::label, doc_accuracy::Choice_label)
+      .def_readonly("method", &acc::Choice::method, doc_accuracy::Choice_method)
+      .def_readonly("dt", &acc::Choice::dt, doc_accuracy::Choice_dt)
+      .def_readonly("rtol", &acc::Choice::rtol, doc_accuracy::Choice_rtol)
+      .def_readonly("peak_force_error", &acc::Choice::peak_force_error, doc_accuracy::Choice_peak_force_error)
+      .def_readonly("error_estimate", &acc::Choice::error_estimate, doc_accuracy::Choice_error_estimate)
+      .def_readonly("rhs_evaluations", &acc::Choice::rhs_evaluations, doc_accuracy::Choice_rhs_evaluations)
+      .def_readonly("wall_time", &acc::Choice::wall_time, doc_accuracy::Choice_wall_time);
+  py::class_<acc::Recommendation>(m, "Recommendation", doc_accuracy::Recommendation_class)
+      .def_readonly("accuracy", &acc::Recommendation::accuracy, doc_accuracy::Recommendation_accuracy)
+      .def_readonly("rk4", &acc::Recommendation::rk4, doc_accuracy::Recommendation_rk4)
+      .def_readonly("cvode", &acc::Recommendation::cvode, doc_accuracy::Recommendation_cvode)
+      .def_readonly("best", &acc::Recommendation::best, doc_accuracy::Recommendation_best)
       .def_readonly("reference_resolves_accuracy",
-                    &acc::Recommendation::reference_resolves_accuracy)
-      .def_readonly("text", &acc::Recommendation::text)
-      .def_readonly("target_runs", &acc::Recommendation::target_runs)
-      .def_readonly("failures", &acc::Recommendation::failures);
+                    &acc::Recommendation::reference_resolves_accuracy, doc_accuracy::Recommendation_reference_resolves_accuracy)
+      .def_readonly("text", &acc::Recommendation::text, doc_accuracy::Recommendation_text)
+      .def_readonly("target_runs", &acc::Recommendation::target_runs, doc_accuracy::Recommendation_target_runs)
+      .def_readonly("failures", &acc::Recommendation::failures, doc_accuracy::Recommendation_failures);
   m.def(
       "recommend",
       [](const modalcpp::ImpactModel& model, double t_end, double accuracy,
@@ -318,7 +319,7 @@ void register_targets(py::module_& m) {
         return interruptible([&] { return acc::recommend(model, t_end, t, v, c); });
       },
       "model"_a, "t_end"_a, "accuracy"_a, "output_dt"_a = py::none(),
-      "variants"_a = std::vector<std::string>{"bdf", "adams"}, "cost"_a = "rhs_evaluations");
+      "variants"_a = std::vector<std::string>{"bdf", "adams"}, "cost"_a = "rhs_evaluations", doc_accuracy::recommend);
 }
 
 // Every result of the studies pickles (process pools and Dask ship them), all members.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "doc_acoustics.hpp"
 #include "modalcpp/acoustics.hpp"
 #include "modalcpp/core/errors.hpp"
 
@@ -64,14 +65,14 @@ ac::ImpactSpectrumOptions spectrum_options(double per_length, double start_time,
 }  // namespace
 
 void register_acoustics(py::module_& m) {
-  py::class_<ac::Bands>(m, "Bands")
-      .def_readonly("index", &ac::Bands::index)
-      .def_readonly("centre_hz", &ac::Bands::centre)
-      .def_readonly("lower_hz", &ac::Bands::lower)
-      .def_readonly("upper_hz", &ac::Bands::upper)
-      .def_readonly("nominal_hz", &ac::Bands::nominal)
-      .def_readonly("fraction", &ac::Bands::fraction)
-      .def_property_readonly("size", &ac::Bands::size)
+  py::class_<ac::Bands>(m, "Bands", doc_acoustics::Bands_class)
+      .def_readonly("index", &ac::Bands::index, doc_acoustics::Bands_index)
+      .def_readonly("centre_hz", &ac::Bands::centre, doc_acoustics::Bands_centre_hz)
+      .def_readonly("lower_hz", &ac::Bands::lower, doc_acoustics::Bands_lower_hz)
+      .def_readonly("upper_hz", &ac::Bands::upper, doc_acoustics::Bands_upper_hz)
+      .def_readonly("nominal_hz", &ac::Bands::nominal, doc_acoustics::Bands_nominal_hz)
+      .def_readonly("fraction", &ac::Bands::fraction, doc_acoustics::Bands_fraction)
+      .def_property_readonly("size", &ac::Bands::size, doc_acoustics::Bands_size)
       .def("__repr__",
            [](const ac::Bands& b) {
              std::ostringstream os;
@@ -97,29 +98,29 @@ void register_acoustics(py::module_& m) {
             b.fraction = t[5].cast<int>();
             return b;
           }));
-  m.def("third_octave_bands", &ac::third_octave_bands, "f_min_hz"_a, "f_max_hz"_a);
-  m.def("octave_bands", &ac::octave_bands, "f_min_hz"_a, "f_max_hz"_a);
-  m.def("bands_from_centres", &ac::bands_from_centres, "centres"_a);
-  m.def("nominal_third_octave", &ac::nominal_third_octave, "n"_a);
-  m.def("a_weighting_db", &ac::a_weighting_db, "f_hz"_a);
-  m.def("band_sum", &ac::band_sum, "f_hz"_a, "power"_a, "bands"_a);
+  m.def("third_octave_bands", &ac::third_octave_bands, "f_min_hz"_a, "f_max_hz"_a, doc_acoustics::third_octave_bands);
+  m.def("octave_bands", &ac::octave_bands, "f_min_hz"_a, "f_max_hz"_a, doc_acoustics::octave_bands);
+  m.def("bands_from_centres", &ac::bands_from_centres, "centres"_a, doc_acoustics::bands_from_centres);
+  m.def("nominal_third_octave", &ac::nominal_third_octave, "n"_a, doc_acoustics::nominal_third_octave);
+  m.def("a_weighting_db", &ac::a_weighting_db, "f_hz"_a, doc_acoustics::a_weighting_db);
+  m.def("band_sum", &ac::band_sum, "f_hz"_a, "power"_a, "bands"_a, doc_acoustics::band_sum);
   m.def("band_mean_squares", &ac::band_mean_squares, "x"_a, "fs_hz"_a, "bands"_a,
-        py::call_guard<py::gil_scoped_release>());
+        py::call_guard<py::gil_scoped_release>(), doc_acoustics::band_mean_squares);
   m.def(
       "line_spectrum",
       [](const VectorXd& x, double fs) {
         const ac::LineSpectrum s = ac::line_spectrum(x, fs);
         return py::make_tuple(s.frequency, s.mean_square);
       },
-      "x"_a, "fs_hz"_a);
-  m.def("levels_db", &ac::levels_db, "mean_square"_a, "reference"_a);
+      "x"_a, "fs_hz"_a, doc_acoustics::line_spectrum);
+  m.def("levels_db", &ac::levels_db, "mean_square"_a, "reference"_a, doc_acoustics::levels_db);
 
-  py::class_<ac::RoughnessSpectrum>(m, "RoughnessSpectrum")
-      .def_readonly("wavelength", &ac::RoughnessSpectrum::wavelength)
-      .def_readonly("nominal_wavelength", &ac::RoughnessSpectrum::nominal_wavelength)
-      .def_readonly("shortest", &ac::RoughnessSpectrum::shortest)
-      .def_readonly("longest", &ac::RoughnessSpectrum::longest)
-      .def_readonly("level_db", &ac::RoughnessSpectrum::level_db)
+  py::class_<ac::RoughnessSpectrum>(m, "RoughnessSpectrum", doc_acoustics::RoughnessSpectrum_class)
+      .def_readonly("wavelength", &ac::RoughnessSpectrum::wavelength, doc_acoustics::RoughnessSpectrum_wavelength)
+      .def_readonly("nominal_wavelength", &ac::RoughnessSpectrum::nominal_wavelength, doc_acoustics::RoughnessSpectrum_nominal_wavelength)
+      .def_readonly("shortest", &ac::RoughnessSpectrum::shortest, doc_acoustics::RoughnessSpectrum_shortest)
+      .def_readonly("longest", &ac::RoughnessSpectrum::longest, doc_acoustics::RoughnessSpectrum_longest)
+      .def_readonly("level_db", &ac::RoughnessSpectrum::level_db, doc_acoustics::RoughnessSpectrum_level_db)
       .def(py::pickle(
           [](const ac::RoughnessSpectrum& r) {
             return py::make_tuple(r.wavelength, r.nominal_wavelength, r.shortest, r.longest,
@@ -136,12 +137,12 @@ void register_acoustics(py::module_& m) {
             return r;
           }));
   m.def("roughness_levels", &ac::roughness_levels, "x"_a, "z"_a, "wavelengths"_a = VectorXd(),
-        py::call_guard<py::gil_scoped_release>());
+        py::call_guard<py::gil_scoped_release>(), doc_acoustics::roughness_levels);
 
-  py::class_<ac::WavelengthTable>(m, "WavelengthTable")
-      .def_readonly("wavelength", &ac::WavelengthTable::wavelength)
-      .def_readonly("level_db", &ac::WavelengthTable::level_db)
-      .def_readonly("source", &ac::WavelengthTable::source)
+  py::class_<ac::WavelengthTable>(m, "WavelengthTable", doc_acoustics::WavelengthTable_class)
+      .def_readonly("wavelength", &ac::WavelengthTable::wavelength, doc_acoustics::WavelengthTable_wavelength)
+      .def_readonly("level_db", &ac::WavelengthTable::level_db, doc_acoustics::WavelengthTable_level_db)
+      .def_readonly("source", &ac::WavelengthTable::source, doc_acoustics::WavelengthTable_source)
       .def(py::pickle(
           [](const ac::WavelengthTable& w) {
             return py::make_tuple(w.wavelength, w.level_db, w.source);
@@ -154,11 +155,11 @@ void register_acoustics(py::module_& m) {
             w.source = t[2].cast<std::string>();
             return w;
           }));
-  m.def("iso3095_limit", &ac::iso3095_limit);
-  m.def("cnossos_rail_roughness", &ac::cnossos_rail_roughness, "roughness_class"_a);
-  m.def("cnossos_wheel_roughness", &ac::cnossos_wheel_roughness, "brake"_a);
-  m.def("cnossos_contact_filter", &ac::cnossos_contact_filter, "wheel_diameter"_a, "load"_a);
-  m.def("cnossos_impact_roughness", &ac::cnossos_impact_roughness, "joints_per_100m"_a = 1.0);
+  m.def("iso3095_limit", &ac::iso3095_limit, doc_acoustics::iso3095_limit);
+  m.def("cnossos_rail_roughness", &ac::cnossos_rail_roughness, "roughness_class"_a, doc_acoustics::cnossos_rail_roughness);
+  m.def("cnossos_wheel_roughness", &ac::cnossos_wheel_roughness, "brake"_a, doc_acoustics::cnossos_wheel_roughness);
+  m.def("cnossos_contact_filter", &ac::cnossos_contact_filter, "wheel_diameter"_a, "load"_a, doc_acoustics::cnossos_contact_filter);
+  m.def("cnossos_impact_roughness", &ac::cnossos_impact_roughness, "joints_per_100m"_a = 1.0, doc_acoustics::cnossos_impact_roughness);
 
   m.def(
       "contact_filter_db",
@@ -167,9 +168,9 @@ void register_acoustics(py::module_& m) {
         return bands ? ac::contact_filter_band_db(wavelengths, a, mdl)
                      : ac::contact_filter_narrowband_db(wavelengths, a, mdl);
       },
-      "wavelengths"_a, "a"_a, "model"_a, "bands"_a);
+      "wavelengths"_a, "a"_a, "model"_a, "bands"_a, doc_acoustics::contact_filter_db);
 
-  m.def("cylinder_radiation_efficiency", &ac::cylinder_radiation_efficiency, "kr"_a, "n"_a);
+  m.def("cylinder_radiation_efficiency", &ac::cylinder_radiation_efficiency, "kr"_a, "n"_a, doc_acoustics::cylinder_radiation_efficiency);
   m.def(
       "rail_radiation_ratio",
       [](const VectorXd& f, double perimeter, double density, double c) {
@@ -178,18 +179,18 @@ void register_acoustics(py::module_& m) {
         air.speed_of_sound = c;
         return ac::rail_radiation_ratio(f, perimeter, air);
       },
-      "f_hz"_a, "perimeter"_a, "density"_a, "speed_of_sound"_a);
+      "f_hz"_a, "perimeter"_a, "density"_a, "speed_of_sound"_a, doc_acoustics::rail_radiation_ratio);
 
-  py::class_<ac::LinearResponse>(m, "LinearResponse")
-      .def_readonly("frequency_hz", &ac::LinearResponse::frequency)
-      .def_readonly("wheel", &ac::LinearResponse::wheel)
-      .def_readonly("rail", &ac::LinearResponse::rail)
-      .def_readonly("contact", &ac::LinearResponse::contact)
-      .def_readonly("total", &ac::LinearResponse::total)
-      .def_readonly("force", &ac::LinearResponse::force)
-      .def_readonly("wheel_velocity", &ac::LinearResponse::wheel_velocity)
-      .def_readonly("rail_velocity", &ac::LinearResponse::rail_velocity)
-      .def_readonly("wheel_modes", &ac::LinearResponse::wheel_modes)
+  py::class_<ac::LinearResponse>(m, "LinearResponse", doc_acoustics::LinearResponse_class)
+      .def_readonly("frequency_hz", &ac::LinearResponse::frequency, doc_acoustics::LinearResponse_frequency_hz)
+      .def_readonly("wheel", &ac::LinearResponse::wheel, doc_acoustics::LinearResponse_wheel)
+      .def_readonly("rail", &ac::LinearResponse::rail, doc_acoustics::LinearResponse_rail)
+      .def_readonly("contact", &ac::LinearResponse::contact, doc_acoustics::LinearResponse_contact)
+      .def_readonly("total", &ac::LinearResponse::total, doc_acoustics::LinearResponse_total)
+      .def_readonly("force", &ac::LinearResponse::force, doc_acoustics::LinearResponse_force)
+      .def_readonly("wheel_velocity", &ac::LinearResponse::wheel_velocity, doc_acoustics::LinearResponse_wheel_velocity)
+      .def_readonly("rail_velocity", &ac::LinearResponse::rail_velocity, doc_acoustics::LinearResponse_rail_velocity)
+      .def_readonly("wheel_modes", &ac::LinearResponse::wheel_modes, doc_acoustics::LinearResponse_wheel_modes)
       .def(py::pickle(
           [](const ac::LinearResponse& r) {
             return py::make_tuple(r.frequency, r.wheel, r.rail, r.contact, r.total, r.force,
@@ -210,7 +211,7 @@ void register_acoustics(py::module_& m) {
             return r;
           }));
   m.def("linear_response", &ac::linear_response, "model"_a, "f_hz"_a,
-        py::call_guard<py::gil_scoped_release>());
+        py::call_guard<py::gil_scoped_release>(), doc_acoustics::linear_response);
   m.def(
       "equivalent_roughness",
       [](const modalcpp::ImpactModel& model, const modalcpp::ImpactResult& result,
@@ -219,20 +220,20 @@ void register_acoustics(py::module_& m) {
         return ac::equivalent_roughness(model, result,
                                         spectrum_options(per_length, start_time, accept));
       },
-      "model"_a, "result"_a, "per_length"_a, "start_time"_a, "accept_loss_of_contact"_a);
+      "model"_a, "result"_a, "per_length"_a, "start_time"_a, "accept_loss_of_contact"_a, doc_acoustics::equivalent_roughness);
 
-  py::class_<ac::SoundPower>(m, "SoundPower")
-      .def_readonly("bands", &ac::SoundPower::bands)
-      .def_readonly("rail", &ac::SoundPower::rail)
-      .def_readonly("wheel", &ac::SoundPower::wheel)
-      .def_readonly("rail_db", &ac::SoundPower::rail_db)
-      .def_readonly("wheel_db", &ac::SoundPower::wheel_db)
-      .def_readonly("total_db", &ac::SoundPower::total_db)
-      .def_readonly("rail_total_dba", &ac::SoundPower::rail_total_dba)
-      .def_readonly("wheel_total_dba", &ac::SoundPower::wheel_total_dba)
-      .def_readonly("total_dba", &ac::SoundPower::total_dba)
-      .def_readonly("force_db", &ac::SoundPower::force_db)
-      .def_readonly("rail_velocity_db", &ac::SoundPower::rail_velocity_db)
+  py::class_<ac::SoundPower>(m, "SoundPower", doc_acoustics::SoundPower_class)
+      .def_readonly("bands", &ac::SoundPower::bands, doc_acoustics::SoundPower_bands)
+      .def_readonly("rail", &ac::SoundPower::rail, doc_acoustics::SoundPower_rail)
+      .def_readonly("wheel", &ac::SoundPower::wheel, doc_acoustics::SoundPower_wheel)
+      .def_readonly("rail_db", &ac::SoundPower::rail_db, doc_acoustics::SoundPower_rail_db)
+      .def_readonly("wheel_db", &ac::SoundPower::wheel_db, doc_acoustics::SoundPower_wheel_db)
+      .def_readonly("total_db", &ac::SoundPower::total_db, doc_acoustics::SoundPower_total_db)
+      .def_readonly("rail_total_dba", &ac::SoundPower::rail_total_dba, doc_acoustics::SoundPower_rail_total_dba)
+      .def_readonly("wheel_total_dba", &ac::SoundPower::wheel_total_dba, doc_acoustics::SoundPower_wheel_total_dba)
+      .def_readonly("total_dba", &ac::SoundPower::total_dba, doc_acoustics::SoundPower_total_dba)
+      .def_readonly("force_db", &ac::SoundPower::force_db, doc_acoustics::SoundPower_force_db)
+      .def_readonly("rail_velocity_db", &ac::SoundPower::rail_velocity_db, doc_acoustics::SoundPower_rail_velocity_db)
       .def(py::pickle(
           [](const ac::SoundPower& s) {
             return py::make_tuple(py::cast(s.bands), s.rail, s.wheel, s.rail_db, s.wheel_db,
@@ -273,7 +274,7 @@ void register_acoustics(py::module_& m) {
       },
       "model"_a, "wavelengths"_a, "levels_db"_a, "bands"_a, "density"_a, "speed_of_sound"_a,
       "rail_perimeter"_a, "wheel_radius"_a, "tyre_width"_a, "nodal_diameters"_a, "rail"_a,
-      "support"_a, "theory"_a, "decay_rate_db_per_m"_a, "contact_filter"_a, "filter_a"_a);
+      "support"_a, "theory"_a, "decay_rate_db_per_m"_a, "contact_filter"_a, "filter_a"_a, doc_acoustics::rolling_noise);
   m.def(
       "impact_noise",
       [](const modalcpp::ImpactModel& model, const modalcpp::ImpactResult& result,
@@ -291,7 +292,7 @@ void register_acoustics(py::module_& m) {
       },
       "model"_a, "result"_a, "bands"_a, "density"_a, "speed_of_sound"_a, "rail_perimeter"_a,
       "wheel_radius"_a, "tyre_width"_a, "nodal_diameters"_a, "rail"_a, "support"_a, "theory"_a,
-      "decay_rate_db_per_m"_a, "per_length"_a, "start_time"_a, "accept_loss_of_contact"_a);
+      "decay_rate_db_per_m"_a, "per_length"_a, "start_time"_a, "accept_loss_of_contact"_a, doc_acoustics::impact_noise);
 }
 
 }  // namespace modalcpp_bindings

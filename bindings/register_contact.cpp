@@ -17,7 +17,7 @@ namespace modalcpp_bindings {
 
 void register_contact(py::module_& m) {
   using modalcpp::HertzContact;
-  py::class_<HertzContact>(m, "HertzContact")
+  py::class_<HertzContact>(m, "HertzContact", doc_contact::HertzContact_class)
       .def(py::init<double>(), "c_h"_a = 9.41e10, doc_contact::HertzContact_init)
       .def(py::init<const HertzContact&>(), "other"_a, doc_contact::HertzContact_init)
       .def_property_readonly("c_h", &HertzContact::c_h, doc_contact::HertzContact_c_h)
@@ -44,7 +44,7 @@ void register_contact(py::module_& m) {
       .def("linear_stiffness", &HertzContact::linear_stiffness, "load"_a, doc_contact::HertzContact_linear_stiffness);
 
   using modalcpp::HertzPatch;
-  py::class_<HertzPatch>(m, "HertzPatch")
+  py::class_<HertzPatch>(m, "HertzPatch", doc_contact::HertzPatch_class)
       .def_readonly("a", &HertzPatch::a, doc_contact::HertzPatch_a)
       .def_readonly("b", &HertzPatch::b, doc_contact::HertzPatch_b)
       .def_readonly("approach", &HertzPatch::approach, doc_contact::HertzPatch_approach)

@@ -21,6 +21,7 @@ void register_core(py::module_& m) {
   // modalcpp::SolverError -> modalcpp.SolverError(RuntimeError) with .flag and .time.
   static py::handle solver_error =
       py::exception<modalcpp::SolverError>(m, "SolverError", PyExc_RuntimeError).release();
+  solver_error.attr("__doc__") = py::str(doc_core::SolverError_class);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

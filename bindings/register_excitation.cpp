@@ -33,7 +33,7 @@ modalcpp::JointShape shape_from_string(const std::string& s) {
 }  // namespace
 
 void register_excitation(py::module_& m) {
-  py::class_<Excitation>(m, "Excitation")
+  py::class_<Excitation>(m, "Excitation", doc_excitation::Excitation_class)
       .def(py::init<>(), doc_excitation::Excitation_init)
       .def(py::init<const Excitation&>(), "other"_a, doc_excitation::Excitation_init)
       .def_static(

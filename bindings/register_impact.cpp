@@ -157,7 +157,7 @@ modalcpp::ImpactResult impact_result_from_state(const py::tuple& t) {
 
 void register_impact_result(py::module_& m) {
   using modalcpp::ImpactResult;
-  py::class_<ImpactResult>(m, "ImpactResult")
+  py::class_<ImpactResult>(m, "ImpactResult", doc_impact::ImpactResult_class)
       .def_readonly("time", &ImpactResult::time, doc_impact::ImpactResult_time)
       .def_readonly("contact_force", &ImpactResult::contact_force, doc_impact::ImpactResult_contact_force)
       .def_readonly("wheel_displacement", &ImpactResult::wheel_displacement, doc_impact::ImpactResult_wheel_displacement)
@@ -194,7 +194,7 @@ void register_impact_result(py::module_& m) {
 
 void register_impact_model(py::module_& m) {
   using modalcpp::ImpactModel;
-  py::class_<ImpactModel> cls(m, "ImpactModel");
+  py::class_<ImpactModel> cls(m, "ImpactModel", doc_impact::ImpactModel_class);
   cls.def(py::init<modalcpp::ModalWheel, const modalcpp::Track&, modalcpp::HertzContact,
                    modalcpp::Excitation, double, double, double>(),
           "wheel"_a, "track"_a, "contact"_a, "excitation"_a, "load"_a = 1e5,
@@ -247,7 +247,7 @@ void register_impact_model(py::module_& m) {
 
 void register_quiet_start(py::module_& m) {
   using modalcpp::QuietStartRow;
-  py::class_<QuietStartRow>(m, "QuietStartRow")
+  py::class_<QuietStartRow>(m, "QuietStartRow", doc_impact::QuietStartRow_class)
       .def_property_readonly("method",
                              [](const QuietStartRow& r) { return modalcpp::to_string(r.method); }, doc_impact::QuietStartRow_method)
       .def_readonly("initial_compression_error", &QuietStartRow::initial_compression_error, doc_impact::QuietStartRow_initial_compression_error)
@@ -299,7 +299,7 @@ modalcpp::MultiWheelResult multi_wheel_result_from_state(const py::tuple& t) {
 
 void register_multi_wheel_result(py::module_& m) {
   using modalcpp::MultiWheelResult;
-  py::class_<MultiWheelResult>(m, "MultiWheelResult")
+  py::class_<MultiWheelResult>(m, "MultiWheelResult", doc_impact::MultiWheelResult_class)
       .def(py::init<const modalcpp::ImpactResult&>(), "single"_a, doc_impact::MultiWheelResult_init)
       .def_readonly("time", &MultiWheelResult::time, doc_impact::MultiWheelResult_time)
       .def_readonly("contact_force", &MultiWheelResult::contact_force, doc_impact::MultiWheelResult_contact_force)
@@ -326,7 +326,7 @@ void register_multi_wheel_result(py::module_& m) {
 
 void register_multi_wheel_model(py::module_& m) {
   using modalcpp::MultiWheelModel;
-  py::class_<MultiWheelModel> cls(m, "MultiWheelModel");
+  py::class_<MultiWheelModel> cls(m, "MultiWheelModel", doc_impact::MultiWheelModel_class);
   cls.def(py::init<std::vector<modalcpp::ModalWheel>, const modalcpp::Track&,
                    modalcpp::HertzContact, std::vector<modalcpp::Excitation>,
                    std::vector<double>, std::vector<double>, double, double>(),

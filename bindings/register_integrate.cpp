@@ -49,7 +49,7 @@ modalcpp::SolverStats stats_from_state(const py::tuple& t) {
 
 void register_integrate(py::module_& m) {
   using modalcpp::SolverStats;
-  py::class_<SolverStats>(m, "SolverStats")
+  py::class_<SolverStats>(m, "SolverStats", doc_integrate::SolverStats_class)
       .def_readonly("method", &SolverStats::method, doc_integrate::SolverStats_method)
       .def_readonly("steps", &SolverStats::steps, doc_integrate::SolverStats_steps)
       .def_readonly("rhs_evaluations", &SolverStats::rhs_evaluations, doc_integrate::SolverStats_rhs_evaluations)
@@ -67,7 +67,7 @@ void register_integrate(py::module_& m) {
       .def(py::pickle(&stats_state, &stats_from_state));
 
   using modalcpp::Rk4StabilityLimit;
-  py::class_<Rk4StabilityLimit>(m, "Rk4StabilityLimit")
+  py::class_<Rk4StabilityLimit>(m, "Rk4StabilityLimit", doc_integrate::Rk4StabilityLimit_class)
       .def_readonly("dt", &Rk4StabilityLimit::dt, doc_integrate::Rk4StabilityLimit_dt)
       .def_readonly("eigenvalue", &Rk4StabilityLimit::eigenvalue, doc_integrate::Rk4StabilityLimit_eigenvalue)
       .def_readonly("frequency_hz", &Rk4StabilityLimit::frequency_hz, doc_integrate::Rk4StabilityLimit_frequency_hz)

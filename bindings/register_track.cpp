@@ -95,7 +95,7 @@ void register_track_decay(py::module_& m) {
 
 void register_track(py::module_& m) {
   using modalcpp::TrackStateSpace;
-  py::class_<TrackStateSpace>(m, "TrackStateSpace")
+  py::class_<TrackStateSpace>(m, "TrackStateSpace", doc_track::TrackStateSpace_class)
       .def_readonly("A", &TrackStateSpace::A, doc_track::TrackStateSpace_A)
       .def_readonly("B", &TrackStateSpace::B, doc_track::TrackStateSpace_B)
       .def_readonly("C", &TrackStateSpace::C, doc_track::TrackStateSpace_C)
@@ -104,7 +104,7 @@ void register_track(py::module_& m) {
                                            &TrackStateSpace::B, &TrackStateSpace::C));
 
   using modalcpp::Track;
-  py::class_<Track>(m, "Track")
+  py::class_<Track>(m, "Track", doc_track::Track_class)
       .def_property_readonly("state_space", &Track::state_space, doc_track::Track_state_space)
       .def("describe", &Track::describe, doc_track::Track_describe)
       .def("receptance_array", &Track::receptance, "f_hz"_a, doc_track::Track_receptance_array)
@@ -112,21 +112,21 @@ void register_track(py::module_& m) {
       .def("static_state", &Track::static_state, "load"_a, doc_track::Track_static_state);
 
   using modalcpp::LumpedTrack;
-  py::class_<LumpedTrack, Track>(m, "LumpedTrack")
+  py::class_<LumpedTrack, Track>(m, "LumpedTrack", doc_track::LumpedTrack_class)
       .def(py::init<double, double, double>(), "mass"_a, "stiffness"_a, "damping"_a, doc_track::LumpedTrack_init)
       .def_readonly("mass", &LumpedTrack::mass, doc_track::LumpedTrack_mass)
       .def_readonly("stiffness", &LumpedTrack::stiffness, doc_track::LumpedTrack_stiffness)
       .def_readonly("damping", &LumpedTrack::damping, doc_track::LumpedTrack_damping);
 
   using modalcpp::EquivalentTrack;
-  py::class_<EquivalentTrack, Track>(m, "EquivalentTrack")
+  py::class_<EquivalentTrack, Track>(m, "EquivalentTrack", doc_track::EquivalentTrack_class)
       .def(py::init<const VectorXd&, const VectorXd&>(), "a"_a, "b"_a, doc_track::EquivalentTrack_init)
       .def_property_readonly("a", &EquivalentTrack::a, doc_track::EquivalentTrack_a)
       .def_property_readonly("b", &EquivalentTrack::b, doc_track::EquivalentTrack_b);
 
   using modalcpp::TwoLayerTrack;
-  py::class_<TwoLayerTrack, Track> two(m, "TwoLayerTrack");
-  py::class_<TwoLayerTrack::FitResult>(two, "FitResult")
+  py::class_<TwoLayerTrack, Track> two(m, "TwoLayerTrack", doc_track::TwoLayerTrack_class);
+  py::class_<TwoLayerTrack::FitResult>(two, "FitResult", doc_track::FitResult_class)
       .def_readonly("track", &TwoLayerTrack::FitResult::track, doc_track::FitResult_track)
       .def_readonly("rms_error_db", &TwoLayerTrack::FitResult::rms_error_db, doc_track::FitResult_rms_error_db)
       .def_readonly("max_error_db", &TwoLayerTrack::FitResult::max_error_db, doc_track::FitResult_max_error_db)
@@ -174,7 +174,7 @@ void register_track(py::module_& m) {
                   "f_hz"_a, "receptance"_a, "initial_guess"_a,
                   py::call_guard<py::gil_scoped_release>(), doc_track::any_fit_receptance_from);
   using modalcpp::RailProperties;
-  py::class_<RailProperties>(m, "RailProperties")
+  py::class_<RailProperties>(m, "RailProperties", doc_track::RailProperties_class)
       .def(py::init([](double E, double G, double rho, double A, double I, double kappa,
                        double eta) { return RailProperties{E, G, rho, A, I, kappa, eta}; }),
            "youngs_modulus"_a, "shear_modulus"_a, "density"_a, "area"_a, "second_moment"_a,
@@ -201,7 +201,7 @@ void register_track(py::module_& m) {
           }));
 
   using modalcpp::SupportProperties;
-  py::class_<SupportProperties>(m, "SupportProperties")
+  py::class_<SupportProperties>(m, "SupportProperties", doc_track::SupportProperties_class)
       .def(py::init([](double kp, double etap, double ms, double kb, double etab, double d) {
              return SupportProperties{kp, etap, ms, kb, etab, d};
            }),
@@ -238,7 +238,7 @@ void register_track(py::module_& m) {
   using modalcpp::ModalTrack;
   using modalcpp::Track;
   using release = py::call_guard<py::gil_scoped_release>;
-  py::class_<ModalTrack, Track>(m, "ModalTrack")
+  py::class_<ModalTrack, Track>(m, "ModalTrack", doc_track::ModalTrack_class)
       .def(py::init<VectorXd, VectorXd, MatrixXd, double, double, double, double, MatrixXd>(),
            "omega"_a, "damping"_a, "rail_shapes"_a, "element_length"_a, "shear_parameter"_a,
            "excitation_origin"_a, "end_margin"_a = 0.0, "residual_band"_a = MatrixXd(), doc_track::ModalTrack_init)
@@ -280,7 +280,7 @@ void register_track(py::module_& m) {
           }));
 
   using modalcpp::DiscreteSupportTrack;
-  py::class_<DiscreteSupportTrack>(m, "DiscreteSupportTrack")
+  py::class_<DiscreteSupportTrack>(m, "DiscreteSupportTrack", doc_track::DiscreteSupportTrack_class)
       .def(py::init<modalcpp::RailProperties, modalcpp::SupportProperties, int, int>(), "rail"_a,
            "support"_a, "bays"_a = 60, "elements_per_bay"_a = 48, doc_track::DiscreteSupportTrack_init)
       .def_static("elements_per_bay_for",

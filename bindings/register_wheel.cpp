@@ -19,7 +19,7 @@ namespace modalcpp_bindings {
 
 void register_wheel(py::module_& m) {
   using modalcpp::ModalWheel;
-  py::class_<ModalWheel>(m, "ModalWheel")
+  py::class_<ModalWheel>(m, "ModalWheel", doc_wheel::ModalWheel_class)
       .def(py::init<double, const VectorXd&, const VectorXd&, const VectorXd&>(), "mass"_a,
            "frequencies_hz"_a, "modal_masses"_a, "damping"_a, doc_wheel::ModalWheel_init)
       .def(py::init<const ModalWheel&>(), "other"_a, doc_wheel::ModalWheel_init)
@@ -64,7 +64,7 @@ void register_wheel(py::module_& m) {
   using modalcpp::FeWheel;
   using modalcpp::SparseMatrix;
 
-  py::class_<FeStaticSolution>(m, "FeStaticSolution")
+  py::class_<FeStaticSolution>(m, "FeStaticSolution", doc_wheel::FeStaticSolution_class)
       .def_readonly("displacement", &FeStaticSolution::displacement, doc_wheel::FeStaticSolution_displacement)
       .def_readonly("residual", &FeStaticSolution::residual, doc_wheel::FeStaticSolution_residual)
       .def_readonly("balance", &FeStaticSolution::balance, doc_wheel::FeStaticSolution_balance)
@@ -74,7 +74,7 @@ void register_wheel(py::module_& m) {
           &FeStaticSolution::balance, &FeStaticSolution::refinements));
 
   const auto ref = py::return_value_policy::reference_internal;
-  py::class_<FeWheel>(m, "FeWheel")
+  py::class_<FeWheel>(m, "FeWheel", doc_wheel::FeWheel_class)
       .def(py::init<const SparseMatrix&, const SparseMatrix&, Index, std::vector<Index>,
                     VectorXd, modalcpp::BandLimit, const VectorXd&, bool>(),
            "mass"_a, "stiffness"_a, "contact_dof"_a, "load_dofs"_a, "load_weights"_a, "band"_a,
