@@ -14,7 +14,7 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ------------------------------------------------------------------ compare
 
-// Differences b - a of one sampled quantity over the compared samples.
+/// Differences b - a of one sampled quantity over the compared samples.
 struct SeriesDifference {
   double max_abs = 0.0;  // max |b - a| (N or m)
   double rms_abs = 0.0;  // sqrt(mean (b - a)^2) over the compared samples (N or m)
@@ -25,6 +25,7 @@ struct SeriesDifference {
   double rms_rel = 0.0;
 };
 
+/// A run compared with a reference: force and displacement differences (N, m; relative ones dimensionless), peaks and contact losses.
 struct Comparison {
   Eigen::Index samples = 0;  // samples of a compared
   double t_first = 0.0;      // s, first and last compared time (a's samples)
@@ -53,10 +54,10 @@ struct Comparison {
   double contact_loss_time_difference = 0.0;
 };
 
-// Metrics of b against the reference a. Both must have non-empty, finite, strictly
-// increasing times and finite force / wheel / rail samples of the same length
-// (InvalidArgument "a: ..." / "b: ..."); InvalidArgument "b: time spans do not overlap"
-// when no sample of a lies within b's span. compare(r, r) gives exact zeros.
+/// Metrics of b against the reference a. Both must have non-empty, finite, strictly
+/// increasing times and finite force / wheel / rail samples of the same length
+/// (InvalidArgument "a: ..." / "b: ..."); InvalidArgument "b: time spans do not overlap"
+/// when no sample of a lies within b's span. compare(r, r) gives exact zeros.
 Comparison compare(const ImpactResult& a, const ImpactResult& b);
 
 }  // namespace modalcpp::accuracy

@@ -12,6 +12,7 @@ namespace modalcpp::accuracy {
 
 enum class CostMeasure : int { rhs_evaluations, wall_time };
 
+/// One method's cheapest setting that meets an accuracy target: dt (s) or rtol (dimensionless), its error and cost.
 struct Choice {
   bool found = false;
   std::string label;
@@ -24,6 +25,7 @@ struct Choice {
   double wall_time = 0.0;           // s
 };
 
+/// The RK4 and CVODE choices for an accuracy target and the cheaper of the two, with the reasoning as text.
 struct Recommendation {
   double accuracy = 0.0;            // the target: relative peak-force error asked for
   CostMeasure cost = CostMeasure::rhs_evaluations;
@@ -47,14 +49,14 @@ struct Recommendation {
 // simulate_to_accuracy (accuracy/target.hpp), which chooses and checks the setting of one
 // run.
 
-// The same machinery as simulate_to_accuracy: runs run_to_accuracy(model, t_end,
-// settings) with RK4 and with CVODE for each of `variants` (settings.method and
-// settings.variant are set per run; its other fields apply to all), and recommends the
-// cheapest by `cost` (the whole search's rhs evaluations or wall time) among those that
-// reached settings.accuracy (here on the force history, TargetRun's definition). A method
-// that does not reach it (SolverError ACCURACY_NOT_REACHED) is listed in `failures`;
-// other errors propagate. reference_resolves_accuracy is false (no reference is
-// involved).
+/// The same machinery as simulate_to_accuracy: runs run_to_accuracy(model, t_end,
+/// settings) with RK4 and with CVODE for each of `variants` (settings.method and
+/// settings.variant are set per run; its other fields apply to all), and recommends the
+/// cheapest by `cost` (the whole search's rhs evaluations or wall time) among those that
+/// reached settings.accuracy (here on the force history, TargetRun's definition). A method
+/// that does not reach it (SolverError ACCURACY_NOT_REACHED) is listed in `failures`;
+/// other errors propagate. reference_resolves_accuracy is false (no reference is
+/// involved).
 Recommendation recommend(const ImpactModel& model, double t_end, const AccuracyTarget& settings,
                          const std::vector<CvodeVariant>& variants = {CvodeVariant::bdf,
                                                                       CvodeVariant::adams},

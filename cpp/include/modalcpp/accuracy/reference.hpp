@@ -14,6 +14,7 @@ namespace modalcpp::accuracy {
 
 enum class ReferenceMethod { cvode_bdf, rk4 };
 
+/// Options of make_reference: the method, rtol (dimensionless) or dt (s), and the output grid (s).
 struct ReferenceOptions {
   ReferenceMethod method = ReferenceMethod::cvode_bdf;
   // cvode_bdf: rtol of the reference run in [1e-14, 1e-1) and the check run at
@@ -30,9 +31,9 @@ struct ReferenceOptions {
   double dt = 0.0;
 };
 
-// A reference solution together with what it was computed from: the model's
-// fingerprint, t_end and the initial condition. Studies refuse a reference from another
-// model (InvalidArgument "reference: computed from a different model").
+/// A reference solution together with what it was computed from: the model's
+/// fingerprint, t_end and the initial condition. Studies refuse a reference from another
+/// model (InvalidArgument "reference: computed from a different model").
 struct ReferenceRun {
   ImpactResult result;          // on its output grid; peak_force from the full run
   std::uint64_t model_fingerprint = 0;
@@ -47,21 +48,21 @@ struct ReferenceRun {
   double wall_time = 0.0;       // s, reference + check run
 };
 
-// 64-bit FNV-1a hash of everything that defines the model's equations: wheel omega,
-// contact shapes and damping; track A, B, C; c_h; load, speed, start; the excitation's
-// breakpoints and r and dr/dx at 64 fixed positions from start - 1 m to start + 3 m
-// and 1e-4 m either side of each breakpoint. Equal models give equal fingerprints;
-// different ones differ with overwhelming probability (an excitation change that
-// touches none of the sampled positions is not detected).
+/// 64-bit FNV-1a hash of everything that defines the model's equations: wheel omega,
+/// contact shapes and damping; track A, B, C; c_h; load, speed, start; the excitation's
+/// breakpoints and r and dr/dx at 64 fixed positions from start - 1 m to start + 3 m
+/// and 1e-4 m either side of each breakpoint. Equal models give equal fingerprints;
+/// different ones differ with overwhelming probability (an excitation change that
+/// touches none of the sampled positions is not detected).
 std::uint64_t model_fingerprint(const ImpactModel& model);
 
-// Computes a self-checked reference on the grid k * output_dt, k * output_dt <= t_end.
-// t_end > 0, 0 < output_dt <= t_end.
+/// Computes a self-checked reference on the grid k * output_dt, k * output_dt <= t_end.
+/// t_end > 0, 0 < output_dt <= t_end.
 ReferenceRun make_reference(const ImpactModel& model, double t_end, double output_dt,
                             const ReferenceOptions& options = {},
                             InitialCondition initial_condition =
                                 InitialCondition::paper_transform);
-// Wraps a result the user computed (any grid; see the file comment) as a reference.
+/// Wraps a result the user computed (any grid; see the file comment) as a reference.
 ReferenceRun as_reference(const ImpactModel& model, double t_end, ImpactResult result,
                           InitialCondition initial_condition = InitialCondition::paper_transform,
                           std::string description = "user-supplied result");

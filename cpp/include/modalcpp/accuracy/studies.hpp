@@ -14,6 +14,7 @@ namespace modalcpp::accuracy {
 
 // ------------------------------------------------------------------ RK4 convergence
 
+/// Options of convergence_study: the output grid (s), the target (dimensionless) and whether RK4 splits at breakpoints.
 struct ConvergenceOptions {
   // Common grid (s). Default: the coarsest dt. Must be an integer multiple of every dt
   // (within 1e-9 relative) and <= t_end. Ignored with a user reference (its grid is
@@ -26,6 +27,7 @@ struct ConvergenceOptions {
   double accuracy = 1e-6;      // target relative peak-force error for the verdict (> 0)
 };
 
+/// One RK4 step dt (s) of a convergence study: its errors against the reference (relative to the peak force) and cost.
 struct ConvergenceRow {
   double dt = 0.0;                  // s
   double peak_force = 0.0;          // N (this run's)
@@ -49,6 +51,7 @@ struct ConvergenceRow {
   Comparison comparison;            // full metrics against the reference
 };
 
+/// RK4 at several steps against a reference: the rows, observed orders and a verdict.
 struct ConvergenceStudy {
   double t_end = 0.0;               // s
   double output_dt = 0.0;           // s, spacing of the common grid (NaN if not uniform)
@@ -65,9 +68,9 @@ struct ConvergenceStudy {
   std::vector<std::string> notes;
 };
 
-// dts: RK4 steps (s), non-empty, each > 0 and <= t_end, strictly decreasing.
-// reference: a user reference (checked against the model, t_end and the initial
-// condition); default: make_reference(model, t_end, output_dt, options.reference).
+/// dts: RK4 steps (s), non-empty, each > 0 and <= t_end, strictly decreasing.
+/// reference: a user reference (checked against the model, t_end and the initial
+/// condition); default: make_reference(model, t_end, output_dt, options.reference).
 ConvergenceStudy convergence_study(const ImpactModel& model, double t_end,
                                    std::vector<double> dts,
                                    const std::optional<ReferenceRun>& reference = std::nullopt,
@@ -75,6 +78,7 @@ ConvergenceStudy convergence_study(const ImpactModel& model, double t_end,
 
 // ------------------------------------------------------------------ CVODE tolerances
 
+/// Options of tolerance_study: the CVODE variant, the output grid (s) and the atol scale (dimensionless).
 struct ToleranceOptions {
   // Common grid (s). Default: min(1e-5 s, t_end / 100). Ignored with a user reference.
   std::optional<double> output_dt;
@@ -90,6 +94,7 @@ struct ToleranceOptions {
   ReferenceOptions reference = {ReferenceMethod::rk4};
 };
 
+/// One CVODE tolerance rtol (dimensionless) of a tolerance study: its errors against the reference and cost.
 struct ToleranceRow {
   double rtol = 0.0;
   double peak_force = 0.0;          // N
@@ -109,6 +114,7 @@ struct ToleranceRow {
   Comparison comparison;
 };
 
+/// CVODE at several tolerances against a reference: the rows, monotonicity and a verdict.
 struct ToleranceStudy {
   double t_end = 0.0;
   double output_dt = 0.0;           // s (NaN: user reference on a non-uniform grid)
@@ -127,7 +133,7 @@ struct ToleranceStudy {
   std::vector<std::string> notes;
 };
 
-// rtols: non-empty, each in [1e-14, 1e-1), distinct, any order (sorted loosest first).
+/// rtols: non-empty, each in [1e-14, 1e-1), distinct, any order (sorted loosest first).
 ToleranceStudy tolerance_study(const ImpactModel& model, double t_end,
                                std::vector<double> rtols,
                                CvodeVariant variant = CvodeVariant::bdf,
@@ -136,6 +142,7 @@ ToleranceStudy tolerance_study(const ImpactModel& model, double t_end,
 
 // ------------------------------------------------------------------ work / precision
 
+/// Options of work_precision: the output grid (s) and the atol scale (dimensionless).
 struct WorkPrecisionOptions {
   // Common grid (s). Default: the coarsest dt (must be a multiple of every dt), or
   // min(1e-5 s, t_end / 100) without dts. Ignored with a user reference.
@@ -146,6 +153,7 @@ struct WorkPrecisionOptions {
   ReferenceOptions reference = {ReferenceMethod::rk4};
 };
 
+/// One point of a work-precision study: a method setting, its relative force errors and its cost (evaluations, s).
 struct WorkPrecisionPoint {
   std::string label;                // "rk4 dt=1e-06 s", "cvode-bdf rtol=1e-08"
   std::string method;               // "rk4", "cvode-bdf", "cvode-adams"
@@ -165,10 +173,12 @@ struct WorkPrecisionPoint {
 struct Recommendation;
 enum class CostMeasure : int;
 
+/// A work-precision study of RK4 steps and CVODE tolerances on one reference.
 struct WorkPrecision {
-  // The cheapest RK4 step and CVODE tolerance of this study's data that reach
-  // `accuracy` (relative peak-force error, > 0) by `cost`: see recommend.hpp.
+  /// The cheapest RK4 step and CVODE tolerance of this study's data that reach
+  /// `accuracy` (relative peak-force error, > 0) by `cost`: see recommend.hpp.
   Recommendation recommend(double accuracy, CostMeasure cost) const;
+  /// The cheapest point of the study whose max force error (relative to the peak) is at most accuracy.
   Recommendation recommend(double accuracy) const;
 
   double t_end = 0.0;
@@ -179,8 +189,8 @@ struct WorkPrecision {
   std::vector<std::string> notes;
 };
 
-// dts as in convergence_study, rtols as in tolerance_study (either may be empty, not
-// both); variants non-empty, no repeats.
+/// dts as in convergence_study, rtols as in tolerance_study (either may be empty, not
+/// both); variants non-empty, no repeats.
 WorkPrecision work_precision(const ImpactModel& model, double t_end, std::vector<double> dts,
                              std::vector<double> rtols,
                              std::vector<CvodeVariant> variants = {CvodeVariant::bdf,

@@ -55,6 +55,7 @@ enum class TargetMethod { rk4, cvode };
 // The most refinements a run to a target may make (each is at least one more run).
 inline constexpr int kMaxRefinements = 50;
 
+/// An accuracy target for run_to_accuracy: the relative force error, the method and the limits on refinements and cost.
 struct AccuracyTarget : InterruptOptions {
   // Target: max over the output grid of |F - F_true| / peak force, in (0, 1).
   double accuracy = 1e-4;
@@ -82,7 +83,7 @@ struct AccuracyTarget : InterruptOptions {
   std::optional<Eigen::VectorXd> initial_state;
 };
 
-// One run made on the way (in the order they were run).
+/// One run made on the way (in the order they were run).
 struct TargetTrial {
   double dt = kNaN;           // s (RK4)
   double rtol = kNaN;         // (CVODE)
@@ -90,6 +91,7 @@ struct TargetTrial {
   double wall_time = 0.0;     // s
 };
 
+/// A run to an accuracy target: the result, its error estimate (dimensionless), the step (s) or tolerance and the runs it took.
 template <class Result>
 struct BasicTargetRun {
   Result result;                    // the returned run; result.error_estimate is set
@@ -112,17 +114,19 @@ struct BasicTargetRun {
 using TargetRun = BasicTargetRun<ImpactResult>;
 using MultiWheelTargetRun = BasicTargetRun<MultiWheelResult>;
 
-// Runs the model to the accuracy target (see the file comment). InvalidArgument naming
-// the argument on bad input (settings.accuracy not in (0, 1) or NaN, output_dt,
-// max_refinements beyond kMaxRefinements, ...); SolverError "ACCURACY_NOT_REACHED" when
-// the target is not met; SolverError of a run (e.g. CVODE's) and Interrupted propagate.
+/// Runs the model to the accuracy target (see the file comment). InvalidArgument naming
+/// the argument on bad input (settings.accuracy not in (0, 1) or NaN, output_dt,
+/// max_refinements beyond kMaxRefinements, ...); SolverError "ACCURACY_NOT_REACHED" when
+/// the target is not met; SolverError of a run (e.g. CVODE's) and Interrupted propagate.
 TargetRun run_to_accuracy(const ImpactModel& model, double t_end, const AccuracyTarget& settings);
+/// run_to_accuracy for several wheels: the largest of the wheels' estimates, each relative to its own peak force.
 MultiWheelTargetRun run_to_accuracy(const MultiWheelModel& model, double t_end,
                                     const AccuracyTarget& settings);
 
-// The returned run only: run_to_accuracy(...).result.
+/// The returned run only: run_to_accuracy(...).result.
 ImpactResult simulate_to_accuracy(const ImpactModel& model, double t_end,
                                   const AccuracyTarget& settings);
+/// simulate_to_accuracy for several wheels: the result of run_to_accuracy.
 MultiWheelResult simulate_to_accuracy(const MultiWheelModel& model, double t_end,
                                       const AccuracyTarget& settings);
 

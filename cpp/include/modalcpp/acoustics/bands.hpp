@@ -18,6 +18,7 @@ struct Bands {
   Eigen::VectorXd upper;    ///< upper edges (same unit)
   Eigen::VectorXd nominal;  ///< nominal labels (same unit)
   int fraction = 3;         ///< 3: one-third octaves, 1: octaves
+  /// The number of bands.
   Eigen::Index size() const { return centre.size(); }
 };
 
@@ -67,6 +68,7 @@ struct LineSpectrum {
   Eigen::VectorXd frequency;    ///< Hz
   Eigen::VectorXd mean_square;  ///< unit^2 per line
 };
+/// The one-sided mean-square line spectrum of samples x at the sampling rate fs_hz (Hz).
 LineSpectrum line_spectrum(const Eigen::VectorXd& x, double fs_hz);
 
 /// 10 log10(mean_square / reference^2) (dB re `reference`); -inf for a zero band.

@@ -13,11 +13,13 @@ namespace modalcpp {
 
 enum class SpectrumWindow { none, hann };
 
+/// A single-sided amplitude spectrum: frequency (Hz) and amplitude (N).
 struct Spectrum {
   Eigen::VectorXd frequency;  // Hz, 0 .. Nyquist
   Eigen::VectorXd amplitude;  // N: single-sided amplitude spectrum of the force
 };
 
+/// Time histories of one run of one wheel (s, N, m; displacements positive down).
 struct ImpactResult {
   Eigen::VectorXd time;                 // s
   Eigen::VectorXd contact_force;        // N (>= 0)
@@ -41,26 +43,26 @@ struct ImpactResult {
   // (modalcpp::accuracy::simulate_to_accuracy, accuracy/target.hpp); empty otherwise.
   std::optional<double> error_estimate;
 
-  // Amplitude spectrum of the force (requires a uniform time grid: use output_dt).
-  // The mean (static load) is removed before windowing. Single-sided amplitude: a
-  // sinusoid of amplitude A at a bin frequency k / (N dt) gives A at that bin. Hann is
-  // the periodic (DFT-even) window, amplitude-corrected (divided by its mean). Sizes
-  // N/2 + 1, frequencies k / (N dt). Any length N >= 2 (radix-2 or Bluestein FFT).
+  /// Amplitude spectrum of the force (requires a uniform time grid: use output_dt).
+  /// The mean (static load) is removed before windowing. Single-sided amplitude: a
+  /// sinusoid of amplitude A at a bin frequency k / (N dt) gives A at that bin. Hann is
+  /// the periodic (DFT-even) window, amplitude-corrected (divided by its mean). Sizes
+  /// N/2 + 1, frequencies k / (N dt). Any length N >= 2 (radix-2 or Bluestein FFT).
   Spectrum spectrum(SpectrumWindow window = SpectrumWindow::hann) const;
 
-  // The contact force low-passed at cutoff_hz (Hz) without phase shift (N, one value per
-  // time sample): a 2nd-order Butterworth low-pass (bilinear transform with the cut-off
-  // prewarped, so |H(cutoff_hz)| = 1/sqrt(2)) run forward and then backward, which makes
-  // the zero-phase filter of gain |H|^2 (-6 dB at the cut-off, 4th-order roll-off).
-  // Edges as in scipy.signal.filtfilt(b, a, x) with its defaults: the force is extended
-  // by 9 samples at each end by odd reflection about its end values, and each pass starts
-  // from the filter's steady state for the first sample it sees (lfilter_zi), so a
-  // constant force passes unchanged. Requires a uniform time grid (simulate with
-  // output_dt), at least 10 samples and 0 < cutoff_hz < the Nyquist frequency
-  // 1 / (2 dt); InvalidArgument naming time or cutoff_hz otherwise.
+  /// The contact force low-passed at cutoff_hz (Hz) without phase shift (N, one value per
+  /// time sample): a 2nd-order Butterworth low-pass (bilinear transform with the cut-off
+  /// prewarped, so |H(cutoff_hz)| = 1/sqrt(2)) run forward and then backward, which makes
+  /// the zero-phase filter of gain |H|^2 (-6 dB at the cut-off, 4th-order roll-off).
+  /// Edges as in scipy.signal.filtfilt(b, a, x) with its defaults: the force is extended
+  /// by 9 samples at each end by odd reflection about its end values, and each pass starts
+  /// from the filter's steady state for the first sample it sees (lfilter_zi), so a
+  /// constant force passes unchanged. Requires a uniform time grid (simulate with
+  /// output_dt), at least 10 samples and 0 < cutoff_hz < the Nyquist frequency
+  /// 1 / (2 dt); InvalidArgument naming time or cutoff_hz otherwise.
   Eigen::VectorXd low_pass_force(double cutoff_hz) const;
-  // The largest value of low_pass_force(cutoff_hz) (N): with cutoff_hz = 100 a P2-type
-  // force, the low-frequency peak that loads the track below the rail.
+  /// The largest value of low_pass_force(cutoff_hz) (N): with cutoff_hz = 100 a P2-type
+  /// force, the low-frequency peak that loads the track below the rail.
   double low_pass_peak(double cutoff_hz) const;
 };
 

@@ -58,103 +58,129 @@ struct MultiWheelResult {
   /// measure (set only by runs to an accuracy target; empty otherwise).
   std::optional<double> error_estimate;
 
+  /// An empty result.
   MultiWheelResult() = default;
   /// The integrators' output (moved).
   explicit MultiWheelResult(Trajectory&& trajectory);
   /// One wheel's run as a result of one wheel (a model built with a list of one).
   explicit MultiWheelResult(const ImpactResult& single);
+  /// The number of wheels (rows of the histories).
   Eigen::Index wheel_count() const { return contact_force.rows(); }
   /// Wheel k's histories as an ImpactResult (a copy; InvalidArgument naming k if out of
   /// range).
   ImpactResult wheel(Eigen::Index k) const;
 };
 
+/// Several modal wheels on a moving modal track, coupled through its modes: loads (N), offsets (m), speed (m/s).
 class MultiWheelModel : public ContactSystem {
  public:
-  // wheels, excitations, loads (N, > 0), offsets (m, offsets[0] == 0, finite): one per
-  // wheel (excitations may hold a single one, shared by all the wheels); track: a
-  // moving modal track (InvalidArgument naming track otherwise); speed > 0; start finite.
+  /// wheels, excitations, loads (N, > 0), offsets (m, offsets[0] == 0, finite): one per
+  /// wheel (excitations may hold a single one, shared by all the wheels); track: a
+  /// moving modal track (InvalidArgument naming track otherwise); speed > 0; start finite.
   MultiWheelModel(std::vector<ModalWheel> wheels, const Track& track, HertzContact contact,
                   std::vector<Excitation> excitations, std::vector<double> loads,
                   std::vector<double> offsets, double speed, double start = 0.0);
 
+  /// The number of wheels.
   Eigen::Index wheel_count() const { return static_cast<Eigen::Index>(wheels_.size()); }
+  /// The length of the state vector.
   Eigen::Index state_size() const override { return n_; }
+  /// Wheel k's contact point on the rail (m) at time t (s).
   double contact_position(Eigen::Index k, double t) const {
     return x0_[static_cast<std::size_t>(k)] + speed_ * t;
   }
+  /// The wheels.
   const std::vector<ModalWheel>& wheels() const { return wheels_; }
+  /// Each wheel's excitation.
   const std::vector<Excitation>& excitations() const { return excitations_; }
+  /// Each wheel's static load (N).
   const std::vector<double>& loads() const { return loads_; }
+  /// Each wheel's position relative to the first (m).
   const std::vector<double>& offsets() const { return offsets_; }
+  /// The Hertz contact shared by the wheels.
   const HertzContact& contact() const { return contact_; }
+  /// The train speed (m/s).
   double speed() const { return speed_; }
+  /// The first wheel's rolling distance at t = 0 (m).
   double start() const { return start_; }
+  /// The moving modal track.
   const ModalTrack& track() const { return *track_; }
 
-  // The state at t = 0 (see the file comment), or `given` if set (checked: size
-  // state_size(), finite).
+  /// The state at t = 0 (see the file comment), or `given` if set (checked: size
+  /// state_size(), finite).
   Eigen::VectorXd initial_state(InitialCondition ic = InitialCondition::paper_transform) const;
+  /// The state at t = 0 under all the loads.
   Eigen::VectorXd initial_state(InitialCondition ic,
                                 const std::optional<Eigen::VectorXd>& given) const;
-  // ds = f(t, s) (allocation-free apart from the first call's scratch in `work`, size
-  // (wheels + 1) * modes).
+  /// ds = f(t, s) (allocation-free apart from the first call's scratch in `work`, size
+  /// (wheels + 1) * modes).
   void rhs(double t, const double* s, double* ds, std::vector<double>& work) const;
-  // The same with one cursor per wheel (`cursors`, from excitations()[k].make_cursor();
-  // null: fresh ones) and each wheel's Hertz compression (m) into `compressions` (n_wheels
-  // doubles) when not null.
+  /// The same with one cursor per wheel (`cursors`, from excitations()[k].make_cursor();
+  /// null: fresh ones) and each wheel's Hertz compression (m) into `compressions` (n_wheels
+  /// doubles) when not null.
   void rhs(double t, const double* s, double* ds, std::vector<double>& work,
            std::vector<Excitation::Cursor>* cursors, double* compressions) const;
+  /// The right-hand side f(t, s) (t in s).
   Eigen::VectorXd rhs(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
-  // Contact forces (N) of every wheel at (t, s).
+  /// Contact forces (N) of every wheel at (t, s).
   Eigen::VectorXd contact_forces(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
 
-  // RK4 and CVODE (modalcpp/integrate/integrators.hpp) from initial_condition or
-  // initial_state; every option as for ImpactModel (factored_step does not apply: the
-  // steps go stage by stage).
+  /// RK4 and CVODE (modalcpp/integrate/integrators.hpp) from initial_condition or
+  /// initial_state; every option as for ImpactModel (factored_step does not apply: the
+  /// steps go stage by stage).
   MultiWheelResult simulate_rk4(double t_end, const Rk4Options& options = {}) const;
+  /// SUNDIALS CVODE from t = 0 to t_end (s).
   MultiWheelResult simulate_cvode(double t_end, const CvodeOptions& options = {}) const;
-  // Dense Jacobian df/ds (column-major, leading dimension ld, every entry written) at
-  // (t, s); per wheel the contact stiffness (the Hertz or series tangent) into ks
-  // (n_wheels) and the rail shapes at x_k(t) into phis (n_wheels x modes) when not null.
+  /// Dense Jacobian df/ds (column-major, leading dimension ld, every entry written) at
+  /// (t, s); per wheel the contact stiffness (the Hertz or series tangent) into ks
+  /// (n_wheels) and the rail shapes at x_k(t) into phis (n_wheels x modes) when not null.
   void jacobian(double t, const double* s, double* jac, Eigen::Index ld, double* ks,
                 double* phis) const;
+  /// The analytic Jacobian df/ds at time t (s).
   Eigen::MatrixXd jacobian(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
-  // Wheel k's Hertz compression (m) at (t, s), and every wheel's.
+  /// Wheel k's Hertz compression (m) at (t, s), and every wheel's.
   double compression(Eigen::Index k, double t, const double* s) const;
+  /// Each wheel's Hertz compression (m) at time t (s).
   Eigen::VectorXd compressions(double t, const Eigen::Ref<const Eigen::VectorXd>& s) const;
-  // Each wheel's flexibility in series with its Hertz spring at time t (s): its own r_cc
-  // plus the track's residual at x_k(t) (m/N; 0 without residual flexibilities).
+  /// Each wheel's flexibility in series with its Hertz spring at time t (s): its own r_cc
+  /// plus the track's residual at x_k(t) (m/N; 0 without residual flexibilities).
   Eigen::VectorXd series_flexibilities(double t) const;
-  // Split times in (0, t_end): every wheel's excitation breakpoints and element-node
-  // crossings (sorted, as ImpactModel::breakpoint_times).
+  /// Split times in (0, t_end): every wheel's excitation breakpoints and element-node
+  /// crossings (sorted, as ImpactModel::breakpoint_times).
   std::vector<double> breakpoint_times(double t_end) const;
-  // The RK4 stability limit: the smallest of the single-wheel limits on this track, each
-  // wheel at its own load (ImpactModel::rk4_stability_limit; computed once).
+  /// The RK4 stability limit: the smallest of the single-wheel limits on this track, each
+  /// wheel at its own load (ImpactModel::rk4_stability_limit; computed once).
   const Rk4StabilityLimit& rk4_stability_limit() const override;
-  // CVODE's default absolute tolerances: each wheel's states those of its single-wheel
-  // ImpactModel::default_atol, the track's the largest over the wheels.
+  /// CVODE's default absolute tolerances: each wheel's states those of its single-wheel
+  /// ImpactModel::default_atol, the track's the largest over the wheels.
   Eigen::VectorXd default_atol(double rtol) const override;
 
-  // ContactSystem (one contact per wheel): stops at the excitation breakpoints only,
-  // no compression rates, Newton structure: oscillators (wheel and track modes).
+  /// ContactSystem (one contact per wheel): stops at the excitation breakpoints only,
+  /// no compression rates, Newton structure: oscillators (wheel and track modes).
   Eigen::Index contact_count() const override { return wheel_count(); }
+  /// ContactSystem: wheel k's static load (N) and state layout.
   ContactInfo contact_info(Eigen::Index k) const override;
+  /// ContactSystem: refuse a run whose contact points leave the rail.
   void check_run(double t_end) const override;
+  /// ContactSystem: the times (s) at which RK4 splits its steps.
   std::vector<double> rk4_split_times(double t_end) const override {
     return breakpoint_times(t_end);
   }
+  /// ContactSystem: the times (s) at which CVODE stops.
   std::vector<double> cvode_stop_times(double t_end) const override;
+  /// ContactSystem: the block structure of the Newton systems.
   NewtonStructure newton_structure() const override;
+  /// ContactSystem: a run's scratch state.
   std::unique_ptr<ContactSystem::Run> start_run() const override;
 
+  /// One wheel's contact point quantities (m, N).
   struct Point {
     double wheel, rail, excitation, compression, force;
   };
-  // Wheel k's contact point at (t, s), phi_r the rail's shapes at x_k(t).
+  /// Wheel k's contact point at (t, s), phi_r the rail's shapes at x_k(t).
   Point contact_point(Eigen::Index k, double t, const double* s, const double* phi_r,
                       Excitation::Cursor& cursor) const;
-  // Wheel k's contact stiffness (the Hertz or the series tangent, N/m) at (t, s).
+  /// Wheel k's contact stiffness (the Hertz or the series tangent, N/m) at (t, s).
   double contact_stiffness(Eigen::Index k, double t, const double* s, const double* phi_r,
                            Excitation::Cursor& cursor) const;
 

@@ -13,6 +13,7 @@
 
 namespace modalcpp {
 
+/// Options of quiet_start_comparison: load (N), t_end (s), dt (s), speed (m/s), the transforms.
 struct QuietStartOptions {
   double load = 1e5;    // W (N), > 0
   double t_end = 0.03;  // s, > 0
@@ -23,6 +24,7 @@ struct QuietStartOptions {
                                           FeInitialMethod::rigid_only};
 };
 
+/// One transform's quiet-start errors: initial compression (m) and force deviation from the load (N).
 struct QuietStartRow {
   FeInitialMethod method = FeInitialMethod::modal_equilibrium;
   double initial_compression_error = 0.0;  // m: phi . y0 - x_w0 of the quiet start
@@ -32,10 +34,10 @@ struct QuietStartRow {
   Eigen::VectorXd force_error;             // N: f_c(t) - W
 };
 
-// For each of options.methods: the ImpactModel of wheel.modal_wheel() on `track` with
-// `contact` on a level rail, started at the quiet-start track state and contact point
-// x_w0, wheel modal displacements wheel.initial_modal(method, x_w0, W) and zero modal
-// velocities, integrated with RK4 at options.dt to options.t_end.
+/// For each of options.methods: the ImpactModel of wheel.modal_wheel() on `track` with
+/// `contact` on a level rail, started at the quiet-start track state and contact point
+/// x_w0, wheel modal displacements wheel.initial_modal(method, x_w0, W) and zero modal
+/// velocities, integrated with RK4 at options.dt to options.t_end.
 std::vector<QuietStartRow> quiet_start_comparison(const FeWheel& wheel, const Track& track,
                                                   const HertzContact& contact,
                                                   const QuietStartOptions& options = {});

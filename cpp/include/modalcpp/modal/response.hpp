@@ -9,8 +9,8 @@
 
 namespace modalcpp {
 
-// Time histories, one row per coordinate and one column per time. A quantity that was
-// not requested (see Output) is left empty (0 x 0).
+/// Time histories, one row per coordinate and one column per time. A quantity that was
+/// not requested (see Output) is left empty (0 x 0).
 struct History {
   Eigen::MatrixXd displacement;
   Eigen::MatrixXd velocity;
@@ -25,20 +25,20 @@ enum class Output { displacement, velocity, both };
 // reset there (relative error below 1e-13 in the tests, 1e5-sample grids).
 constexpr Eigen::Index kFreeResponseAnchor = 64;
 
-// Free response of each mode from y0, v0 at t = 0, at any finite times t (s).
-// omega (rad/s, >= 0), zeta (>= 0), y0, v0: one entry per mode. Returns (m, len(t)).
-// Closed form at every time, or on a uniform grid (t_k = t_0 + k h to 8 ulps of max |t|,
-// as numpy's linspace and arange give) the recurrence above.
+/// Free response of each mode from y0, v0 at t = 0, at any finite times t (s).
+/// omega (rad/s, >= 0), zeta (>= 0), y0, v0: one entry per mode. Returns (m, len(t)).
+/// Closed form at every time, or on a uniform grid (t_k = t_0 + k h to 8 ulps of max |t|,
+/// as numpy's linspace and arange give) the recurrence above.
 History modal_free_response(const Eigen::Ref<const Eigen::VectorXd>& omega,
                             const Eigen::Ref<const Eigen::VectorXd>& zeta,
                             const Eigen::Ref<const Eigen::VectorXd>& y0,
                             const Eigen::Ref<const Eigen::VectorXd>& v0,
                             const Eigen::Ref<const Eigen::VectorXd>& t);
 
-// Response to a modal force history f (m, len(t)) sampled at strictly increasing times t
-// (t[0] is the initial time), taken as piecewise linear between samples. Integrated
-// exactly per mode by the state-transition recurrence of each interval (matrix
-// exponential of the mode augmented with the linear force), not by an ODE solver.
+/// Response to a modal force history f (m, len(t)) sampled at strictly increasing times t
+/// (t[0] is the initial time), taken as piecewise linear between samples. Integrated
+/// exactly per mode by the state-transition recurrence of each interval (matrix
+/// exponential of the mode augmented with the linear force), not by an ODE solver.
 History modal_forced_response(const Eigen::Ref<const Eigen::VectorXd>& omega,
                               const Eigen::Ref<const Eigen::VectorXd>& zeta,
                               const Eigen::Ref<const Eigen::VectorXd>& y0,
@@ -46,8 +46,8 @@ History modal_forced_response(const Eigen::Ref<const Eigen::VectorXd>& omega,
                               const Eigen::Ref<const Eigen::VectorXd>& t,
                               const Eigen::Ref<const Eigen::MatrixXd>& modal_force);
 
-// Physical free response x = P y of a structure from physical x0, v0 (n), transformed to
-// modal coordinates with `method`; zeta: one ratio per kept mode. Returns (n, len(t)).
+/// Physical free response x = P y of a structure from physical x0, v0 (n), transformed to
+/// modal coordinates with `method`; zeta: one ratio per kept mode. Returns (n, len(t)).
 History free_response(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd>& t,
                       const Eigen::Ref<const Eigen::VectorXd>& x0,
                       const Eigen::Ref<const Eigen::VectorXd>& v0,
@@ -55,7 +55,7 @@ History free_response(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd
                       TransformMethod method = TransformMethod::mass,
                       Output output = Output::both);
 
-// Physical forced response to a physical force history F (n, len(t)) (modal force P^T F).
+/// Physical forced response to a physical force history F (n, len(t)) (modal force P^T F).
 History forced_response(const Modes& modes, const Eigen::Ref<const Eigen::VectorXd>& t,
                         const Eigen::Ref<const Eigen::MatrixXd>& force,
                         const Eigen::Ref<const Eigen::VectorXd>& x0,

@@ -24,7 +24,7 @@ namespace modalcpp {
 // SturmFactorization.
 enum class SparseFactorization { automatic, cholmod, simplicial };
 
-// "auto", "cholmod" or "simplicial"; InvalidArgument("factorization: ...") otherwise.
+/// "auto", "cholmod" or "simplicial"; InvalidArgument("factorization: ...") otherwise.
 SparseFactorization sparse_factorization_from_string(const std::string& name);
 
 // What counts the eigenvalues below lambda (the inertia of the indefinite K - lambda M, its
@@ -34,9 +34,10 @@ SparseFactorization sparse_factorization_from_string(const std::string& name);
 // build without it. simplicial: Eigen's SimplicialLDLT.
 enum class SturmFactorization { automatic, mumps, simplicial };
 
-// "auto", "mumps" or "simplicial"; InvalidArgument("sturm_factorization: ...") otherwise.
+/// "auto", "mumps" or "simplicial"; InvalidArgument("sturm_factorization: ...") otherwise.
 SturmFactorization sturm_factorization_from_string(const std::string& name);
 
+/// Options of solve_sparse_modes: the band (max_omega in rad/s or max_frequency_hz in Hz), the Lanczos and factorisation settings.
 struct SparseModeOptions {
   // Exactly one of count, max_omega and max_frequency_hz must be set.
   std::optional<Eigen::Index> count;  // the lowest `count` modes, 1 <= count < n
@@ -77,7 +78,7 @@ struct SparseModeOptions {
   SturmFactorization sturm_factorization = SturmFactorization::automatic;
 };
 
-// What the solver did, for the user to read (and for tests to check).
+/// What the solver did, for the user to read (and for tests to check).
 struct SparseSolveReport {
   Eigen::Index sturm_count = 0;   // eigenvalues below the cut-off by the inertia count
   Eigen::Index found = 0;         // modes returned
@@ -98,32 +99,39 @@ struct SparseSolveReport {
   std::string log;                // one line per attempt: what was done and why
 };
 
+/// A mass-normalised band of modes of a sparse model, with the solve report.
 class SparseModes {
  public:
+  /// The modes omega (rad/s) and shapes of M (kg) and K (N/m), with their residuals and report.
   SparseModes(Eigen::VectorXd omega, Eigen::MatrixXd shapes,
               Eigen::Array<bool, Eigen::Dynamic, 1> is_rigid, Eigen::VectorXd residuals,
               SparseSolveReport report, SparseMatrix mass, SparseMatrix stiffness);
 
-  Eigen::Index count() const { return omega_.size(); }     // m, modes found
-  Eigen::Index dof() const { return shapes_.rows(); }      // n, physical DOFs
-  const Eigen::VectorXd& omega() const { return omega_; }  // rad/s, ascending, rigid = 0
+  Eigen::Index count() const { return omega_.size(); }     ///< m, modes found
+  Eigen::Index dof() const { return shapes_.rows(); }      ///< n, physical DOFs
+  const Eigen::VectorXd& omega() const { return omega_; }  ///< rad/s, ascending, rigid = 0
+  /// Natural frequencies (Hz).
   Eigen::VectorXd frequency_hz() const;
-  // Transfer receptance x[dof_out] / F[dof_in] (m/N, complex, convention e^{+i w t}) at
-  // f_hz (Hz, > 0) from the modes of the band with modal damping ratios `damping` (zeta:
-  // one value, or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w);
-  // rigid modes give -p_ok p_ik / w^2. The modes above the band are missing: valid well
-  // below it. Argument order: frequency first, response before force (docs/conventions.md).
+  /// Transfer receptance x[dof_out] / F[dof_in] (m/N, complex, convention e^{+i w t}) at
+  /// f_hz (Hz, > 0) from the modes of the band with modal damping ratios `damping` (zeta:
+  /// one value, or one per mode, >= 0): sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w);
+  /// rigid modes give -p_ok p_ik / w^2. The modes above the band are missing: valid well
+  /// below it. Argument order: frequency first, response before force (docs/conventions.md).
   Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, Eigen::Index dof_out,
                               Eigen::Index dof_in, const Eigen::VectorXd& damping) const;
-  const Eigen::MatrixXd& shapes() const { return shapes_; }  // (n, m), P^T M P = I
-  // Physical P y (n x k) of modal coordinates y (m x k); InvalidArgument unless m rows.
+  const Eigen::MatrixXd& shapes() const { return shapes_; }  ///< (n, m), P^T M P = I
+  /// Physical P y (n x k) of modal coordinates y (m x k); InvalidArgument unless m rows.
   Eigen::MatrixXd to_physical(const Eigen::Ref<const Eigen::MatrixXd>& y) const;
+  /// Whether each mode is rigid (omega == 0).
   const Eigen::Array<bool, Eigen::Dynamic, 1>& is_rigid() const { return rigid_; }
-  // Per mode ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||); for rigid modes (where ||K p|| is
-  // round-off) the denominator is max_i(K_ii / M_ii) ||M p||.
+  /// Per mode ||K p - w^2 M p|| / (||K p|| + w^2 ||M p||); for rigid modes (where ||K p|| is
+  /// round-off) the denominator is max_i(K_ii / M_ii) ||M p||.
   const Eigen::VectorXd& residuals() const { return residuals_; }
+  /// What the sparse solver did.
   const SparseSolveReport& report() const { return report_; }
+  /// The mass matrix (kg).
   const SparseMatrix& mass() const { return mass_; }
+  /// The stiffness matrix (N/m).
   const SparseMatrix& stiffness() const { return stiffness_; }
 
  private:
@@ -135,20 +143,20 @@ class SparseModes {
   SparseMatrix mass_, stiffness_;
 };
 
-// M symmetric positive definite, K symmetric positive semi-definite (both n x n, n >= 2,
-// symmetric to 1e-10 relative; full storage of both triangles). Modes are mass-normalised,
-// each shape signed so that its largest-magnitude component is positive, rigid modes have
-// omega exactly 0. InvalidArgument for bad input (naming M, K, count, ...);
-// SolverError when the count still disagrees after max_attempts (the message says what
-// was tried, flag "STURM_MISMATCH"). When the band holds half the spectrum or more, the
-// modes come from a dense solve (said in the log). Deterministic: no global RNG state.
+/// M symmetric positive definite, K symmetric positive semi-definite (both n x n, n >= 2,
+/// symmetric to 1e-10 relative; full storage of both triangles). Modes are mass-normalised,
+/// each shape signed so that its largest-magnitude component is positive, rigid modes have
+/// omega exactly 0. InvalidArgument for bad input (naming M, K, count, ...);
+/// SolverError when the count still disagrees after max_attempts (the message says what
+/// was tried, flag "STURM_MISMATCH"). When the band holds half the spectrum or more, the
+/// modes come from a dense solve (said in the log). Deterministic: no global RNG state.
 SparseModes solve_band_modes(const SparseMatrix& mass, const SparseMatrix& stiffness,
                              const SparseModeOptions& options);
 
-// Number of eigenvalues of K phi = lambda M phi strictly below lambda (Sturm sequence
-// property: the number of negative pivots of the LDL^T factorisation of K - lambda M, by
-// MUMPS or Eigen as `how` says; automatic: MUMPS when built with it).
-// SolverError if K - lambda M is numerically singular (lambda is an eigenvalue: move it).
+/// Number of eigenvalues of K phi = lambda M phi strictly below lambda (Sturm sequence
+/// property: the number of negative pivots of the LDL^T factorisation of K - lambda M, by
+/// MUMPS or Eigen as `how` says; automatic: MUMPS when built with it).
+/// SolverError if K - lambda M is numerically singular (lambda is an eigenvalue: move it).
 Eigen::Index count_eigenvalues_below(const SparseMatrix& mass, const SparseMatrix& stiffness,
                                      double lambda,
                                      SturmFactorization how = SturmFactorization::automatic);
