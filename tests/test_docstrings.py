@@ -18,6 +18,8 @@ Rules checked:
   section of its docstring (for a class: the class's or ``__init__``'s), and the entry
   (type and description) must give a unit in parentheses or brackets, e.g. ``(m/s)``,
   ``[N]``, ``(Hz)``, or say ``dimensionless``;
+- a Doxygen ``///`` brief above every public class and function of the C++ headers in
+  ``cpp/include/modalcpp/`` (``tests/header_docs.py``, a line scanner);
 - the stub: ``scripts/make_stubs.py``'s generator, run into a temporary directory, gives
   the committed ``python/modalcpp/_core.pyi``.
 
@@ -190,7 +192,7 @@ ITEMS = list(_items())
 
 
 def _allowlist() -> dict[str, set[str]]:
-    out = {"missing": set(), "unnamed": set(), "unit": set()}
+    out = {"missing": set(), "unnamed": set(), "unit": set(), "header": set()}
     if ALLOWLIST.exists():
         for line in ALLOWLIST.read_text().splitlines():
             line = line.split("#", 1)[0].strip()
@@ -321,6 +323,32 @@ def test_compiled_functions_have_named_arguments():
 
 def test_physical_parameters_give_their_unit():
     _check("unit", parameters_without_unit())
+
+
+def undocumented_declarations() -> list[str]:
+    """``path:name`` of public C++ declarations without a ``///`` comment (one entry per
+    name and header: overloads count once)."""
+    import sys
+    sys.path.insert(0, str(ROOT / "tests"))
+    from header_docs import scan
+    include = ROOT / "cpp" / "include" / "modalcpp"
+    return sorted({f"{p.relative_to(include).as_posix()}:{name}"
+                   for p in sorted(include.rglob("*.hpp")) for _, name in scan(p)})
+
+
+def test_public_cpp_declarations_have_a_doxygen_brief():
+    _check("header", undocumented_declarations())
+
+
+def test_the_header_scan_catches_what_it_should(tmp_path):
+    import sys
+    sys.path.insert(0, str(ROOT / "tests"))
+    from header_docs import scan
+    h = tmp_path / "x.hpp"
+    h.write_text("namespace modalcpp {\n/// Documented.\nclass A {\n public:\n  /// Yes.\n"
+                 "  double f() const;\n  double g() const;\n  int h() const { return 1; }  ///< h\n"
+                 " private:\n  double hidden() const;\n};\ndouble free_function(double x);\n}\n")
+    assert [n for _, n in scan(h)] == ["g", "free_function"]
 
 
 def test_the_walk_sees_the_package():

@@ -88,21 +88,80 @@ def compare(a, b) -> _acc.Comparison:
     are interpolated (``.interpolated`` and ``.note`` say so). Fields: ``force``,
     ``wheel_displacement``, ``rail_displacement`` (each with max/rms, absolute and
     relative), ``peak_force_relative``, ``peak_time_difference``, contact-loss counts and
-    the largest difference of the loss/regain times."""
+    the largest difference of the loss/regain times.
+
+    Parameters
+    ----------
+    a : ImpactResult
+        The reference.
+    b : ImpactResult
+        The run compared with it.
+
+    Returns
+    -------
+    Comparison
+        Differences in N and m (relative ones dimensionless), peak-time difference (s).
+
+    Examples
+    --------
+    >>> model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.2), speed=30.0)
+    >>> fine = model.simulate(0.01, dt=1e-6, output_dt=1e-5)
+    >>> coarse = model.simulate(0.01, dt=5e-6, output_dt=1e-5)
+    >>> mc.accuracy.compare(fine, fine).force.max_rel
+    0.0
+    >>> 0 < mc.accuracy.compare(fine, coarse).force.max_rel < 1e-3
+    True
+    """
     return _acc.compare(_result(a, "a"), _result(b, "b"))
 
 
 def make_reference(model, t_end: float, output_dt: float, method: str = "cvode",
                    rtol: float = 1e-12, dt: float = 0.0) -> _acc.ReferenceRun:
     """A reference run (CVODE BDF at ``rtol``, checked by a second run at a looser tolerance,
-    or RK4 at ``dt``) on a uniform grid of ``output_dt``, tagged with the model's fingerprint."""
+    or RK4 at ``dt``) on a uniform grid of ``output_dt``, tagged with the model's fingerprint.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model.
+    t_end : float
+        End time (s).
+    output_dt : float
+        Output grid spacing (s).
+    method : {"cvode", "rk4"}
+        The reference's method.
+    rtol : float
+        CVODE relative tolerance (dimensionless).
+    dt : float
+        RK4 step (s); 0: automatic.
+
+    Returns
+    -------
+    ReferenceRun
+    """
     return _acc.make_reference(_impl(model), as_scalar(t_end, "t_end"),
                                as_scalar(output_dt, "output_dt"), method, as_scalar(rtol, "rtol"),
                                as_scalar(dt, "dt"))
 
 
 def as_reference(model, t_end: float, result, description: str = "user-supplied result"):
-    """Use your own result (of this model) as the reference of a study."""
+    """Use your own result (of this model) as the reference of a study.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model.
+    t_end : float
+        End time (s).
+    result : ImpactResult
+        The run to use.
+    description : str
+        How it was made.
+
+    Returns
+    -------
+    ReferenceRun
+    """
     return _acc.as_reference(_impl(model), as_scalar(t_end, "t_end"), _result(result, "result"),
                              description)
 
@@ -114,7 +173,34 @@ def convergence_study(model, t_end: float, dts: Sequence[float] = DEFAULT_DTS, r
     BDF at rtol 1e-12, itself checked by a run at 1e-11). Rows give the relative errors,
     the observed order between successive steps and the cost; ``verdict`` says whether
     the finest step reaches ``accuracy`` (the target relative peak-force error;
-    ``.accuracy`` on the study)."""
+    ``.accuracy`` on the study).
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model.
+    t_end : float
+        End time (s).
+    dts : sequence of float
+        RK4 steps (s), strictly decreasing.
+    reference : ReferenceRun, optional
+        Default: made here.
+    output_dt : float, optional
+        Output grid spacing (s).
+    accuracy : float
+        Target relative peak-force error (dimensionless).
+    split_at_breakpoints : bool
+        RK4 splits its steps at breakpoints.
+
+    Returns
+    -------
+    ConvergenceStudy
+
+    Raises
+    ------
+    TypeError
+        For an unknown keyword or a non-bool ``split_at_breakpoints``.
+    """
     _renamed({k: v for k, v in renamed.items() if k == "target"}, "accuracy")
     if renamed:
         raise TypeError(f"convergence_study: unexpected keyword {next(iter(renamed))!r}")
@@ -131,7 +217,29 @@ def tolerance_study(model, t_end: float, rtols: Sequence[float] = DEFAULT_RTOLS,
                     output_dt: float | None = None, atol_scale: float = 1.0) -> _acc.ToleranceStudy:
     """CVODE at each relative tolerance against a reference (default: fine RK4): error,
     cost and the achieved-error to tolerance ratio. Each run uses
-    ``atol = model.default_atol(rtol) * atol_scale``."""
+    ``atol = model.default_atol(rtol) * atol_scale``.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model.
+    t_end : float
+        End time (s).
+    rtols : sequence of float
+        Relative tolerances (dimensionless).
+    variant : {"bdf", "adams"}
+        CVODE's method.
+    reference : ReferenceRun, optional
+        Default: fine RK4.
+    output_dt : float, optional
+        Output grid spacing (s).
+    atol_scale : float
+        Factor on the default atol (dimensionless).
+
+    Returns
+    -------
+    ToleranceStudy
+    """
     return _acc.tolerance_study(_impl(model), as_scalar(t_end, "t_end"), _list(rtols, "rtols"),
                                 variant, reference, output_dt, as_scalar(atol_scale, "atol_scale"))
 
@@ -141,7 +249,31 @@ def work_precision(model, t_end: float, dts: Sequence[float] = DEFAULT_DTS,
                    reference=None, output_dt: float | None = None,
                    atol_scale: float = 1.0) -> _acc.WorkPrecision:
     """RK4 steps and CVODE tolerances against one common reference: error, right-hand-side
-    evaluations and wall time of every run."""
+    evaluations and wall time of every run.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model.
+    t_end : float
+        End time (s).
+    dts : sequence of float
+        RK4 steps (s).
+    rtols : sequence of float
+        CVODE tolerances (dimensionless).
+    variants : sequence of str
+        CVODE variants.
+    reference : ReferenceRun, optional
+        Default: made here.
+    output_dt : float, optional
+        Output grid spacing (s).
+    atol_scale : float
+        Factor on the default atol (dimensionless).
+
+    Returns
+    -------
+    WorkPrecision
+    """
     return _acc.work_precision(_impl(model), as_scalar(t_end, "t_end"), _list(dts, "dts"),
                                _list(rtols, "rtols"), list(variants), reference, output_dt,
                                as_scalar(atol_scale, "atol_scale"))
@@ -159,7 +291,32 @@ def recommend(model=None, accuracy: float | None = None, *, t_end: float | None 
     ``result``, setting, estimate and cost), ``.failures`` says why the others did not.
 
     To read a recommendation from a work-precision study's data instead, use the
-    study's own method, ``work_precision(...).recommend(accuracy, cost)``."""
+    study's own method, ``work_precision(...).recommend(accuracy, cost)``.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model.
+    accuracy : float
+        Target relative force error (dimensionless).
+    t_end : float
+        End time (s).
+    output_dt : float, optional
+        Output grid spacing (s).
+    variants : sequence of str
+        CVODE variants to try.
+    cost : {"rhs_evaluations", "wall_time"}
+        What "cheapest" means.
+
+    Returns
+    -------
+    Recommendation
+
+    Raises
+    ------
+    TypeError
+        If ``accuracy`` or ``t_end`` is missing, or ``model`` is a study.
+    """
     _renamed({k: v for k, v in renamed.items() if k == "target"}, "accuracy")
     _renamed({k: v for k, v in renamed.items() if k == "wp"}, "model (a study: "
              "work_precision(...).recommend(accuracy))")
@@ -194,7 +351,49 @@ def simulate_to_accuracy(model, t_end: float, accuracy: float, method: str = "rk
     Several wheels: a ``MultiWheelTargetRun`` whose estimate is the largest over the
     wheels (each on its own peak); its ``.result`` is the C++ result (wrap it with
     ``modalcpp.MultiWheelResult`` for the per-wheel arrays), as ``.result`` of one wheel
-    is a C++ ImpactResult."""
+    is a C++ ImpactResult.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model.
+    t_end : float
+        End time (s).
+    accuracy : float
+        Target relative force error (dimensionless).
+    method : {"rk4", "cvode"}
+        The method.
+    output_dt : float, optional
+        Output grid spacing (s); default min(1e-5 s, t_end / 100).
+    variant : {"bdf", "adams"}
+        CVODE's method.
+    max_refinements : int
+        Refinements allowed.
+    max_rhs_evaluations : float
+        Budget of right-hand-side evaluations.
+    safety : float
+        The next setting aims at safety x accuracy (dimensionless).
+    check_factor : float
+        CVODE's check runs at rtol / check_factor (dimensionless).
+    split_at_breakpoints : bool
+        RK4 option.
+
+    Returns
+    -------
+    TargetRun or MultiWheelTargetRun
+
+    Raises
+    ------
+    SolverError
+        If the target is not reached within the limits.
+
+    Examples
+    --------
+    >>> model = mc.ImpactModel(excitation=mc.DippedJoint(0.02, 0.5, 0.2), speed=30.0)
+    >>> run = mc.accuracy.simulate_to_accuracy(model, 0.01, 1e-3)
+    >>> run.error_estimate <= 1e-3
+    True
+    """
     if not isinstance(split_at_breakpoints, (bool, np.bool_)):
         raise TypeError(f"split_at_breakpoints: expected a bool (True or False), got "
                         f"{type(split_at_breakpoints).__name__}")
