@@ -405,7 +405,10 @@ def test_the_stub_keeps_the_docstrings():
         assert first[:40] in stub, f"{key}: its docstring is not in _core.pyi"
 
 
-PY_MODULES = [m for m in MODULES if m.__name__ not in ("modalcpp.__main__",)]
+# every Python module of the package, private ones too (their classes' methods are public
+# through subclasses, e.g. ModeSet's through Modes); the examples assume ``mc`` and ``np``.
+PY_MODULES = [mc] + [importlib.import_module(f"modalcpp.{m.name}") for m in pkgutil.iter_modules(mc.__path__)
+                     if m.name not in ("__main__", "_core")]
 
 
 @pytest.mark.parametrize("module", PY_MODULES, ids=lambda m: m.__name__)

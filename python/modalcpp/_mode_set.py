@@ -55,7 +55,18 @@ class ModeSet:
                 f"omega=[{', '.join(f'{w:.4g}' for w in om[:6])}{', ...' if om.size > 6 else ''}] rad/s)")
 
     def to_physical(self, y) -> np.ndarray:
-        """Modal coordinates y, shape (m,) or (m, k), to physical ``P y``."""
+        """Modal coordinates y, shape (m,) or (m, k), to physical ``P y``.
+
+        Parameters
+        ----------
+        y : (m,) or (m, k) array-like
+            Modal coordinates (m sqrt(kg)).
+
+        Returns
+        -------
+        (n,) or (n, k) ndarray
+            Physical coordinates (m).
+        """
         arr = as_float_array(y, "y", ndim=(1, 2))
         out = self._impl.to_physical(arr.reshape(arr.shape[0], -1))
         return out[:, 0] if arr.ndim == 1 else out
@@ -68,17 +79,62 @@ class ModeSet:
         K-weighted displacement distance (Eq. 19). ``"least_squares"`` is the unweighted
         ``(P^T P)^-1 P^T x``; ``"stiffness"`` is ``[omega^2]^-1 P^T K x`` (Eq. 21) and
         refuses rigid-body modes.
+
+        Parameters
+        ----------
+        x : (n,) or (n, k) array-like
+            Physical displacements (m) or velocities (m/s).
+        method : {"mass", "least_squares", "stiffness"}
+            The transform.
+
+        Returns
+        -------
+        (m,) or (m, k) ndarray
+            Modal coordinates (m sqrt(kg), or per s for velocities).
+
+        Examples
+        --------
+        >>> modes = mc.solve_modes(*mc.examples.three_dof())
+        >>> x = np.array([1.0, 0.0, 0.0])
+        >>> bool(np.allclose(modes.to_physical(modes.to_modal(x)), x))
+        True
         """
         arr = as_float_array(x, "x", ndim=(1, 2))
         out = type(self)._to_modal(self._impl, arr.reshape(arr.shape[0], -1), method)
         return out[:, 0] if arr.ndim == 1 else out
 
     def mass_distance(self, x, y) -> float:
-        """``(x - P y)^T M (x - P y)`` (Eq. 10)."""
+        """``(x - P y)^T M (x - P y)`` (Eq. 10).
+
+        Parameters
+        ----------
+        x : (n,) array-like
+            Physical coordinates (m or m/s).
+        y : (m,) array-like
+            Modal coordinates (m sqrt(kg)).
+
+        Returns
+        -------
+        float
+            kg m^2 (or per s^2 for velocities).
+        """
         return type(self)._mass_distance(self._impl, as_float_array(x, "x", 1),
                                          as_float_array(y, "y", 1))
 
     def stiffness_distance(self, x, y) -> float:
-        """``(x - P y)^T K (x - P y)`` (Eq. 19)."""
+        """``(x - P y)^T K (x - P y)`` (Eq. 19).
+
+        Parameters
+        ----------
+        x : (n,) array-like
+            Physical displacements (m).
+        y : (m,) array-like
+            Modal coordinates (m sqrt(kg)).
+
+        Returns
+        -------
+        float
+            N m (twice the strain energy of the difference).
+        """
         return type(self)._stiffness_distance(self._impl, as_float_array(x, "x", 1),
                                               as_float_array(y, "y", 1))

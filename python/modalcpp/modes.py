@@ -73,7 +73,7 @@ class Modes(ModeSet):
         Parameters
         ----------
         t : (nt,) array-like
-            Times in s (any finite values; t = 0 is the initial instant).
+            Times (s), any finite values; t = 0 is the initial instant.
         x0, v0 : (n,) array-like, optional
             Initial displacements (m) and velocities (m/s); zero when omitted.
         damping : float or (m,) array-like
@@ -107,6 +107,32 @@ class Modes(ModeSet):
         ``force`` (n, nt) in N is sampled at the strictly increasing times ``t`` (s) and
         taken as piecewise linear between samples; each mode is integrated exactly by
         its state-transition recurrence. Returns (n, nt) displacements or velocities.
+
+        Parameters
+        ----------
+        t : (nt,) array-like
+            Strictly increasing times (s).
+        force : (n, nt) array-like
+            Nodal forces (N) at the times ``t``.
+        x0, v0 : (n,) array-like, optional
+            Initial displacements (m) and velocities (m/s); zero when omitted.
+        damping : float or (m,) array-like
+            Modal damping ratio(s) (dimensionless).
+        method : {"mass", "least_squares", "stiffness"}
+            The initial-condition transform.
+        quantity : {"displacement", "velocity"}
+            What to return.
+
+        Returns
+        -------
+        (n, nt) ndarray of displacements (m) or velocities (m/s).
+
+        Examples
+        --------
+        >>> modes = mc.solve_modes(*mc.examples.spring_chain([1.0, 1.0], [100.0, 100.0]))
+        >>> t = np.linspace(0.0, 1.0, 11)
+        >>> modes.forced_response(t, np.ones((2, 11))).shape
+        (2, 11)
         """
         _check_quantity(quantity)
         x0a, v0a = self._initial(x0, v0)
@@ -197,14 +223,53 @@ def _column_major(a: np.ndarray) -> np.ndarray:
 
 
 def weighted_distance(W, a, b) -> float:
-    """``(a - b)^T W (a - b)``: the W-weighted squared distance (Eq. 10 with W = M, Eq. 19 with K)."""
+    """``(a - b)^T W (a - b)``: the W-weighted squared distance (Eq. 10 with W = M, Eq. 19 with K).
+
+    Parameters
+    ----------
+    W : (n, n) array-like
+        Weight matrix (M in kg or K in N/m).
+    a, b : (n,) array-like
+        Vectors (m or m/s).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> mc.weighted_distance(np.eye(2), [1.0, 0.0], [0.0, 0.0])
+    1.0
+    """
     return _core.weighted_distance(
         as_float_array(W, "W", 2), as_float_array(a, "a", 1), as_float_array(b, "b", 1)
     )
 
 
 def modal_free_response(omega, damping, y0, v0, t) -> tuple[np.ndarray, np.ndarray]:
-    """Closed-form free response of decoupled modes; returns (y, ydot), each (m, nt)."""
+    """Closed-form free response of decoupled modes.
+
+    Parameters
+    ----------
+    omega : (m,) array-like
+        Natural angular frequencies (rad/s).
+    damping : float or (m,) array-like
+        Damping ratios (dimensionless).
+    y0, v0 : (m,) array-like
+        Initial modal displacements (m sqrt(kg)) and velocities (m sqrt(kg)/s).
+    t : (nt,) array-like
+        Times (s).
+
+    Returns
+    -------
+    y, ydot : (m, nt) ndarray
+
+    Examples
+    --------
+    >>> y, ydot = mc.modal_free_response([2 * np.pi], 0.0, [1.0], [0.0], [0.0, 0.5])
+    >>> y.round(12).tolist()
+    [[1.0, -1.0]]
+    """
     om = as_float_array(omega, "omega", 1)
     return _core.modal_free_response(
         om, per_mode(damping, om.size), as_float_array(y0, "y0", 1),
@@ -213,7 +278,31 @@ def modal_free_response(omega, damping, y0, v0, t) -> tuple[np.ndarray, np.ndarr
 
 
 def modal_forced_response(omega, damping, y0, v0, t, modal_force) -> tuple[np.ndarray, np.ndarray]:
-    """Exact response of decoupled modes to a piecewise-linear modal force (m, nt)."""
+    """Exact response of decoupled modes to a piecewise-linear modal force.
+
+    Parameters
+    ----------
+    omega : (m,) array-like
+        Natural angular frequencies (rad/s).
+    damping : float or (m,) array-like
+        Damping ratios (dimensionless).
+    y0, v0 : (m,) array-like
+        Initial modal displacements (m sqrt(kg)) and velocities (m sqrt(kg)/s).
+    t : (nt,) array-like
+        Strictly increasing times (s).
+    modal_force : (m, nt) array-like
+        Modal forces (N/sqrt(kg)) at the times ``t``.
+
+    Returns
+    -------
+    y, ydot : (m, nt) ndarray
+
+    Examples
+    --------
+    >>> y, _ = mc.modal_forced_response([1.0], 0.0, [0.0], [0.0], [0.0, 1.0], [[1.0, 1.0]])
+    >>> round(float(y[0, 1]), 6)  # 1 - cos(1)
+    0.459698
+    """
     om = as_float_array(omega, "omega", 1)
     return _core.modal_forced_response(
         om, per_mode(damping, om.size), as_float_array(y0, "y0", 1),
