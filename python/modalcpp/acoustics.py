@@ -66,20 +66,67 @@ def third_octave_bands(f_min_hz: float = 50.0, f_max_hz: float = 10000.0) -> Ban
     """One-third-octave bands of IEC 61260-1:2014 (base 10) whose nominal labels lie in
     ``[f_min_hz, f_max_hz]`` (Hz). ``.centre_hz`` are the exact mid-band frequencies ``1000 *
     10**(n/10)`` Hz, ``.lower_hz``/``.upper_hz`` the edges ``centre * 10**(-+1/20)``,
-    ``.nominal_hz`` the labels (1250 for 1258.9 Hz), ``.index`` n."""
+    ``.nominal_hz`` the labels (1250 for 1258.9 Hz), ``.index`` n.
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    Bands
+
+    Examples
+    --------
+    >>> b = mc.acoustics.third_octave_bands(800.0, 1250.0)
+    >>> b.nominal_hz.tolist(), round(float(b.centre_hz[1]), 3)
+    ([800.0, 1000.0, 1250.0], 1000.0)
+    """
     return _core.third_octave_bands(as_scalar(f_min_hz, "f_min_hz"), as_scalar(f_max_hz, "f_max_hz"))
 
 
 def octave_bands(f_min_hz: float = 31.5, f_max_hz: float = 16000.0) -> Bands:
     """Octave bands of IEC 61260-1:2014 (base 10; edges ``centre * 10**(-+3/20)``) whose
-    nominal labels lie in ``[f_min_hz, f_max_hz]`` (Hz)."""
+    nominal labels lie in ``[f_min_hz, f_max_hz]`` (Hz).
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    Bands
+
+    Examples
+    --------
+    >>> mc.acoustics.octave_bands(250.0, 2000.0).nominal_hz.tolist()
+    [250.0, 500.0, 1000.0, 2000.0]
+    """
     return _core.octave_bands(as_scalar(f_min_hz, "f_min_hz"), as_scalar(f_max_hz, "f_max_hz"))
 
 
 def a_weighting(f_hz) -> np.ndarray:
     """The A-weighting (dB) of IEC 61672-1:2013 at ``f_hz`` (Hz, > 0), by its closed form
     (pole frequencies 20.598997, 107.65265, 737.86223 and 12194.217 Hz, +2.000 dB so that
-    A(1 kHz) = 0)."""
+    A(1 kHz) = 0).
+
+    Parameters
+    ----------
+    f_hz : float or array_like
+        Frequencies (Hz), > 0.
+
+    Returns
+    -------
+    ndarray
+        Weighting (dB).
+
+    Examples
+    --------
+    >>> mc.acoustics.a_weighting([100.0, 1000.0]).round(1).tolist()
+    [-19.1, 0.0]
+    """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     return _core.a_weighting_db(f)
 
@@ -87,7 +134,19 @@ def a_weighting(f_hz) -> np.ndarray:
 @dataclass(frozen=True)
 class BandLevels:
     """Band levels: ``bands`` (:class:`Bands`, Hz), ``mean_square`` (unit^2 per band) and
-    ``level_db`` (dB re ``reference``)."""
+    ``level_db`` (dB re ``reference``).
+
+    Parameters
+    ----------
+    bands : Bands
+        The bands (Hz).
+    mean_square : ndarray
+        Mean square per band (the signal's unit squared).
+    level_db : ndarray
+        Levels (dB re ``reference``).
+    reference : float
+        The reference (the signal's unit).
+    """
 
     bands: Bands
     mean_square: np.ndarray
