@@ -201,6 +201,36 @@ def band_levels(x, fs_hz: float, reference: float = 1.0, bands="third_octave", *
     ``f_max_hz``, Hz; by default every band inside ``[fs_hz / N, fs_hz / 2]``) or a :class:`Bands`.
     A band beyond Nyquist or below the record's resolution ``fs_hz / N`` is refused
     (``ValueError`` naming ``bands``).
+
+    Parameters
+    ----------
+    x : (N,) array_like
+        Samples (any unit), N >= 2.
+    fs_hz : float
+        Sampling rate (Hz).
+    reference : float
+        Level reference (the unit of ``x``).
+    bands : {"third_octave", "octave"} or Bands
+        The bands.
+    f_min_hz, f_max_hz : float, optional
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    BandLevels
+
+    Raises
+    ------
+    ValueError
+        Too few samples, a non-positive ``fs_hz``, or a band that does not fit.
+
+    Examples
+    --------
+    >>> fs = 8000.0
+    >>> t = np.arange(8000) / fs
+    >>> lv = mc.acoustics.band_levels(np.sin(2 * np.pi * 1000.0 * t), fs)
+    >>> round(float(lv.level_db[lv.nominal_hz == 1000.0][0]), 2)  # 20 log10(1 / sqrt 2)
+    -3.01
     """
     sig = as_float_array(x, "x", 1)
     fs = as_scalar(fs_hz, "fs_hz")
@@ -218,7 +248,31 @@ def spectrum_band_levels(f_hz, mean_square, reference: float = 1.0, bands="third
                          f_min_hz: float = 50.0, f_max_hz: float = 10000.0) -> BandLevels:
     """Band levels of a line spectrum: ``mean_square`` per line (unit^2) at ``f_hz`` (Hz)
     summed over each band's ``[lower, upper)`` (IEC 61260-1 bands between ``f_min_hz`` and
-    ``f_max_hz``, or a :class:`Bands`), in dB re ``reference``."""
+    ``f_max_hz``, or a :class:`Bands`), in dB re ``reference``.
+
+    Parameters
+    ----------
+    f_hz : (nf,) array_like
+        Line frequencies (Hz).
+    mean_square : (nf,) array_like
+        Mean square per line (the unit squared).
+    reference : float
+        Level reference (the unit).
+    bands : {"third_octave", "octave"} or Bands
+        The bands.
+    f_min_hz, f_max_hz : float
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    BandLevels
+
+    Examples
+    --------
+    >>> lv = mc.acoustics.spectrum_band_levels([1000.0], [1.0], f_min_hz=1000.0, f_max_hz=1000.0)
+    >>> lv.level_db.tolist()
+    [0.0]
+    """
     f = as_float_array(f_hz, "f_hz", 1)
     p = as_float_array(mean_square, "mean_square", 1)
     b = bands if isinstance(bands, _core.Bands) else _bands(bands, 0, 0, f_min_hz, f_max_hz)
