@@ -145,17 +145,56 @@ class FeWheel:
 
     def static_deformation(self, load: float = 1e5) -> np.ndarray:
         """X_el (m): the elastic deformation under W (at the load and the contact),
-        relative to the rigid-body motion (M-orthogonal to the rigid modes)."""
+        relative to the rigid-body motion (M-orthogonal to the rigid modes).
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Displacements (m).
+        """
         return np.array(self.solve_static(load).displacement)
 
     def static_state(self, x_w0: float, load: float = 1e5) -> np.ndarray:
-        """X_el plus the rigid translation that puts the contact DOF at ``x_w0`` (m)."""
+        """X_el plus the rigid translation that puts the contact DOF at ``x_w0`` (m).
+
+        Parameters
+        ----------
+        x_w0 : float
+            Contact-point displacement (m).
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Displacements (m).
+        """
         return np.array(self._impl.static_state(as_scalar(x_w0, "x_w0"), as_scalar(load, "load")))
 
     def initial_modal(self, method: str = "modal_equilibrium", x_w0: float = 0.0,
                       load: float = 1e5) -> np.ndarray:
         """Wheel modal displacements of the static state by ``method`` (one of
-        ``METHODS``)."""
+        ``METHODS``).
+
+        Parameters
+        ----------
+        method : str
+            One of ``METHODS``: "modal_equilibrium", "mass", "least_squares", "rigid_only".
+        x_w0 : float
+            Contact-point displacement (m).
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray
+            Modal displacements (m sqrt(kg)).
+        """
         if not isinstance(method, str):
             raise TypeError(f"method: expected one of {METHODS}, got {type(method).__name__}")
         return np.array(self._impl.initial_modal(method, as_scalar(x_w0, "x_w0"),

@@ -40,7 +40,32 @@ def quiet_start_comparison(fe_wheel: FeWheel, load: float = 1e5, t_end: float = 
     static state under ``load`` (N)), integrate with RK4 (step ``dt``, s) to ``t_end`` (s)
     and measure the force disturbance (C++ ``modalcpp::quiet_start_comparison``). Track:
     ``TwoLayerTrack.uic60_medium()`` unless given; contact: ``HertzContact()`` unless
-    given."""
+    given.
+
+    Parameters
+    ----------
+    fe_wheel : FeWheel
+        The FE wheel.
+    load : float
+        Static wheel load (N).
+    t_end : float
+        End time (s).
+    dt : float
+        RK4 step (s).
+    speed : float
+        Train speed (m/s).
+    track : track model, optional
+        Default ``TwoLayerTrack.uic60_medium()``.
+    contact : HertzContact, optional
+        Default ``HertzContact()``.
+    methods : sequence of str
+        The transforms to compare.
+
+    Returns
+    -------
+    list of QuietStartRow
+        Per method: initial compression error (m), max and r.m.s. force error (N).
+    """
     if not isinstance(fe_wheel, FeWheel):
         raise TypeError(f"fe_wheel: expected a modalcpp FeWheel, got {type(fe_wheel).__name__}")
     if isinstance(methods, str) or not all(isinstance(m, str) for m in methods):
