@@ -320,6 +320,8 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
           progress: bool = True, metrics: dict | None = None, **simulate_options):
     """Run one impact simulation per case of ``grid`` and tabulate its metrics.
 
+    Parameters
+    ----------
     factory : ``factory(**params) -> ImpactModel`` (a module-level function for process
         and Dask executors: it is pickled), or an :class:`ImpactCase` whose fields the
         parameters override.
@@ -328,8 +330,9 @@ def sweep(factory: Callable[..., ImpactModel] | ImpactCase, grid, *, t_end,
         Monte Carlo samples). An empty dict is refused (ValueError: it varies nothing);
         ``[{}]`` is one case of the factory's defaults, a name with no values gives no
         cases (an empty table).
-    t_end : seconds, a callable ``t_end(**params)``, or None with an ImpactCase factory
-        (each case's own ``duration()``).
+    t_end : float, callable or None
+        End time (s), a callable ``t_end(**params)`` giving it, or None with an ImpactCase
+        factory (each case's own ``duration()``).
     method, simulate_options : passed to :meth:`ImpactModel.simulate` (``dt``,
         ``output_dt``, ``rtol``, ...). The ``p2_force`` metric needs a uniform time grid,
         so ``output_dt`` defaults to ``dt`` (RK4's own step times) with ``method="rk4"``
