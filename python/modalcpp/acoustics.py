@@ -304,7 +304,17 @@ def roughness_levels(x, z, wavelengths=None) -> RoughnessSpectrum:
 @dataclass(frozen=True)
 class WavelengthSpectrum:
     """A tabulated spectrum: ``wavelength`` (m, nominal labels, longest first),
-    ``level_db`` and its ``source``. Unpacks as ``wavelength, level_db``."""
+    ``level_db`` and its ``source``. Unpacks as ``wavelength, level_db``.
+
+    Parameters
+    ----------
+    wavelength : ndarray
+        Nominal band wavelengths (m), longest first.
+    level_db : ndarray
+        Levels (dB re 1 um for a roughness, dB for a filter).
+    source : str
+        The published source of the table.
+    """
 
     wavelength: np.ndarray
     level_db: np.ndarray
@@ -342,7 +352,20 @@ def cnossos_wheel_roughness(brake: Literal["cast_iron", "composite", "disc"] = "
 def cnossos_contact_filter(wheel_diameter: float = 0.92, load: float = 50e3) -> WavelengthSpectrum:
     """CNOSSOS-EU contact filter A3 (Table G-2 as amended by (EU) 2021/1226) for a
     tabulated wheel diameter (m) and wheel load (N): (0.36, 50e3), (0.68, 50e3),
-    (0.92, 25e3), (0.92, 50e3), (0.92, 100e3). Gains in dB, 2 m to 0.8 mm."""
+    (0.92, 25e3), (0.92, 50e3), (0.92, 100e3). Gains in dB, 2 m to 0.8 mm.
+
+    Parameters
+    ----------
+    wheel_diameter : float
+        Wheel diameter (m), one of the tabulated ones.
+    load : float
+        Wheel load (N), one of the tabulated ones.
+
+    Returns
+    -------
+    WavelengthSpectrum
+        Gains (dB) per wavelength (m).
+    """
     return _table(_core.cnossos_contact_filter(as_scalar(wheel_diameter, "wheel_diameter"),
                                                as_scalar(load, "load")))
 
@@ -361,7 +384,32 @@ def hertz_patch(wheel_radius: float = 0.46, rail_radius: float = 0.30, load: flo
     radius ``wheel_radius`` (m) on a rail head of transverse radius ``rail_radius`` (m)
     under ``load`` (N), both steel by default (Pa, -). Returns ``.a`` (semi-axis along the
     rail, m), ``.b`` (across, m), ``.approach`` (m), ``.max_pressure`` (Pa) and ``.c_h``
-    (the Hertz constant, N/m^1.5: 9.41e10 for the defaults, the paper's value)."""
+    (the Hertz constant, N/m^1.5: 9.41e10 for the defaults, the paper's value).
+
+    Parameters
+    ----------
+    wheel_radius : float
+        Wheel rolling radius (m).
+    rail_radius : float
+        Rail-head transverse radius (m).
+    load : float
+        Normal load (N).
+    youngs_modulus : float
+        Young's modulus of both bodies (Pa).
+    poisson_ratio : float
+        Poisson's ratio (dimensionless).
+    wheel_transverse_radius : float
+        Wheel transverse radius (m); infinite: a cylindrical tread.
+
+    Returns
+    -------
+    HertzPatch
+
+    Examples
+    --------
+    >>> round(mc.acoustics.hertz_patch().c_h / 1e10, 2)
+    9.41
+    """
     return _core.hertz_patch(as_scalar(wheel_radius, "wheel_radius"),
                              as_scalar(rail_radius, "rail_radius"), as_scalar(load, "load"),
                              as_scalar(youngs_modulus, "youngs_modulus"),
@@ -385,6 +433,30 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
     ``(sin(ka) / ka)^2``. ``bands=True`` (default) averages |H|^2 over each
     one-third-octave band of centre ``wavelengths`` (the edges of
     :func:`roughness_levels`), ``False`` gives narrowband values (with nulls).
+
+    Parameters
+    ----------
+    wavelengths : array_like
+        Wavelengths (m).
+    wheel_radius : float
+        Wheel rolling radius (m).
+    load : float
+        Normal load (N).
+    rail_radius : float
+        Rail-head transverse radius (m).
+    model : {"ford_thompson", "remington"}
+        The filter model.
+    bands : bool
+        Band-averaged (True) or narrowband values.
+    youngs_modulus : float
+        Young's modulus (Pa).
+    poisson_ratio : float
+        Poisson's ratio (dimensionless).
+
+    Returns
+    -------
+    ndarray
+        |H|^2 (dB), one per wavelength.
     """
     lam = np.atleast_1d(as_float_array(wavelengths, "wavelengths", (0, 1)))
     patch = hertz_patch(wheel_radius, rail_radius, load, youngs_modulus=youngs_modulus,
