@@ -293,6 +293,20 @@ def roughness_levels(x, z, wavelengths=None) -> RoughnessSpectrum:
     :func:`modalcpp.roughness_profile` returns the levels it was made with. Bands: every
     IEC 61260-1 wavenumber band inside ``[1 / L, 1 / (2 dx)]``, or those of the centre
     ``wavelengths`` (m) with ``roughness_profile``'s edges.
+
+    Parameters
+    ----------
+    x : (N,) array_like
+        Uniform positions (m).
+    z : (N,) array_like
+        Heights (m).
+    wavelengths : array_like, optional
+        Band centre wavelengths (m); default every band the record resolves.
+
+    Returns
+    -------
+    RoughnessSpectrum
+        Wavelengths (m) and levels (dB re 1 um).
     """
     xs = as_float_array(x, "x", 1)
     zs = as_float_array(z, "z", 1)
@@ -470,7 +484,25 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
 def cylinder_radiation_efficiency(kr, n: int) -> np.ndarray:
     """Radiation efficiency of the n-th circumferential harmonic of a circular cylinder
     (2-D, exact: ``2 / (pi kr |H_n'(kr)|^2)``, Junger & Feit 1986): n = 0 monopole, 1
-    dipole; tends to 1 for ``kr >> n``."""
+    dipole; tends to 1 for ``kr >> n``.
+
+    Parameters
+    ----------
+    kr : array_like
+        Helmholtz number k r (dimensionless).
+    n : int
+        Circumferential order, >= 0.
+
+    Returns
+    -------
+    ndarray
+        Efficiency (dimensionless).
+
+    Examples
+    --------
+    >>> float(mc.acoustics.cylinder_radiation_efficiency([100.0], 0)[0]) > 0.99
+    True
+    """
     k = np.atleast_1d(as_float_array(kr, "kr", (0, 1)))
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
         raise TypeError(f"n: expected an integer, got {type(n).__name__}")
@@ -482,7 +514,24 @@ def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = 
     """The rail's vertical radiation ratio relative to its vertical velocity, ``W' / (rho
     c P <v^2>)``: the oscillating cylinder of the rail's perimeter ``perimeter`` (m),
     ``sigma_1(k P / 2 pi) / 2`` (-> 1/2 at high frequency). Free field: see
-    ``docs/acoustics.md`` for its limits."""
+    ``docs/acoustics.md`` for its limits.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies (Hz).
+    perimeter : float
+        Rail perimeter (m).
+    air_density : float
+        Air density (kg/m^3).
+    speed_of_sound : float
+        Speed of sound (m/s).
+
+    Returns
+    -------
+    ndarray
+        Ratio (dimensionless).
+    """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     return _core.rail_radiation_ratio(f, as_scalar(perimeter, "perimeter"),
                                       as_scalar(air_density, "air_density"),
@@ -492,13 +541,43 @@ def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = 
 # ---------------------------------------------------------------- track decay rates
 def en15461_positions(spacing: float = 0.6) -> np.ndarray:
     """The 29 excitation positions of EN 15461:2008+A1:2010 (6.7, Figure 2), m from the
-    response point: 0, 1/4, ..., 66 sleeper spacings (``spacing`` in m)."""
+    response point: 0, 1/4, ..., 66 sleeper spacings (``spacing`` in m).
+
+    Parameters
+    ----------
+    spacing : float
+        Sleeper spacing (m).
+
+    Returns
+    -------
+    ndarray, shape (29,)
+        Distances (m).
+
+    Examples
+    --------
+    >>> x = mc.acoustics.en15461_positions(0.6)
+    >>> x.size, float(x[-1])
+    (29, 39.6)
+    """
     return _core.en15461_positions(as_scalar(spacing, "spacing"))
 
 
 def en15461_decay_rate(distances, responses) -> np.ndarray:
     """EN 15461 Formula 1: ``4.343 / sum |Y(x_n) / Y(x_0)|^2 dx_n`` (dB/m) of
-    ``responses`` (frequencies x positions, complex) at ``distances`` (m, from 0)."""
+    ``responses`` (frequencies x positions, complex) at ``distances`` (m, from 0).
+
+    Parameters
+    ----------
+    distances : array_like
+        Distances (m), from 0.
+    responses : array_like, shape (nf, n)
+        Transfer responses (complex, any consistent unit).
+
+    Returns
+    -------
+    ndarray
+        Decay rates (dB/m), one per frequency.
+    """
     d = as_float_array(distances, "distances", 1)
     r = np.asarray(responses, dtype=complex)
     if r.ndim == 1:
@@ -515,7 +594,26 @@ def transfer_receptance(track: DiscreteSupportTrack, f_hz, x, x_force: float, *,
     """Transfer receptances (m/N, frequencies x positions) of a
     :class:`DiscreteSupportTrack`: response at rail positions ``x`` (m) to a force at
     ``x_force`` (m), by the direct frequency-domain solution with hysteretic loss factors
-    (the track's own unless given) at ``f_hz`` (Hz >= 0)."""
+    (the track's own unless given) at ``f_hz`` (Hz >= 0).
+
+    Parameters
+    ----------
+    track : DiscreteSupportTrack
+        The track.
+    f_hz : array_like
+        Frequencies (Hz).
+    x : array_like
+        Response positions (m).
+    x_force : float
+        Force position (m).
+    rail_loss_factor, pad_loss_factor, ballast_loss_factor : float, optional
+        Hysteretic loss factors (dimensionless); the track's own unless given.
+
+    Returns
+    -------
+    ndarray of complex, shape (nf, nx)
+        Receptances (m/N).
+    """
     if not isinstance(track, _core.DiscreteSupportTrack):
         raise TypeError(f"track: expected a DiscreteSupportTrack, got {type(track).__name__}")
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
@@ -543,6 +641,28 @@ def decay_rate(track, f_hz, *, origin: float | None = None,
       field included, the rate that makes the rail power exact), ``False`` the
       propagating wave alone, ``-8.686 Re(lambda_0)`` (up to half the first at high
       frequency: the point response includes the near field).
+
+    Parameters
+    ----------
+    track : DiscreteSupportTrack or RailProperties
+        The track.
+    f_hz : array_like
+        Frequencies (Hz), > 0.
+    origin : float, optional
+        Excitation position (m), a mid-span.
+    support : SupportProperties, optional
+        The continuous support of a RailProperties track.
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory (RailProperties).
+    near_field : bool
+        Include the near-field wave (RailProperties).
+    rail_loss_factor, pad_loss_factor, ballast_loss_factor : float, optional
+        Hysteretic loss factors (dimensionless); the track's own unless given.
+
+    Returns
+    -------
+    ndarray
+        Decay rates (dB/m).
     """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     if isinstance(track, _core.DiscreteSupportTrack):
