@@ -697,7 +697,25 @@ def linear_response(model, f_hz) -> LinearResponse:
     roughness (m): receptances ``.wheel``, ``.rail``, ``.contact`` (1 / k_H), ``.total``
     (m/N), the contact force ``.force = -1 / total`` (N/m), ``.wheel_velocity`` and
     ``.rail_velocity`` (1/s) and the wheel's ``.wheel_modes`` receptances (frequencies x
-    modes), at ``f_hz`` (Hz > 0)."""
+    modes), at ``f_hz`` (Hz > 0).
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model (one wheel).
+    f_hz : float or array_like
+        Frequencies (Hz), > 0.
+
+    Returns
+    -------
+    LinearResponse
+
+    Examples
+    --------
+    >>> lr = mc.acoustics.linear_response(mc.ImpactModel(), [100.0, 1000.0])
+    >>> lr.total.shape
+    (2,)
+    """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     return _core.linear_response(_cpp_model(model), f)
 
@@ -717,6 +735,29 @@ def equivalent_roughness(result, model, *, per_length: float | None = None,
     event's energy over L m of track (compare with :func:`cnossos_impact_roughness` at
     L = 100). A result that lost contact is refused (the linear model does not hold there)
     unless ``accept_loss_of_contact=True``.
+
+    Parameters
+    ----------
+    result : ImpactResult
+        The run (a uniform time grid).
+    model : ImpactModel
+        Its model.
+    per_length : float, optional
+        Spread the event's energy over this length of track (m).
+    start_time : float
+        Start of the analysed record (s).
+    accept_loss_of_contact : bool
+        Accept a run that lost contact.
+
+    Returns
+    -------
+    RoughnessSpectrum
+        Wavelengths (m) and levels (dB re 1 um).
+
+    Raises
+    ------
+    ValueError
+        A run that lost contact (unless accepted), or a non-positive ``per_length``.
     """
     pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
     if per_length is not None and not pl > 0:
@@ -765,6 +806,48 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
     ``decay_rate_db_per_m`` per band. Wheel: each mode as the cylinder harmonic of its
     ``nodal_diameters`` on the tyre's running surface (2 pi R ``tyre_width``). See
     ``docs/acoustics.md`` for every formula and its limits.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model (one wheel).
+    wavelengths : array_like
+        Band centre wavelengths (m).
+    levels_db : array_like
+        Roughness levels (dB re 1 um).
+    f_min_hz, f_max_hz : float
+        The range of one-third-octave bands (Hz).
+    bands : Bands, optional
+        The bands instead.
+    contact_filter : {"ford_thompson", "remington"} or None
+        The contact filter.
+    rail_radius : float
+        Rail-head transverse radius (m) of the Hertz patch.
+    air_density : float
+        Air density (kg/m^3).
+    speed_of_sound : float
+        Speed of sound (m/s).
+    rail_perimeter : float
+        Radiating rail perimeter (m).
+    wheel_radius : float
+        Wheel radius (m).
+    tyre_width : float
+        Tyre width (m).
+    nodal_diameters : array_like, optional
+        Each wheel mode's nodal diameters.
+    rail : RailProperties, optional
+        The rail of the decay rate (default UIC60).
+    support : SupportProperties, optional
+        Its support (default medium pads).
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory of the decay rate.
+    decay_rate_db_per_m : array_like, optional
+        Decay rate per band (dB/m) instead.
+
+    Returns
+    -------
+    SoundPower
+        Sound power (W per band, dB re 1e-12 W, dB(A)).
     """
     lam = as_float_array(wavelengths, "wavelengths", 1)
     lev = as_float_array(levels_db, "levels_db", 1)
@@ -796,7 +879,50 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float |
     :func:`equivalent_roughness` (mean over the record, or the event spread over
     ``per_length`` m). Bands: one-third octaves within the record's ``[1 / T, 1 / (2 dt)]``
     (and ``f_min_hz``..``f_max_hz`` Hz), or ``bands``. Refuses results that lost contact unless
-    ``accept_loss_of_contact=True``."""
+    ``accept_loss_of_contact=True``.
+
+    Parameters
+    ----------
+    result : ImpactResult
+        The run (a uniform time grid).
+    model : ImpactModel
+        Its model.
+    bands : Bands, optional
+        The bands.
+    f_min_hz, f_max_hz : float, optional
+        The range of one-third-octave bands (Hz).
+    per_length : float, optional
+        Spread the event's energy over this length of track (m).
+    start_time : float
+        Start of the analysed record (s).
+    accept_loss_of_contact : bool
+        Accept a run that lost contact.
+    air_density : float
+        Air density (kg/m^3).
+    speed_of_sound : float
+        Speed of sound (m/s).
+    rail_perimeter : float
+        Radiating rail perimeter (m).
+    wheel_radius : float
+        Wheel radius (m).
+    tyre_width : float
+        Tyre width (m).
+    nodal_diameters : array_like, optional
+        Each wheel mode's nodal diameters.
+    rail : RailProperties, optional
+        The rail of the decay rate (default UIC60).
+    support : SupportProperties, optional
+        Its support (default medium pads).
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory of the decay rate.
+    decay_rate_db_per_m : array_like, optional
+        Decay rate per band (dB/m) instead.
+
+    Returns
+    -------
+    SoundPower
+        Sound power (W per band, dB re 1e-12 W, dB(A)).
+    """
     r = _cpp_result(result)
     m = _cpp_model(model)
     t = np.asarray(r.time)
