@@ -49,6 +49,27 @@ class FeWheel:
     ``static_flexibility`` (m/N, the full model's at the contact point),
     ``include_residual`` (bool); ``omega`` (rad/s), ``frequency_hz`` (Hz), ``shapes``,
     ``is_rigid``, ``residuals`` of the band (read-only views).
+
+    Parameters
+    ----------
+    M, K : scipy.sparse matrix or array_like, shape (n, n)
+        Mass (kg) and stiffness (N/m) matrices, free-free.
+    contact_dof : int or str
+        The contact point's vertical DOF (or its name in ``dofs``).
+    load_dofs : int, sequence of int or str, optional
+        Where the static load acts; default the contact point.
+    load_weights : array_like, optional
+        Shares of the load (dimensionless), summing to 1; default equal.
+    max_frequency_hz : float, optional
+        Top of the band (Hz); default 5000 Hz.
+    damping : float or array_like
+        Modal damping ratio(s) (dimensionless).
+    dofs : dict, optional
+        DOF names to indices.
+    include_residual : bool
+        Whether the modal wheel carries the residual flexibility.
+    max_omega : float, optional
+        Top of the band (rad/s); at most one of this and ``max_frequency_hz``.
     """
 
     @renamed(load_dof="load_dofs",

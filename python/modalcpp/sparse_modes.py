@@ -130,7 +130,24 @@ class SparseModes(ModeSet):
         (Hz, > 0) from the band of modes with modal damping ratio(s) ``damping`` (-):
         ``sum_k p_ok p_ik / (w_k^2 - w^2 + 2 i zeta_k w_k w)`` (rigid modes ``-1/w^2``).
         Modes above the band are missing: the result is valid well below the cut-off.
-        Argument order (0.2.0): frequency first, then the response and force DOFs."""
+        Argument order (0.2.0): frequency first, then the response and force DOFs.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), > 0.
+        dof_out : int
+            Response DOF.
+        dof_in : int
+            Force DOF.
+        damping : float or array_like
+            Modal damping ratio(s) (dimensionless).
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one per frequency.
+        """
         f = np.atleast_1d(as_float_array(f_hz, "f_hz", ndim=(0, 1)))
         zeta = np.atleast_1d(as_float_array(damping, "damping", ndim=(0, 1)))
         return self._impl.receptance(f, self._dof(dof_out, "dof_out"),
@@ -168,6 +185,28 @@ def solve_sparse_modes(M, K, count: int | None = None, max_omega: float | None =
     ``factorization="simplicial"``; else Eigen's SimplicialLDLT), ``"mumps"`` (ValueError
     without MUMPS) or ``"simplicial"``; the log says what counted. ``block_size``: vectors
     per Lanczos step (0: automatic).
+
+    Parameters
+    ----------
+    M, K : scipy.sparse matrix, shape (n, n)
+        Mass (kg) and stiffness (N/m) matrices.
+    count : int, optional
+        The lowest ``count`` modes.
+    max_omega : float, optional
+        All modes up to it (rad/s).
+    rigid_tolerance : float
+        Relative threshold below which a mode is rigid (dimensionless).
+    max_frequency_hz : float, optional
+        All modes up to it (Hz).
+
+    Returns
+    -------
+    SparseModes
+
+    Raises
+    ------
+    TypeError
+        Unless exactly one of ``count``, ``max_omega``, ``max_frequency_hz`` is given.
     """
     for name, value in (("factorization", factorization),
                         ("sturm_factorization", sturm_factorization)):
