@@ -281,7 +281,8 @@ def _param_names(obj) -> list[str]:
     except (TypeError, ValueError):
         return []
     return [p.name for p in sig.parameters.values() if p.name not in ("self", "cls")
-            and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)]
+            and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+            and p.annotation not in ("str", str)]  # a name (a column, a method), not a quantity
 
 
 def is_physical(name: str) -> bool:

@@ -48,7 +48,21 @@ def three_dof_figure(study: dict, path: str | pathlib.Path, title: str) -> pathl
 
 def wheel_receptance_figure(wheel, path, max_frequency_hz: float = 5000.0) -> pathlib.Path:
     """The paper's Fig. 5: magnitude of the radial point receptance at the contact point,
-    10 Hz to ``max_frequency_hz`` (Hz)."""
+    10 Hz to ``max_frequency_hz`` (Hz).
+
+    Parameters
+    ----------
+    wheel : ModalWheel
+        The wheel.
+    path : str or path
+        Where to write the figure.
+    max_frequency_hz : float
+        Top of the plot (Hz).
+
+    Returns
+    -------
+    pathlib.Path
+    """
     import numpy as np
 
     plt = _pyplot()
@@ -68,7 +82,21 @@ def wheel_receptance_figure(wheel, path, max_frequency_hz: float = 5000.0) -> pa
 
 
 def joint_trajectory_figure(joint, path, wheel_radius: float = 0.46) -> pathlib.Path:
-    """The paper's Fig. 6: the rail surface of the joint and the wheel-centre trajectory."""
+    """The paper's Fig. 6: the rail surface of the joint and the wheel-centre trajectory.
+
+    Parameters
+    ----------
+    joint : DippedJoint
+        The joint.
+    path : str or path
+        Where to write the figure.
+    wheel_radius : float
+        Wheel radius (m).
+
+    Returns
+    -------
+    pathlib.Path
+    """
     import numpy as np
 
     plt = _pyplot()
@@ -144,7 +172,21 @@ def discrete_track_receptance_figure(track, modal, path, reference=None) -> path
 
 def sleeper_passing_figure(runs: dict, spacing: float, path) -> pathlib.Path:
     """Contact force on a level rail over discrete supports: history and amplitude spectrum
-    for each speed (``runs``: speed in m/s -> ImpactResult), V/d marked."""
+    for each speed (``runs``: speed in m/s -> ImpactResult), V/d marked.
+
+    Parameters
+    ----------
+    runs : dict
+        Speed (m/s) -> ImpactResult.
+    spacing : float
+        Sleeper spacing d (m).
+    path : str or path
+        Where to write the figure.
+
+    Returns
+    -------
+    pathlib.Path
+    """
     plt = _pyplot()
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7))
     for (v, res), color in zip(sorted(runs.items()), ("C0", "C3", "C2")):
@@ -169,7 +211,23 @@ def bogie_figure(pair, single, spacing: float, path) -> pathlib.Path:
     """Two wheels ``spacing`` (m) apart on the discrete track over a dipped joint: the
     contact force of the leading and the trailing wheel (``pair``, a MultiWheelResult)
     and of the trailing wheel alone (``single``, an ImpactResult on the same rail
-    positions), and the trailing wheel's difference from it."""
+    positions), and the trailing wheel's difference from it.
+
+    Parameters
+    ----------
+    pair : MultiWheelResult
+        The two wheels' run.
+    single : ImpactResult
+        The trailing wheel alone.
+    spacing : float
+        Wheel spacing (m).
+    path : str or path
+        Where to write the figure.
+
+    Returns
+    -------
+    pathlib.Path
+    """
     plt = _pyplot()
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 7), sharex=True)
     t = pair.time * 1e3

@@ -22,6 +22,27 @@ def three_dof_study(damping: float = 0.0, kept_modes: int = 1, t_end: float = 50
     ``omega`` (rad/s), ``rms_error`` (per mass, whole span), ``rms_error_first_cycle``
     and ``rms_error_last_cycle`` (per mass, over the first and last period of mode 1),
     ``period`` (s) and the full ``modes``.
+
+    Parameters
+    ----------
+    damping : float
+        Modal damping ratio (dimensionless): 0 (Example 1) or 0.1 (Example 2).
+    kept_modes : int
+        Modes kept in the approximation.
+    t_end : float
+        End time (s).
+    samples : int
+        Output samples.
+
+    Returns
+    -------
+    dict
+
+    Examples
+    --------
+    >>> study = mc.paper.three_dof_study(kept_modes=3, t_end=10.0, samples=101)
+    >>> bool(study["rms_error"].max() < 1e-12)
+    True
     """
     M, K = examples.three_dof()
     v0 = examples.EXAMPLE1_V0

@@ -111,7 +111,22 @@ def quiet_start_figure(rows: list[QuietStartRow], path, title: str = "") -> path
 def disc_wheel_comparison_figure(folder, path, t_end: float = 0.03) -> tuple:
     """Regenerate docs/figures/fe_wheel_quiet_start.png from the shipped model folder
     (examples/models/disc_wheel): FE wheel loaded at the hub (W = 100 kN), 5 kHz band,
-    damping 1e-3, level UIC60 track. Returns (path, rows)."""
+    damping 1e-3, level UIC60 track. Returns (path, rows).
+
+    Parameters
+    ----------
+    folder : str or path
+        The model folder.
+    path : str or path
+        Where to write the figure.
+    t_end : float
+        End time (s).
+
+    Returns
+    -------
+    tuple
+        (path, list of QuietStartRow).
+    """
     M, K, dofs = load_fe_model(folder)
     wheel = FeWheel(M, K, dofs["contact"][0], dofs["hub"], max_frequency_hz=5000.0,
                     damping=1e-3)
