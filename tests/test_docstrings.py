@@ -79,6 +79,8 @@ def _own_doc(obj) -> str:
             return ""  # a descriptor showing its class's docstring
     if _is_compiled_routine(obj):
         doc = _strip_signatures(obj, doc)
+    if inspect.isclass(obj) and hasattr(obj, "__dataclass_fields__") and doc.startswith(f"{obj.__name__}("):
+        return ""  # the signature dataclasses write, not a docstring
     return doc.strip()
 
 
@@ -380,7 +382,7 @@ def test_the_rules_catch_what_they_should():
     entries = parameters_section(documented.__doc__)
     assert UNIT.search(entries["speed"]) and not UNIT.search(entries["x"])
     assert not _own_doc(property(lambda self: 1))
-    assert _own_doc(_core.ImpactModel) or True  # a class: its own docstring, not type's
+    assert _own_doc(_core.ImpactModel) and not _own_doc(type("Bare", (), {}))
     assert _strip_signatures(_core.build_info, "build_info() -> dict\n").strip() == ""
 
 
