@@ -6,15 +6,15 @@
 
 namespace modalcpp {
 
-// A caller passed something the library cannot use (shape, sign, NaN, ...).
-// The message names the argument, says what was wrong and what to do.
+/// A caller passed something the library cannot use (shape, sign, NaN, ...).
+/// The message names the argument, says what was wrong and what to do.
 class InvalidArgument : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
 
-// A numerical solver failed (CVODE flag, eigen-solver breakdown). The message names
-// the flag, the time reached and what to change.
+/// A numerical solver failed (CVODE flag, eigen-solver breakdown). The message names
+/// the flag, the time reached and what to change.
 class SolverError : public std::runtime_error {
  public:
   SolverError(const std::string& message, std::string flag = {}, double time = 0.0)
@@ -27,8 +27,8 @@ class SolverError : public std::runtime_error {
   double time_;
 };
 
-// A long run stopped because its interrupt callback (Rk4Options::interrupt,
-// CvodeOptions::interrupt) returned true; flag "INTERRUPTED", time the time reached.
+/// A long run stopped because its interrupt callback (Rk4Options::interrupt,
+/// CvodeOptions::interrupt) returned true; flag "INTERRUPTED", time the time reached.
 class Interrupted : public SolverError {
  public:
   Interrupted(const std::string& message, double time)

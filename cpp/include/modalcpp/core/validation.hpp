@@ -12,18 +12,18 @@ namespace modalcpp::check {
 
 void finite(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a);
 void finite(const std::string& name, double value);
-void positive(const std::string& name, double value);      // > 0 and finite
-void non_negative(const std::string& name, double value);  // >= 0 and finite
+void positive(const std::string& name, double value);      ///< > 0 and finite
+void non_negative(const std::string& name, double value);  ///< >= 0 and finite
 void non_negative(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v);
 void square(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a);
-// Symmetric to a relative tolerance: max|A - A^T| <= rtol * max|A|.
+/// Symmetric to a relative tolerance: max|A - A^T| <= rtol * max|A|.
 void symmetric(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a,
                double rtol = 1e-10);
 void size(const std::string& name, Eigen::Index actual, Eigen::Index expected,
           const std::string& expected_what);
-// 1-D array of finite values, non-empty.
+/// 1-D array of finite values, non-empty.
 void times(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& t);
-// Strictly increasing, finite, at least `min_size` samples.
+/// Strictly increasing, finite, at least `min_size` samples.
 void increasing(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& x,
                 Eigen::Index min_size = 2);
 

@@ -13,13 +13,13 @@
 
 namespace modalcpp {
 
-// R(z) of the classical RK4 step.
+/// R(z) of the classical RK4 step.
 std::complex<double> rk4_stability_polynomial(std::complex<double> z);
 
-// The largest h with |R(lambda h')| <= 1 + 1e-12 for all 0 < h' <= h (s when lambda is
-// in 1/s). An eigenvalue with Re(lambda) >= 0 (an undamped mode, or one the system
-// itself grows) is taken on the imaginary axis: 2 sqrt(2) / |Im lambda|, the exact bound
-// there. +infinity for a real lambda >= 0 (including lambda = 0, a rigid mode).
+/// The largest h with |R(lambda h')| <= 1 + 1e-12 for all 0 < h' <= h (s when lambda is
+/// in 1/s). An eigenvalue with Re(lambda) >= 0 (an undamped mode, or one the system
+/// itself grows) is taken on the imaginary axis: 2 sqrt(2) / |Im lambda|, the exact bound
+/// there. +infinity for a real lambda >= 0 (including lambda = 0, a rigid mode).
 double rk4_stable_step(std::complex<double> lambda);
 
 struct Rk4StabilityLimit {
@@ -36,10 +36,10 @@ struct Rk4StabilityLimit {
   std::string description;
 };
 
-// The limit for the dense square system matrix J whose first wheel_states states
-// belong to the wheel (the rest to the track); J must be finite (InvalidArgument naming
-// J otherwise). Eigenvalues from Eigen's EigenSolver, the eigenvectors of the limiting
-// one by inverse iteration.
+/// The limit for the dense square system matrix J whose first wheel_states states
+/// belong to the wheel (the rest to the track); J must be finite (InvalidArgument naming
+/// J otherwise). Eigenvalues from Eigen's EigenSolver, the eigenvectors of the limiting
+/// one by inverse iteration.
 Rk4StabilityLimit rk4_stability_limit(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                       Eigen::Index wheel_states);
 

@@ -20,12 +20,12 @@ enum class CvodeVariant { bdf, adams };
 inline constexpr double kMaxOutputBytes = 2e9;  // 2 GB
 inline constexpr double kBytesPerSample = 48.0;
 
-// Interrupting a long run (both integrators): `interrupt`, if set, is called at most
-// once every `interrupt_period` seconds of wall time (checked every 256 RK4 steps, CVODE
-// right-hand-side or root-function evaluations, or CVODE returns); when it returns true
-// the run stops with modalcpp::Interrupted (a SolverError with flag "INTERRUPTED" and the
-// time reached). The Python bindings pass one that calls PyErr_CheckSignals, so Ctrl-C
-// stops a run.
+/// Interrupting a long run (both integrators): `interrupt`, if set, is called at most
+/// once every `interrupt_period` seconds of wall time (checked every 256 RK4 steps, CVODE
+/// right-hand-side or root-function evaluations, or CVODE returns); when it returns true
+/// the run stops with modalcpp::Interrupted (a SolverError with flag "INTERRUPTED" and the
+/// time reached). The Python bindings pass one that calls PyErr_CheckSignals, so Ctrl-C
+/// stops a run.
 struct InterruptOptions {
   std::function<bool()> interrupt;
   double interrupt_period = 0.05;  // s of wall time between polls (0: every check)

@@ -43,25 +43,25 @@ namespace modalcpp {
 
 class DiscreteSupportTrack {
  public:
-  // rail, support: UIC60 on medium pads by default (RailProperties::uic60,
-  // SupportProperties::medium_pads; d = support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 48
-  // (12.5 mm elements) = elements_per_bay_for(5000 Hz): the mesh on which the track's
-  // modes up to 5 kHz are within 0.2 % of a converged mesh's (measured: 0.14 % at the top
-  // of the band against 192 elements per bay; the frequencies converge as h^2, and the old
-  // default of 12 was 2.1 % high at 4.9 kHz, 0.8 % at 3 kHz). A coarser mesh is also
-  // worse for a moving contact point: interpolation inside elements adds a spurious
-  // parametric excitation at V / element_length (6 elements per bay gave a 0.8 kN line at
-  // 300 Hz for 30 m/s on level rail).
+  /// rail, support: UIC60 on medium pads by default (RailProperties::uic60,
+  /// SupportProperties::medium_pads; d = support.sleeper_spacing = 0.6 m); bays >= 4; elements_per_bay >= 1. Default 48
+  /// (12.5 mm elements) = elements_per_bay_for(5000 Hz): the mesh on which the track's
+  /// modes up to 5 kHz are within 0.2 % of a converged mesh's (measured: 0.14 % at the top
+  /// of the band against 192 elements per bay; the frequencies converge as h^2, and the old
+  /// default of 12 was 2.1 % high at 4.9 kHz, 0.8 % at 3 kHz). A coarser mesh is also
+  /// worse for a moving contact point: interpolation inside elements adds a spurious
+  /// parametric excitation at V / element_length (6 elements per bay gave a 0.8 kN line at
+  /// 300 Hz for 30 m/s on level rail).
   explicit DiscreteSupportTrack(RailProperties rail = RailProperties::uic60(),
                                 SupportProperties support = SupportProperties::medium_pads(),
                                 int bays = 60, int elements_per_bay = 48);
 
-  // The elements per bay for a band up to max_frequency_hz (Hz, > 0): 32 elements per
-  // shear wavelength c_s / f (c_s = sqrt(kappa G / rho) of the rail, 2032 m/s for UIC60)
-  // at the band's top, at least 12: max(12, ceil(32 f d / c_s)). 48 for UIC60, d = 0.6 m,
-  // 5 kHz; the modes up to f are then within 0.2 % of a converged mesh's (h^2
-  // convergence, calibrated on UIC60 and tested at 3 and 5 kHz).
-  // The band may be given as BandLimit::max_omega (rad/s) too.
+  /// The elements per bay for a band up to max_frequency_hz (Hz, > 0): 32 elements per
+  /// shear wavelength c_s / f (c_s = sqrt(kappa G / rho) of the rail, 2032 m/s for UIC60)
+  /// at the band's top, at least 12: max(12, ceil(32 f d / c_s)). 48 for UIC60, d = 0.6 m,
+  /// 5 kHz; the modes up to f are then within 0.2 % of a converged mesh's (h^2
+  /// convergence, calibrated on UIC60 and tested at 3 and 5 kHz).
+  /// The band may be given as BandLimit::max_omega (rad/s) too.
   static int elements_per_bay_for(BandLimit band,
                                   const RailProperties& rail = RailProperties::uic60(),
                                   double spacing = 0.6);
@@ -75,47 +75,47 @@ class DiscreteSupportTrack {
   const SupportProperties& support() const { return support_; }
   int bays() const { return bays_; }
   int elements_per_bay() const { return epb_; }
-  double spacing() const { return support_.sleeper_spacing; }  // m
-  double length() const;                                       // m, bays * d
-  double element_length() const;                               // m, d / elements_per_bay
-  double shear_parameter() const;                              // Phi of the elements
-  Eigen::Index node_count() const;                             // rail nodes
-  Eigen::Index dof_count() const;                              // n
-  Eigen::Index sleeper_dof(int j) const;                       // 2 nodes + j
-  std::vector<double> sleeper_positions() const;               // m, j d
-  // Default excitation origin: mid-span of bay floor(bays / 4) (the first third),
-  // (floor(bays / 4) + 0.5) d (m).
+  double spacing() const { return support_.sleeper_spacing; }  ///< m
+  double length() const;                                       ///< m, bays * d
+  double element_length() const;                               ///< m, d / elements_per_bay
+  double shear_parameter() const;                              ///< Phi of the elements
+  Eigen::Index node_count() const;                             ///< rail nodes
+  Eigen::Index dof_count() const;                              ///< n
+  Eigen::Index sleeper_dof(int j) const;                       ///< 2 nodes + j
+  std::vector<double> sleeper_positions() const;               ///< m, j d
+  /// Default excitation origin: mid-span of bay floor(bays / 4) (the first third),
+  /// (floor(bays / 4) + 0.5) d (m).
   double default_excitation_origin() const;
 
-  // Sparse matrices (full symmetric storage): M (kg), K = K_rail + K_pad + K_ballast (N/m).
+  /// Sparse matrices (full symmetric storage): M (kg), K = K_rail + K_pad + K_ballast (N/m).
   const SparseMatrix& mass() const { return mass_; }
   SparseMatrix stiffness() const;
   const SparseMatrix& rail_stiffness() const { return k_rail_; }
   const SparseMatrix& pad_stiffness() const { return k_pad_; }
   const SparseMatrix& ballast_stiffness() const { return k_ballast_; }
 
-  // Consistent nodal load vector (n) of a unit downward point force at rail position x
-  // (m, in [0, length()]): the element's displacement shape functions at x.
+  /// Consistent nodal load vector (n) of a unit downward point force at rail position x
+  /// (m, in [0, length()]): the element's displacement shape functions at x.
   Eigen::VectorXd load_vector(double x) const;
-  // Static deflection X0 = K^-1 F (m, length n) under a point force `load` (N) at x
-  // (sparse LDL^T).
+  /// Static deflection X0 = K^-1 F (m, length n) under a point force `load` (N) at x
+  /// (sparse LDL^T).
   Eigen::VectorXd static_deflection(double x, double load) const;
-  // Direct point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): N(x)^T
-  // [K_r (1 + i eta_r) + K_p (1 + i eta_p) + K_b (1 + i eta_b) - w^2 M]^-1 N(x),
-  // w = 2 pi f, one sparse complex LU per frequency. Convention e^{+i w t}. Argument
-  // order: frequency first (docs/conventions.md).
+  /// Direct point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): N(x)^T
+  /// [K_r (1 + i eta_r) + K_p (1 + i eta_p) + K_b (1 + i eta_b) - w^2 M]^-1 N(x),
+  /// w = 2 pi f, one sparse complex LU per frequency. Convention e^{+i w t}. Argument
+  /// order: frequency first (docs/conventions.md).
   Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, double x) const;
 
-  // The band of modes up to `band` (BandLimit::max_frequency_hz, Hz, or
-  // BandLimit::max_omega, rad/s; a plain number is max_frequency_hz), mass-normalised,
-  // modal damping by strain energy (above), as a ModalTrack with excitation_origin (m;
-  // default default_excitation_origin()) and an end margin of 3 bays (the contact point
-  // must stay that far from the rail ends in ImpactModel).
-  // include_residual (default true): the track carries the residual static
-  // flexibility of the modes above the band, K^-1 - P Omega^-2 P^T, exactly per element
-  // (ModalTrack's residual band, from residual_band() below), so that its static
-  // receptance at any rail position is the FE model's N(x)^T K^-1 N(x); false: the
-  // band's modes only.
+  /// The band of modes up to `band` (BandLimit::max_frequency_hz, Hz, or
+  /// BandLimit::max_omega, rad/s; a plain number is max_frequency_hz), mass-normalised,
+  /// modal damping by strain energy (above), as a ModalTrack with excitation_origin (m;
+  /// default default_excitation_origin()) and an end margin of 3 bays (the contact point
+  /// must stay that far from the rail ends in ImpactModel).
+  /// include_residual (default true): the track carries the residual static
+  /// flexibility of the modes above the band, K^-1 - P Omega^-2 P^T, exactly per element
+  /// (ModalTrack's residual band, from residual_band() below), so that its static
+  /// receptance at any rail position is the FE model's N(x)^T K^-1 N(x); false: the
+  /// band's modes only.
   ModalTrack modal_track(BandLimit band, double excitation_origin,
                          bool include_residual = true) const;
   ModalTrack modal_track(BandLimit band) const {
@@ -129,11 +129,11 @@ class DiscreteSupportTrack {
   ModalTrack modal_track(double max_frequency_hz) const {
     return modal_track(BandLimit::max_frequency_hz(max_frequency_hz));
   }
-  // The residual band (ModalTrack's residual_band layout) of the modes with natural
-  // frequencies omega (rad/s, > 0) and mass-normalised shapes (n x m, all DOFs): the
-  // 2x2 node blocks and node-to-next-node blocks of K^-1 - P Omega^-2 P^T on the rail.
+  /// The residual band (ModalTrack's residual_band layout) of the modes with natural
+  /// frequencies omega (rad/s, > 0) and mass-normalised shapes (n x m, all DOFs): the
+  /// 2x2 node blocks and node-to-next-node blocks of K^-1 - P Omega^-2 P^T on the rail.
   Eigen::MatrixXd residual_band(const Eigen::VectorXd& omega, const Eigen::MatrixXd& shapes) const;
-  // The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at rail position x.
+  /// The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at rail position x.
   double static_flexibility(double x) const;
 
   std::string describe() const;
@@ -145,12 +145,12 @@ class DiscreteSupportTrack {
   SparseMatrix mass_, k_rail_, k_pad_, k_ballast_;
 };
 
-// Closed-form estimate of the pinned-pinned frequency (Hz): the bending frequency of a
-// simply supported Timoshenko beam of span d (m, > 0), wavenumber pi / d
-// (timoshenko_simply_supported_omega).
+/// Closed-form estimate of the pinned-pinned frequency (Hz): the bending frequency of a
+/// simply supported Timoshenko beam of span d (m, > 0), wavenumber pi / d
+/// (timoshenko_simply_supported_omega).
 double pinned_pinned_frequency_hz(const RailProperties& rail, double spacing);
 
-// The rail's section as a TimoshenkoSection.
+/// The rail's section as a TimoshenkoSection.
 TimoshenkoSection rail_section(const RailProperties& rail);
 
 }  // namespace modalcpp

@@ -8,16 +8,16 @@
 
 namespace modalcpp {
 
-// The general rational receptance of the paper's fourth-order equivalent track:
-//   sum_k a_k x^(k) = sum_k b_k f^(k),  deg b < deg a,  a_top != 0,
-// realised as a balanced (well-scaled) state-space system.
-// a = [a0 .. an] (n >= 1, a_n != 0), b = [b0 .. bm]; the degree of b is that of its last
-// non-zero entry and must be < n (b not all zero). Realisation: frequency scaling
-// s = w0 p with w0 = |a_j / a_n|^(1/(n-j)) (j the lowest non-zero a_j; j = 0 for a track
-// with static stiffness), controllable companion form in p, Parlett-Reinsch (gebal-like)
-// diagonal balancing of A, then a scalar state scaling so that max |C_i| = 1. The n
-// states are not physical: only x_r = C s is, and each state has the magnitude of a
-// displacement (m), B carries the compliance.
+/// The general rational receptance of the paper's fourth-order equivalent track:
+///   sum_k a_k x^(k) = sum_k b_k f^(k),  deg b < deg a,  a_top != 0,
+/// realised as a balanced (well-scaled) state-space system.
+/// a = [a0 .. an] (n >= 1, a_n != 0), b = [b0 .. bm]; the degree of b is that of its last
+/// non-zero entry and must be < n (b not all zero). Realisation: frequency scaling
+/// s = w0 p with w0 = |a_j / a_n|^(1/(n-j)) (j the lowest non-zero a_j; j = 0 for a track
+/// with static stiffness), controllable companion form in p, Parlett-Reinsch (gebal-like)
+/// diagonal balancing of A, then a scalar state scaling so that max |C_i| = 1. The n
+/// states are not physical: only x_r = C s is, and each state has the magnitude of a
+/// displacement (m), B carries the compliance.
 class EquivalentTrack : public Track {
  public:
   EquivalentTrack(const Eigen::VectorXd& a, const Eigen::VectorXd& b);

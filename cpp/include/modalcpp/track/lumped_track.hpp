@@ -8,9 +8,9 @@
 
 namespace modalcpp {
 
-// One mass on a spring and a viscous damper to ground. States [x, v].
-// mass, stiffness > 0, damping >= 0 (checked on construction and in state_space(), since
-// the members are public).
+/// One mass on a spring and a viscous damper to ground. States [x, v].
+/// mass, stiffness > 0, damping >= 0 (checked on construction and in state_space(), since
+/// the members are public).
 class LumpedTrack : public Track {
  public:
   LumpedTrack(double mass, double stiffness, double damping);

@@ -20,23 +20,23 @@ namespace modalcpp {
 
 class ModalTrack : public Track {
  public:
-  // omega (m, rad/s, > 0), damping (m, ratios >= 0), rail_shapes ((2 nodes) x m: rows
-  // w_0, theta_0, w_1, theta_1, ... of the rail nodes at x_i = i * element_length, w
-  // positive down, theta = the bending rotation of the cross-section, positive so that
-  // theta = dw/dx for an Euler-Bernoulli beam), element_length (m, > 0), shear_parameter
-  // Phi = 12 E I / (kappa G A element_length^2) of the Timoshenko elements (>= 0; 0 gives
-  // the cubic Hermite shape functions of the Euler-Bernoulli element), excitation_origin
-  // (m, inside the rail), end_margin (m, >= 0): how close to a rail end the contact
-  // point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
-  // point near a free rail end would see the end, not a track).
-  // rail_shapes needs at least 2 nodes (4 rows); every input finite.
-  // residual_band (optional; empty: none): the residual static flexibility of the modes
-  // above the band, G_res = K^-1 - P Omega^-2 P^T restricted to the rail DOFs, in band
-  // storage, same rows as rail_shapes, 4 columns: residual_band(r, j) = G_res(r, 2 i + j)
-  // for the rows r = 2 i, 2 i + 1 of node i (its own 2x2 block, then the block coupling it
-  // to node i + 1; zero for the last node). That is all an element needs: the contact
-  // point's residual flexibility at x in element e is N(x)^T G_res[e] N(x), exact for the
-  // FE model (no tabulation). DiscreteSupportTrack::modal_track computes it.
+  /// omega (m, rad/s, > 0), damping (m, ratios >= 0), rail_shapes ((2 nodes) x m: rows
+  /// w_0, theta_0, w_1, theta_1, ... of the rail nodes at x_i = i * element_length, w
+  /// positive down, theta = the bending rotation of the cross-section, positive so that
+  /// theta = dw/dx for an Euler-Bernoulli beam), element_length (m, > 0), shear_parameter
+  /// Phi = 12 E I / (kappa G A element_length^2) of the Timoshenko elements (>= 0; 0 gives
+  /// the cubic Hermite shape functions of the Euler-Bernoulli element), excitation_origin
+  /// (m, inside the rail), end_margin (m, >= 0): how close to a rail end the contact
+  /// point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
+  /// point near a free rail end would see the end, not a track).
+  /// rail_shapes needs at least 2 nodes (4 rows); every input finite.
+  /// residual_band (optional; empty: none): the residual static flexibility of the modes
+  /// above the band, G_res = K^-1 - P Omega^-2 P^T restricted to the rail DOFs, in band
+  /// storage, same rows as rail_shapes, 4 columns: residual_band(r, j) = G_res(r, 2 i + j)
+  /// for the rows r = 2 i, 2 i + 1 of node i (its own 2x2 block, then the block coupling it
+  /// to node i + 1; zero for the last node). That is all an element needs: the contact
+  /// point's residual flexibility at x in element e is N(x)^T G_res[e] N(x), exact for the
+  /// FE model (no tabulation). DiscreteSupportTrack::modal_track computes it.
   ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping, Eigen::MatrixXd rail_shapes,
              double element_length, double shear_parameter, double excitation_origin,
              double end_margin = 0.0, Eigen::MatrixXd residual_band = {});
@@ -47,56 +47,56 @@ class ModalTrack : public Track {
   const Eigen::MatrixXd& rail_shapes() const { return shapes_; }
   double element_length() const { return le_; }
   double shear_parameter() const { return shear_; }
-  double length() const;  // m, (nodes - 1) * element_length
+  double length() const;  ///< m, (nodes - 1) * element_length
   double excitation_origin() const { return origin_; }
   double end_margin() const { return margin_; }
-  // InvalidArgument (naming `name`) unless [x0, x1] lies inside
-  // [end_margin(), length() - end_margin()]; the message says how far it may go.
+  /// InvalidArgument (naming `name`) unless [x0, x1] lies inside
+  /// [end_margin(), length() - end_margin()]; the message says how far it may go.
   void check_contact_path(double x0, double x1, const char* name) const;
-  void set_excitation_origin(double x);  // InvalidArgument outside [0, length()]
+  void set_excitation_origin(double x);  ///< InvalidArgument outside [0, length()]
 
-  // Mode shapes and their slopes d phi / dx at rail position x in [0, length()]:
-  // phi, dphi_dx point to mode_count() doubles each (dphi_dx may be null). No allocation.
+  /// Mode shapes and their slopes d phi / dx at rail position x in [0, length()]:
+  /// phi, dphi_dx point to mode_count() doubles each (dphi_dx may be null). No allocation.
   void shapes_at(double x, double* phi, double* dphi_dx) const;
   Eigen::VectorXd shapes_at(double x) const;
-  // The fast kernels of the moving contact (no allocation):
-  //   rail displacement sum_k phi_k(x) q_k (and, when rate != null, its time derivative
-  //   sum_k phi_k(x) qd_k + speed sum_k phi_k'(x) q_k),
-  //   force distribution dqd_k += f phi_k(x).
+  /// The fast kernels of the moving contact (no allocation):
+  ///   rail displacement sum_k phi_k(x) q_k (and, when rate != null, its time derivative
+  ///   sum_k phi_k(x) qd_k + speed sum_k phi_k'(x) q_k),
+  ///   force distribution dqd_k += f phi_k(x).
   double displacement_at(double x, const double* q, const double* qd = nullptr,
                          double speed = 0.0, double* rate = nullptr) const;
   void add_force_at(double x, double f, double* dqd) const;
-  // Rail positions (nodes) in the open interval (x0, x1) where the interpolation passes
-  // from one element to the next (the shapes' slopes may jump there): breakpoints for
-  // the integrators.
+  /// Rail positions (nodes) in the open interval (x0, x1) where the interpolation passes
+  /// from one element to the next (the shapes' slopes may jump there): breakpoints for
+  /// the integrators.
   std::vector<double> kinks(double x0, double x1) const;
 
-  // Element index and local coordinate xi in [0, 1] of rail position x (clamped to the
-  // rail).
+  /// Element index and local coordinate xi in [0, 1] of rail position x (clamped to the
+  /// rail).
   Eigen::Index locate(double x, double& xi) const;
 
-  // The residual flexibility (m/N) of the contact point at rail position x (0 without a
-  // residual band), and its slope d/dx (m/N/m) if slope != null. No allocation.
+  /// The residual flexibility (m/N) of the contact point at rail position x (0 without a
+  /// residual band), and its slope d/dx (m/N/m) if slope != null. No allocation.
   bool has_residual_flexibility() const { return residual_.size() != 0; }
   const Eigen::MatrixXd& residual_band() const { return residual_; }
   double residual_at(double x, double* slope = nullptr) const;
 
-  // Time-invariant views at a fixed rail position x (a stationary load):
+  /// Time-invariant views at a fixed rail position x (a stationary load):
   TrackStateSpace state_space_at(double x) const;
-  // Point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): the modal sum,
-  // plus residual_at(x) when the track has a residual band (then its 0 Hz value is the FE
-  // model's static flexibility). Argument order: frequency first (docs/conventions.md).
+  /// Point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): the modal sum,
+  /// plus residual_at(x) when the track has a residual band (then its 0 Hz value is the FE
+  /// model's static flexibility). Argument order: frequency first (docs/conventions.md).
   Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, double x) const;
-  // The same at the excitation origin (overrides Track's state-space receptance, which
-  // has no residual flexibility).
+  /// The same at the excitation origin (overrides Track's state-space receptance, which
+  /// has no residual flexibility).
   Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const override {
     return receptance(f_hz, origin_);
   }
-  // Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
-  // (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
+  /// Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
+  /// (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
   Eigen::VectorXd static_state_at(double x, double load) const;
 
-  // Track interface, at the excitation origin.
+  /// Track interface, at the excitation origin.
   TrackStateSpace state_space() const override { return state_space_at(origin_); }
   std::string describe() const override;
   const ModalTrack* as_modal() const override { return this; }

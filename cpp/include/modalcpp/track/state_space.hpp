@@ -25,20 +25,20 @@ class Track {
   virtual ~Track() = default;
   virtual TrackStateSpace state_space() const = 0;
   virtual std::string describe() const = 0;
-  // Non-null for a track whose contact point moves across its mode shapes (ModalTrack);
-  // ImpactModel then moves the contact point with the wheel instead of using the
-  // time-invariant state_space().
+  /// Non-null for a track whose contact point moves across its mode shapes (ModalTrack);
+  /// ImpactModel then moves the contact point with the wheel instead of using the
+  /// time-invariant state_space().
   virtual const ModalTrack* as_modal() const { return nullptr; }
 
-  // Complex point receptance (m/N) at frequencies f_hz (Hz, >= 0), by a complex LU of
-  // (i w I - A) per frequency. Convention e^{+i w t}: a spring k gives 1/k. At 0 Hz a
-  // track without static stiffness (singular A) gives a non-finite value. ModalTrack
-  // overrides it (its modal sum plus the residual flexibility at the excitation origin).
+  /// Complex point receptance (m/N) at frequencies f_hz (Hz, >= 0), by a complex LU of
+  /// (i w I - A) per frequency. Convention e^{+i w t}: a spring k gives 1/k. At 0 Hz a
+  /// track without static stiffness (singular A) gives a non-finite value. ModalTrack
+  /// overrides it (its modal sum plus the residual flexibility at the excitation origin).
   virtual Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const;
-  // Static compliance x_r / f (m/N) = -C A^-1 B. SolverError if A is singular (a track
-  // without static stiffness, e.g. an EquivalentTrack with a0 = 0).
+  /// Static compliance x_r / f (m/N) = -C A^-1 B. SolverError if A is singular (a track
+  /// without static stiffness, e.g. an EquivalentTrack with a0 = 0).
   double static_compliance() const;
-  // Equilibrium state under a constant force `load` (N): s0 = -A^-1 B load.
+  /// Equilibrium state under a constant force `load` (N): s0 = -A^-1 B load.
   Eigen::VectorXd static_state(double load) const;
 };
 

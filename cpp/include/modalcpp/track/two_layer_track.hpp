@@ -9,29 +9,29 @@
 
 namespace modalcpp {
 
-// Rail mass on a pad over a sleeper mass on ballast (the fourth-order equivalent track).
-// States [x_r, v_r, x_s, v_s] (m, m/s, positive down); f pushes the rail down:
-//   m_r x_r'' = f - k_p (x_r - x_s) - c_p (v_r - v_s)
-//   m_s x_s'' = k_p (x_r - x_s) + c_p (v_r - v_s) - k_b x_s - c_b v_s.
-// Masses and stiffnesses > 0, dampings >= 0 (checked on construction, in state_space()
-// and in equivalent()). The rational form (equivalent()) is
-//   a = [k_p k_b, c_p k_b + c_b k_p, m_r (k_p + k_b) + m_s k_p + c_p c_b,
-//        m_r (c_p + c_b) + m_s c_p, m_r m_s],  b = [k_p + k_b, c_p + c_b, m_s].
+/// Rail mass on a pad over a sleeper mass on ballast (the fourth-order equivalent track).
+/// States [x_r, v_r, x_s, v_s] (m, m/s, positive down); f pushes the rail down:
+///   m_r x_r'' = f - k_p (x_r - x_s) - c_p (v_r - v_s)
+///   m_s x_s'' = k_p (x_r - x_s) + c_p (v_r - v_s) - k_b x_s - c_b v_s.
+/// Masses and stiffnesses > 0, dampings >= 0 (checked on construction, in state_space()
+/// and in equivalent()). The rational form (equivalent()) is
+///   a = [k_p k_b, c_p k_b + c_b k_p, m_r (k_p + k_b) + m_s k_p + c_p c_b,
+///        m_r (c_p + c_b) + m_s c_p, m_r m_s],  b = [k_p + k_b, c_p + c_b, m_s].
 class TwoLayerTrack : public Track {
  public:
   TwoLayerTrack(double rail_mass, double pad_stiffness, double pad_damping,
                 double sleeper_mass, double ballast_stiffness, double ballast_damping);
   TrackStateSpace state_space() const override;
   std::string describe() const override;
-  // The same model as the rational form (coefficients expanded from the two-mass
-  // equations of motion, two_layer_track.cpp).
+  /// The same model as the rational form (coefficients expanded from the two-mass
+  /// equations of motion, two_layer_track.cpp).
   EquivalentTrack equivalent() const;
 
-  // Default: the least-squares fit of this model to an infinite UIC60 rail on a
-  // continuous two-layer support with medium pads (rail_beam.hpp), 20-2000 Hz.
-  // Stored constants (not refitted per call): m_r 37.73 kg, k_p 5.938e8 N/m,
-  // c_p 8.709e4 N s/m, m_s 360.1 kg, k_b 1.503e8 N/m, c_b 2.404e5 N s/m;
-  // 1.54 dB rms, 4.79 dB worst, 0.276 rad rms phase error (see two_layer_fit.cpp).
+  /// Default: the least-squares fit of this model to an infinite UIC60 rail on a
+  /// continuous two-layer support with medium pads (rail_beam.hpp), 20-2000 Hz.
+  /// Stored constants (not refitted per call): m_r 37.73 kg, k_p 5.938e8 N/m,
+  /// c_p 8.709e4 N s/m, m_s 360.1 kg, k_b 1.503e8 N/m, c_b 2.404e5 N s/m;
+  /// 1.54 dB rms, 4.79 dB worst, 0.276 rad rms phase error (see two_layer_fit.cpp).
   static TwoLayerTrack uic60_medium();
   // Least squares on log magnitude and phase of `receptance` (m/N) at f_hz (Hz):
   // residuals ln|H_fit/H| and arg(H_fit/H) (wrapped, rad), equal weights, over the six
