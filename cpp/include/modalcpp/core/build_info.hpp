@@ -5,6 +5,7 @@
 
 namespace modalcpp {
 
+/// What the library was built with (versions, LAPACK, CHOLMOD, MUMPS, the default factorisations).
 struct BuildInfo {
   std::string version;           // modalcpp's own (MODALCPP_VERSION)
   std::string sundials_version;  // SUNDIALS whose CVODE is linked, e.g. "6.4.1" or "7.1.1"
@@ -41,6 +42,7 @@ struct BuildInfo {
   std::string sturm_factorization;
 };
 
+/// This build's BuildInfo.
 BuildInfo build_info();
 
 }  // namespace modalcpp

@@ -17,9 +17,12 @@ class InvalidArgument : public std::invalid_argument {
 /// the flag, the time reached and what to change.
 class SolverError : public std::runtime_error {
  public:
+  /// A failure with the solver's flag and the time reached (s).
   SolverError(const std::string& message, std::string flag = {}, double time = 0.0)
       : std::runtime_error(message), flag_(std::move(flag)), time_(time) {}
+  /// The solver's flag (e.g. a CVODE flag name, "RK4_DIVERGED").
   const std::string& flag() const noexcept { return flag_; }
+  /// The time reached (s).
   double time() const noexcept { return time_; }
 
  private:
@@ -31,6 +34,7 @@ class SolverError : public std::runtime_error {
 /// CvodeOptions::interrupt) returned true; flag "INTERRUPTED", time the time reached.
 class Interrupted : public SolverError {
  public:
+  /// A run stopped by its interrupt callback at time (s).
   Interrupted(const std::string& message, double time)
       : SolverError(message, "INTERRUPTED", time) {}
 };

@@ -10,15 +10,20 @@ namespace modalcpp::check {
 
 [[noreturn]] void fail(const std::string& name, const std::string& what);
 
+/// InvalidArgument naming name unless every entry of a is finite.
 void finite(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a);
+/// InvalidArgument naming name unless value is finite.
 void finite(const std::string& name, double value);
 void positive(const std::string& name, double value);      ///< > 0 and finite
 void non_negative(const std::string& name, double value);  ///< >= 0 and finite
+/// InvalidArgument naming name unless every entry of v is >= 0 and finite.
 void non_negative(const std::string& name, const Eigen::Ref<const Eigen::VectorXd>& v);
+/// InvalidArgument naming name unless a is square.
 void square(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a);
 /// Symmetric to a relative tolerance: max|A - A^T| <= rtol * max|A|.
 void symmetric(const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& a,
                double rtol = 1e-10);
+/// InvalidArgument naming name unless actual == expected (expected_what names the expected size).
 void size(const std::string& name, Eigen::Index actual, Eigen::Index expected,
           const std::string& expected_what);
 /// 1-D array of finite values, non-empty.

@@ -6,5 +6,6 @@
 #define MODALCPP_VERSION "0.2.0"
 
 namespace modalcpp {
+/// The library version, e.g. "0.2.0".
 inline constexpr const char* version() { return MODALCPP_VERSION; }
 }  // namespace modalcpp

@@ -17,6 +17,7 @@ enum class JointShape { parabolic, straight };
 // Opaque piecewise/analytic term; defined in cpp/src/excitation*.cpp.
 struct ExcitationTerm;
 
+/// The wheel-centre trajectory r(x) (m, positive down) over the rolling distance x (m), with its slope and breakpoints.
 class Excitation {
  public:
   /// A level rail: r = 0 everywhere, no breakpoints.
@@ -93,8 +94,11 @@ class Excitation {
 
   /// Evaluation. x in metres along the rail; r in metres; slope dimensionless (dr/dx).
   double r(double x) const;
+  /// dr/dx (dimensionless) at x (m); the value right of a breakpoint at a breakpoint.
   double slope(double x) const;
+  /// r (m) at each rolling distance of x (m).
   Eigen::VectorXd r(const Eigen::VectorXd& x) const;
+  /// dr/dx (dimensionless) at each rolling distance of x (m).
   Eigen::VectorXd slope(const Eigen::VectorXd& x) const;
 
   /// Fast evaluation for monotone sweeps (time stepping): `cursor` caches the piece
@@ -106,6 +110,7 @@ class Excitation {
   struct Cursor {
     std::vector<std::size_t> hint;
   };
+  /// A cursor for fast sequential evaluation along increasing x.
   Cursor make_cursor() const;
   /// Returns r(x) and writes dr/dx to `slope_out`. No allocation. Throws
   /// InvalidArgument ("cursor") if `cursor` was not made by make_cursor() of an
@@ -123,6 +128,7 @@ class Excitation {
   /// period [position - pi R, position + pi R)).
   std::vector<double> breakpoints() const;
 
+  /// Whether r = 0 everywhere (a level rail).
   bool is_level() const { return terms_.empty(); }
 
  private:

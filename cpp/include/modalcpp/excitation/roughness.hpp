@@ -7,6 +7,7 @@
 
 namespace modalcpp {
 
+/// A random rail surface: positions x (m) and heights z (m, positive up).
 struct RoughnessProfile {
   Eigen::VectorXd x;  // m, 0, dx, ..., length
   Eigen::VectorXd z;  // m, rail surface, positive up; periodic: z(length) = z(0)

@@ -98,6 +98,7 @@ struct Oscillator {
 
 /// The Jacobian's structure J = J0 + sum_k k_k b_k c_k^T (see the file comment).
 struct NewtonStructure {
+  /// How the Newton systems are structured.
   enum class Kind {
     /// No structure: CVODE factors the dense Jacobian (Run::jacobian).
     dense,
@@ -116,6 +117,7 @@ struct NewtonStructure {
   };
   Kind kind = Kind::dense;
   std::vector<Oscillator> oscillators;
+  /// One contact's coupling to the oscillators.
   struct Contact {
     Eigen::Index displacement_first = 0, velocity_first = 0;
     Eigen::VectorXd shapes;  ///< the fixed part of c_k (and -b_k), e.g. a wheel's shapes
@@ -137,6 +139,7 @@ struct NewtonStructure {
 class ContactSystem {
  public:
   class Run;
+  /// Virtual destructor.
   virtual ~ContactSystem() = default;
 
   /// Number of states.
@@ -167,6 +170,7 @@ class ContactSystem {
 /// The per-run evaluation state of a ContactSystem (see the file comment).
 class ContactSystem::Run {
  public:
+  /// Virtual destructor.
   virtual ~Run() = default;
   /// ds = f(t, s) (s, ds: state_size() doubles, not overlapping); when compressions is
   /// not null, each contact's Hertz compression (m) at (t, s) into it.

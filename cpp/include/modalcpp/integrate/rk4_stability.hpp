@@ -22,6 +22,7 @@ std::complex<double> rk4_stability_polynomial(std::complex<double> z);
 /// there. +infinity for a real lambda >= 0 (including lambda = 0, a rigid mode).
 double rk4_stable_step(std::complex<double> lambda);
 
+/// The RK4 stability limit of a linearised model: dt (s) and the mode that sets it (1/s, Hz).
 struct Rk4StabilityLimit {
   double dt = 0.0;                    // s, the largest stable step (+inf: none)
   std::complex<double> eigenvalue;    // 1/s, the eigenvalue that sets it

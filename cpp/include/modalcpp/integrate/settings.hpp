@@ -38,6 +38,7 @@ struct InterruptOptions {
 // ... s: ...").
 inline constexpr double kDivergenceLoadFactor = 1000.0;
 
+/// RK4 settings: step dt (s), output grid (s), breakpoint splitting, the stability check.
 struct Rk4Settings : InterruptOptions {
   // s, fixed step (0 < dt <= t_end, at most 1e11 steps). Step n ends at (n + 1) dt; the
   // last step is shortened (or lengthened by at most 1e-9 dt) to land on t_end exactly.
@@ -77,11 +78,13 @@ struct Rk4Settings : InterruptOptions {
 // SolverStats::cvode_rtol records the rtol CVODE got.
 inline constexpr double kBdfDefaultToleranceFactor = 0.25;
 inline constexpr double kBdfToleranceFloor = 1e-9;
+/// The relative tolerance (dimensionless) CVODE runs with for a requested rtol.
 inline double default_cvode_rtol(double rtol, CvodeVariant variant) {
   if (variant != CvodeVariant::bdf) return rtol;
   return std::max(kBdfDefaultToleranceFactor * rtol, std::min(rtol, kBdfToleranceFloor));
 }
 
+/// CVODE settings: variant, rtol (dimensionless), atol (the states' units), limits, output grid (s).
 struct CvodeSettings : InterruptOptions {
   CvodeVariant variant = CvodeVariant::bdf;
   double rtol = 1e-8;                 // in [1e-14, 1)

@@ -4,6 +4,7 @@
 
 namespace modalcpp {
 
+/// Statistics of one integration (counts; times in s).
 struct SolverStats {
   std::string method;          // "rk4", "cvode-bdf", "cvode-adams"
   long steps = 0;              // accepted steps

@@ -14,6 +14,7 @@ namespace modalcpp {
 using ContactMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using ContactFlags = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// Output histories of a run on its time grid (s).
 struct Trajectory {
   Eigen::VectorXd time;                  ///< s, strictly increasing
   ContactMatrix contact_force;           ///< N

@@ -41,6 +41,7 @@
 
 namespace modalcpp {
 
+/// A finite Timoshenko rail on discrete supports (pad N/m, sleeper kg, ballast N/m, spacing m).
 class DiscreteSupportTrack {
  public:
   /// rail, support: UIC60 on medium pads by default (RailProperties::uic60,
@@ -65,15 +66,20 @@ class DiscreteSupportTrack {
   static int elements_per_bay_for(BandLimit band,
                                   const RailProperties& rail = RailProperties::uic60(),
                                   double spacing = 0.6);
+  /// Elements per bay for a band up to max_frequency_hz (Hz): 32 per shear wavelength, at least 12.
   static int elements_per_bay_for(double max_frequency_hz,
                                   const RailProperties& rail = RailProperties::uic60(),
                                   double spacing = 0.6) {
     return elements_per_bay_for(BandLimit::max_frequency_hz(max_frequency_hz), rail, spacing);
   }
 
+  /// The rail.
   const RailProperties& rail() const { return rail_; }
+  /// The supports.
   const SupportProperties& support() const { return support_; }
+  /// Number of sleeper bays.
   int bays() const { return bays_; }
+  /// Rail elements per bay.
   int elements_per_bay() const { return epb_; }
   double spacing() const { return support_.sleeper_spacing; }  ///< m
   double length() const;                                       ///< m, bays * d
@@ -89,9 +95,13 @@ class DiscreteSupportTrack {
 
   /// Sparse matrices (full symmetric storage): M (kg), K = K_rail + K_pad + K_ballast (N/m).
   const SparseMatrix& mass() const { return mass_; }
+  /// The stiffness matrix (N/m): rail plus pads plus ballast.
   SparseMatrix stiffness() const;
+  /// The rail's part of the stiffness (N/m).
   const SparseMatrix& rail_stiffness() const { return k_rail_; }
+  /// The pads' part of the stiffness (N/m).
   const SparseMatrix& pad_stiffness() const { return k_pad_; }
+  /// The ballast's part of the stiffness (N/m).
   const SparseMatrix& ballast_stiffness() const { return k_ballast_; }
 
   /// Consistent nodal load vector (n) of a unit downward point force at rail position x
@@ -118,14 +128,17 @@ class DiscreteSupportTrack {
   /// band's modes only.
   ModalTrack modal_track(BandLimit band, double excitation_origin,
                          bool include_residual = true) const;
+  /// modal_track with the default excitation origin (m).
   ModalTrack modal_track(BandLimit band) const {
     return modal_track(band, default_excitation_origin());
   }
+  /// modal_track with the band in Hz.
   ModalTrack modal_track(double max_frequency_hz, double excitation_origin,
                          bool include_residual = true) const {
     return modal_track(BandLimit::max_frequency_hz(max_frequency_hz), excitation_origin,
                        include_residual);
   }
+  /// modal_track up to max_frequency_hz (Hz) with the default excitation origin.
   ModalTrack modal_track(double max_frequency_hz) const {
     return modal_track(BandLimit::max_frequency_hz(max_frequency_hz));
   }
@@ -136,6 +149,7 @@ class DiscreteSupportTrack {
   /// The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at rail position x.
   double static_flexibility(double x) const;
 
+  /// A one-line description.
   std::string describe() const;
 
  private:

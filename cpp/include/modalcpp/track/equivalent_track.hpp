@@ -20,10 +20,15 @@ namespace modalcpp {
 /// displacement (m), B carries the compliance.
 class EquivalentTrack : public Track {
  public:
+  /// The rational form sum a_k x^(k) = sum b_k f^(k) (a in N/m s^k, b in s^k).
   EquivalentTrack(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+  /// Its balanced state-space realisation.
   TrackStateSpace state_space() const override;
+  /// A one-line description.
   std::string describe() const override;
+  /// Displacement coefficients a_0..a_n (N/m s^k).
   const Eigen::VectorXd& a() const { return a_; }
+  /// Force coefficients b_0..b_m (s^k).
   const Eigen::VectorXd& b() const { return b_; }
 
  private:

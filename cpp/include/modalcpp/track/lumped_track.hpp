@@ -13,8 +13,11 @@ namespace modalcpp {
 /// the members are public).
 class LumpedTrack : public Track {
  public:
+  /// One mass (kg) on a spring (N/m) and a damper (N s/m) to ground.
   LumpedTrack(double mass, double stiffness, double damping);
+  /// Its state-space realisation.
   TrackStateSpace state_space() const override;
+  /// A one-line description.
   std::string describe() const override;
   double mass, stiffness, damping;  // kg, N/m, N s/m
 };

@@ -18,6 +18,7 @@
 
 namespace modalcpp {
 
+/// A track by its modes (rad/s, mass-normalised rail shapes) with a moving contact point (m).
 class ModalTrack : public Track {
  public:
   /// omega (m, rad/s, > 0), damping (m, ratios >= 0), rail_shapes ((2 nodes) x m: rows
@@ -41,14 +42,22 @@ class ModalTrack : public Track {
              double element_length, double shear_parameter, double excitation_origin,
              double end_margin = 0.0, Eigen::MatrixXd residual_band = {});
 
+  /// The number of modes.
   Eigen::Index mode_count() const { return omega_.size(); }
+  /// Natural angular frequencies (rad/s).
   const Eigen::VectorXd& omega() const { return omega_; }
+  /// Modal damping ratios (dimensionless).
   const Eigen::VectorXd& damping() const { return zeta_; }
+  /// Mass-normalised shapes at the rail nodes (m/sqrt(kg), rad/sqrt(kg)).
   const Eigen::MatrixXd& rail_shapes() const { return shapes_; }
+  /// Rail element length (m).
   double element_length() const { return le_; }
+  /// Phi of the elements (dimensionless; 0: Euler-Bernoulli).
   double shear_parameter() const { return shear_; }
   double length() const;  ///< m, (nodes - 1) * element_length
+  /// Rail position (m) of the excitation's x = 0.
   double excitation_origin() const { return origin_; }
+  /// How close to a rail end the contact point may come (m).
   double end_margin() const { return margin_; }
   /// InvalidArgument (naming `name`) unless [x0, x1] lies inside
   /// [end_margin(), length() - end_margin()]; the message says how far it may go.
@@ -58,6 +67,7 @@ class ModalTrack : public Track {
   /// Mode shapes and their slopes d phi / dx at rail position x in [0, length()]:
   /// phi, dphi_dx point to mode_count() doubles each (dphi_dx may be null). No allocation.
   void shapes_at(double x, double* phi, double* dphi_dx) const;
+  /// The mode shapes (m/sqrt(kg)) at rail position x (m).
   Eigen::VectorXd shapes_at(double x) const;
   /// The fast kernels of the moving contact (no allocation):
   ///   rail displacement sum_k phi_k(x) q_k (and, when rate != null, its time derivative
@@ -65,6 +75,7 @@ class ModalTrack : public Track {
   ///   force distribution dqd_k += f phi_k(x).
   double displacement_at(double x, const double* q, const double* qd = nullptr,
                          double speed = 0.0, double* rate = nullptr) const;
+  /// Add a force f (N) at x (m) to the modal forces dqd.
   void add_force_at(double x, double f, double* dqd) const;
   /// Rail positions (nodes) in the open interval (x0, x1) where the interpolation passes
   /// from one element to the next (the shapes' slopes may jump there): breakpoints for
@@ -78,7 +89,9 @@ class ModalTrack : public Track {
   /// The residual flexibility (m/N) of the contact point at rail position x (0 without a
   /// residual band), and its slope d/dx (m/N/m) if slope != null. No allocation.
   bool has_residual_flexibility() const { return residual_.size() != 0; }
+  /// Residual static flexibility of the modes above the band per element (m/N).
   const Eigen::MatrixXd& residual_band() const { return residual_; }
+  /// The residual static flexibility (m/N) of the contact point at x (m), and its slope.
   double residual_at(double x, double* slope = nullptr) const;
 
   /// Time-invariant views at a fixed rail position x (a stationary load):
@@ -98,7 +111,9 @@ class ModalTrack : public Track {
 
   /// Track interface, at the excitation origin.
   TrackStateSpace state_space() const override { return state_space_at(origin_); }
+  /// A one-line description.
   std::string describe() const override;
+  /// This track as a ModalTrack.
   const ModalTrack* as_modal() const override { return this; }
 
  private:

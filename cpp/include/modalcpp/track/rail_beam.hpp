@@ -7,6 +7,7 @@ namespace modalcpp {
 
 enum class BeamTheory { euler_bernoulli, timoshenko };
 
+/// A rail's section and material: E, G (Pa), density (kg/m^3), area (m^2), I (m^4), kappa, loss factor.
 struct RailProperties {
   double youngs_modulus;     // Pa
   double shear_modulus;      // Pa
@@ -19,6 +20,7 @@ struct RailProperties {
   /// 0.4, 0.01 (values of the kind used in D.J. Thompson, Railway Noise and Vibration,
   /// Elsevier 2009, ch. 3).
   static RailProperties uic60();
+  /// Mass per length (kg/m).
   double mass_per_length() const { return density * area; }
   /// InvalidArgument ("rail.<member>: ...") unless all are > 0 (loss_factor >= 0), finite.
   void validate() const;

@@ -8,10 +8,12 @@
 
 namespace modalcpp {
 
+/// A track's state-space realisation x' = A x + B f, rail displacement C x (m) under the force f (N).
 struct TrackStateSpace {
   Eigen::MatrixXd A;
   Eigen::VectorXd B;
   Eigen::RowVectorXd C;
+  /// The number of states.
   Eigen::Index size() const { return A.rows(); }
   /// Complex point receptance C (i w I - A)^-1 B (m/N) at frequencies f_hz (Hz, >= 0), by
   /// a complex LU per frequency; convention e^{+i w t} (a spring k gives 1/k).
@@ -20,10 +22,14 @@ struct TrackStateSpace {
 
 class ModalTrack;
 
+/// The base of the track models: a linear system seen from the contact point (m/N).
 class Track {
  public:
+  /// Virtual destructor.
   virtual ~Track() = default;
+  /// The state-space realisation seen from the contact point.
   virtual TrackStateSpace state_space() const = 0;
+  /// A one-line description.
   virtual std::string describe() const = 0;
   /// Non-null for a track whose contact point moves across its mode shapes (ModalTrack);
   /// ImpactModel then moves the contact point with the wheel instead of using the

@@ -14,6 +14,7 @@
 
 namespace modalcpp {
 
+/// A Timoshenko beam section: E, G (Pa), density (kg/m^3), area (m^2), I (m^4), kappa.
 struct TimoshenkoSection {
   double youngs_modulus;     // E, Pa
   double shear_modulus;      // G, Pa
@@ -65,6 +66,7 @@ inline void timoshenko_displacement_shapes(double xi, double length, double phi,
 ///   N_t1 = 6 (xi^2 - xi) / ((1 + Phi) L),  N_t2 = (3 xi^2 - (4 + Phi) xi + 1 + Phi) / (1 + Phi)
 ///   N_t3 = -N_t1,                          N_t4 = (3 xi^2 - (2 - Phi) xi) / (1 + Phi).
 Vector4d timoshenko_rotation_shapes(double xi, double length, double phi);
+/// Displacement shape functions N_w(xi) of a Timoshenko element (dimensionless and m).
 Vector4d timoshenko_displacement_shapes(double xi, double length, double phi);
 
 /// Natural frequency (rad/s) of the bending branch of a simply supported Timoshenko beam

@@ -19,9 +19,12 @@ namespace modalcpp {
 ///        m_r (c_p + c_b) + m_s c_p, m_r m_s],  b = [k_p + k_b, c_p + c_b, m_s].
 class TwoLayerTrack : public Track {
  public:
+  /// Rail mass (kg) on a pad (N/m, N s/m) over a sleeper mass (kg) on ballast (N/m, N s/m).
   TwoLayerTrack(double rail_mass, double pad_stiffness, double pad_damping,
                 double sleeper_mass, double ballast_stiffness, double ballast_damping);
+  /// Its state-space realisation.
   TrackStateSpace state_space() const override;
+  /// A one-line description.
   std::string describe() const override;
   /// The same model as the rational form (coefficients expanded from the two-mass
   /// equations of motion, two_layer_track.cpp).
@@ -42,7 +45,9 @@ class TwoLayerTrack : public Track {
   // splits x three damping ratios) and the best result is kept. At least 6 frequencies,
   // all > 0; receptance finite and non-zero; a guess must have all six values > 0.
   struct FitResult;
+  /// Least-squares fit to a receptance (m/N) at f_hz (Hz) on log magnitude and phase.
   static FitResult fit(const Eigen::VectorXd& f_hz, const Eigen::VectorXcd& receptance);
+  /// The fit from an initial guess.
   static FitResult fit(const Eigen::VectorXd& f_hz, const Eigen::VectorXcd& receptance,
                        const TwoLayerTrack& initial_guess);
 
@@ -50,6 +55,7 @@ class TwoLayerTrack : public Track {
   double sleeper_mass, ballast_stiffness, ballast_damping;   // kg, N/m, N s/m
 };
 
+/// A fit: the track and its errors (dB, rad).
 struct TwoLayerTrack::FitResult {
   TwoLayerTrack track;
   double rms_error_db;    // rms of 20 log10(|fit| / |target|) over the band
