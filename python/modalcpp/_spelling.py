@@ -59,7 +59,31 @@ def required(name: str, value):
 
 def band_limit(max_frequency_hz, max_omega, default_hz: float = 5000.0) -> _core.BandLimit:
     """The band's upper limit from the two spellings (at most one; neither: ``default_hz``
-    Hz), as the compiled BandLimit (it checks the value and names the spelling)."""
+    Hz), as the compiled BandLimit (it checks the value and names the spelling).
+
+    Parameters
+    ----------
+    max_frequency_hz : float or None
+        The band's top (Hz).
+    max_omega : float or None
+        The band's top (rad/s).
+    default_hz : float
+        The top (Hz) when neither is given.
+
+    Returns
+    -------
+    BandLimit
+
+    Raises
+    ------
+    TypeError
+        If both are given.
+
+    Examples
+    --------
+    >>> band_limit(None, None).frequency_hz
+    5000.0
+    """
     name, value = one_of("max_omega", max_omega, "max_frequency_hz", max_frequency_hz,
                          default_hz)
     value = as_scalar(value, name)
