@@ -470,7 +470,7 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
     Returns
     -------
     ndarray
-        |H|^2 (dB), one per wavelength.
+        ``|H|^2`` (dB), one per wavelength.
     """
     lam = np.atleast_1d(as_float_array(wavelengths, "wavelengths", (0, 1)))
     patch = hertz_patch(wheel_radius, rail_radius, load, youngs_modulus=youngs_modulus,

@@ -117,7 +117,7 @@ class ImpactResult:
                          "rhs_evaluations, jacobian_evaluations, root_events, "
                          "breakpoint_stops, wall_time in s, ...); :meth:`stats_dict` as a dict.")
     error_estimate = property(lambda self: self._impl.error_estimate,
-                              doc="The estimated max over the output grid of |F - F_true| / "
+                              doc="The estimated max over the output grid of ``|F - F_true|`` / "
                                   "peak force (dimensionless) of a run made with "
                                   "``simulate(..., accuracy=...)``; None otherwise.")
 
@@ -153,7 +153,7 @@ class ImpactResult:
     def low_pass_force(self, cutoff_hz: float = 100.0) -> np.ndarray:
         """The contact force low-passed without phase shift.
 
-        A 2nd-order Butterworth run forward and backward (gain |H|^2, -6 dB at the
+        A 2nd-order Butterworth run forward and backward (gain ``|H|^2``, -6 dB at the
         cut-off), with ``scipy.signal.filtfilt``'s default edges (odd extension of 9
         samples, steady initial state).
 
