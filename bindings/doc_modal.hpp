@@ -215,7 +215,7 @@ inline constexpr const char* SparseSolveReport_factorization = R"doc(What factor
 
 inline constexpr const char* SparseSolveReport_max_residual = R"doc(The largest relative residual (dimensionless).)doc";
 
-inline constexpr const char* SparseSolveReport_max_orthogonality_error = R"doc(max |P^T M P - I| (dimensionless).)doc";
+inline constexpr const char* SparseSolveReport_max_orthogonality_error = R"doc(``max |P^T M P - I|`` (dimensionless).)doc";
 
 inline constexpr const char* SparseSolveReport_log = R"doc(One line per attempt: what was done and why.)doc";
 

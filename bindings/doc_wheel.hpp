@@ -144,7 +144,7 @@ float
 
 inline constexpr const char* FeStaticSolution_displacement = R"doc(The static displacement (m), one per DOF.)doc";
 
-inline constexpr const char* FeStaticSolution_residual = R"doc(The relative residual ||K x - F|| / ||F|| (dimensionless).)doc";
+inline constexpr const char* FeStaticSolution_residual = R"doc(The relative residual ``||K x - F|| / ||F||`` (dimensionless).)doc";
 
 inline constexpr const char* FeStaticSolution_balance = R"doc(The rigid-mode imbalance of F, relative (dimensionless).)doc";
 
