@@ -103,7 +103,7 @@ inline constexpr const char* band_mean_squares = R"doc(Mean squares of a signal 
 Parameters
 ----------
 x : ndarray
-    Samples (any unit).
+    Samples (the signal's unit, e.g. N or m).
 fs_hz : float
     Sampling rate (Hz).
 bands : Bands
@@ -119,7 +119,7 @@ inline constexpr const char* line_spectrum = R"doc(The one-sided mean-square lin
 Parameters
 ----------
 x : ndarray
-    Samples (any unit).
+    Samples (the signal's unit, e.g. N or m).
 fs_hz : float
     Sampling rate (Hz).
 
