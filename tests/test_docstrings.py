@@ -418,7 +418,7 @@ PY_MODULES = [mc] + [importlib.import_module(f"modalcpp.{m.name}") for m in pkgu
 def test_docstring_examples_run(module):
     finder = doctest.DocTestFinder(exclude_empty=True)
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
-    tests = [t for t in finder.find(module, globs={"mc": mc, "np": np}) if t.examples]
+    tests = [t for t in finder.find(module, globs={**vars(module), "mc": mc, "np": np}) if t.examples]
     for t in tests:
         runner.run(t)
     result = runner.summarize(verbose=False)
