@@ -394,7 +394,7 @@ def _make_stubs():
 
 
 def test_the_stub_is_up_to_date():
-    pytest.importorskip("pybind11_stubgen", reason="pybind11-stubgen is in the test extra")
+    import pybind11_stubgen  # noqa: F401  (the test extra has it; missing, this test fails)
     fresh = _make_stubs().generate()
     committed = (ROOT / "python" / "modalcpp" / "_core.pyi").read_text()
     assert fresh == committed, "python/modalcpp/_core.pyi is out of date: run scripts/make_stubs.py"
