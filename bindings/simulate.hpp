@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "bindings.hpp"
+#include "doc_impact.hpp"
 
 namespace modalcpp_bindings {
 
@@ -41,7 +42,7 @@ void add_simulate(Class& cls) {
          },
          pybind11::arg("t_end"), "dt"_a = 1e-6, "output_dt"_a = py::none(), "split_at_breakpoints"_a = true,
          "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-         "check_stability"_a = true)
+         "check_stability"_a = true, doc_impact::any_simulate_rk4)
       .def(
           "simulate_cvode",
           [](const Model& model, double t_end, const std::string& variant, double rtol,
@@ -65,7 +66,7 @@ void add_simulate(Class& cls) {
           pybind11::arg("t_end"), "variant"_a = "bdf", "rtol"_a = 1e-8, "atol"_a = py::none(),
           "max_num_steps"_a = 100000, "output_dt"_a = py::none(), "max_order"_a = 0,
           "initial_condition"_a = "paper_transform", "initial_state"_a = py::none(),
-          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp");
+          "linear_solver"_a = "structured", "vector_ops"_a = "modalcpp", doc_impact::any_simulate_cvode);
 }
 
 }  // namespace modalcpp_bindings

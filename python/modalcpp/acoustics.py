@@ -67,20 +67,67 @@ def third_octave_bands(f_min_hz: float = 50.0, f_max_hz: float = 10000.0) -> Ban
     """One-third-octave bands of IEC 61260-1:2014 (base 10) whose nominal labels lie in
     ``[f_min_hz, f_max_hz]`` (Hz). ``.centre_hz`` are the exact mid-band frequencies ``1000 *
     10**(n/10)`` Hz, ``.lower_hz``/``.upper_hz`` the edges ``centre * 10**(-+1/20)``,
-    ``.nominal_hz`` the labels (1250 for 1258.9 Hz), ``.index`` n."""
+    ``.nominal_hz`` the labels (1250 for 1258.9 Hz), ``.index`` n.
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    Bands
+
+    Examples
+    --------
+    >>> b = mc.acoustics.third_octave_bands(800.0, 1250.0)
+    >>> b.nominal_hz.tolist(), round(float(b.centre_hz[1]), 3)
+    ([800.0, 1000.0, 1250.0], 1000.0)
+    """
     return _core.third_octave_bands(as_scalar(f_min_hz, "f_min_hz"), as_scalar(f_max_hz, "f_max_hz"))
 
 
 def octave_bands(f_min_hz: float = 31.5, f_max_hz: float = 16000.0) -> Bands:
     """Octave bands of IEC 61260-1:2014 (base 10; edges ``centre * 10**(-+3/20)``) whose
-    nominal labels lie in ``[f_min_hz, f_max_hz]`` (Hz)."""
+    nominal labels lie in ``[f_min_hz, f_max_hz]`` (Hz).
+
+    Parameters
+    ----------
+    f_min_hz, f_max_hz : float
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    Bands
+
+    Examples
+    --------
+    >>> mc.acoustics.octave_bands(250.0, 2000.0).nominal_hz.tolist()
+    [250.0, 500.0, 1000.0, 2000.0]
+    """
     return _core.octave_bands(as_scalar(f_min_hz, "f_min_hz"), as_scalar(f_max_hz, "f_max_hz"))
 
 
 def a_weighting(f_hz) -> np.ndarray:
     """The A-weighting (dB) of IEC 61672-1:2013 at ``f_hz`` (Hz, > 0), by its closed form
     (pole frequencies 20.598997, 107.65265, 737.86223 and 12194.217 Hz, +2.000 dB so that
-    A(1 kHz) = 0)."""
+    A(1 kHz) = 0).
+
+    Parameters
+    ----------
+    f_hz : float or array_like
+        Frequencies (Hz), > 0.
+
+    Returns
+    -------
+    ndarray
+        Weighting (dB).
+
+    Examples
+    --------
+    >>> mc.acoustics.a_weighting([100.0, 1000.0]).round(1).tolist()
+    [-19.1, 0.0]
+    """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     return _core.a_weighting_db(f)
 
@@ -88,7 +135,19 @@ def a_weighting(f_hz) -> np.ndarray:
 @dataclass(frozen=True)
 class BandLevels:
     """Band levels: ``bands`` (:class:`Bands`, Hz), ``mean_square`` (unit^2 per band) and
-    ``level_db`` (dB re ``reference``)."""
+    ``level_db`` (dB re ``reference``).
+
+    Parameters
+    ----------
+    bands : Bands
+        The bands (Hz).
+    mean_square : ndarray
+        Mean square per band (the signal's unit squared).
+    level_db : ndarray
+        Levels (dB re ``reference``).
+    reference : float
+        The reference (the signal's unit).
+    """
 
     bands: Bands
     mean_square: np.ndarray
@@ -143,6 +202,36 @@ def band_levels(x, fs_hz: float, reference: float = 1.0, bands="third_octave", *
     ``f_max_hz``, Hz; by default every band inside ``[fs_hz / N, fs_hz / 2]``) or a :class:`Bands`.
     A band beyond Nyquist or below the record's resolution ``fs_hz / N`` is refused
     (``ValueError`` naming ``bands``).
+
+    Parameters
+    ----------
+    x : (N,) array_like
+        Samples (any unit), N >= 2.
+    fs_hz : float
+        Sampling rate (Hz).
+    reference : float
+        Level reference (the unit of ``x``).
+    bands : {"third_octave", "octave"} or Bands
+        The bands.
+    f_min_hz, f_max_hz : float, optional
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    BandLevels
+
+    Raises
+    ------
+    ValueError
+        Too few samples, a non-positive ``fs_hz``, or a band that does not fit.
+
+    Examples
+    --------
+    >>> fs = 8000.0
+    >>> t = np.arange(8000) / fs
+    >>> lv = mc.acoustics.band_levels(np.sin(2 * np.pi * 1000.0 * t), fs)
+    >>> round(float(lv.level_db[lv.nominal_hz == 1000.0][0]), 2)  # 20 log10(1 / sqrt 2)
+    -3.01
     """
     sig = as_float_array(x, "x", 1)
     fs = as_scalar(fs_hz, "fs_hz")
@@ -160,7 +249,31 @@ def spectrum_band_levels(f_hz, mean_square, reference: float = 1.0, bands="third
                          f_min_hz: float = 50.0, f_max_hz: float = 10000.0) -> BandLevels:
     """Band levels of a line spectrum: ``mean_square`` per line (unit^2) at ``f_hz`` (Hz)
     summed over each band's ``[lower, upper)`` (IEC 61260-1 bands between ``f_min_hz`` and
-    ``f_max_hz``, or a :class:`Bands`), in dB re ``reference``."""
+    ``f_max_hz``, or a :class:`Bands`), in dB re ``reference``.
+
+    Parameters
+    ----------
+    f_hz : (nf,) array_like
+        Line frequencies (Hz).
+    mean_square : (nf,) array_like
+        Mean square per line (the unit squared).
+    reference : float
+        Level reference (the unit).
+    bands : {"third_octave", "octave"} or Bands
+        The bands.
+    f_min_hz, f_max_hz : float
+        The range of nominal labels (Hz).
+
+    Returns
+    -------
+    BandLevels
+
+    Examples
+    --------
+    >>> lv = mc.acoustics.spectrum_band_levels([1000.0], [1.0], f_min_hz=1000.0, f_max_hz=1000.0)
+    >>> lv.level_db.tolist()
+    [0.0]
+    """
     f = as_float_array(f_hz, "f_hz", 1)
     p = as_float_array(mean_square, "mean_square", 1)
     b = bands if isinstance(bands, _core.Bands) else _bands(bands, 0, 0, f_min_hz, f_max_hz)
@@ -181,6 +294,20 @@ def roughness_levels(x, z, wavelengths=None) -> RoughnessSpectrum:
     :func:`modalcpp.roughness_profile` returns the levels it was made with. Bands: every
     IEC 61260-1 wavenumber band inside ``[1 / L, 1 / (2 dx)]``, or those of the centre
     ``wavelengths`` (m) with ``roughness_profile``'s edges.
+
+    Parameters
+    ----------
+    x : (N,) array_like
+        Uniform positions (m).
+    z : (N,) array_like
+        Heights (m).
+    wavelengths : array_like, optional
+        Band centre wavelengths (m); default every band the record resolves.
+
+    Returns
+    -------
+    RoughnessSpectrum
+        Wavelengths (m) and levels (dB re 1 um).
     """
     xs = as_float_array(x, "x", 1)
     zs = as_float_array(z, "z", 1)
@@ -192,7 +319,17 @@ def roughness_levels(x, z, wavelengths=None) -> RoughnessSpectrum:
 @dataclass(frozen=True)
 class WavelengthSpectrum:
     """A tabulated spectrum: ``wavelength`` (m, nominal labels, longest first),
-    ``level_db`` and its ``source``. Unpacks as ``wavelength, level_db``."""
+    ``level_db`` and its ``source``. Unpacks as ``wavelength, level_db``.
+
+    Parameters
+    ----------
+    wavelength : ndarray
+        Nominal band wavelengths (m), longest first.
+    level_db : ndarray
+        Levels (dB re 1 um for a roughness, dB for a filter).
+    source : str
+        The published source of the table.
+    """
 
     wavelength: np.ndarray
     level_db: np.ndarray
@@ -230,7 +367,20 @@ def cnossos_wheel_roughness(brake: Literal["cast_iron", "composite", "disc"] = "
 def cnossos_contact_filter(wheel_diameter: float = 0.92, load: float = 50e3) -> WavelengthSpectrum:
     """CNOSSOS-EU contact filter A3 (Table G-2 as amended by (EU) 2021/1226) for a
     tabulated wheel diameter (m) and wheel load (N): (0.36, 50e3), (0.68, 50e3),
-    (0.92, 25e3), (0.92, 50e3), (0.92, 100e3). Gains in dB, 2 m to 0.8 mm."""
+    (0.92, 25e3), (0.92, 50e3), (0.92, 100e3). Gains in dB, 2 m to 0.8 mm.
+
+    Parameters
+    ----------
+    wheel_diameter : float
+        Wheel diameter (m), one of the tabulated ones.
+    load : float
+        Wheel load (N), one of the tabulated ones.
+
+    Returns
+    -------
+    WavelengthSpectrum
+        Gains (dB) per wavelength (m).
+    """
     return _table(_core.cnossos_contact_filter(as_scalar(wheel_diameter, "wheel_diameter"),
                                                as_scalar(load, "load")))
 
@@ -253,7 +403,32 @@ def hertz_patch(wheel_radius: float = 0.46, rail_radius: float = 0.30, load: flo
     of validity (ValueError naming the argument): ``wheel_radius`` in [0.05, 2] m,
     ``rail_radius`` in [0.01, 100] m, ``load`` in [1, 1e6] N, ``youngs_modulus`` in
     [1e9, 1e12] Pa, ``poisson_ratio`` in [0, 0.5), ``wheel_transverse_radius`` >= 0.01 m
-    (or infinite)."""
+    (or infinite).
+
+    Parameters
+    ----------
+    wheel_radius : float
+        Wheel rolling radius (m).
+    rail_radius : float
+        Rail-head transverse radius (m).
+    load : float
+        Normal load (N).
+    youngs_modulus : float
+        Young's modulus of both bodies (Pa).
+    poisson_ratio : float
+        Poisson's ratio (dimensionless).
+    wheel_transverse_radius : float
+        Wheel transverse radius (m); infinite: a cylindrical tread.
+
+    Returns
+    -------
+    HertzPatch
+
+    Examples
+    --------
+    >>> round(mc.acoustics.hertz_patch().c_h / 1e10, 2)
+    9.41
+    """
     return _core.hertz_patch(as_scalar(wheel_radius, "wheel_radius"),
                              as_scalar(rail_radius, "rail_radius"), as_scalar(load, "load"),
                              as_scalar(youngs_modulus, "youngs_modulus"),
@@ -277,6 +452,30 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
     ``(sin(ka) / ka)^2``. ``bands=True`` (default) averages |H|^2 over each
     one-third-octave band of centre ``wavelengths`` (the edges of
     :func:`roughness_levels`), ``False`` gives narrowband values (with nulls).
+
+    Parameters
+    ----------
+    wavelengths : array_like
+        Wavelengths (m).
+    wheel_radius : float
+        Wheel rolling radius (m).
+    load : float
+        Normal load (N).
+    rail_radius : float
+        Rail-head transverse radius (m).
+    model : {"ford_thompson", "remington"}
+        The filter model.
+    bands : bool
+        Band-averaged (True) or narrowband values.
+    youngs_modulus : float
+        Young's modulus (Pa).
+    poisson_ratio : float
+        Poisson's ratio (dimensionless).
+
+    Returns
+    -------
+    ndarray
+        ``|H|^2`` (dB), one per wavelength.
     """
     lam = np.atleast_1d(as_float_array(wavelengths, "wavelengths", (0, 1)))
     patch = hertz_patch(wheel_radius, rail_radius, load, youngs_modulus=youngs_modulus,
@@ -291,7 +490,25 @@ def cylinder_radiation_efficiency(kr, n: int) -> np.ndarray:
     """Radiation efficiency of the n-th circumferential harmonic of a circular cylinder
     (2-D, exact: ``2 / (pi kr |H_n'(kr)|^2)``, Junger & Feit 1986): n = 0 monopole, 1
     dipole; tends to 1 for ``kr >> n``. ``kr`` in (0, 1e6] (beyond, the Bessel functions
-    lose their digits), ``n`` in [0, 60]; 0 where Y_n overflows (kr -> 0, the limit)."""
+    lose their digits), ``n`` in [0, 60]; 0 where Y_n overflows (kr -> 0, the limit).
+
+    Parameters
+    ----------
+    kr : array_like
+        Helmholtz number k r (dimensionless).
+    n : int
+        Circumferential order, >= 0.
+
+    Returns
+    -------
+    ndarray
+        Efficiency (dimensionless).
+
+    Examples
+    --------
+    >>> float(mc.acoustics.cylinder_radiation_efficiency([100.0], 0)[0]) > 0.99
+    True
+    """
     k = np.atleast_1d(as_float_array(kr, "kr", (0, 1)))
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
         raise TypeError(f"n: expected an integer, got {type(n).__name__}")
@@ -305,7 +522,24 @@ def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = 
     ``sigma_1(k P / 2 pi) / 2`` (-> 1/2 at high frequency). Free field: see
     ``docs/acoustics.md`` for its limits. Ranges: ``f_hz`` in (0, 1e6] Hz, ``perimeter``
     in [1e-3, 10] m, ``air_density`` in [0.1, 10] kg/m^3, ``speed_of_sound`` in
-    [100, 2000] m/s."""
+    [100, 2000] m/s.
+
+    Parameters
+    ----------
+    f_hz : array_like
+        Frequencies (Hz).
+    perimeter : float
+        Rail perimeter (m).
+    air_density : float
+        Air density (kg/m^3).
+    speed_of_sound : float
+        Speed of sound (m/s).
+
+    Returns
+    -------
+    ndarray
+        Ratio (dimensionless).
+    """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     return _air_named(_core.rail_radiation_ratio, f, as_scalar(perimeter, "perimeter"),
                       as_scalar(air_density, "air_density"),
@@ -315,13 +549,43 @@ def rail_radiation_ratio(f_hz, perimeter: float = 0.68, *, air_density: float = 
 # ---------------------------------------------------------------- track decay rates
 def en15461_positions(spacing: float = 0.6) -> np.ndarray:
     """The 29 excitation positions of EN 15461:2008+A1:2010 (6.7, Figure 2), m from the
-    response point: 0, 1/4, ..., 66 sleeper spacings (``spacing`` in m)."""
+    response point: 0, 1/4, ..., 66 sleeper spacings (``spacing`` in m).
+
+    Parameters
+    ----------
+    spacing : float
+        Sleeper spacing (m).
+
+    Returns
+    -------
+    ndarray, shape (29,)
+        Distances (m).
+
+    Examples
+    --------
+    >>> x = mc.acoustics.en15461_positions(0.6)
+    >>> x.size, float(x[-1])
+    (29, 39.6)
+    """
     return _core.en15461_positions(as_scalar(spacing, "spacing"))
 
 
 def en15461_decay_rate(distances, responses) -> np.ndarray:
     """EN 15461 Formula 1: ``4.343 / sum |Y(x_n) / Y(x_0)|^2 dx_n`` (dB/m) of
-    ``responses`` (frequencies x positions, complex) at ``distances`` (m, from 0)."""
+    ``responses`` (frequencies x positions, complex) at ``distances`` (m, from 0).
+
+    Parameters
+    ----------
+    distances : array_like
+        Distances (m), from 0.
+    responses : array_like, shape (nf, n)
+        Transfer responses (complex, any consistent unit).
+
+    Returns
+    -------
+    ndarray
+        Decay rates (dB/m), one per frequency.
+    """
     d = as_float_array(distances, "distances", 1)
     r = np.asarray(responses, dtype=complex)
     if r.ndim == 1:
@@ -338,7 +602,26 @@ def transfer_receptance(track: DiscreteSupportTrack, f_hz, x, x_force: float, *,
     """Transfer receptances (m/N, frequencies x positions) of a
     :class:`DiscreteSupportTrack`: response at rail positions ``x`` (m) to a force at
     ``x_force`` (m), by the direct frequency-domain solution with hysteretic loss factors
-    (the track's own unless given) at ``f_hz`` (Hz >= 0)."""
+    (the track's own unless given) at ``f_hz`` (Hz >= 0).
+
+    Parameters
+    ----------
+    track : DiscreteSupportTrack
+        The track.
+    f_hz : array_like
+        Frequencies (Hz).
+    x : array_like
+        Response positions (m).
+    x_force : float
+        Force position (m).
+    rail_loss_factor, pad_loss_factor, ballast_loss_factor : float, optional
+        Hysteretic loss factors (dimensionless); the track's own unless given.
+
+    Returns
+    -------
+    ndarray of complex, shape (nf, nx)
+        Receptances (m/N).
+    """
     if not isinstance(track, _core.DiscreteSupportTrack):
         raise TypeError(f"track: expected a DiscreteSupportTrack, got {type(track).__name__}")
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
@@ -366,6 +649,28 @@ def decay_rate(track, f_hz, *, origin: float | None = None,
       field included, the rate that makes the rail power exact), ``False`` the
       propagating wave alone, ``-8.686 Re(lambda_0)`` (up to half the first at high
       frequency: the point response includes the near field).
+
+    Parameters
+    ----------
+    track : DiscreteSupportTrack or RailProperties
+        The track.
+    f_hz : array_like
+        Frequencies (Hz), > 0.
+    origin : float, optional
+        Excitation position (m), a mid-span.
+    support : SupportProperties, optional
+        The continuous support of a RailProperties track.
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory (RailProperties).
+    near_field : bool
+        Include the near-field wave (RailProperties).
+    rail_loss_factor, pad_loss_factor, ballast_loss_factor : float, optional
+        Hysteretic loss factors (dimensionless); the track's own unless given.
+
+    Returns
+    -------
+    ndarray
+        Decay rates (dB/m).
     """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     if isinstance(track, _core.DiscreteSupportTrack):
@@ -401,7 +706,25 @@ def linear_response(model, f_hz) -> LinearResponse:
     roughness (m): receptances ``.wheel``, ``.rail``, ``.contact`` (1 / k_H), ``.total``
     (m/N), the contact force ``.force = -1 / total`` (N/m), ``.wheel_velocity`` and
     ``.rail_velocity`` (1/s) and the wheel's ``.wheel_modes`` receptances (frequencies x
-    modes), at ``f_hz`` (Hz > 0)."""
+    modes), at ``f_hz`` (Hz > 0).
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model (one wheel).
+    f_hz : float or array_like
+        Frequencies (Hz), > 0.
+
+    Returns
+    -------
+    LinearResponse
+
+    Examples
+    --------
+    >>> lr = mc.acoustics.linear_response(mc.ImpactModel(), [100.0, 1000.0])
+    >>> lr.total.shape
+    (2,)
+    """
     f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
     return _core.linear_response(_cpp_model(model), f)
 
@@ -421,6 +744,29 @@ def equivalent_roughness(result, model, *, per_length: float | None = None,
     event's energy over L m of track (compare with :func:`cnossos_impact_roughness` at
     L = 100). A result that lost contact is refused (the linear model does not hold there)
     unless ``accept_loss_of_contact=True``.
+
+    Parameters
+    ----------
+    result : ImpactResult
+        The run (a uniform time grid).
+    model : ImpactModel
+        Its model.
+    per_length : float, optional
+        Spread the event's energy over this length of track (m).
+    start_time : float
+        Start of the analysed record (s).
+    accept_loss_of_contact : bool
+        Accept a run that lost contact.
+
+    Returns
+    -------
+    RoughnessSpectrum
+        Wavelengths (m) and levels (dB re 1 um).
+
+    Raises
+    ------
+    ValueError
+        A run that lost contact (unless accepted), or a non-positive ``per_length``.
     """
     pl = 0.0 if per_length is None else as_scalar(per_length, "per_length")
     if per_length is not None and not pl > 0:
@@ -485,6 +831,48 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
     argument): ``air_density`` in [0.1, 10] kg/m^3, ``speed_of_sound`` in [100, 2000] m/s,
     ``rail_perimeter`` and ``tyre_width`` in [1e-3, 10] m, ``wheel_radius`` in [0.05, 2] m,
     ``rail_radius`` as :func:`hertz_patch`.
+
+    Parameters
+    ----------
+    model : ImpactModel
+        The model (one wheel).
+    wavelengths : array_like
+        Band centre wavelengths (m).
+    levels_db : array_like
+        Roughness levels (dB re 1 um).
+    f_min_hz, f_max_hz : float
+        The range of one-third-octave bands (Hz).
+    bands : Bands, optional
+        The bands instead.
+    contact_filter : {"ford_thompson", "remington"} or None
+        The contact filter.
+    rail_radius : float
+        Rail-head transverse radius (m) of the Hertz patch.
+    air_density : float
+        Air density (kg/m^3).
+    speed_of_sound : float
+        Speed of sound (m/s).
+    rail_perimeter : float
+        Radiating rail perimeter (m).
+    wheel_radius : float
+        Wheel radius (m).
+    tyre_width : float
+        Tyre width (m).
+    nodal_diameters : array_like, optional
+        Each wheel mode's nodal diameters.
+    rail : RailProperties, optional
+        The rail of the decay rate (default UIC60).
+    support : SupportProperties, optional
+        Its support (default medium pads).
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory of the decay rate.
+    decay_rate_db_per_m : array_like, optional
+        Decay rate per band (dB/m) instead.
+
+    Returns
+    -------
+    SoundPower
+        Sound power (W per band, dB re 1e-12 W, dB(A)).
     """
     lam = as_float_array(wavelengths, "wavelengths", 1)
     lev = as_float_array(levels_db, "levels_db", 1)
@@ -517,7 +905,50 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float |
     :func:`equivalent_roughness` (mean over the record, or the event spread over
     ``per_length`` m). Bands: one-third octaves within the record's ``[1 / T, 1 / (2 dt)]``
     (and ``f_min_hz``..``f_max_hz`` Hz), or ``bands``. Refuses results that lost contact unless
-    ``accept_loss_of_contact=True``."""
+    ``accept_loss_of_contact=True``.
+
+    Parameters
+    ----------
+    result : ImpactResult
+        The run (a uniform time grid).
+    model : ImpactModel
+        Its model.
+    bands : Bands, optional
+        The bands.
+    f_min_hz, f_max_hz : float, optional
+        The range of one-third-octave bands (Hz).
+    per_length : float, optional
+        Spread the event's energy over this length of track (m).
+    start_time : float
+        Start of the analysed record (s).
+    accept_loss_of_contact : bool
+        Accept a run that lost contact.
+    air_density : float
+        Air density (kg/m^3).
+    speed_of_sound : float
+        Speed of sound (m/s).
+    rail_perimeter : float
+        Radiating rail perimeter (m).
+    wheel_radius : float
+        Wheel radius (m).
+    tyre_width : float
+        Tyre width (m).
+    nodal_diameters : array_like, optional
+        Each wheel mode's nodal diameters.
+    rail : RailProperties, optional
+        The rail of the decay rate (default UIC60).
+    support : SupportProperties, optional
+        Its support (default medium pads).
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory of the decay rate.
+    decay_rate_db_per_m : array_like, optional
+        Decay rate per band (dB/m) instead.
+
+    Returns
+    -------
+    SoundPower
+        Sound power (W per band, dB re 1e-12 W, dB(A)).
+    """
     r = _cpp_result(result)
     m = _cpp_model(model)
     t = np.asarray(r.time)

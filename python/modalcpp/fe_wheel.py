@@ -49,6 +49,27 @@ class FeWheel:
     ``static_flexibility`` (m/N, the full model's at the contact point),
     ``include_residual`` (bool); ``omega`` (rad/s), ``frequency_hz`` (Hz), ``shapes``,
     ``is_rigid``, ``residuals`` of the band (read-only views).
+
+    Parameters
+    ----------
+    M, K : scipy.sparse matrix or array_like, shape (n, n)
+        Mass (kg) and stiffness (N/m) matrices, free-free.
+    contact_dof : int or str
+        The contact point's vertical DOF (or its name in ``dofs``).
+    load_dofs : int, sequence of int or str, optional
+        Where the static load acts; default the contact point.
+    load_weights : array_like, optional
+        Shares of the load (dimensionless), summing to 1; default equal.
+    max_frequency_hz : float, optional
+        Top of the band (Hz); default 5000 Hz.
+    damping : float or array_like
+        Modal damping ratio(s) (dimensionless).
+    dofs : dict, optional
+        DOF names to indices.
+    include_residual : bool
+        Whether the modal wheel carries the residual flexibility.
+    max_omega : float, optional
+        Top of the band (rad/s); at most one of this and ``max_frequency_hz``.
     """
 
     @renamed(load_dof="load_dofs",
@@ -71,8 +92,10 @@ class FeWheel:
         return (_rebuild, (self._args, self._kwargs))
 
     dof = property(lambda self: self._impl.dof, doc="number of DOFs n")
-    contact_dof = property(lambda self: self._impl.contact_dof)
-    load_dofs = property(lambda self: list(self._impl.load_dofs))
+    contact_dof = property(lambda self: self._impl.contact_dof,
+                           doc="the index of the contact point's vertical DOF")
+    load_dofs = property(lambda self: list(self._impl.load_dofs),
+                         doc="the indices of the DOFs where the static load acts (a list)")
     # Read-only views of the C++ arrays, the same object on every access (no copy).
     load_weights = ArrayView("shares of W at the load DOFs (-), summing to 1")
     omega = ArrayView("rad/s, ascending")
@@ -80,7 +103,9 @@ class FeWheel:
     shapes = ArrayView("(n, m), P^T M P = I")
     is_rigid = ArrayView("(m,) bool")
     residuals = ArrayView("(m,) relative residual of each mode of the band (-)")
-    sturm_count = property(lambda self: self._impl.sturm_count)
+    sturm_count = property(lambda self: self._impl.sturm_count,
+                           doc="the number of eigenvalues below the band's top by the Sturm "
+                               "sequence (inertia) count")
     include_residual = property(lambda self: self._impl.include_residual,
                                 doc="whether the modal wheel carries the residual flexibility")
     residual_flexibility = property(
@@ -96,10 +121,12 @@ class FeWheel:
         lambda self: self._impl.static_flexibility,
         doc="the full FE model's static (inertia-relief) flexibility at the contact point "
             "(m/N)")
-    solve_log = property(lambda self: self._impl.solve_log)
+    solve_log = property(lambda self: self._impl.solve_log,
+                         doc="what the eigensolver did, one line per attempt (str)")
 
     @property
     def mode_count(self) -> int:
+        """The number of modes of the band, rigid modes included."""
         return int(self.omega.size)
 
     def modal_wheel(self) -> ModalWheel:
@@ -108,27 +135,87 @@ class FeWheel:
         return ModalWheel._wrap(self._impl.modal_wheel)
 
     def load_vector(self, load: float = 1e5) -> np.ndarray:
-        """F (N): +W shared at the load DOFs, -W (the contact force, up) at the contact."""
+        """F (N): +W shared at the load DOFs, -W (the contact force, up) at the contact.
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Nodal forces (N).
+        """
         return np.array(self._impl.load_vector(as_scalar(load, "load")))
 
     def solve_static(self, load: float = 1e5):
         """The static solution: ``displacement`` (m), ``residual`` ||K x - F|| / ||F||,
-        ``balance`` (rigid-mode imbalance of F, relative) and ``refinements``."""
+        ``balance`` (rigid-mode imbalance of F, relative) and ``refinements``.
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        FeStaticSolution
+        """
         return self._impl.solve_static(as_scalar(load, "load"))
 
     def static_deformation(self, load: float = 1e5) -> np.ndarray:
         """X_el (m): the elastic deformation under W (at the load and the contact),
-        relative to the rigid-body motion (M-orthogonal to the rigid modes)."""
+        relative to the rigid-body motion (M-orthogonal to the rigid modes).
+
+        Parameters
+        ----------
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Displacements (m).
+        """
         return np.array(self.solve_static(load).displacement)
 
     def static_state(self, x_w0: float, load: float = 1e5) -> np.ndarray:
-        """X_el plus the rigid translation that puts the contact DOF at ``x_w0`` (m)."""
+        """X_el plus the rigid translation that puts the contact DOF at ``x_w0`` (m).
+
+        Parameters
+        ----------
+        x_w0 : float
+            Contact-point displacement (m).
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray, shape (n,)
+            Displacements (m).
+        """
         return np.array(self._impl.static_state(as_scalar(x_w0, "x_w0"), as_scalar(load, "load")))
 
     def initial_modal(self, method: str = "modal_equilibrium", x_w0: float = 0.0,
                       load: float = 1e5) -> np.ndarray:
         """Wheel modal displacements of the static state by ``method`` (one of
-        ``METHODS``)."""
+        ``METHODS``).
+
+        Parameters
+        ----------
+        method : str
+            One of ``METHODS``: "modal_equilibrium", "mass", "least_squares", "rigid_only".
+        x_w0 : float
+            Contact-point displacement (m).
+        load : float
+            Static wheel load W (N).
+
+        Returns
+        -------
+        ndarray
+            Modal displacements (m sqrt(kg)).
+        """
         if not isinstance(method, str):
             raise TypeError(f"method: expected one of {METHODS}, got {type(method).__name__}")
         return np.array(self._impl.initial_modal(method, as_scalar(x_w0, "x_w0"),

@@ -21,14 +21,46 @@ class LumpedTrack(_core.LumpedTrack):
 
     Ranges of validity (ValueError naming the parameter, its value and the range):
     ``mass`` in [1, 1e5] kg, ``stiffness`` in [1e5, 1e12] N/m, ``damping`` in [0, 1e8]
-    N s/m."""
+    N s/m.
+
+    Parameters
+    ----------
+    mass : float
+        Mass (kg), > 0.
+    stiffness : float
+        Spring stiffness (N/m), > 0.
+    damping : float
+        Viscous damping coefficient (N s/m), >= 0.
+
+    Examples
+    --------
+    >>> track = mc.LumpedTrack(100.0, 1e8, 1e4)
+    >>> round(float(abs(track.receptance(0.0)[0])) * 1e8, 6)  # static: 1 / stiffness
+    1.0
+    """
 
     def __init__(self, mass: float, stiffness: float, damping: float) -> None:
         super().__init__(as_scalar(mass, "mass"), as_scalar(stiffness, "stiffness"),
                          as_scalar(damping, "damping"))
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        """The complex point receptance at the contact point.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> bool(abs(mc.TwoLayerTrack.uic60_medium().receptance(100.0)[0]) < 1e-8)
+        True
+        """
         return _receptance(self, f_hz)
 
     def __reduce__(self):
@@ -43,13 +75,43 @@ class EquivalentTrack(_core.EquivalentTrack):
     ``sum a_k x^(k) = sum b_k f^(k)`` (``a = [a0..an]``, ``b = [b0..bm]``, ``m < n``),
     realised as a balanced state-space system. The realisation must be finite and stable
     (every pole with Re s <= 1e-8 x the largest |pole|: a passive track; a free mass's
-    poles at 0 are allowed), else ValueError naming ``a``."""
+    poles at 0 are allowed), else ValueError naming ``a``.
+
+    Parameters
+    ----------
+    a : array_like, shape (n + 1,)
+        Coefficients of the displacement derivatives (N/m, N s/m, N s^2/m, ...).
+    b : array_like, shape (m + 1,)
+        Coefficients of the force derivatives (dimensionless, s, s^2, ...), m < n.
+
+    Examples
+    --------
+    >>> e = mc.TwoLayerTrack.uic60_medium().equivalent()
+    >>> len(e.a) - 1
+    4
+    """
 
     def __init__(self, a, b) -> None:
         super().__init__(as_float_array(a, "a", 1), as_float_array(b, "b", 1))
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        """The complex point receptance at the contact point.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> bool(abs(mc.TwoLayerTrack.uic60_medium().receptance(100.0)[0]) < 1e-8)
+        True
+        """
         return _receptance(self, f_hz)
 
     def __reduce__(self):
@@ -66,6 +128,27 @@ class TwoLayerTrack(_core.TwoLayerTrack):
     ``sleeper_mass`` (kg), ``ballast_stiffness`` (N/m), ``ballast_damping`` (N s/m).
     Ranges of validity (ValueError naming the parameter): masses in [1, 1e5] kg,
     stiffnesses in [1e5, 1e12] N/m, dampings in [0, 1e8] N s/m.
+
+    Parameters
+    ----------
+    rail_mass : float
+        Rail mass m_r (kg).
+    pad_stiffness : float
+        Pad stiffness k_p (N/m).
+    pad_damping : float
+        Pad damping c_p (N s/m).
+    sleeper_mass : float
+        Sleeper mass m_s (kg).
+    ballast_stiffness : float
+        Ballast stiffness k_b (N/m).
+    ballast_damping : float
+        Ballast damping c_b (N s/m).
+
+    Examples
+    --------
+    >>> track = mc.TwoLayerTrack(37.7, 5.9e8, 8.7e4, 360.0, 1.5e8, 2.4e5)
+    >>> track.receptance([100.0, 1000.0]).shape
+    (2,)
     """
 
     def __init__(self, rail_mass: float, pad_stiffness: float, pad_damping: float,
@@ -88,14 +171,50 @@ class TwoLayerTrack(_core.TwoLayerTrack):
         50 MN/m, loss factor 1.0). Stored constants: m_r 37.73 kg, k_p 5.938e8 N/m,
         c_p 8.709e4 N s/m, m_s 360.1 kg, k_b 1.503e8 N/m, c_b 2.404e5 N s/m.
         Fit error: 1.54 dB rms, 4.79 dB worst, 0.276 rad rms phase (checked by a test
-        that refits)."""
+        that refits).
+
+        Returns
+        -------
+        TwoLayerTrack
+
+        Examples
+        --------
+        >>> round(mc.TwoLayerTrack.uic60_medium().rail_mass, 2)
+        37.73
+        """
         return cls._wrap(_core.TwoLayerTrack.uic60_medium())
 
     @classmethod
     def fit(cls, f_hz, receptance, initial_guess: _core.TwoLayerTrack | None = None):
         """Least-squares fit to a complex receptance (m/N) at ``f_hz`` (Hz) on log
         magnitude and phase. Returns a FitResult with ``track`` (a TwoLayerTrack),
-        ``rms_error_db``, ``max_error_db``, ``rms_phase_error`` (rad), ``iterations``."""
+        ``rms_error_db``, ``max_error_db``, ``rms_phase_error`` (rad), ``iterations``.
+
+        Parameters
+        ----------
+        f_hz : array_like, shape (nf,)
+            Frequencies (Hz), > 0.
+        receptance : array_like of complex, shape (nf,)
+            The receptance to fit (m/N).
+        initial_guess : TwoLayerTrack, optional
+            Where the fit starts.
+
+        Returns
+        -------
+        FitResult
+
+        Raises
+        ------
+        ValueError
+            If the arrays are not 1-D of one length.
+
+        Examples
+        --------
+        >>> f = np.geomspace(20.0, 2000.0, 40)
+        >>> fit = mc.TwoLayerTrack.fit(f, mc.infinite_rail_receptance(f))
+        >>> fit.rms_error_db < 2.0
+        True
+        """
         f = as_float_array(f_hz, "f_hz", 1)
         h = np.asarray(receptance, dtype=complex)
         if h.ndim != 1:
@@ -107,12 +226,39 @@ class TwoLayerTrack(_core.TwoLayerTrack):
         return res
 
     def equivalent(self) -> EquivalentTrack:
-        """The same model as an :class:`EquivalentTrack` (rational form)."""
+        """The same model as an :class:`EquivalentTrack` (rational form).
+
+        Returns
+        -------
+        EquivalentTrack
+
+        Examples
+        --------
+        >>> track = mc.TwoLayerTrack.uic60_medium()
+        >>> bool(np.allclose(track.equivalent().receptance(500.0), track.receptance(500.0)))
+        True
+        """
         e = super().equivalent()
         return EquivalentTrack(e.a, e.b)
 
     def receptance(self, f_hz) -> np.ndarray:
-        """Complex point receptance (m/N) at ``f_hz`` (Hz)."""
+        """The complex point receptance at the contact point.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> bool(abs(mc.TwoLayerTrack.uic60_medium().receptance(100.0)[0]) < 1e-8)
+        True
+        """
         return _receptance(self, f_hz)
 
     def __reduce__(self):
@@ -134,7 +280,29 @@ def infinite_rail_receptance(f_hz, rail: _core.RailProperties | None = None,
                              theory: str = "euler_bernoulli") -> np.ndarray:
     """Point receptance (m/N) of an infinite rail on a continuous two-layer support at
     ``f_hz`` (Hz, > 0); ``theory`` is ``"euler_bernoulli"`` or ``"timoshenko"``. Defaults:
-    UIC60 on medium pads (the values behind :meth:`TwoLayerTrack.uic60_medium`)."""
+    UIC60 on medium pads (the values behind :meth:`TwoLayerTrack.uic60_medium`).
+
+    Parameters
+    ----------
+    f_hz : float or array_like
+        Frequencies (Hz), > 0.
+    rail : RailProperties, optional
+        Default ``RailProperties.uic60()``.
+    support : SupportProperties, optional
+        Default ``SupportProperties.medium_pads()``.
+    theory : {"euler_bernoulli", "timoshenko"}
+        The beam theory.
+
+    Returns
+    -------
+    ndarray of complex
+        Receptance (m/N), one value per frequency.
+
+    Examples
+    --------
+    >>> mc.infinite_rail_receptance([100.0, 1000.0], theory="timoshenko").shape
+    (2,)
+    """
     rail = RailProperties.uic60() if rail is None else rail
     support = SupportProperties.medium_pads() if support is None else support
     return _core.infinite_rail_receptance(rail, support,
@@ -167,6 +335,34 @@ class ModalTrack(_core.ModalTrack):
     ``|rail_shapes|`` <= 1e3 (per sqrt(kg)), ``element_length`` in [1e-4, 10] m. In
     :class:`ImpactModel` the rail must be longer than twice ``end_margin``. Pickles through
     the compiled class (its modes, shapes, excitation origin, residual band and rail).
+
+    Parameters
+    ----------
+    omega : array_like, shape (m,)
+        Natural angular frequencies (rad/s), > 0; or give ``frequencies_hz``.
+    damping : float or array_like, shape (m,)
+        Modal damping ratios (dimensionless).
+    rail_shapes : array_like, shape (2 nodes, m)
+        Mass-normalised shapes at the rail nodes (m/sqrt(kg), rad/sqrt(kg)).
+    element_length : float
+        Rail element length (m).
+    shear_parameter : float
+        Phi of the elements (dimensionless; 0: Euler-Bernoulli).
+    excitation_origin : float
+        Rail position (m) of the excitation's x = 0.
+    end_margin : float
+        How close to a rail end the contact point may come (m).
+    residual_band : array_like, shape (2 nodes, 4), optional
+        Residual static flexibility of the modes above the band (m/N).
+    frequencies_hz : array_like, shape (m,)
+        Natural frequencies (Hz); exactly one of this and ``omega``.
+
+    Examples
+    --------
+    >>> rail = mc.DiscreteSupportTrack(bays=20, max_frequency_hz=2000)
+    >>> track = rail.modal_track(max_frequency_hz=2000)
+    >>> track.receptance([100.0]).shape
+    (1,)
     """
 
     def __init__(self, omega: ArrayLike | None = None, damping: ArrayLike | None = None,
@@ -196,7 +392,18 @@ class ModalTrack(_core.ModalTrack):
         of the beam's static point flexibility: N(x)^T (K^-1 - P Omega^-2 P^T) N(x) of the
         residual band; with a ``rail`` plus :meth:`interior_flexibility_at` and (with the
         band) less the share of the interior inertia term in the modal static part; 0
-        without band and rail."""
+        without band and rail.
+
+        Parameters
+        ----------
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        float
+            Flexibility (m/N).
+        """
         return self.residual_at_scalar(as_scalar(x, "x"))
 
     def interior_flexibility_at(self, x: float) -> float:
@@ -214,7 +421,18 @@ class ModalTrack(_core.ModalTrack):
         return obj
 
     def shapes_at(self, x: float) -> np.ndarray:
-        """Mode shapes (m,) at rail position ``x`` (m)."""
+        """The mode shapes at a rail position.
+
+        Parameters
+        ----------
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        ndarray, shape (m,)
+            Mass-normalised displacements (m/sqrt(kg)).
+        """
         return self.shapes_at_scalar(as_scalar(x, "x"))
 
     def receptance(self, f_hz, *, x: float | None = None) -> np.ndarray:
@@ -222,7 +440,20 @@ class ModalTrack(_core.ModalTrack):
         default: the excitation origin), plus the residual flexibility
         :meth:`residual_at` there when the track carries one (then, with the residual band
         and the rail, its 0 Hz value is the continuous beam's static flexibility,
-        :meth:`DiscreteSupportTrack.beam_static_flexibility`)."""
+        :meth:`DiscreteSupportTrack.beam_static_flexibility`).
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+        x : float, optional
+            Rail position (m); default the excitation origin.
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+        """
         xs = self.excitation_origin if x is None else as_scalar(x, "x")
         return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))), xs)
 
@@ -257,6 +488,32 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
     ``ballast_stiffness`` [1e5, 1e12] N/m, ``sleeper_mass`` [1, 1e4] kg,
     ``sleeper_spacing`` [0.1, 5] m; ``bays`` >= 4 (>= 7 to run an :class:`ImpactModel`:
     the modal track keeps the contact point 3 bays from each rail end).
+
+    Parameters
+    ----------
+    rail : RailProperties, optional
+        Default ``RailProperties.uic60()``.
+    support : SupportProperties, optional
+        Default ``SupportProperties.medium_pads()``.
+    bays : int
+        Number of sleeper bays.
+    elements_per_bay : int, optional
+        The mesh; default from the band.
+    max_frequency_hz : float, optional
+        Top of the band the mesh is chosen for (Hz).
+    max_omega : float, optional
+        Top of the band (rad/s); at most one of this and ``max_frequency_hz``.
+
+    Raises
+    ------
+    TypeError
+        If both the mesh and the band are given, or a part has the wrong type.
+
+    Examples
+    --------
+    >>> rail = mc.DiscreteSupportTrack(bays=20, max_frequency_hz=2000)
+    >>> rail.bays, rail.elements_per_bay >= 12
+    (20, True)
     """
 
     def __init__(self, rail: _core.RailProperties | None = None,
@@ -288,14 +545,54 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         """Elements per bay for a band up to ``max_frequency_hz`` (Hz) or ``max_omega``
         (rad/s; at most one, default 5000 Hz): 32 per shear wavelength of the rail at the
         band's top, at least 12 (48 for UIC60 at 5 kHz), so that the modes up to there are
-        within 0.2 % of a converged mesh's. ``spacing`` (m) is the sleeper spacing."""
+        within 0.2 % of a converged mesh's. ``spacing`` (m) is the sleeper spacing.
+
+        Parameters
+        ----------
+        max_frequency_hz : float, optional
+            Top of the band (Hz).
+        rail : RailProperties, optional
+            Default UIC60.
+        spacing : float
+            Sleeper spacing (m).
+        max_omega : float, optional
+            Top of the band (rad/s).
+
+        Returns
+        -------
+        int
+
+        Examples
+        --------
+        >>> mc.DiscreteSupportTrack.elements_per_bay_for(5000.0)
+        48
+        """
         rail = _core.RailProperties.uic60() if rail is None else rail
         return _core.DiscreteSupportTrack.elements_per_bay_for(
             band_limit(max_frequency_hz, max_omega), rail, as_scalar(spacing, "spacing"))
 
     def receptance(self, f_hz, *, x: float) -> np.ndarray:
         """Direct point receptance (m/N) at ``f_hz`` (Hz, >= 0) at rail position ``x``
-        (m, keyword: the order changed in 0.2.0, frequency first)."""
+        (m, keyword: the order changed in 0.2.0, frequency first).
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), >= 0.
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        ndarray of complex
+            Receptance (m/N), one value per frequency.
+
+        Examples
+        --------
+        >>> rail = mc.DiscreteSupportTrack(bays=20, max_frequency_hz=2000)
+        >>> rail.receptance([100.0, 500.0], x=6.3).shape
+        (2,)
+        """
         return self.receptance_array(np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1))),
                                      as_scalar(x, "x"))
 
@@ -311,7 +608,28 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         carries the residual static flexibility of the modes above the band, exact per
         element, and the element-interior corrections, so that its static receptance is
         the continuous beam's anywhere, whatever the mesh (:meth:`ModalTrack.residual_at`,
-        :meth:`beam_static_flexibility`)."""
+        :meth:`beam_static_flexibility`).
+
+        Parameters
+        ----------
+        max_frequency_hz : float, optional
+            Top of the band (Hz); default 5000 Hz.
+        excitation_origin : float, optional
+            Rail position (m) of the excitation's x = 0.
+        include_residual : bool
+            Whether the track carries the residual flexibility.
+        max_omega : float, optional
+            Top of the band (rad/s).
+
+        Returns
+        -------
+        ModalTrack
+
+        Raises
+        ------
+        TypeError
+            If both ``max_frequency_hz`` and ``max_omega`` are given.
+        """
         band = band_limit(max_frequency_hz, max_omega)
         switch = as_switch(include_residual, "include_residual")
         origin = (self.default_excitation_origin if excitation_origin is None
@@ -319,7 +637,18 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         return ModalTrack._wrap(super().modal_track(band, origin, switch))
 
     def static_flexibility(self, x: float) -> float:
-        """The FE model's static point flexibility N(x)^T K^-1 N(x) (m/N) at ``x`` (m)."""
+        """The FE model's static point flexibility N(x)^T K^-1 N(x).
+
+        Parameters
+        ----------
+        x : float
+            Rail position (m).
+
+        Returns
+        -------
+        float
+            Flexibility (m/N).
+        """
         return super().static_flexibility(as_scalar(x, "x"))
 
     def beam_static_flexibility(self, x: float) -> float:
@@ -335,7 +664,22 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
         on this FE track's frequency-domain transfer receptances from ``origin`` (m, a
         mid-span; default mid-span of bay ``(bays - 67) // 2``, so the track needs 67 bays
         or more) to the standard's 29 positions, with hysteretic loss factors (the track's
-        own unless given). See :func:`modalcpp.acoustics.decay_rate`."""
+        own unless given). See :func:`modalcpp.acoustics.decay_rate`.
+
+        Parameters
+        ----------
+        f_hz : float or array_like
+            Frequencies (Hz), > 0.
+        origin : float, optional
+            Rail position (m) of the excitation, a mid-span.
+        rail_loss_factor, pad_loss_factor, ballast_loss_factor : float, optional
+            Hysteretic loss factors (dimensionless).
+
+        Returns
+        -------
+        ndarray
+            Decay rates (dB/m).
+        """
         f = np.atleast_1d(as_float_array(f_hz, "f_hz", (0, 1)))
         o = None if origin is None else as_scalar(origin, "origin")
         return _core.discrete_track_decay_rate(self, f, o, rail_loss_factor, pad_loss_factor,
@@ -351,6 +695,24 @@ class DiscreteSupportTrack(_core.DiscreteSupportTrack):
 
 def pinned_pinned_frequency_hz(rail: _core.RailProperties | None = None, spacing: float = 0.6) -> float:
     """Closed-form pinned-pinned estimate (Hz): the bending frequency of a simply supported
-    Timoshenko span of length ``spacing`` (m). Default rail UIC60."""
+    Timoshenko span of length ``spacing`` (m). Default rail UIC60.
+
+    Parameters
+    ----------
+    rail : RailProperties, optional
+        Default UIC60.
+    spacing : float
+        Span length (m), > 0.
+
+    Returns
+    -------
+    float
+        Frequency (Hz).
+
+    Examples
+    --------
+    >>> 900.0 < mc.pinned_pinned_frequency_hz() < 1200.0
+    True
+    """
     rail = _core.RailProperties.uic60() if rail is None else rail
     return _core.pinned_pinned_frequency_hz(rail, as_scalar(spacing, "spacing"))

@@ -20,12 +20,12 @@ enum class CvodeVariant { bdf, adams };
 inline constexpr double kMaxOutputBytes = 2e9;  // 2 GB
 inline constexpr double kBytesPerSample = 48.0;
 
-// Interrupting a long run (both integrators): `interrupt`, if set, is called at most
-// once every `interrupt_period` seconds of wall time (checked every 256 RK4 steps, CVODE
-// right-hand-side or root-function evaluations, or CVODE returns); when it returns true
-// the run stops with modalcpp::Interrupted (a SolverError with flag "INTERRUPTED" and the
-// time reached). The Python bindings pass one that calls PyErr_CheckSignals, so Ctrl-C
-// stops a run.
+/// Interrupting a long run (both integrators): `interrupt`, if set, is called at most
+/// once every `interrupt_period` seconds of wall time (checked every 256 RK4 steps, CVODE
+/// right-hand-side or root-function evaluations, or CVODE returns); when it returns true
+/// the run stops with modalcpp::Interrupted (a SolverError with flag "INTERRUPTED" and the
+/// time reached). The Python bindings pass one that calls PyErr_CheckSignals, so Ctrl-C
+/// stops a run.
 struct InterruptOptions {
   std::function<bool()> interrupt;
   double interrupt_period = 0.05;  // s of wall time between polls (0: every check)
@@ -38,6 +38,7 @@ struct InterruptOptions {
 // ... s: ...").
 inline constexpr double kDivergenceLoadFactor = 1000.0;
 
+/// RK4 settings: step dt (s), output grid (s), breakpoint splitting, the stability check.
 struct Rk4Settings : InterruptOptions {
   // s, fixed step (0 < dt <= t_end, at most 1e11 steps). Step n ends at (n + 1) dt; the
   // last step is shortened (or lengthened by at most 1e-9 dt) to land on t_end exactly.
@@ -77,27 +78,28 @@ struct Rk4Settings : InterruptOptions {
 // SolverStats::cvode_rtol records the rtol CVODE got.
 inline constexpr double kBdfDefaultToleranceFactor = 0.25;
 inline constexpr double kBdfToleranceFloor = 1e-9;
+/// The relative tolerance (dimensionless) CVODE runs with for a requested rtol.
 inline double default_cvode_rtol(double rtol, CvodeVariant variant) {
   if (variant != CvodeVariant::bdf) return rtol;
   return std::max(kBdfDefaultToleranceFactor * rtol, std::min(rtol, kBdfToleranceFloor));
 }
 
-// Runs longer than these (s) get a tighter default tolerance, in proportion to their
-// length: CVODE controls the error of each step, so the global error of the lightly
-// damped oscillation after an impact grows about linearly with the time integrated
-// (benchmarks/cvode_length_table.py: the four shipped defects with 1x, 2x and 4x their
-// window after the defect, history error / rtol roughly doubling with each doubling).
-// The lengths are the measured worst growth rates turned into a budget: Adams 2.4 x rtol
-// per ms of run (the 20 mm gap at rtol 1e-8), BDF at rtol / 4 0.75 x rtol per ms (the gap
-// at 1e-6), so that a run of any length stays near 25 x rtol of force-history error.
-// They are calibrated on those cases: the contract for another model rests on the same
-// linear growth, not on a proof.
+/// Runs longer than these (s) get a tighter default tolerance, in proportion to their
+/// length: CVODE controls the error of each step, so the global error of the lightly
+/// damped oscillation after an impact grows about linearly with the time integrated
+/// (benchmarks/cvode_length_table.py: the four shipped defects with 1x, 2x and 4x their
+/// window after the defect, history error / rtol roughly doubling with each doubling).
+/// The lengths are the measured worst growth rates turned into a budget: Adams 2.4 x rtol
+/// per ms of run (the 20 mm gap at rtol 1e-8), BDF at rtol / 4 0.75 x rtol per ms (the gap
+/// at 1e-6), so that a run of any length stays near 25 x rtol of force-history error.
+/// They are calibrated on those cases: the contract for another model rests on the same
+/// linear growth, not on a proof.
 inline constexpr double kAdamsToleranceLength = 0.01;  // s
 inline constexpr double kBdfToleranceLength = 0.03;    // s
 
-// The rtol CVODE gets with the default atol for a run to t_end (s): default_cvode_rtol
-// scaled by min(1, length / t_end) (kAdamsToleranceLength, kBdfToleranceLength), never
-// below the floor min(rtol, kBdfToleranceFloor) (the default atol's noise floor).
+/// The rtol CVODE gets with the default atol for a run to t_end (s): default_cvode_rtol
+/// scaled by min(1, length / t_end) (kAdamsToleranceLength, kBdfToleranceLength), never
+/// below the floor min(rtol, kBdfToleranceFloor) (the default atol's noise floor).
 inline double default_cvode_rtol(double rtol, CvodeVariant variant, double t_end) {
   const double length =
       variant == CvodeVariant::bdf ? kBdfToleranceLength : kAdamsToleranceLength;
@@ -106,6 +108,7 @@ inline double default_cvode_rtol(double rtol, CvodeVariant variant, double t_end
   return std::max(base * (length / t_end), std::min(base, kBdfToleranceFloor));
 }
 
+/// CVODE settings: variant, rtol (dimensionless), atol (the states' units), limits, output grid (s).
 struct CvodeSettings : InterruptOptions {
   CvodeVariant variant = CvodeVariant::bdf;
   double rtol = 1e-8;                 // in [1e-14, 1)

@@ -22,86 +22,98 @@
 
 namespace modalcpp {
 
+/// A track by its modes (rad/s, mass-normalised rail shapes) with a moving contact point (m).
 class ModalTrack : public Track {
  public:
-  // omega (m, rad/s, > 0), damping (m, ratios >= 0), rail_shapes ((2 nodes) x m: rows
-  // w_0, theta_0, w_1, theta_1, ... of the rail nodes at x_i = i * element_length, w
-  // positive down, theta = the bending rotation of the cross-section, positive so that
-  // theta = dw/dx for an Euler-Bernoulli beam), element_length (m, > 0), shear_parameter
-  // Phi = 12 E I / (kappa G A element_length^2) of the Timoshenko elements (>= 0; 0 gives
-  // the cubic Hermite shape functions of the Euler-Bernoulli element), excitation_origin
-  // (m, inside the rail), end_margin (m, >= 0): how close to a rail end the contact
-  // point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
-  // point near a free rail end would see the end, not a track).
-  // rail_shapes needs at least 2 nodes (4 rows); every input finite.
+  /// omega (m, rad/s, > 0), damping (m, ratios >= 0), rail_shapes ((2 nodes) x m: rows
+  /// w_0, theta_0, w_1, theta_1, ... of the rail nodes at x_i = i * element_length, w
+  /// positive down, theta = the bending rotation of the cross-section, positive so that
+  /// theta = dw/dx for an Euler-Bernoulli beam), element_length (m, > 0), shear_parameter
+  /// Phi = 12 E I / (kappa G A element_length^2) of the Timoshenko elements (>= 0; 0 gives
+  /// the cubic Hermite shape functions of the Euler-Bernoulli element), excitation_origin
+  /// (m, inside the rail), end_margin (m, >= 0): how close to a rail end the contact
+  /// point may come in ImpactModel (DiscreteSupportTrack sets 3 sleeper bays: a contact
+  /// point near a free rail end would see the end, not a track).
+  /// rail_shapes needs at least 2 nodes (4 rows); every input finite.
   /// Ranges of validity (core/ranges.hpp; InvalidArgument naming the argument, its value
   /// and the range): omega in [2 pi 0.1, 2 pi 1e5] rad/s, damping in [0, 1],
   /// |rail_shapes| <= 1e3 (per sqrt(kg)), element_length in [1e-4, 10] m.
-  // residual_band (optional; empty: none): the residual static flexibility of the modes
-  // above the band, G_res = K^-1 - P Omega^-2 P^T restricted to the rail DOFs, in band
-  // storage, same rows as rail_shapes, 4 columns: residual_band(r, j) = G_res(r, 2 i + j)
-  // for the rows r = 2 i, 2 i + 1 of node i (its own 2x2 block, then the block coupling it
-  // to node i + 1; zero for the last node). That is all an element needs: the contact
-  // point's residual flexibility at x in element e is N(x)^T G_res[e] N(x), exact for the
-  // FE model (no tabulation). DiscreteSupportTrack::modal_track computes it.
-  // rail (optional; empty: none): the rail's section, for the element-interior corrections
-  // (timoshenko_interior.hpp), which make the contact point see the continuous Timoshenko
-  // beam rather than the mesh: (1) statics, interior_flexibility_at(x), added to
-  // residual_at(x); (2) dynamics to first order in omega^2: inside an element the mode
-  // shapes are phi_k(x) = (N(x) + omega_k^2 D(x))^T U_k (shapes_at and every kernel; for
-  // the modes well below the elements' own frequency, interior_inertia_mode_count), and
-  // residual_at then also subtracts what these shapes add to the modal static
-  // flexibility, so that the static receptance stays the beam's. Its shear parameter at
-  // element_length must be shear_parameter (to 1e-9). DiscreteSupportTrack::modal_track
-  // gives both the residual band and the rail (or neither).
+  /// residual_band (optional; empty: none): the residual static flexibility of the modes
+  /// above the band, G_res = K^-1 - P Omega^-2 P^T restricted to the rail DOFs, in band
+  /// storage, same rows as rail_shapes, 4 columns: residual_band(r, j) = G_res(r, 2 i + j)
+  /// for the rows r = 2 i, 2 i + 1 of node i (its own 2x2 block, then the block coupling it
+  /// to node i + 1; zero for the last node). That is all an element needs: the contact
+  /// point's residual flexibility at x in element e is N(x)^T G_res[e] N(x), exact for the
+  /// FE model (no tabulation). DiscreteSupportTrack::modal_track computes it.
+  /// rail (optional; empty: none): the rail's section, for the element-interior corrections
+  /// (timoshenko_interior.hpp), which make the contact point see the continuous Timoshenko
+  /// beam rather than the mesh: (1) statics, interior_flexibility_at(x), added to
+  /// residual_at(x); (2) dynamics to first order in omega^2: inside an element the mode
+  /// shapes are phi_k(x) = (N(x) + omega_k^2 D(x))^T U_k (shapes_at and every kernel; for
+  /// the modes well below the elements' own frequency, interior_inertia_mode_count), and
+  /// residual_at then also subtracts what these shapes add to the modal static
+  /// flexibility, so that the static receptance stays the beam's. Its shear parameter at
+  /// element_length must be shear_parameter (to 1e-9). DiscreteSupportTrack::modal_track
+  /// gives both the residual band and the rail (or neither).
   ModalTrack(Eigen::VectorXd omega, Eigen::VectorXd damping, Eigen::MatrixXd rail_shapes,
              double element_length, double shear_parameter, double excitation_origin,
              double end_margin = 0.0, Eigen::MatrixXd residual_band = {},
              std::optional<RailProperties> rail = std::nullopt);
 
+  /// The number of modes.
   Eigen::Index mode_count() const { return omega_.size(); }
+  /// Natural angular frequencies (rad/s).
   const Eigen::VectorXd& omega() const { return omega_; }
+  /// Modal damping ratios (dimensionless).
   const Eigen::VectorXd& damping() const { return zeta_; }
+  /// Mass-normalised shapes at the rail nodes (m/sqrt(kg), rad/sqrt(kg)).
   const Eigen::MatrixXd& rail_shapes() const { return shapes_; }
+  /// Rail element length (m).
   double element_length() const { return le_; }
+  /// Phi of the elements (dimensionless; 0: Euler-Bernoulli).
   double shear_parameter() const { return shear_; }
-  double length() const;  // m, (nodes - 1) * element_length
+  double length() const;  ///< m, (nodes - 1) * element_length
+  /// Rail position (m) of the excitation's x = 0.
   double excitation_origin() const { return origin_; }
+  /// How close to a rail end the contact point may come (m).
   double end_margin() const { return margin_; }
-  // InvalidArgument (naming `name`) unless [x0, x1] lies inside
-  // [end_margin(), length() - end_margin()]; the message says how far it may go.
+  /// InvalidArgument (naming `name`) unless [x0, x1] lies inside
+  /// [end_margin(), length() - end_margin()]; the message says how far it may go.
   void check_contact_path(double x0, double x1, const char* name) const;
-  void set_excitation_origin(double x);  // InvalidArgument outside [0, length()]
+  void set_excitation_origin(double x);  ///< InvalidArgument outside [0, length()]
 
-  // Mode shapes and their slopes d phi / dx at rail position x in [0, length()]:
-  // phi, dphi_dx point to mode_count() doubles each (dphi_dx may be null). No allocation.
+  /// Mode shapes and their slopes d phi / dx at rail position x in [0, length()]:
+  /// phi, dphi_dx point to mode_count() doubles each (dphi_dx may be null). No allocation.
   void shapes_at(double x, double* phi, double* dphi_dx) const;
+  /// The mode shapes (m/sqrt(kg)) at rail position x (m).
   Eigen::VectorXd shapes_at(double x) const;
-  // The fast kernels of the moving contact (no allocation):
-  //   rail displacement sum_k phi_k(x) q_k (and, when rate != null, its time derivative
-  //   sum_k phi_k(x) qd_k + speed sum_k phi_k'(x) q_k),
-  //   force distribution dqd_k += f phi_k(x).
+  /// The fast kernels of the moving contact (no allocation):
+  ///   rail displacement sum_k phi_k(x) q_k (and, when rate != null, its time derivative
+  ///   sum_k phi_k(x) qd_k + speed sum_k phi_k'(x) q_k),
+  ///   force distribution dqd_k += f phi_k(x).
   double displacement_at(double x, const double* q, const double* qd = nullptr,
                          double speed = 0.0, double* rate = nullptr) const;
+  /// Add a force f (N) at x (m) to the modal forces dqd.
   void add_force_at(double x, double f, double* dqd) const;
-  // Rail positions (nodes) in the open interval (x0, x1) where the interpolation passes
-  // from one element to the next (the shapes' slopes may jump there): breakpoints for
-  // the integrators.
+  /// Rail positions (nodes) in the open interval (x0, x1) where the interpolation passes
+  /// from one element to the next (the shapes' slopes may jump there): breakpoints for
+  /// the integrators.
   std::vector<double> kinks(double x0, double x1) const;
 
-  // Element index and local coordinate xi in [0, 1] of rail position x (clamped to the
-  // rail).
+  /// Element index and local coordinate xi in [0, 1] of rail position x (clamped to the
+  /// rail).
   Eigen::Index locate(double x, double& xi) const;
 
-  // The track's residual flexibility (m/N) at the contact point at rail position x: what
-  // the band's modes miss of the static point flexibility, in series with the contact in
-  // ImpactModel (every consumer takes it from here): the residual band's
-  // N(x)^T G_res[e] N(x), with a rail the interior_flexibility_at(x) and, with both, less
-  // the interior inertia's share of the modal static part (2 N^T B1 D + D^T B2 D, B1 =
-  // sum_k U_k U_k^T and B2 = sum_k omega_k^2 U_k U_k^T of the element); 0 without band
-  // and rail. Its slope d/dx (m/N/m) if slope != null. No allocation.
+  /// The track's residual flexibility (m/N) at the contact point at rail position x: what
+  /// the band's modes miss of the static point flexibility, in series with the contact in
+  /// ImpactModel (every consumer takes it from here): the residual band's
+  /// N(x)^T G_res[e] N(x), with a rail the interior_flexibility_at(x) and, with both, less
+  /// the interior inertia's share of the modal static part (2 N^T B1 D + D^T B2 D, B1 =
+  /// sum_k U_k U_k^T and B2 = sum_k omega_k^2 U_k U_k^T of the element); 0 without band
+  /// and rail. Its slope d/dx (m/N/m) if slope != null. No allocation.
   bool has_residual_flexibility() const { return residual_.size() != 0 || rail_.has_value(); }
   const Eigen::MatrixXd& residual_band() const { return residual_; }
+  /// The residual static flexibility (m/N) of the contact point at x (m), and its slope.
   double residual_at(double x, double* slope = nullptr) const;
   // The rail of the interior corrections (empty: none) and the static one alone (m/N) at
   // x with its slope (m/N/m) if slope != null: timoshenko_interior_flexibility of the
@@ -122,25 +134,27 @@ class ModalTrack : public Track {
   static constexpr double kInteriorInertiaLimit = 0.1;
   double interior_flexibility_at(double x, double* slope = nullptr) const;
 
-  // Time-invariant views at a fixed rail position x (a stationary load):
+  /// Time-invariant views at a fixed rail position x (a stationary load):
   TrackStateSpace state_space_at(double x) const;
-  // Point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): the modal sum,
-  // plus residual_at(x) when the track has a residual band or a rail (then, with both, its
-  // 0 Hz value is the continuous beam's static flexibility; with the band alone the FE
-  // model's). Argument order: frequency first (docs/conventions.md).
+  /// Point receptance (m/N) at f_hz (Hz, >= 0) at rail position x (m): the modal sum,
+  /// plus residual_at(x) when the track has a residual band or a rail (then, with both, its
+  /// 0 Hz value is the continuous beam's static flexibility; with the band alone the FE
+  /// model's). Argument order: frequency first (docs/conventions.md).
   Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz, double x) const;
-  // The same at the excitation origin (overrides Track's state-space receptance, which
-  // has no residual flexibility).
+  /// The same at the excitation origin (overrides Track's state-space receptance, which
+  /// has no residual flexibility).
   Eigen::VectorXcd receptance(const Eigen::VectorXd& f_hz) const override {
     return receptance(f_hz, origin_);
   }
-  // Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
-  // (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
+  /// Modal static state under a constant force `load` at x: q = load phi(x) / omega^2
+  /// (equal to P^T M X0 of the FE static deflection X0 = K^-1 F, see DiscreteSupportTrack).
   Eigen::VectorXd static_state_at(double x, double load) const;
 
-  // Track interface, at the excitation origin.
+  /// Track interface, at the excitation origin.
   TrackStateSpace state_space() const override { return state_space_at(origin_); }
+  /// A one-line description.
   std::string describe() const override;
+  /// This track as a ModalTrack.
   const ModalTrack* as_modal() const override { return this; }
 
  private:
