@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import scipy.sparse
 import typing
-__all__: list[str] = ['BandLimit', 'Bands', 'DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'HertzPatch', 'ImpactModel', 'ImpactResult', 'LinearResponse', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'MultiWheelModel', 'MultiWheelResult', 'QuietStartRow', 'RailProperties', 'Rk4StabilityLimit', 'RoughnessSpectrum', 'SolverError', 'SolverStats', 'SoundPower', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'WavelengthTable', 'a_weighting_db', 'accuracy', 'band_mean_squares', 'band_sum', 'bands_from_centres', 'build_info', 'cnossos_contact_filter', 'cnossos_impact_roughness', 'cnossos_rail_roughness', 'cnossos_wheel_roughness', 'contact_filter_db', 'continuous_rail_decay_rate', 'continuous_rail_receptance', 'continuous_rail_wave_exponents', 'count_eigenvalues_below', 'cylinder_radiation_efficiency', 'discrete_track_decay_rate', 'discrete_track_receptance', 'en15461_decay_rate', 'en15461_positions', 'equivalent_roughness', 'examples', 'forced_response', 'free_response', 'hertz_patch', 'impact_noise', 'infinite_rail_receptance', 'iso3095_limit', 'levels_db', 'line_spectrum', 'linear_response', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'nominal_third_octave', 'octave_bands', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'rail_radiation_ratio', 'read_dof_map_csv', 'read_matrix_market', 'rolling_noise', 'roughness_levels', 'roughness_profile', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'third_octave_bands', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
+__all__: list[str] = ['BandLimit', 'Bands', 'DiscreteSupportTrack', 'EquivalentTrack', 'Excitation', 'FeStaticSolution', 'FeWheel', 'HertzContact', 'HertzPatch', 'ImpactModel', 'ImpactResult', 'LinearResponse', 'LumpedTrack', 'ModalTrack', 'ModalWheel', 'Modes', 'MultiWheelModel', 'MultiWheelResult', 'QuietStartRow', 'RailProperties', 'Rk4StabilityLimit', 'RoughnessSpectrum', 'SolverError', 'SolverStats', 'SoundPower', 'SparseModes', 'SparseSolveReport', 'SupportProperties', 'Track', 'TrackStateSpace', 'TwoLayerTrack', 'Vehicle', 'VehicleModel', 'VehicleParameters', 'VehicleResult', 'WavelengthTable', 'a_weighting_db', 'accuracy', 'band_mean_squares', 'band_sum', 'bands_from_centres', 'build_info', 'cnossos_contact_filter', 'cnossos_impact_roughness', 'cnossos_rail_roughness', 'cnossos_wheel_roughness', 'contact_filter_db', 'continuous_rail_decay_rate', 'continuous_rail_receptance', 'continuous_rail_wave_exponents', 'count_eigenvalues_below', 'cylinder_radiation_efficiency', 'discrete_track_decay_rate', 'discrete_track_receptance', 'en15461_decay_rate', 'en15461_positions', 'equivalent_roughness', 'examples', 'forced_response', 'free_response', 'hertz_patch', 'impact_noise', 'infinite_rail_receptance', 'iso3095_limit', 'levels_db', 'line_spectrum', 'linear_response', 'mass_distance', 'modal_forced_response', 'modal_free_response', 'nominal_third_octave', 'octave_bands', 'pinned_pinned_frequency_hz', 'quiet_start_comparison', 'rail_radiation_ratio', 'read_dof_map_csv', 'read_matrix_market', 'rolling_noise', 'roughness_levels', 'roughness_profile', 'solve_band_modes', 'solve_modes', 'sparse_mass_distance', 'sparse_stiffness_distance', 'sparse_to_modal', 'stiffness_distance', 'third_octave_bands', 'to_modal', 'weighted_distance', 'write_dof_map_csv', 'write_matrix_market']
 class SolverError(RuntimeError):
     """
     An integration or eigensolver failure (a RuntimeError).
@@ -1317,10 +1317,10 @@ class ModalTrack(Track):
     """
     A track by its modes with a moving contact point (C++ object).
     """
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], float, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], float, float, float, float, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], RailProperties | None]:
         ...
     @typing.overload
-    def __init__(self, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], damping: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], rail_shapes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], element_length: typing.SupportsFloat | typing.SupportsIndex, shear_parameter: typing.SupportsFloat | typing.SupportsIndex, excitation_origin: typing.SupportsFloat | typing.SupportsIndex, end_margin: typing.SupportsFloat | typing.SupportsIndex = 0.0, residual_band: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ...) -> None:
+    def __init__(self, omega: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], damping: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], rail_shapes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], element_length: typing.SupportsFloat | typing.SupportsIndex, shear_parameter: typing.SupportsFloat | typing.SupportsIndex, excitation_origin: typing.SupportsFloat | typing.SupportsIndex, end_margin: typing.SupportsFloat | typing.SupportsIndex = 0.0, residual_band: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ..., rail: RailProperties | None = None) -> None:
         """
         A track by its modes with a moving contact point, or a copy of ``other``.
         
@@ -1372,6 +1372,8 @@ class ModalTrack(Track):
             The track to copy.
         """
     def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def interior_flexibility_at_scalar(self, x: typing.SupportsFloat | typing.SupportsIndex) -> float:
         ...
     def kinks(self, x0: typing.SupportsFloat | typing.SupportsIndex, x1: typing.SupportsFloat | typing.SupportsIndex) -> list[float]:
         """
@@ -1482,6 +1484,9 @@ class ModalTrack(Track):
     def excitation_origin(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def has_interior_inertia(self) -> bool:
+        ...
+    @property
     def has_residual_flexibility(self) -> bool:
         """
         Whether the track carries a residual flexibility (bool).
@@ -1501,6 +1506,9 @@ class ModalTrack(Track):
         """
         Natural angular frequencies (rad/s), shape (m,).
         """
+    @property
+    def rail(self) -> RailProperties | None:
+        ...
     @property
     def rail_shapes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
@@ -1554,6 +1562,8 @@ class DiscreteSupportTrack:
         elements_per_bay : int
             Mesh.
         """
+    def beam_static_flexibility(self, x: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        ...
     def describe(self) -> str:
         """
         A one-line description.
@@ -2353,6 +2363,8 @@ class ImpactModel:
         check_stability : bool
             Refuse a dt beyond the RK4 stability limit.
         """
+    def with_excitation(self, excitation: Excitation) -> ImpactModel:
+        ...
     @property
     def contact(self) -> HertzContact:
         """
@@ -2786,6 +2798,251 @@ class MultiWheelModel:
         """
         The number of wheels.
         """
+class VehicleParameters:
+    @staticmethod
+    def manchester_benchmark() -> VehicleParameters:
+        ...
+    def __getstate__(self) -> tuple[float, float, float, float, float, float, float, float, float, float]:
+        ...
+    def __init__(self, body_mass: typing.SupportsFloat | typing.SupportsIndex = 0.0, body_pitch_inertia: typing.SupportsFloat | typing.SupportsIndex = 0.0, bogie_mass: typing.SupportsFloat | typing.SupportsIndex = 0.0, bogie_pitch_inertia: typing.SupportsFloat | typing.SupportsIndex = 0.0, primary_stiffness: typing.SupportsFloat | typing.SupportsIndex = 0.0, primary_damping: typing.SupportsFloat | typing.SupportsIndex = 0.0, secondary_stiffness: typing.SupportsFloat | typing.SupportsIndex = 0.0, secondary_damping: typing.SupportsFloat | typing.SupportsIndex = 0.0, bogie_semi_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0, axle_semi_spacing: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def axle_semi_spacing(self) -> float:
+        ...
+    @axle_semi_spacing.setter
+    def axle_semi_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def body_mass(self) -> float:
+        ...
+    @body_mass.setter
+    def body_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def body_pitch_inertia(self) -> float:
+        ...
+    @body_pitch_inertia.setter
+    def body_pitch_inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bogie_mass(self) -> float:
+        ...
+    @bogie_mass.setter
+    def bogie_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bogie_pitch_inertia(self) -> float:
+        ...
+    @bogie_pitch_inertia.setter
+    def bogie_pitch_inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bogie_semi_spacing(self) -> float:
+        ...
+    @bogie_semi_spacing.setter
+    def bogie_semi_spacing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def primary_damping(self) -> float:
+        ...
+    @primary_damping.setter
+    def primary_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def primary_stiffness(self) -> float:
+        ...
+    @primary_stiffness.setter
+    def primary_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def secondary_damping(self) -> float:
+        ...
+    @secondary_damping.setter
+    def secondary_damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def secondary_stiffness(self) -> float:
+        ...
+    @secondary_stiffness.setter
+    def secondary_stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Vehicle:
+    @staticmethod
+    def bogie(wheels: collections.abc.Sequence[ModalWheel], parameters: VehicleParameters, body_load: typing.SupportsFloat | typing.SupportsIndex) -> Vehicle:
+        ...
+    @staticmethod
+    def full(wheels: collections.abc.Sequence[ModalWheel], parameters: VehicleParameters) -> Vehicle:
+        ...
+    @staticmethod
+    def quarter(wheel: ModalWheel, bogie_mass: typing.SupportsFloat | typing.SupportsIndex, body_mass: typing.SupportsFloat | typing.SupportsIndex, primary_stiffness: typing.SupportsFloat | typing.SupportsIndex, primary_damping: typing.SupportsFloat | typing.SupportsIndex, secondary_stiffness: typing.SupportsFloat | typing.SupportsIndex, secondary_damping: typing.SupportsFloat | typing.SupportsIndex) -> Vehicle:
+        ...
+    @staticmethod
+    def quarter_of(wheel: ModalWheel, parameters: VehicleParameters) -> Vehicle:
+        ...
+    def __getstate__(self) -> tuple[int, list[ModalWheel], VehicleParameters, float]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    def describe(self) -> str:
+        ...
+    def stiffness(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def body_load(self) -> float:
+        ...
+    @property
+    def dof_masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def dof_names(self) -> list[str]:
+        ...
+    @property
+    def kind(self) -> str:
+        ...
+    @property
+    def offsets(self) -> list[float]:
+        ...
+    @property
+    def parameters(self) -> VehicleParameters:
+        ...
+    @property
+    def static_primary_forces(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def static_secondary_forces(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def static_wheel_loads(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def weight(self) -> float:
+        ...
+    @property
+    def wheel_count(self) -> int:
+        ...
+    @property
+    def wheel_masses(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def wheels(self) -> list[ModalWheel]:
+        ...
+class VehicleResult(MultiWheelResult):
+    def __getstate__(self) -> tuple[MultiWheelResult, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], list[str]]:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def dof_names(self) -> list[str]:
+        ...
+    @property
+    def min_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def primary_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def secondary_force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def vehicle_acceleration(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    @property
+    def vehicle_displacement(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+class VehicleModel:
+    def __init__(self, vehicle: Vehicle, track: Track, contact: HertzContact, excitations: collections.abc.Sequence[Excitation], speed: typing.SupportsFloat | typing.SupportsIndex, start: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def compressions(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def contact_forces(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def default_atol(self, rtol: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def initial_state(self, initial_condition: str = 'paper_transform') -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def jacobian(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        ...
+    def primary_forces(self, state: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def rhs(self, t: typing.SupportsFloat | typing.SupportsIndex, state: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def series_flexibilities(self, t: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    def simulate_cvode(self, t_end: typing.SupportsFloat | typing.SupportsIndex, variant: str = 'bdf', rtol: typing.SupportsFloat | typing.SupportsIndex = 1e-08, atol: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, max_num_steps: typing.SupportsInt | typing.SupportsIndex = 100000, output_dt: typing.SupportsFloat | typing.SupportsIndex | None = None, max_order: typing.SupportsInt | typing.SupportsIndex = 0, initial_condition: str = 'paper_transform', initial_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, linear_solver: str = 'structured', vector_ops: str = 'modalcpp') -> VehicleResult:
+        """
+        SUNDIALS CVODE from t = 0 to t_end (the Python simulate(method='cvode') wraps this).
+        
+        Parameters
+        ----------
+        t_end : float
+            End time (s).
+        variant : str
+            'bdf' or 'adams'.
+        rtol : float
+            Relative tolerance (dimensionless).
+        atol : ndarray or None
+            Absolute tolerances (the states' units: m, m/s, ...); None: default_atol.
+        max_num_steps : int
+            CVODE's step limit per output interval.
+        output_dt : float or None
+            Output grid spacing (s).
+        max_order : int
+            CVODE's maximum order (0: its default).
+        initial_condition : str
+            'paper_transform', 'rigid_only' or 'zero_modal'.
+        initial_state : ndarray or None
+            A full state vector instead.
+        linear_solver : str
+            'structured', 'dense' or 'sundials_dense'.
+        vector_ops : str
+            'modalcpp' or 'sundials'.
+        """
+    def simulate_rk4(self, t_end: typing.SupportsFloat | typing.SupportsIndex, dt: typing.SupportsFloat | typing.SupportsIndex = 1e-06, output_dt: typing.SupportsFloat | typing.SupportsIndex | None = None, split_at_breakpoints: bool = True, initial_condition: str = 'paper_transform', initial_state: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None, check_stability: bool = True) -> VehicleResult:
+        """
+        Fixed-step RK4 from t = 0 to t_end (the Python simulate(method='rk4') wraps this).
+        
+        Parameters
+        ----------
+        t_end : float
+            End time (s).
+        dt : float
+            Step (s).
+        output_dt : float or None
+            Output grid spacing (s); None: every step.
+        split_at_breakpoints : bool
+            Split steps at the excitation's breakpoints.
+        initial_condition : str
+            'paper_transform', 'rigid_only' or 'zero_modal'.
+        initial_state : ndarray or None
+            A full state vector instead.
+        check_stability : bool
+            Refuse a dt beyond the RK4 stability limit.
+        """
+    @property
+    def rk4_stability_limit(self) -> Rk4StabilityLimit:
+        ...
+    @property
+    def speed(self) -> float:
+        ...
+    @property
+    def start(self) -> float:
+        ...
+    @property
+    def state_size(self) -> int:
+        ...
+    @property
+    def vehicle(self) -> Vehicle:
+        ...
+    @property
+    def vehicle_offset(self) -> int:
+        ...
+    @property
+    def wheel_count(self) -> int:
+        ...
 class Bands:
     """
     Frequency bands: centres, edges and nominal centres (Hz).

@@ -1241,10 +1241,15 @@ class VehicleResult(MultiWheelResult):
     def __reduce__(self):
         return (VehicleResult, (self._impl,))
 
-    primary_force = _View()
-    secondary_force = _View()
-    vehicle_displacement = _View()
-    vehicle_acceleration = _View()
+    primary_force = _View("Primary suspension forces (N), shape (n_wheels, nt); "
+                          "compression positive, the static preload included.")
+    secondary_force = _View("Secondary suspension forces (N), shape (n_secondaries, nt); "
+                            "none for a bogie alone.")
+    vehicle_displacement = _View("Vehicle DOFs' displacements from the static equilibrium "
+                                 "(m or rad; positive down, nose down), shape (n_dofs, nt); "
+                                 "rows named by ``dof_names``.")
+    vehicle_acceleration = _View("Vehicle DOFs' accelerations (m/s^2 or rad/s^2), shape "
+                                 "(n_dofs, nt), rows as ``vehicle_displacement``.")
     dof_names = property(lambda self: list(self._impl.dof_names),
                          doc="the vehicle's DOFs (rows of vehicle_displacement)")
 
