@@ -11,7 +11,7 @@ ROOT = pathlib.Path(__file__).parents[1]
 PACKAGE = pathlib.Path(modalcpp.__file__).parent
 INCLUDE = ROOT / "cpp" / "include" / "modalcpp"
 MODULES = ["core", "modal", "contact", "wheel", "track", "excitation", "integrate", "impact",
-           "accuracy", "acoustics", "io"]
+           "vehicle", "accuracy", "acoustics", "io"]
 
 
 def _package_imports() -> dict[str, set[str]]:
@@ -92,7 +92,7 @@ def test_bindings_mirror_the_modules():
 def test_cpp_modules_depend_only_on_modules_above_them():
     """The order of docs/architecture.md's table: a module includes only earlier ones."""
     order = ["core", "modal", "io", "contact", "wheel", "track", "excitation", "integrate",
-             "impact", "accuracy", "acoustics"]
+             "impact", "vehicle", "accuracy", "acoustics"]
     assert sorted(order) == sorted(MODULES)
     files = list(INCLUDE.glob("*/*.hpp")) + list((ROOT / "cpp" / "src").glob("*/*.[ch]pp"))
     assert files

@@ -49,8 +49,8 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
     assert_quoted(dt["pinned_pinned_estimate_hz"], "1068.7", "large_models.md", "is 1068.7 Hz")
     assert_quoted(dt["pinned_pinned_peak_hz"], "1066", "large_models.md",
                   "the mid-span receptance peaks at 1066 Hz")
-    assert_quoted(dt["dipped_joint_peak_force_N"] / 1e3, "277.8", "large_models.md",
-                  "peak 277.8 kN on the default discrete track")
+    assert_quoted(dt["dipped_joint_peak_force_N"] / 1e3, "276.3", "large_models.md",
+                  "peak 276.3 kN on the default discrete track")
     for v, text in (("30 m/s", "50.0"), ("40 m/s", "66.7")):  # spectral resolution 1 / 0.12 s
         line = dt["level_rail_lines"][v]
         assert rounds_to(line["V_over_d_hz"], text)

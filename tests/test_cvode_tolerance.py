@@ -123,16 +123,16 @@ def test_the_docs_tolerance_table_row_by_row(case):
 
 def test_the_quoted_worst_cases():
     """The worst cells docs/accuracy.md quotes: peak within 5.6 x rtol and
-    history within 12 x rtol over both variants (BDF 5.6 x / 11.7 x, Adams 2.7 x / 6.2 x,
+    history within 12 x rtol over both variants (BDF 5.6 x / 12.1 x, Adams 2.7 x / 5.9 x,
     Adams' runs over 10 ms at rtol x 10 ms / t_end); BDF without the factor misses the history goal on four cases (38-63 x rtol
-    at 1e-8); the factor costs 1.4-4.3 times the steps at 1e-8."""
+    at 1e-8); the factor costs 1.3-4.3 times the steps at 1e-8."""
     worst = {}
     for variant in ("bdf", "adams"):
         cells = [cell(c, variant, r) for c in CASES for r in RTOLS]
         worst[variant] = (max(p for p, _, _ in cells), max(h for _, h, _ in cells))
     accuracy = quoted.document("accuracy.md")
-    assert "worst: BDF 5.6 x / 11.7 x, Adams 2.7 x / 6.2 x" in accuracy
-    for got, text in zip(worst["bdf"] + worst["adams"], ("5.6", "11.7", "2.7", "6.2")):
+    assert "worst: BDF 5.6 x / 12.1 x, Adams 2.7 x / 5.9 x" in accuracy
+    for got, text in zip(worst["bdf"] + worst["adams"], ("5.6", "12.1", "2.7", "5.9")):
         assert quoted.rounds_to(got, text), (worst, text)
     quoted.assert_quoted(max(worst["bdf"][0], worst["adams"][0]), "5.6", "accuracy.md",
                          "the peak force is within 5.6 x rtol and the force history within "
@@ -144,5 +144,5 @@ def test_the_quoted_worst_cases():
     assert "missed the goal on four cases (38-63 x rtol at 1e-8)" in accuracy
     assert quoted.rounds_to(missed[0], "38") and quoted.rounds_to(missed[-1], "63")
     ratios = [cell(c, "bdf", 1e-8)[2] / cell(c, "bdf", 1e-8, True)[2] for c in CASES]
-    assert "BDF at rtol 1e-8 takes 1.4-4.3 times the steps" in accuracy
-    assert quoted.rounds_to(min(ratios), "1.4") and quoted.rounds_to(max(ratios), "4.3")
+    assert "BDF at rtol 1e-8 takes 1.3-4.3 times the steps" in accuracy
+    assert quoted.rounds_to(min(ratios), "1.3") and quoted.rounds_to(max(ratios), "4.3")

@@ -31,6 +31,15 @@ track ("modal track *", "bogie *", listed in DISCRETE_TRACK below) were recorded
 branch mesh (issue 25), because ``DiscreteSupportTrack.modal_track`` now gives the track
 its rail's element-interior corrections (the contact point sees the continuous beam, not
 the mesh). Every other digest is the one recorded on prep 9011a2b, unchanged.
+
+Re-recorded on main for 0.2.0 (scripts/record_engine_baseline.py, after the merges of the
+round), every run: the digits changed, by design, through (1) the block Lanczos band
+solver (the FE wheel's and the modal track's modes differ at round-off: RK4 peaks moved
+by 3e-16 to 6.5e-14 relative, CVODE peaks by 4e-11 to 2.5e-7, within their tolerance);
+(2) the mesh-free contact (the discrete-track runs; peaks -0.6 to -1.25 %); (3) the
+run-length rule for CVODE's default tolerance (Adams runs over 10 ms); (4) the joints and
+flats built around 0 and evaluated relative to their position (r(x) at round-off, issue
+24's input ranges). What the test guards from here on is the 0.2.0 engine.
 """
 
 import json

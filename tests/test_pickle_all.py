@@ -67,7 +67,6 @@ BASES = {
     _core.FeWheel: mc.FeWheel, _core.Modes: mc.Modes, _core.SparseModes: mc.SparseModes,
     _core.ImpactResult: mc.ImpactResult, _core.MultiWheelModel: mc.MultiWheelImpactModel,
     _core.MultiWheelResult: mc.MultiWheelResult,
-    _core.VehicleModel: mc.VehicleImpactModel, _core.VehicleResult: mc.VehicleResult,
     # abstract: every track object is one of the concrete tracks above
     _core.Track: mc.TwoLayerTrack,
     # quiet_start_comparison returns the public dataclass made from it
@@ -137,13 +136,6 @@ def _multi_wheel():
                           offsets=[0.0, -1.0], excitation=[mc.GapJoint(0.02, 0.1)] * 2)
 
 
-def _vehicle_model():
-    w = mc.ModalWheel.representative()
-    b = mc.Vehicle.bogie([w, w], mc.VehicleParameters.manchester_benchmark(), 8000.0 * 9.81)
-    return mc.ImpactModel(vehicle=b, track=_discrete().modal_track(2000.0),
-                          excitation=mc.GapJoint(0.02, 0.1))
-
-
 def _fit():
     two = mc.TwoLayerTrack.uic60_medium()
     f = np.linspace(50.0, 1000.0, 30)
@@ -171,11 +163,6 @@ EXAMPLES = {
     mc.ImpactResult: _result,
     mc.MultiWheelImpactModel: _multi_wheel,
     mc.MultiWheelResult: lambda: _multi_wheel().simulate(0.001, dt=DT, output_dt=ODT),
-    mc.VehicleParameters: mc.VehicleParameters.manchester_benchmark,
-    mc.Vehicle: lambda: mc.Vehicle.quarter_of(mc.ModalWheel.representative(),
-                                              mc.VehicleParameters.manchester_benchmark()),
-    mc.VehicleImpactModel: _vehicle_model,
-    mc.VehicleResult: lambda: _vehicle_model().simulate(0.001, dt=DT, output_dt=ODT),
     mc.Modes: lambda: mc.solve_modes(*_chain(), count=3),
     mc.SparseModes: _sparse_modes,
     mc.SolveReport: lambda: _sparse_modes().report,

@@ -128,6 +128,12 @@ def test_modal_track_static_receptance_goal(track):
     model's anywhere along a bay (0.8 % short without the residual)."""
     on = track.modal_track(5000.0)
     off = track.modal_track(5000.0, include_residual=False)
+    # The FE model's flexibility: the same modes and residual band without the rail, whose
+    # element-interior correction makes the contact see the continuous beam instead
+    # (tests/test_mesh_free_contact.py checks that one against the beam).
+    fe_only = mc.ModalTrack(on.omega, on.damping, on.rail_shapes, on.element_length,
+                            on.shear_parameter, on.excitation_origin, on.end_margin,
+                            on.residual_band)
     K = track.stiffness.tocsc()
     x0 = 5 * track.spacing
     xs = x0 + track.spacing * np.linspace(0.0, 1.0, 25)
@@ -136,10 +142,10 @@ def test_modal_track_static_receptance_goal(track):
         n = track.load_vector(x)
         fe = n @ sla.spsolve(K, n)
         assert track.static_flexibility(x) == pytest.approx(fe, rel=1e-10)
-        err_on.append(abs(on.receptance(0.0, x=x)[0].real / fe - 1))
+        err_on.append(abs(fe_only.receptance(0.0, x=x)[0].real / fe - 1))
         err_off.append(abs(off.receptance(0.0, x=x)[0].real / fe - 1))
-        assert on.residual_at(x) == pytest.approx(fe - off.receptance(0.0, x=x)[0].real,
-                                                  rel=1e-9)
+        assert fe_only.residual_at(x) == pytest.approx(fe - off.receptance(0.0, x=x)[0].real,
+                                                       rel=1e-9)
     assert max(err_on) < 5e-4
     assert min(err_off) > 3e-3
     assert off.residual_at(x0) == 0.0

@@ -12,9 +12,7 @@ from ._core import SolverError, __version__, build_info
 from .fe_io import read_dof_map, read_matrix_market, resolve_dofs, write_dof_map, write_matrix_market
 from .fe_wheel import FeWheel, load_fe_model
 from .excitation import DippedJoint, Excitation, GapJoint, StepJoint, WheelFlat, roughness_profile
-from .impact import (ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult,
-                     VehicleImpactModel, VehicleResult)
-from ._core import Vehicle, VehicleParameters
+from .impact import ImpactModel, ImpactResult, MultiWheelImpactModel, MultiWheelResult
 from .quiet_start import quiet_start_comparison
 from .study_store import StoreWarning
 from .sweep import sweep
@@ -65,10 +63,6 @@ __all__ = [
     "StoreWarning",
     "SupportProperties",
     "TwoLayerTrack",
-    "Vehicle",
-    "VehicleImpactModel",
-    "VehicleParameters",
-    "VehicleResult",
     "WheelFlat",
     "__version__",
     "accuracy",

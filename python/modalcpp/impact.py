@@ -642,10 +642,9 @@ class ImpactModel:
     offsets : sequence of float, optional
         Each wheel's position relative to the first along the direction of travel (m).
         Trailing wheels negative, the first 0; required for several wheels.
-    vehicle : Vehicle, optional
-        A vehicle above the wheels (:class:`Vehicle`, ``docs/vehicle.md``): its wheels,
-        suspensions and static loads (from gravity) replace ``wheel``, ``load`` and
-        ``offsets``; the track must be a ModalTrack.
+    vehicle : None
+        Reserved for the vehicle model, which is C++ only in this release
+        (``modalcpp::VehicleModel``, docs/vehicle.md): anything else raises ``TypeError``.
 
     Raises
     ------
@@ -664,8 +663,10 @@ class ImpactModel:
 
     def __new__(cls, wheel=None, track=None, contact=None, excitation=None, load=None,
                 speed=120 / 3.6, start=0.0, offsets=None, vehicle=None):
-        if cls is ImpactModel and vehicle is not None:
-            return super().__new__(VehicleImpactModel)
+        if vehicle is not None:
+            raise TypeError("vehicle: the vehicle model is C++ only in this release "
+                            "(modalcpp::VehicleModel, docs/vehicle.md); its Python layer is "
+                            "not available yet")
         if cls is ImpactModel and _built_with_sequences(wheel, load, offsets, excitation):
             return super().__new__(MultiWheelImpactModel)
         return super().__new__(cls)
@@ -1224,128 +1225,6 @@ class MultiWheelImpactModel(ImpactModel):
     def __repr__(self) -> str:
         return (f"MultiWheelImpactModel(wheels={self.wheel_count}, offsets={self.offsets}, "
                 f"loads={self.loads}, speed={self.speed:.4g} m/s)")
-
-
-class VehicleResult(MultiWheelResult):
-    """A run of a :class:`VehicleImpactModel`: every field of :class:`MultiWheelResult`
-    (a wheel axis first, time last) plus the vehicle's histories: ``primary_force`` (N,
-    (n_wheels, nt), compression positive, the static preload included),
-    ``secondary_force`` (N, (n_secondaries, nt); none for a bogie alone),
-    ``vehicle_displacement`` (m or rad from the static equilibrium, positive down, nose
-    down, (n_dofs, nt), rows named by ``dof_names``) and ``vehicle_acceleration`` (m/s^2
-    or rad/s^2, same rows); per wheel ``min_force`` (N) and ``p2_force`` (N, the peak of
-    the force low-passed at ``sweep.P2_CUTOFF_HZ`` = 100 Hz)."""
-
-    __slots__ = ()
-
-    def __reduce__(self):
-        return (VehicleResult, (self._impl,))
-
-    primary_force = _View("Primary suspension forces (N), shape (n_wheels, nt); "
-                          "compression positive, the static preload included.")
-    secondary_force = _View("Secondary suspension forces (N), shape (n_secondaries, nt); "
-                            "none for a bogie alone.")
-    vehicle_displacement = _View("Vehicle DOFs' displacements from the static equilibrium "
-                                 "(m or rad; positive down, nose down), shape (n_dofs, nt); "
-                                 "rows named by ``dof_names``.")
-    vehicle_acceleration = _View("Vehicle DOFs' accelerations (m/s^2 or rad/s^2), shape "
-                                 "(n_dofs, nt), rows as ``vehicle_displacement``.")
-    dof_names = property(lambda self: list(self._impl.dof_names),
-                         doc="the vehicle's DOFs (rows of vehicle_displacement)")
-
-    @property
-    def min_force(self) -> np.ndarray:
-        """Each wheel's smallest contact force (N), (n_wheels,)."""
-        return np.asarray(self._impl.min_force)
-
-    @property
-    def p2_force(self) -> np.ndarray:
-        """Each wheel's P2 force (N): the peak of its force low-passed at 100 Hz
-        (:meth:`low_pass_peak`), (n_wheels,)."""
-        return self.low_pass_peak(100.0)
-
-    def __repr__(self) -> str:
-        return (f"VehicleResult(wheels={self.wheel_count}, samples={self.time.size}, "
-                f"peak_force={np.array2string(self.peak_force, precision=6)} N)")
-
-
-class VehicleImpactModel(MultiWheelImpactModel):
-    """An :class:`ImpactModel` of a :class:`Vehicle` (``ImpactModel(vehicle=...)`` builds
-    it): the vehicle's wheels at their own positions ``excitation_origin + start +
-    vehicle.offsets[k] + speed t`` on a moving modal track, each with its own Hertz
-    contact and excitation (one per wheel or one for all), coupled through the rail's
-    modes and the suspensions. The static wheel loads follow from the vehicle's weight and
-    geometry (``vehicle.static_wheel_loads``); ``load=``, ``wheel=`` and ``offsets=`` are
-    refused (the vehicle holds them). ``simulate`` takes the options of the other models
-    (``accuracy=`` not yet) and returns a :class:`VehicleResult`.
-
-    Only the moving modal track (``DiscreteSupportTrack.modal_track()``) takes a vehicle
-    so far; a fixed-point track (lumped, two-layer, equivalent) with a copy per wheel is
-    not implemented.
-    """
-
-    def __init__(self, wheel=None, track=None, contact=None, excitation=None, load=None,
-                 speed: float = 120 / 3.6, start: float = 0.0, offsets=None,
-                 vehicle=None) -> None:
-        for name, value, why in (("load", load, "the static wheel loads follow from the "
-                                  "vehicle's weight and geometry (vehicle.static_wheel_loads)"),
-                                 ("wheel", wheel, "the vehicle holds its wheels"),
-                                 ("offsets", offsets, "the vehicle's geometry sets them "
-                                  "(vehicle.offsets)")):
-            if value is not None:
-                raise TypeError(f"{name}: not with vehicle= ({why}); drop {name}")
-        self.vehicle = _checked("vehicle", vehicle, _core.Vehicle)
-        n = self.vehicle.wheel_count
-        exc = _per_wheel(Excitation() if excitation is None else excitation, n, "excitation")
-        for v in exc:
-            _checked("excitation", v, _core.Excitation)
-        if track is None or not isinstance(track, _core.ModalTrack):
-            raise TypeError("track: a vehicle needs a moving modal track (e.g. "
-                            "DiscreteSupportTrack().modal_track()), got "
-                            f"{type(track).__name__}")
-        self.track = track
-        self.contact = _checked("contact", HertzContact() if contact is None else contact,
-                                _core.HertzContact)
-        self._wheels = list(self.vehicle.wheels)
-        self._loads = [float(w) for w in self.vehicle.static_wheel_loads]
-        self._offsets = [float(o) for o in self.vehicle.offsets]
-        self._excitations = exc
-        self._impl = _core.VehicleModel(self.vehicle, self.track, self.contact, exc,
-                                        as_scalar(speed, "speed"), as_scalar(start, "start"))
-
-    speed = property(lambda self: self._impl.speed, doc="m/s")
-    start = property(lambda self: self._impl.start,
-                     doc="m, the leading wheel's rolling distance at t = 0")
-
-    @property
-    def has_residual_flexibility(self) -> bool:
-        """Whether a residual flexibility (of a wheel or the track) acts in series with a
-        contact."""
-        return (any(w.has_residual_flexibility for w in self._wheels)
-                or self.track.has_residual_flexibility)
-
-    def __reduce__(self):
-        return (ImpactModel, (None, self.track, self.contact, self._excitations, None,
-                              self.speed, self.start, None, self.vehicle))
-
-    def _run(self, t_end, method, options):
-        if _value(options.get("accuracy")) is not None:
-            raise ValueError("accuracy: runs to an accuracy target are not available for a "
-                             "vehicle yet; give dt (rk4) or rtol (cvode)")
-        return VehicleResult(_simulate_impl(self._impl, self.state_size, t_end, method,
-                                            options))
-
-    def contact_forces(self, t: float, state) -> np.ndarray:
-        """Each wheel's contact force (N) at (t, state), (n_wheels,)."""
-        return self._impl.contact_forces(as_scalar(t, "t"), as_float_array(state, "state", 1))
-
-    def primary_forces(self, state) -> np.ndarray:
-        """Each wheel's primary suspension force P_k (N, the preload included) at state,
-        (n_wheels,)."""
-        return self._impl.primary_forces(as_float_array(state, "state", 1))
-
-    def __repr__(self) -> str:
-        return (f"VehicleImpactModel({self.vehicle.describe()}, speed={self.speed:.4g} m/s)")
 
 
 def _no_single(model):

@@ -1,6 +1,7 @@
 // Excitations from samples: a wheel-centre trajectory (linear or natural cubic spline)
 // or a rail profile (through the exact circle envelope, rail_profile_envelope.cpp).
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "excitation/terms.hpp"
@@ -26,6 +27,17 @@ Excitation Excitation::from_trajectory(const Eigen::VectorXd& x, const Eigen::Ve
                                        Interpolation interpolation, double kink_tolerance) {
   check::increasing("x", x, 2);
   check::in_range("x", x, ranges::position);
+  // Samples closer than 1 nm (far below any wavelength of rail roughness, above the
+  // resolution of a double at the largest position, 1.2e-10 m at 1e6 m) would give slopes
+  // and spline curvatures that overflow: refused.
+  for (Eigen::Index i = 0; i + 1 < x.size(); ++i) {
+    if (x[i + 1] - x[i] < 1e-9) {
+      std::ostringstream s;
+      s << "samples must be at least 1e-9 m apart, got " << x[i + 1] - x[i] << " m between "
+        << "index " << i << " and " << i + 1 << "; resample the trajectory";
+      check::fail("x", s.str());
+    }
+  }
   check::size("r", r.size(), x.size(), "one value per sample of x");
   check::finite("r", r);
   check::in_range("r", r, ranges::trajectory_value);

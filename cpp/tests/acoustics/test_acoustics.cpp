@@ -28,8 +28,8 @@ TEST(AcousticsBands, ExactBaseTenMidBandsAndLabels) {
   }
   EXPECT_DOUBLE_EQ(ac::nominal_third_octave(1), 1.25);
   EXPECT_DOUBLE_EQ(ac::nominal_third_octave(-15), 0.0315);
-  EXPECT_INVALID(ac::third_octave_bands(100.0, 50.0), "f_max");
-  EXPECT_INVALID(ac::third_octave_bands(-1.0, 50.0), "f_min");
+  EXPECT_INVALID(ac::third_octave_bands(100.0, 50.0), "f_max_hz");
+  EXPECT_INVALID(ac::third_octave_bands(-1.0, 50.0), "f_min_hz");
 }
 
 TEST(AcousticsBands, AWeightingIsZeroAtOneKilohertz) {

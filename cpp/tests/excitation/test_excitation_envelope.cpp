@@ -78,6 +78,14 @@ void random_profile(std::mt19937& rng, int n, double scale_z, std::vector<double
     const double jump = uni(rng) < 0.1 ? 10.0 : 1.0;
     zs.push_back(zs.back() + scale_z * jump * dz(rng));
   }
+  // Within the range of a rail surface height (|z| <= 1 m, core/ranges.hpp): the random
+  // walk scaled down where it strays beyond 0.9 m (the envelope's exactness does not
+  // depend on the scale).
+  double zmax = 0.0;
+  for (const double z : zs) zmax = std::max(zmax, std::fabs(z));
+  if (zmax > 0.9) {
+    for (double& z : zs) z *= 0.9 / zmax;
+  }
 }
 
 }  // namespace
@@ -282,7 +290,7 @@ TEST(ExcitationEnvelope, ProfilesOfOneHundredThousandSamplesAreExact) {
     std::vector<double> xs(n), zs(n);
     for (int i = 0; i < n; ++i) {
       xs[i] = -0.5 + 1.0 * i / (n - 1);
-      zs[i] = xs[i] * xs[i] / (2.0 * 0.1);
+      zs[i] = xs[i] * xs[i] / (2.0 * 0.1) - 0.625;  // within |z| <= 1 m (a shift: same envelope)
     }
     time_profile("valley z = x^2 / 0.2, spacing 1e-5 m", xs, zs, R);
   }

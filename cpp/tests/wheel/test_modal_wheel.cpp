@@ -232,7 +232,7 @@ TEST(ModalWheel, FromModalMassesTakesOmega) {
   EXPECT_EQ(w.omega()[1], kTwoPi * 1150.0);
   EXPECT_INVALID(ModalWheel::from_modal_masses(600.0, vec({-1.0}), vec({100.0}), vec({0.0})),
                  "omega");
-  EXPECT_INVALID(ModalWheel::from_modal_masses(600.0, vec({1.0, 2.0}), vec({100.0}),
+  EXPECT_INVALID(ModalWheel::from_modal_masses(600.0, vec({1e4, 2e4}), vec({100.0}),
                                                vec({0.0, 0.0})),
                  "modal_masses");
 }
