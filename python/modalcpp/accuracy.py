@@ -283,9 +283,9 @@ def recommend(model=None, accuracy: float | None = None, *, t_end: float | None 
               output_dt: float | None = None, variants=("bdf", "adams"),
               cost: str = "rhs_evaluations", **renamed):
     """The RK4 step and the CVODE tolerance that reach ``accuracy`` on the force history
-    (max over the output grid of |F - F_true| / peak) at the lowest cost
+    (max over the output grid of ``|F - F_true|`` / peak) at the lowest cost
     (``"rhs_evaluations"`` or ``"wall_time"``), from runs to the target: the machinery of
-    ``model.simulate(t_end, accuracy=...)`` (:func:`simulate_to_accuracy`) with RK4 and
+    ``model.simulate(t_end, accuracy=...)`` (:func:`~modalcpp.accuracy.simulate_to_accuracy`) with RK4 and
     each CVODE variant of ``variants`` on the grid ``output_dt`` (s; default min(1e-5 s,
     t_end / 100)). ``.target_runs`` holds the runs that reached it (each with its
     ``result``, setting, estimate and cost), ``.failures`` says why the others did not.
@@ -340,7 +340,7 @@ def simulate_to_accuracy(model, t_end: float, accuracy: float, method: str = "rk
                          safety: float = 0.5, check_factor: float = 10.0,
                          split_at_breakpoints: bool = True):
     """One run that meets ``accuracy`` on the force history (max over the output grid of
-    |F - F_true| / peak), with its error estimate: what ``model.simulate(t_end, method,
+    ``|F - F_true|`` / peak), with its error estimate: what ``model.simulate(t_end, method,
     accuracy=...)`` does (the same C++ function), returning also the chosen setting
     (``dt`` or ``rtol`` and ``check_rtol``), the observed order (RK4), every run made
     (``trials``) and the total cost (``rhs_evaluations``, ``wall_time``); ``.result`` is

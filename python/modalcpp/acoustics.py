@@ -134,7 +134,7 @@ def a_weighting(f_hz) -> np.ndarray:
 
 @dataclass(frozen=True)
 class BandLevels:
-    """Band levels: ``bands`` (:class:`Bands`, Hz), ``mean_square`` (unit^2 per band) and
+    """Band levels: ``bands`` (:class:`~modalcpp.acoustics.Bands`, Hz), ``mean_square`` (unit^2 per band) and
     ``level_db`` (dB re ``reference``).
 
     Parameters
@@ -199,7 +199,7 @@ def band_levels(x, fs_hz: float, reference: float = 1.0, bands="third_octave", *
     amplitude A in one band gives ``20 log10(A / sqrt(2) / reference)``.
 
     ``bands``: ``"third_octave"``, ``"octave"`` (IEC 61260-1, between ``f_min_hz`` and
-    ``f_max_hz``, Hz; by default every band inside ``[fs_hz / N, fs_hz / 2]``) or a :class:`Bands`.
+    ``f_max_hz``, Hz; by default every band inside ``[fs_hz / N, fs_hz / 2]``) or a :class:`~modalcpp.acoustics.Bands`.
     A band beyond Nyquist or below the record's resolution ``fs_hz / N`` is refused
     (``ValueError`` naming ``bands``).
 
@@ -249,7 +249,7 @@ def spectrum_band_levels(f_hz, mean_square, reference: float = 1.0, bands="third
                          f_min_hz: float = 50.0, f_max_hz: float = 10000.0) -> BandLevels:
     """Band levels of a line spectrum: ``mean_square`` per line (unit^2) at ``f_hz`` (Hz)
     summed over each band's ``[lower, upper)`` (IEC 61260-1 bands between ``f_min_hz`` and
-    ``f_max_hz``, or a :class:`Bands`), in dB re ``reference``.
+    ``f_max_hz``, or a :class:`~modalcpp.acoustics.Bands`), in dB re ``reference``.
 
     Parameters
     ----------
@@ -290,7 +290,7 @@ def roughness_levels(x, z, wavelengths=None) -> RoughnessSpectrum:
 
     The record (N samples, length N dx; a closing sample equal to the first, as
     :func:`modalcpp.roughness_profile` writes, is dropped) is one period under a
-    rectangular window, as in :func:`band_levels`; a profile from
+    rectangular window, as in :func:`~modalcpp.acoustics.band_levels`; a profile from
     :func:`modalcpp.roughness_profile` returns the levels it was made with. Bands: every
     IEC 61260-1 wavenumber band inside ``[1 / L, 1 / (2 dx)]``, or those of the centre
     ``wavelengths`` (m) with ``roughness_profile``'s edges.
@@ -441,17 +441,17 @@ def contact_filter(wavelengths, wheel_radius: float = 0.46, load: float = 1e5, *
                    model: Literal["ford_thompson", "remington"] = "ford_thompson",
                    bands: bool = True, youngs_modulus: float = 2.1e11,
                    poisson_ratio: float = 0.3) -> np.ndarray:
-    """The contact filter |H|^2 in dB at ``wavelengths`` (m) for the Hertz patch of
-    :func:`hertz_patch` (``wheel_radius``, ``rail_radius`` in m, ``load`` in N), roughness
+    """The contact filter ``|H|^2`` in dB at ``wavelengths`` (m) for the Hertz patch of
+    :func:`~modalcpp.acoustics.hertz_patch` (``wheel_radius``, ``rail_radius`` in m, ``load`` in N), roughness
     fully correlated across the rail head.
 
     ``model="remington"``: the area average over the ellipse, ``(2 J1(ka) / ka)^2``
     (Remington 1987 for a circular patch; a the semi-axis along the rail).
     ``model="ford_thompson"``: the linearised 2-D distributed point-reacting spring model
     of Ford & Thompson (JSV 293, 2006), the mean over the contact length,
-    ``(sin(ka) / ka)^2``. ``bands=True`` (default) averages |H|^2 over each
+    ``(sin(ka) / ka)^2``. ``bands=True`` (default) averages ``|H|^2`` over each
     one-third-octave band of centre ``wavelengths`` (the edges of
-    :func:`roughness_levels`), ``False`` gives narrowband values (with nulls).
+    :func:`~modalcpp.acoustics.roughness_levels`), ``False`` gives narrowband values (with nulls).
 
     Parameters
     ----------
@@ -600,7 +600,7 @@ def transfer_receptance(track: DiscreteSupportTrack, f_hz, x, x_force: float, *,
                         pad_loss_factor: float | None = None,
                         ballast_loss_factor: float | None = None) -> np.ndarray:
     """Transfer receptances (m/N, frequencies x positions) of a
-    :class:`DiscreteSupportTrack`: response at rail positions ``x`` (m) to a force at
+    :class:`~modalcpp.DiscreteSupportTrack`: response at rail positions ``x`` (m) to a force at
     ``x_force`` (m), by the direct frequency-domain solution with hysteretic loss factors
     (the track's own unless given) at ``f_hz`` (Hz >= 0).
 
@@ -638,11 +638,11 @@ def decay_rate(track, f_hz, *, origin: float | None = None,
                ballast_loss_factor: float | None = None) -> np.ndarray:
     """Track decay rates (dB/m) at ``f_hz`` (Hz, > 0, narrowband).
 
-    - ``track`` a :class:`DiscreteSupportTrack`: EN 15461's formula on the FE track's
+    - ``track`` a :class:`~modalcpp.DiscreteSupportTrack`: EN 15461's formula on the FE track's
       transfer receptances from ``origin`` (m, a mid-span; default: mid-span of bay
       ``(bays - 67) // 2``, needs 67 bays or more) to the 29 standard positions, with
       hysteretic loss factors (the track's own unless given).
-    - ``track`` a :class:`RailProperties`: the infinite rail on the continuous support
+    - ``track`` a :class:`~modalcpp.RailProperties`: the infinite rail on the continuous support
       ``support`` (default medium pads; ``theory`` Euler-Bernoulli or Timoshenko; the loss
       factors do not apply) from its two waves: ``near_field=True`` (default) EN 15461's
       formula integrated exactly over x >= 0 (``4.343 |Y(0)|^2 / int |Y(x)|^2 dx``, near
@@ -739,9 +739,9 @@ def equivalent_roughness(result, model, *, per_length: float | None = None,
     wavelength bands (lambda = V / f), dB re 1 um, longest wavelength first.
 
     Normalisation: by default the mean square over the record (from ``start_time``, s, to
-    the end), as :func:`roughness_levels` normalises a profile as long as the run, so a
+    the end), as :func:`~modalcpp.acoustics.roughness_levels` normalises a profile as long as the run, so a
     stationary roughness comes back at its own level; ``per_length=L`` (m) spreads the
-    event's energy over L m of track (compare with :func:`cnossos_impact_roughness` at
+    event's energy over L m of track (compare with :func:`~modalcpp.acoustics.cnossos_impact_roughness` at
     L = 100). A result that lost contact is refused (the linear model does not hold there)
     unless ``accept_loss_of_contact=True``.
 
@@ -816,7 +816,7 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
                   decay_rate_db_per_m=None) -> SoundPower:
     """Rolling noise of ``model`` (its wheel, track, contact, load and speed) for a
     roughness spectrum (``wavelengths`` m, band ``levels_db`` dB re 1 um, e.g.
-    :func:`cnossos_rail_roughness`): roughness -> (contact filter of the Hertz patch of
+    :func:`~modalcpp.acoustics.cnossos_rail_roughness`): roughness -> (contact filter of the Hertz patch of
     ``wheel_radius``, ``rail_radius`` and the load) -> contact force -> wheel and rail
     velocities -> sound power per one-third-octave band (``f_min_hz``..``f_max_hz`` Hz, or
     ``bands``). Returns ``.rail``/``.wheel`` (W per band), ``.rail_db``, ``.wheel_db``,
@@ -830,7 +830,7 @@ def rolling_noise(model, wavelengths, levels_db, *, f_min_hz: float = 50.0, f_ma
     ``docs/acoustics.md`` for every formula and its limits. Ranges (ValueError naming the
     argument): ``air_density`` in [0.1, 10] kg/m^3, ``speed_of_sound`` in [100, 2000] m/s,
     ``rail_perimeter`` and ``tyre_width`` in [1e-3, 10] m, ``wheel_radius`` in [0.05, 2] m,
-    ``rail_radius`` as :func:`hertz_patch`.
+    ``rail_radius`` as :func:`~modalcpp.acoustics.hertz_patch`.
 
     Parameters
     ----------
@@ -900,9 +900,9 @@ def impact_noise(result, model, *, bands: Bands | None = None, f_min_hz: float |
                  rail: RailProperties | None = None, support: SupportProperties | None = None,
                  theory: Literal["euler_bernoulli", "timoshenko"] = "euler_bernoulli",
                  decay_rate_db_per_m=None) -> SoundPower:
-    """Impact noise: the sound power of rail and wheel (as :func:`rolling_noise`) driven by
+    """Impact noise: the sound power of rail and wheel (as :func:`~modalcpp.acoustics.rolling_noise`) driven by
     the contact force spectrum of ``result`` (F - W, rectangular window), normalised as in
-    :func:`equivalent_roughness` (mean over the record, or the event spread over
+    :func:`~modalcpp.acoustics.equivalent_roughness` (mean over the record, or the event spread over
     ``per_length`` m). Bands: one-third octaves within the record's ``[1 / T, 1 / (2 dt)]``
     (and ``f_min_hz``..``f_max_hz`` Hz), or ``bands``. Refuses results that lost contact unless
     ``accept_loss_of_contact=True``.

@@ -867,7 +867,7 @@ class ImpactModel:
         at the hub of an FE wheel), "zero_modal" (all wheel modal coordinates zero), or a
         full state vector of size ``state_size``.
         ``accuracy``: a target for the contact force, the max over the output grid of
-        |F - F_true| divided by the peak force (e.g. 1e-4; several wheels: the largest
+        ``|F - F_true|`` divided by the peak force (e.g. 1e-4; several wheels: the largest
         over the wheels, each on its own peak). The step (RK4) or the tolerance (CVODE,
         default atol) is chosen to meet it and checked by further runs (RK4: Richardson
         from the steps dt, 2 dt and 4 dt, returning the run at dt; CVODE: rtol and

@@ -74,7 +74,7 @@ class EquivalentTrack(_core.EquivalentTrack):
     """The paper's fourth-order equivalent track in its general rational form
     ``sum a_k x^(k) = sum b_k f^(k)`` (``a = [a0..an]``, ``b = [b0..bm]``, ``m < n``),
     realised as a balanced state-space system. The realisation must be finite and stable
-    (every pole with Re s <= 1e-8 x the largest |pole|: a passive track; a free mass's
+    (every pole with Re s <= 1e-8 x the largest ``|pole|``: a passive track; a free mass's
     poles at 0 are allowed), else ValueError naming ``a``.
 
     Parameters

@@ -48,7 +48,7 @@ class DiscreteSupportTrack {
   /// SupportProperties::medium_pads; d = support.sleeper_spacing = 0.6 m); bays >= 4;
   /// elements_per_bay >= 1.
   /// Ranges of validity of rail and support (core/ranges.hpp; InvalidArgument naming
-  /// rail.<member> or support.<member>): youngs_modulus [1e9, 1e12] Pa, shear_modulus
+  /// rail.member or support.member): youngs_modulus [1e9, 1e12] Pa, shear_modulus
   /// [1e8, 1e12] Pa, density [500, 2e4] kg/m^3, area [1e-4, 0.1] m^2, second_moment
   /// [1e-8, 1e-2] m^4, shear_coefficient [0.01, 1], loss factors [0, 2]; pad_stiffness
   /// and ballast_stiffness [1e5, 1e12] N/m, sleeper_mass [1, 1e4] kg, sleeper_spacing
