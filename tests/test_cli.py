@@ -59,11 +59,11 @@ def test_reproduce_writes_all_figures_and_summary(tmp_path):
         assert table_row("large_models.md", v)[:2] == [f"{text} Hz", f"{text} Hz"], v
     bogie = dt["bogie_2_5_m"]  # fig12: two wheels 2.5 m apart over the joint
     assert (tmp_path / bogie["figure"]).stat().st_size > 1000
-    sentence = "moves the trailing wheel's force by up to 19.6 kN and its own joint peak by -0.25 %"
-    assert_quoted(bogie["trailing_max_abs_difference_N"] / 1e3, "19.6", "guide/multi_wheel.md",
+    sentence = "moves the trailing wheel's force by up to 19.5 kN and its own joint peak by -0.20 %"
+    assert_quoted(bogie["trailing_max_abs_difference_N"] / 1e3, "19.5", "guide/multi_wheel.md",
                   sentence)
     assert rounds_to(100 * (bogie["trailing_peak_force_N"] / bogie["trailing_alone_peak_force_N"]
-                            - 1), "-0.25")
+                            - 1), "-0.20")
     st = s["study"]  # fig11: peak force against speed for three dip angles
     assert (tmp_path / st["figure"]).stat().st_size > 1000 and st["failed"] == 0
     peaks = np.array(st["peak_force_N"])
